@@ -1,0 +1,45 @@
+# Poisson_mesh_merging: header-only CGAL-style package.
+cmake_minimum_required(VERSION 3.14)
+project(Poisson_mesh_merging CXX)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+# CGAL re-validates meshes inside PMP::construct_point when NDEBUG is missing (CGAL_NOTES.md).
+set(CMAKE_CXX_FLAGS_RELEASE "-O2 -DNDEBUG")
+
+find_package(CGAL 5.5 REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+include(CGAL_Eigen3_support)
+find_package(Boost 1.70 REQUIRED COMPONENTS unit_test_framework)
+
+# CGAL's example meshes (Debian package libcgal-demo), unpacked once at configure time.
+set(PMM_CGAL_DATA_ARCHIVE "/usr/share/doc/libcgal-dev/data.tar.gz"
+    CACHE FILEPATH "CGAL data archive (libcgal-demo)")
+set(CGAL_DATA_DIR "${CMAKE_BINARY_DIR}/cgal_data/data")
+if(NOT EXISTS "${CGAL_DATA_DIR}/meshes")
+  if(EXISTS "${PMM_CGAL_DATA_ARCHIVE}")
+    file(MAKE_DIRECTORY "${CMAKE_BINARY_DIR}/cgal_data")
+    execute_process(COMMAND ${CMAKE_COMMAND} -E tar xzf "${PMM_CGAL_DATA_ARCHIVE}" data/meshes
+                    WORKING_DIRECTORY "${CMAKE_BINARY_DIR}/cgal_data" RESULT_VARIABLE pmm_untar)
+    if(NOT pmm_untar EQUAL 0)
+      message(FATAL_ERROR "Could not unpack ${PMM_CGAL_DATA_ARCHIVE}")
+    endif()
+  else()
+    message(WARNING "CGAL data archive not found (${PMM_CGAL_DATA_ARCHIVE}): install libcgal-demo;"
+                    " tests and examples that need CGAL's meshes will fail.")
+  endif()
+endif()
+
+add_library(Poisson_mesh_merging INTERFACE)
+target_include_directories(Poisson_mesh_merging INTERFACE "${CMAKE_CURRENT_SOURCE_DIR}/include")
+target_link_libraries(Poisson_mesh_merging INTERFACE CGAL::CGAL CGAL::Eigen3_support)
+target_compile_definitions(Poisson_mesh_merging INTERFACE
+                           "CGAL_DATA_DIR=\"${CGAL_DATA_DIR}\"")
+
+enable_testing()
+add_subdirectory(examples/Poisson_mesh_merging)
+add_subdirectory(test/Poisson_mesh_merging)
+add_subdirectory(benchmark/Poisson_mesh_merging)

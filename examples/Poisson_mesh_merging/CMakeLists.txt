@@ -1,0 +1,6 @@
+file(GLOB pmm_example_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp")
+foreach(src ${pmm_example_sources})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_link_libraries(${name} PRIVATE Poisson_mesh_merging)
+endforeach()

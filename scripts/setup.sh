@@ -1,0 +1,19 @@
+#!/usr/bin/env bash
+# Installs the Debian packages this package needs (idempotent; apt-get only when one is missing).
+set -euo pipefail
+packages=(build-essential cmake libcgal-dev libeigen3-dev libboost-graph-dev libboost-test-dev
+          libgmp-dev libmpfr-dev libcgal-demo)
+# Renderer for the demo's pictures; optional (the demo prints a notice without it).
+optional=(f3d xvfb xauth)
+missing=()
+for p in "${packages[@]}" "${optional[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  SUDO=""; [ "$(id -u)" -ne 0 ] && SUDO="sudo"
+  echo "setup: installing ${missing[*]}" >&2
+  $SUDO apt-get update -q
+  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -q --no-install-recommends "${packages[@]}"
+  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -q --no-install-recommends "${optional[@]}" \
+    || echo "setup: optional renderer (f3d, xvfb) not installed; pictures will be skipped" >&2
+fi
