@@ -1,0 +1,109 @@
+// Copyright (c) 2026 Poisson_mesh_merging contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Author(s): Poisson_mesh_merging founding engineers
+//
+// Named parameters of the package. CGAL 5.5's list of named parameters is closed, so the
+// package's own options are tags in `Poisson_mesh_merging::internal_np` and functions in
+// `Poisson_mesh_merging::parameters` that return `CGAL::Named_function_parameters`, either alone
+// or appended to an existing pack (as Surface_mesh_approximation did). CGAL's own options
+// (`vertex_point_map`, `number_of_iterations`, `visitor`, ...) are read from the same pack.
+
+#ifndef CGAL_POISSON_MESH_MERGING_PARAMETERS_H
+#define CGAL_POISSON_MESH_MERGING_PARAMETERS_H
+
+#include <CGAL/Named_function_parameters.h>
+#include <CGAL/boost/graph/named_params_helper.h>
+
+#include <array>
+
+namespace CGAL {
+namespace Poisson_mesh_merging {
+
+/// \ingroup PkgPoissonMeshMergingRef
+/// How the cheapest enclosing loop is searched (named parameter `loop_search`).
+enum class Loop_search
+{
+  /// globally optimal: the cut is a shortest path under the loop cost itself (default)
+  EXACT,
+  /// the paper's algorithm: the cut is a shortest path by edge length; not always optimal
+  PAPER
+};
+
+/// \ingroup PkgPoissonMeshMergingRef
+/// Which merging boundary `merge_meshes()` uses (named parameter `boundary`).
+enum class Boundary_choice
+{
+  OPTIMAL,    ///< the optimal boundary of `compute_optimal_boundary()` (default)
+  UNOPTIMIZED ///< the user's border of the region of interest, `∂Ω0`
+};
+
+/// \ingroup PkgPoissonMeshMergingRef
+/// The deformer used to paste the source region (named parameter `deformation`).
+enum class Deformation
+{
+  DUAL_LAPLACIAN, ///< dual Laplacian editing (Au et al. 2006), as in the paper (default)
+  ARAP            ///< CGAL's `Surface_mesh_deformation` (SR-ARAP) on the residual of the similarity
+};
+
+/// \ingroup PkgPoissonMeshMergingRef
+/// A 2D similarity from source chart coordinates to target chart coordinates:
+/// `x -> scale * R(angle_degrees) * x + (tx, ty)` (named parameter `parameterization_alignment`).
+struct Chart_alignment
+{
+  double tx = 0., ty = 0., angle_degrees = 0., scale = 1.;
+  /// `true` for the automatic alignment (for now the identity; see the user manual)
+  bool automatic = true;
+
+  static Chart_alignment identity() { return Chart_alignment(); }
+  static Chart_alignment fixed(double tx, double ty, double angle_degrees, double scale)
+  {
+    Chart_alignment a;
+    a.tx = tx; a.ty = ty; a.angle_degrees = angle_degrees; a.scale = scale; a.automatic = false;
+    return a;
+  }
+};
+
+namespace internal_np {
+enum loop_search_t { loop_search };
+enum parameterization_alignment_t { parameterization_alignment };
+enum deformation_t { deformation };
+enum boundary_t { boundary };
+enum scale_t { scale };
+} // namespace internal_np
+
+namespace parameters {
+
+#define CGAL_PMM_ADD_NAMED_PARAMETER(NAME)                                                       \
+  template <typename K>                                                                          \
+  CGAL::Named_function_parameters<K, internal_np::NAME##_t> NAME(const K& k)                     \
+  {                                                                                              \
+    return CGAL::Named_function_parameters<K, internal_np::NAME##_t>(k);                         \
+  }                                                                                              \
+  template <typename K, typename T, typename Tag, typename Base>                                 \
+  CGAL::Named_function_parameters<K, internal_np::NAME##_t,                                      \
+                                  CGAL::Named_function_parameters<T, Tag, Base> >                \
+  NAME(const K& k, const CGAL::Named_function_parameters<T, Tag, Base>& np)                      \
+  {                                                                                              \
+    return CGAL::Named_function_parameters<K, internal_np::NAME##_t,                             \
+                                           CGAL::Named_function_parameters<T, Tag, Base> >(k, np); \
+  }
+
+/// `loop_search(Loop_search)` [, appended to `np`]
+CGAL_PMM_ADD_NAMED_PARAMETER(loop_search)
+/// `parameterization_alignment(Chart_alignment)`
+CGAL_PMM_ADD_NAMED_PARAMETER(parameterization_alignment)
+/// `deformation(Deformation)`
+CGAL_PMM_ADD_NAMED_PARAMETER(deformation)
+/// `boundary(Boundary_choice)`
+CGAL_PMM_ADD_NAMED_PARAMETER(boundary)
+/// `scale(double)`: a fixed scale for `fit_similarity_transformation()`
+CGAL_PMM_ADD_NAMED_PARAMETER(scale)
+
+#undef CGAL_PMM_ADD_NAMED_PARAMETER
+
+} // namespace parameters
+} // namespace Poisson_mesh_merging
+} // namespace CGAL
+
+#endif // CGAL_POISSON_MESH_MERGING_PARAMETERS_H
