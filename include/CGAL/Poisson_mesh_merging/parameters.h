@@ -70,9 +70,21 @@ enum parameterization_alignment_t { parameterization_alignment };
 enum deformation_t { deformation };
 enum boundary_t { boundary };
 enum scale_t { scale };
+enum snap_tolerance_t { snap_tolerance };
+enum convergence_threshold_t { convergence_threshold };
 } // namespace internal_np
 
 namespace parameters {
+
+// Inside `CGAL::Poisson_mesh_merging`, `parameters` names this namespace: make CGAL's own
+// helpers and packs available under it too, so that the package's code and its users can write
+// `parameters::default_values()`, `parameters::choose_parameter(...)` as everywhere in CGAL.
+using CGAL::parameters::Default_named_parameters;
+using CGAL::parameters::default_values;
+using CGAL::parameters::choose_parameter;
+using CGAL::parameters::get_parameter;
+using CGAL::parameters::get_parameter_reference;
+using CGAL::parameters::is_default_parameter;
 
 #define CGAL_PMM_ADD_NAMED_PARAMETER(NAME)                                                       \
   template <typename K>                                                                          \
@@ -99,6 +111,10 @@ CGAL_PMM_ADD_NAMED_PARAMETER(deformation)
 CGAL_PMM_ADD_NAMED_PARAMETER(boundary)
 /// `scale(double)`: a fixed scale for `fit_similarity_transformation()`
 CGAL_PMM_ADD_NAMED_PARAMETER(scale)
+/// `snap_tolerance(double)`: relative snapping distance of `stitch_into_target()` (default 1e-3)
+CGAL_PMM_ADD_NAMED_PARAMETER(snap_tolerance)
+/// `convergence_threshold(double)`: an iteration stops when its step is at most this fraction of the region's size
+CGAL_PMM_ADD_NAMED_PARAMETER(convergence_threshold)
 
 #undef CGAL_PMM_ADD_NAMED_PARAMETER
 

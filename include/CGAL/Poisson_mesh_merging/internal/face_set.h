@@ -1,0 +1,160 @@
+// Copyright (c) 2026 Poisson_mesh_merging contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Author(s): Poisson_mesh_merging founding engineers
+//
+// Topology of a set of faces of a mesh: membership, border cycles, Euler characteristic,
+// connectivity. Shared by the region validation, the loop search, the correspondence and the
+// stitching.
+
+#ifndef CGAL_POISSON_MESH_MERGING_INTERNAL_FACE_SET_H
+#define CGAL_POISSON_MESH_MERGING_INTERNAL_FACE_SET_H
+
+#include <CGAL/boost/graph/helpers.h>
+#include <CGAL/boost/graph/iterator.h>
+#include <CGAL/boost/graph/properties.h>
+#include <CGAL/Dynamic_property_map.h>
+
+#include <unordered_map>
+#include <unordered_set>
+#include <vector>
+
+namespace CGAL {
+namespace Poisson_mesh_merging {
+namespace internal {
+
+/// Membership of faces, vertices and edges in a face set; hashing on descriptors so that it works
+/// for every FaceGraph (Surface_mesh, Polyhedron_3, OpenMesh) without an index map.
+template <typename TriangleMesh>
+class Face_set
+{
+  using GT = boost::graph_traits<TriangleMesh>;
+
+public:
+  using face_descriptor = typename GT::face_descriptor;
+  using vertex_descriptor = typename GT::vertex_descriptor;
+  using halfedge_descriptor = typename GT::halfedge_descriptor;
+  using edge_descriptor = typename GT::edge_descriptor;
+
+  Face_set(const TriangleMesh& tm) : m_tm(tm) {}
+
+  template <typename FaceRange>
+  Face_set(const TriangleMesh& tm, const FaceRange& faces) : m_tm(tm)
+  {
+    for(face_descriptor f : faces) insert(f);
+  }
+
+  /// returns false if `f` was already there
+  bool insert(face_descriptor f)
+  {
+    if(!m_faces.insert(f).second) return false;
+    m_face_list.push_back(f);
+    return true;
+  }
+
+  bool contains(face_descriptor f) const
+  {
+    return f != GT::null_face() && m_faces.count(f) != 0;
+  }
+  /// `h` is inside the set and its opposite is not (or is a mesh border halfedge)
+  bool is_border_halfedge(halfedge_descriptor h) const
+  {
+    return contains(face(h, m_tm)) && !contains(face(opposite(h, m_tm), m_tm));
+  }
+
+  const std::vector<face_descriptor>& faces() const { return m_face_list; }
+  std::size_t size() const { return m_face_list.size(); }
+  const TriangleMesh& mesh() const { return m_tm; }
+
+  /// the distinct vertices of the faces, in first-seen order
+  std::vector<vertex_descriptor> vertices() const
+  {
+    std::vector<vertex_descriptor> out;
+    std::unordered_set<vertex_descriptor> seen;
+    for(face_descriptor f : m_face_list)
+      for(halfedge_descriptor h : halfedges_around_face(halfedge(f, m_tm), m_tm))
+        if(seen.insert(target(h, m_tm)).second) out.push_back(target(h, m_tm));
+    return out;
+  }
+
+  /// the distinct edges of the faces, in first-seen order
+  std::vector<edge_descriptor> edges() const
+  {
+    std::vector<edge_descriptor> out;
+    std::unordered_set<edge_descriptor> seen;
+    for(face_descriptor f : m_face_list)
+      for(halfedge_descriptor h : halfedges_around_face(halfedge(f, m_tm), m_tm))
+        if(seen.insert(edge(h, m_tm)).second) out.push_back(edge(h, m_tm));
+    return out;
+  }
+
+  /// the border halfedge of the set that follows `h` (a border halfedge) around the set,
+  /// keeping the set on its left
+  halfedge_descriptor next_border_halfedge(halfedge_descriptor h) const
+  {
+    halfedge_descriptor n = next(h, m_tm);
+    while(contains(face(opposite(n, m_tm), m_tm))) n = next(opposite(n, m_tm), m_tm);
+    return n;
+  }
+
+  /// the border cycles of the set, each as the ordered halfedges inside the set
+  /// (`face(h)` in the set, the face of `opposite(h)` not), the set on their left
+  std::vector<std::vector<halfedge_descriptor> > border_cycles() const
+  {
+    std::vector<std::vector<halfedge_descriptor> > cycles;
+    std::unordered_set<halfedge_descriptor> done;
+    for(face_descriptor f : m_face_list)
+      for(halfedge_descriptor h : halfedges_around_face(halfedge(f, m_tm), m_tm)) {
+        if(!is_border_halfedge(h) || done.count(h)) continue;
+        std::vector<halfedge_descriptor> cycle;
+        halfedge_descriptor c = h;
+        do {
+          done.insert(c);
+          cycle.push_back(c);
+          c = next_border_halfedge(c);
+        } while(c != h && cycle.size() <= 3 * m_face_list.size());
+        cycles.push_back(std::move(cycle));
+      }
+    return cycles;
+  }
+
+  /// number of connected components (faces connected through shared edges)
+  std::size_t number_of_edge_connected_components() const
+  {
+    std::unordered_set<face_descriptor> seen;
+    std::size_t nc = 0;
+    std::vector<face_descriptor> stack;
+    for(face_descriptor f0 : m_face_list) {
+      if(!seen.insert(f0).second) continue;
+      ++nc;
+      stack.push_back(f0);
+      while(!stack.empty()) {
+        face_descriptor f = stack.back();
+        stack.pop_back();
+        for(halfedge_descriptor h : halfedges_around_face(halfedge(f, m_tm), m_tm)) {
+          face_descriptor g = face(opposite(h, m_tm), m_tm);
+          if(contains(g) && seen.insert(g).second) stack.push_back(g);
+        }
+      }
+    }
+    return nc;
+  }
+
+  /// V - E + F of the set
+  long euler_characteristic() const
+  {
+    return static_cast<long>(vertices().size()) - static_cast<long>(edges().size()) +
+           static_cast<long>(m_face_list.size());
+  }
+
+private:
+  const TriangleMesh& m_tm;
+  std::unordered_set<face_descriptor> m_faces;
+  std::vector<face_descriptor> m_face_list;
+};
+
+} // namespace internal
+} // namespace Poisson_mesh_merging
+} // namespace CGAL
+
+#endif // CGAL_POISSON_MESH_MERGING_INTERNAL_FACE_SET_H

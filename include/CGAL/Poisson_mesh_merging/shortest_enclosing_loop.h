@@ -1,0 +1,562 @@
+// Copyright (c) 2026 Poisson_mesh_merging contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Author(s): Poisson_mesh_merging founding engineers
+//
+// The cheapest simple cycle of an annulus that separates its two borders, for non-negative edge
+// weights. The search opens the annulus along a cut path and runs one bounded Dijkstra per cut
+// vertex (the paper, §4.2). With the cut taken as a shortest path under the loop weights
+// themselves, some optimal loop crosses the cut once (Itai and Shiloach 1979, Reif 1983), so the
+// search is globally optimal. Written by hand: no library offers the cut-open search, and
+// Boost.Graph's Dijkstra cannot be stopped at a bound or reused on a sub-range without
+// re-initialising all vertices.
+
+#ifndef CGAL_POISSON_MESH_MERGING_SHORTEST_ENCLOSING_LOOP_H
+#define CGAL_POISSON_MESH_MERGING_SHORTEST_ENCLOSING_LOOP_H
+
+#include <CGAL/Poisson_mesh_merging/Error.h>
+#include <CGAL/Poisson_mesh_merging/parameters.h>
+#include <CGAL/Poisson_mesh_merging/internal/face_set.h>
+
+#include <CGAL/boost/graph/helpers.h>
+#include <CGAL/boost/graph/iterator.h>
+#include <CGAL/boost/graph/named_params_helper.h>
+#include <CGAL/Named_function_parameters.h>
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <queue>
+#include <string>
+#include <unordered_map>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Poisson_mesh_merging {
+
+/// \ingroup PkgPoissonMeshMergingRef
+/// A closed loop of band edges, as returned by `shortest_enclosing_loop()`.
+template <typename TriangleMesh>
+struct Enclosing_loop
+{
+  using vertex_descriptor = typename boost::graph_traits<TriangleMesh>::vertex_descriptor;
+  using halfedge_descriptor = typename boost::graph_traits<TriangleMesh>::halfedge_descriptor;
+
+  /// the loop's halfedges in order, `target(halfedges[i]) == source(halfedges[i+1])` cyclically;
+  /// oriented so that the side of the inner border is on their left
+  std::vector<halfedge_descriptor> halfedges;
+  /// `vertices[i] == source(halfedges[i])`; every vertex at most once (the loop is simple)
+  std::vector<vertex_descriptor> vertices;
+  /// the sum of the weights of the loop's edges
+  double cost = (std::numeric_limits<double>::infinity)();
+  /// the cut path used by the search, from the outer border to the inner border
+  std::vector<vertex_descriptor> cut;
+};
+
+namespace internal {
+
+// Binary-heap Dijkstra on a compressed (CSR) graph whose distance array is reset through the
+// list of touched nodes, so that many bounded searches on one graph cost only what they visit.
+class Bounded_dijkstra
+{
+public:
+  static constexpr double infinity = (std::numeric_limits<double>::infinity)();
+
+  void resize(std::size_t n)
+  {
+    m_dist.assign(n, infinity);
+    m_pred_arc.assign(n, -1);
+    m_touched.clear();
+  }
+
+  // Distances from the sources, stopping when `target` is settled (target < 0: never) or when
+  // the smallest tentative distance reaches `bound`. Returns dist(target), infinity if not reached
+  // below the bound.
+  template <typename Graph>
+  double run(const Graph& g, const std::vector<int>& sources, int target, double bound)
+  {
+    reset();
+    using Entry = std::pair<double, int>;
+    std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry> > heap;
+    for(int s : sources) {
+      touch(s);
+      m_dist[s] = 0.;
+      heap.emplace(0., s);
+    }
+    while(!heap.empty()) {
+      const Entry top = heap.top();
+      heap.pop();
+      const double d = top.first;
+      const int u = top.second;
+      if(d > m_dist[u]) continue; // stale entry
+      if(d >= bound) break;
+      if(u == target) return d;
+      for(int a = g.offsets[u]; a < g.offsets[u + 1]; ++a) {
+        const int v = g.heads[a];
+        const double nd = d + g.weights[a];
+        if(nd < m_dist[v]) {
+          touch(v);
+          m_dist[v] = nd;
+          m_pred_arc[v] = a;
+          heap.emplace(nd, v);
+        }
+      }
+    }
+    return target >= 0 && m_dist[target] < bound ? m_dist[target] : infinity;
+  }
+
+  double distance(int v) const { return m_dist[v]; }
+  int predecessor_arc(int v) const { return m_pred_arc[v]; }
+
+private:
+  void touch(int v)
+  {
+    if(m_dist[v] == infinity && m_pred_arc[v] == -1) m_touched.push_back(v);
+  }
+  void reset()
+  {
+    for(int v : m_touched) {
+      m_dist[v] = infinity;
+      m_pred_arc[v] = -1;
+    }
+    m_touched.clear();
+  }
+
+  std::vector<double> m_dist;
+  std::vector<int> m_pred_arc;
+  std::vector<int> m_touched;
+};
+
+// A compressed sparse row graph; `arc_tails` and `arc_edges` describe each arc for path recovery.
+struct Csr_graph
+{
+  std::vector<int> offsets, heads, tails, arc_edges;
+  std::vector<double> weights;
+  std::vector<bool> arc_forward; // the arc runs like the edge's reference halfedge
+
+  // builds from undirected edges (u, v, weight, edge id); each becomes two arcs
+  void build(int number_of_nodes, const std::vector<std::array<int, 3> >& edges,
+             const std::vector<double>& edge_weights)
+  {
+    offsets.assign(number_of_nodes + 1, 0);
+    for(const auto& e : edges) {
+      ++offsets[e[0] + 1];
+      ++offsets[e[1] + 1];
+    }
+    for(int i = 0; i < number_of_nodes; ++i) offsets[i + 1] += offsets[i];
+    const std::size_t m = 2 * edges.size();
+    heads.resize(m); tails.resize(m); arc_edges.resize(m); weights.resize(m); arc_forward.resize(m);
+    std::vector<int> fill(offsets.begin(), offsets.end() - 1);
+    for(std::size_t i = 0; i < edges.size(); ++i) {
+      const auto& e = edges[i];
+      for(int dir = 0; dir < 2; ++dir) {
+        const int from = dir == 0 ? e[0] : e[1], to = dir == 0 ? e[1] : e[0];
+        const int a = fill[from]++;
+        heads[a] = to; tails[a] = from; arc_edges[a] = e[2];
+        weights[a] = edge_weights[i];
+        arc_forward[a] = (dir == 0);
+      }
+    }
+  }
+};
+
+// The band's combinatorics, built once and reused by every search on it (the optimal-boundary
+// alternation searches the same band with new weights at every iteration).
+template <typename TriangleMesh>
+class Annulus_loop_searcher
+{
+  using GT = boost::graph_traits<TriangleMesh>;
+  using vertex_descriptor = typename GT::vertex_descriptor;
+  using halfedge_descriptor = typename GT::halfedge_descriptor;
+  using edge_descriptor = typename GT::edge_descriptor;
+  using face_descriptor = typename GT::face_descriptor;
+
+public:
+  using Loop = Enclosing_loop<TriangleMesh>;
+
+  // `inner_border` is a halfedge of the border of the band that the loops should enclose (it
+  // or its opposite); throws Invalid_input(BAND_NOT_ANNULUS) if the faces are not an annulus.
+  template <typename FaceRange>
+  Annulus_loop_searcher(const TriangleMesh& tm, const FaceRange& band_faces,
+                        halfedge_descriptor inner_border)
+    : m_tm(tm)
+  {
+    Face_set<TriangleMesh> band(tm);
+    for(face_descriptor f : band_faces)
+      if(f == GT::null_face() || !band.insert(f))
+        throw Invalid_input(Error_code::INVALID_FACE, "a band face is null or repeated");
+    if(band.size() == 0) throw Invalid_input(Error_code::EMPTY_REGION, "the band has no face");
+
+    // local numbering of faces, corners, vertices and edges
+    std::unordered_map<vertex_descriptor, int> vid;
+    std::unordered_map<edge_descriptor, int> eid;
+    m_faces = band.faces();
+    for(std::size_t f = 0; f < m_faces.size(); ++f) m_face_id.emplace(m_faces[f], int(f));
+    m_corner_vertex.reserve(3 * m_faces.size());
+    for(face_descriptor f : m_faces) {
+      halfedge_descriptor h = halfedge(f, tm);
+      if(next(next(next(h, tm), tm), tm) != h)
+        throw Invalid_input(Error_code::NOT_A_TRIANGLE_MESH, "a band face is not a triangle");
+      for(int j = 0; j < 3; ++j, h = next(h, tm)) {
+        auto iv = vid.emplace(source(h, tm), int(m_vertices.size()));
+        if(iv.second) m_vertices.push_back(source(h, tm));
+        m_corner_vertex.push_back(iv.first->second);
+        auto ie = eid.emplace(edge(h, tm), int(m_edges.size()));
+        if(ie.second) m_edges.push_back(edge(h, tm));
+      }
+    }
+    m_vertex_id = std::move(vid);
+    m_edge_id = std::move(eid);
+    m_edge_corners.assign(m_edges.size(), {-1, -1, -1, -1});
+    for(std::size_t f = 0; f < m_faces.size(); ++f) {
+      halfedge_descriptor h = halfedge(m_faces[f], tm);
+      for(int j = 0; j < 3; ++j, h = next(h, tm)) {
+        const int e = m_edge_id.at(edge(h, tm));
+        const int a = int(3 * f + j), b = int(3 * f + (j + 1) % 3); // corners of source, target
+        const bool ref = (h == halfedge(m_edges[e], tm));
+        auto& c = m_edge_corners[e];
+        // c[0], c[1]: corners of the source/target of the reference halfedge in its face;
+        // c[2], c[3]: the same vertices in the face of the opposite halfedge
+        if(ref) { c[0] = a; c[1] = b; } else { c[2] = b; c[3] = a; }
+      }
+    }
+
+    // the two borders
+    const auto cycles = band.border_cycles();
+    if(cycles.size() != 2 || band.euler_characteristic() != 0 ||
+       band.number_of_edge_connected_components() != 1)
+      throw Invalid_input(Error_code::BAND_NOT_ANNULUS,
+                          "the band has " + std::to_string(cycles.size()) +
+                            " border cycles and Euler characteristic " +
+                            std::to_string(band.euler_characteristic()) +
+                            " (an annulus has 2 and 0)");
+    int inner = -1;
+    for(int c = 0; c < 2; ++c)
+      for(halfedge_descriptor h : cycles[c])
+        if(h == inner_border || opposite(h, tm) == inner_border) inner = c;
+    if(inner < 0)
+      throw Invalid_input(Error_code::INVALID_PARAMETER,
+                          "the inner border halfedge is not on the border of the band");
+    m_side.assign(m_vertices.size(), 0);
+    for(int c = 0; c < 2; ++c)
+      for(halfedge_descriptor h : cycles[c]) {
+        int& s = m_side[m_vertex_id.at(source(h, tm))];
+        const int mark = (c == inner) ? 2 : 1;
+        if(s != 0) // a vertex twice on the borders: the band is pinched there
+          throw Invalid_input(Error_code::BAND_NOT_ANNULUS,
+                              "a band vertex lies twice on the band's borders (pinched band)");
+        s = mark;
+      }
+
+    // primal graph of the band, for the cut
+    std::vector<std::array<int, 3> > primal;
+    primal.reserve(m_edges.size());
+    for(std::size_t e = 0; e < m_edges.size(); ++e) {
+      halfedge_descriptor h = halfedge(m_edges[e], tm);
+      primal.push_back({m_vertex_id.at(source(h, tm)), m_vertex_id.at(target(h, tm)), int(e)});
+    }
+    m_primal_edges = std::move(primal);
+  }
+
+  const std::vector<edge_descriptor>& edges() const { return m_edges; }
+  const std::vector<vertex_descriptor>& vertices() const { return m_vertices; }
+  std::size_t number_of_edges() const { return m_edges.size(); }
+  int edge_id(edge_descriptor e) const
+  {
+    auto it = m_edge_id.find(e);
+    return it == m_edge_id.end() ? -1 : it->second;
+  }
+
+  // The cheapest simple separating loop for `weights` (one per edge of edges()). The cut is a
+  // shortest path from the outer to the inner border under `cut_weights`. If no loop is cheaper
+  // than `upper_bound`, returns a loop with an empty halfedge list.
+  Loop search(const std::vector<double>& weights, const std::vector<double>& cut_weights,
+              double upper_bound = Bounded_dijkstra::infinity)
+  {
+    check_weights(weights);
+    check_weights(cut_weights);
+    m_cut = shortest_cut(cut_weights);
+    const std::vector<int>& cut = m_cut;
+    const int N = int(m_vertices.size());
+    const int K = int(cut.size());
+
+    // Node of every face corner in the band opened along the cut: the left copy of a cut
+    // vertex keeps the vertex's id, the right copy is N + (its index on the cut).
+    std::vector<int> corner_node(m_corner_vertex);
+    for(int i = 0; i < K; ++i) assign_sides(cut, i, N + i, corner_node);
+
+    std::vector<std::array<int, 3> > arcs;
+    std::vector<double> arc_weights;
+    arcs.reserve(m_edges.size() + K);
+    arc_weights.reserve(m_edges.size() + K);
+    for(std::size_t e = 0; e < m_edges.size(); ++e) {
+      const auto& c = m_edge_corners[e];
+      int u1 = -1, v1 = -1;
+      if(c[0] >= 0) {
+        u1 = corner_node[c[0]]; v1 = corner_node[c[1]];
+        arcs.push_back({u1, v1, int(e)});
+        arc_weights.push_back(weights[e]);
+      }
+      if(c[2] >= 0) {
+        const int u2 = corner_node[c[2]], v2 = corner_node[c[3]];
+        if(u2 != u1 || v2 != v1) { // a cut edge: one copy on each side
+          arcs.push_back({u2, v2, int(e)});
+          arc_weights.push_back(weights[e]);
+        }
+      }
+    }
+    Csr_graph g;
+    g.build(N + K, arcs, arc_weights);
+    m_dijkstra.resize(N + K);
+
+    // one bounded Dijkstra per cut vertex, from its right copy to its left copy
+    double best = upper_bound;
+    std::vector<int> best_path; // arcs
+    for(int i = 0; i < K; ++i) {
+      const double d = m_dijkstra.run(g, {N + i}, cut[i], best);
+      if(d < best) {
+        best = d;
+        best_path.clear();
+        for(int v = cut[i]; v != N + i;) {
+          const int a = m_dijkstra.predecessor_arc(v);
+          best_path.push_back(a);
+          v = g.tails[a];
+        }
+        std::reverse(best_path.begin(), best_path.end());
+      }
+    }
+
+    Loop loop;
+    for(int v : cut) loop.cut.push_back(m_vertices[v]);
+    if(best_path.empty()) return loop;
+    make_simple_loop(g, best_path, N, loop);
+    loop.cost = 0.;
+    for(halfedge_descriptor h : loop.halfedges) loop.cost += weights[m_edge_id.at(edge(h, m_tm))];
+    return loop;
+  }
+
+private:
+  static void check_weights(const std::vector<double>& w)
+  {
+    for(std::size_t e = 0; e < w.size(); ++e)
+      if(!(w[e] >= 0.) || !std::isfinite(w[e]))
+        throw Invalid_input(Error_code::INVALID_PARAMETER,
+                            "edge weights must be finite and non-negative (band edge " +
+                              std::to_string(e) + " has " + std::to_string(w[e]) + ")",
+                            e);
+  }
+
+  // shortest path (vertex ids) from the outer border to the inner border, touching each border
+  // only at its ends
+  std::vector<int> shortest_cut(const std::vector<double>& w)
+  {
+    const int N = int(m_vertices.size());
+    Csr_graph g;
+    g.build(N, m_primal_edges, w);
+    std::vector<int> sources;
+    for(int v = 0; v < N; ++v)
+      if(m_side[v] == 1) sources.push_back(v);
+    m_dijkstra.resize(N);
+    m_dijkstra.run(g, sources, -1, Bounded_dijkstra::infinity);
+    int t = -1;
+    for(int v = 0; v < N; ++v)
+      if(m_side[v] == 2 && (t < 0 || m_dijkstra.distance(v) < m_dijkstra.distance(t))) t = v;
+    std::vector<int> path;
+    for(int v = t; ; v = g.tails[m_dijkstra.predecessor_arc(v)]) {
+      path.push_back(v);
+      if(m_dijkstra.predecessor_arc(v) < 0) break;
+    }
+    std::reverse(path.begin(), path.end());
+    // with zero weights the path may touch the inner border before its end: stop there
+    std::size_t first_inner = 0;
+    while(m_side[path[first_inner]] != 2) ++first_inner;
+    path.resize(first_inner + 1);
+    return path;
+  }
+
+  // Gives the corners of cut vertex `cut[i]` on the right of the cut (directed from the outer to
+  // the inner border) the node `right_node`; those on the left keep the vertex's own node.
+  void assign_sides(const std::vector<int>& cut, int i, int right_node,
+                    std::vector<int>& corner_node) const
+  {
+    const int K = int(cut.size());
+    const bool on_border = (i == 0 || i + 1 == K);
+    const vertex_descriptor c = m_vertices[cut[i]];
+    const vertex_descriptor back = i > 0 ? m_vertices[cut[i - 1]] : GT::null_vertex();
+    // Rotate counter-clockwise through the outgoing halfedges h of c; the wedge after h is
+    // face(h). An interior cut vertex: left from the forward cut edge to the backward one, then
+    // right. A border end: its band faces form one fan, split by its only cut edge.
+    const halfedge_descriptor start =
+      halfedge(c, m_vertices[cut[i + 1 < K ? i + 1 : i - 1]], m_tm).first;
+    bool right = (i + 1 == K), outside = false;
+    halfedge_descriptor h = start;
+    do {
+      const face_descriptor f = face(h, m_tm);
+      const auto it = (f == GT::null_face()) ? m_face_id.end() : m_face_id.find(f);
+      if(it == m_face_id.end()) {
+        if(on_border && !outside) right = !right;
+        outside = true;
+      } else {
+        outside = false;
+        if(!on_border && target(h, m_tm) == back) right = true;
+        if(right) {
+          halfedge_descriptor fh = halfedge(f, m_tm);
+          for(int j = 0; j < 3; ++j, fh = next(fh, m_tm))
+            if(source(fh, m_tm) == c) corner_node[3 * it->second + j] = right_node;
+        }
+      }
+      h = opposite(prev(h, m_tm), m_tm);
+    } while(h != start);
+  }
+
+  // Turns the arcs of a path from a right copy to a left copy into a simple loop, keeping a
+  // sub-loop whose lift joins two different copies of a vertex (an odd loop: it separates the
+  // borders) and dropping closed sub-walks of the opened band (even: weights >= 0, so the
+  // result is not more expensive).
+  void make_simple_loop(const Csr_graph& g, const std::vector<int>& arcs, int N, Loop& loop) const
+  {
+    // nodes along the path
+    std::vector<int> nodes;
+    nodes.push_back(g.tails[arcs.front()]);
+    for(int a : arcs) nodes.push_back(g.heads[a]);
+    std::vector<int> vertex(nodes.size());
+    for(std::size_t i = 0; i < nodes.size(); ++i)
+      vertex[i] = nodes[i] < N ? nodes[i] : m_cut[nodes[i] - N];
+    std::unordered_map<int, std::size_t> position; // vertex -> position on the stack
+    std::vector<std::size_t> stack;                // positions of the path kept so far
+    std::size_t first = 0, last = 0;
+    bool found = false;
+    for(std::size_t i = 0; i < nodes.size() && !found; ++i) {
+      auto it = position.find(vertex[i]);
+      if(it != position.end()) {
+        const std::size_t p = it->second;
+        if(nodes[stack[p]] != nodes[i]) { first = p; last = i; found = true; break; }
+        // a closed walk of the opened band: drop it
+        while(stack.size() > p + 1) {
+          position.erase(vertex[stack.back()]);
+          stack.pop_back();
+        }
+        continue;
+      }
+      position.emplace(vertex[i], stack.size());
+      stack.push_back(i);
+    }
+    CGAL_assertion(found);
+    // the loop: stack[first..] then the arcs up to `last`
+    std::vector<std::size_t> kept(stack.begin() + first, stack.end());
+    kept.push_back(last);
+    const bool counter_clockwise = nodes[kept.front()] >= N; // right copy -> left copy
+    std::vector<halfedge_descriptor> hs;
+    for(std::size_t k = 0; k + 1 < kept.size(); ++k) {
+      // the arc entering position kept[k+1] is arcs[kept[k+1]-1]; since dropped walks start and
+      // end at the same node, positions kept[k] and kept[k+1]-1 are the same node
+      const int a = arcs[kept[k + 1] - 1];
+      const edge_descriptor e = m_edges[g.arc_edges[a]];
+      halfedge_descriptor h = halfedge(e, m_tm);
+      hs.push_back(g.arc_forward[a] ? h : opposite(h, m_tm));
+    }
+    if(!counter_clockwise) {
+      std::reverse(hs.begin(), hs.end());
+      for(halfedge_descriptor& h : hs) h = opposite(h, m_tm);
+    }
+    loop.halfedges = std::move(hs);
+    loop.vertices.clear();
+    for(halfedge_descriptor h : loop.halfedges) loop.vertices.push_back(source(h, m_tm));
+  }
+
+  const TriangleMesh& m_tm;
+  std::vector<face_descriptor> m_faces;
+  std::unordered_map<face_descriptor, int> m_face_id;
+  std::vector<vertex_descriptor> m_vertices;
+  std::unordered_map<vertex_descriptor, int> m_vertex_id;
+  std::vector<edge_descriptor> m_edges;
+  std::unordered_map<edge_descriptor, int> m_edge_id;
+  std::vector<int> m_corner_vertex;                  // local vertex of each face corner
+  std::vector<std::array<int, 4> > m_edge_corners;   // see the constructor
+  std::vector<std::array<int, 3> > m_primal_edges;
+  std::vector<int> m_side;                           // 0 interior, 1 outer border, 2 inner border
+  std::vector<int> m_cut;                            // the cut of the last search (vertex ids)
+  Bounded_dijkstra m_dijkstra;
+};
+
+// Euclidean length of every edge of `edges`
+template <typename TriangleMesh, typename VertexPointMap, typename EdgeRange>
+std::vector<double> edge_lengths(const TriangleMesh& tm, VertexPointMap vpm, const EdgeRange& edges)
+{
+  std::vector<double> len;
+  len.reserve(edges.size());
+  for(const auto& e : edges) {
+    const auto h = halfedge(e, tm);
+    len.push_back(std::sqrt(CGAL::to_double(
+      CGAL::squared_distance(get(vpm, source(h, tm)), get(vpm, target(h, tm))))));
+  }
+  return len;
+}
+
+} // namespace internal
+
+/// \ingroup PkgPoissonMeshMergingRef
+/// computes the cheapest simple cycle of band edges that separates the two borders of an
+/// annulus, for non-negative edge weights.
+///
+/// The band is opened along a cut from one border to the other and, for every cut vertex, a
+/// bounded Dijkstra search joins the vertex's two copies. With `Loop_search::EXACT` the cut is a
+/// shortest path under `weight_map` itself; then some optimal loop crosses the cut once
+/// (Itai and Shiloach 1979), so the result is a globally cheapest separating cycle. With
+/// `Loop_search::PAPER` the cut is a shortest path by Euclidean edge length, as in the paper;
+/// its result is a separating cycle that is not always the cheapest.
+///
+/// \tparam TriangleMesh a model of `FaceListGraph` (triangles)
+/// \tparam FaceRange a range of `face_descriptor`
+/// \tparam EdgeWeightMap a model of `ReadablePropertyMap` from `edge_descriptor` to a number
+///
+/// \param tm the mesh
+/// \param band_faces the faces of the band: a topological annulus
+/// \param inner_border_halfedge a halfedge (or the opposite of one) on the border of the band
+///        that the loop encloses; it decides only the orientation of the result
+/// \param weight_map the weight of each band edge, finite and non-negative
+/// \param np optional named parameters:
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{loop_search}
+///     \cgalParamDescription{`Loop_search::EXACT` or `Loop_search::PAPER`, see above}
+///     \cgalParamDefault{`Loop_search::EXACT`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{vertex_point_map}
+///     \cgalParamDescription{the positions of the vertices, for the paper's cut}
+///     \cgalParamDefault{`boost::get(CGAL::vertex_point, tm)`}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
+///
+/// \returns the loop, oriented with the inner border's side on its left, its cost and the cut.
+/// \throws Invalid_input with `BAND_NOT_ANNULUS`, `INVALID_FACE`, `EMPTY_REGION`,
+///         `NOT_A_TRIANGLE_MESH` or `INVALID_PARAMETER` (a negative or non-finite weight, with
+///         the band edge's index in the order of first appearance in `band_faces`).
+template <typename TriangleMesh, typename FaceRange, typename EdgeWeightMap,
+          typename NamedParameters = parameters::Default_named_parameters>
+Enclosing_loop<TriangleMesh>
+shortest_enclosing_loop(const TriangleMesh& tm, const FaceRange& band_faces,
+                        typename boost::graph_traits<TriangleMesh>::halfedge_descriptor
+                          inner_border_halfedge,
+                        EdgeWeightMap weight_map,
+                        const NamedParameters& np = parameters::default_values())
+{
+  using parameters::choose_parameter;
+  using parameters::get_parameter;
+  const Loop_search mode = choose_parameter(get_parameter(np, internal_np::loop_search),
+                                            Loop_search::EXACT);
+  const auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
+                                    get_const_property_map(CGAL::vertex_point, tm));
+  internal::Annulus_loop_searcher<TriangleMesh> searcher(tm, band_faces, inner_border_halfedge);
+  std::vector<double> w;
+  w.reserve(searcher.number_of_edges());
+  for(const auto& e : searcher.edges()) w.push_back(CGAL::to_double(get(weight_map, e)));
+  if(mode == Loop_search::EXACT) return searcher.search(w, w);
+  return searcher.search(w, internal::edge_lengths(tm, vpm, searcher.edges()));
+}
+
+} // namespace Poisson_mesh_merging
+} // namespace CGAL
+
+#endif // CGAL_POISSON_MESH_MERGING_SHORTEST_ENCLOSING_LOOP_H
