@@ -229,6 +229,45 @@ struct Band_view
   }
 };
 
+/// Dijkstra distances by edge length from `center` to every vertex
+template <typename Mesh>
+std::map<typename boost::graph_traits<Mesh>::vertex_descriptor, double>
+edge_distances(const Mesh& m, typename boost::graph_traits<Mesh>::vertex_descriptor center)
+{
+  using vertex_descriptor = typename boost::graph_traits<Mesh>::vertex_descriptor;
+  auto vpm = get(CGAL::vertex_point, m);
+  std::map<vertex_descriptor, double> dist;
+  using QE = std::pair<double, vertex_descriptor>;
+  std::priority_queue<QE, std::vector<QE>, std::greater<QE> > q;
+  dist[center] = 0;
+  q.push({0, center});
+  while(!q.empty()) {
+    auto [d, u] = q.top();
+    q.pop();
+    if(d > dist[u]) continue;
+    for(auto h : CGAL::halfedges_around_target(halfedge(u, m), m)) {
+      auto v = source(h, m);
+      double nd = d + std::sqrt(CGAL::to_double(CGAL::squared_distance(get(vpm, u), get(vpm, v))));
+      if(!dist.count(v) || nd < dist[v]) { dist[v] = nd; q.push({nd, v}); }
+    }
+  }
+  return dist;
+}
+
+/// the faces whose three vertices are closer than `radius` in `dist`
+template <typename Mesh, typename Dist>
+std::vector<typename boost::graph_traits<Mesh>::face_descriptor>
+ball_faces(const Mesh& m, const Dist& dist, double radius)
+{
+  std::vector<typename boost::graph_traits<Mesh>::face_descriptor> out;
+  for(auto f : faces(m)) {
+    double dm = 0;
+    for(auto h : CGAL::halfedges_around_face(halfedge(f, m), m)) dm = std::max(dm, dist.at(target(h, m)));
+    if(dm < radius) out.push_back(f);
+  }
+  return out;
+}
+
 } // namespace pmm_test
 
 #endif // PMM_TEST_ANNULUS_H

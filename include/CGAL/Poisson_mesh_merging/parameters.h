@@ -65,6 +65,7 @@ struct Chart_alignment
 };
 
 namespace internal_np {
+using namespace CGAL::internal_np;
 enum loop_search_t { loop_search };
 enum parameterization_alignment_t { parameterization_alignment };
 enum deformation_t { deformation };
@@ -76,15 +77,11 @@ enum convergence_threshold_t { convergence_threshold };
 
 namespace parameters {
 
-// Inside `CGAL::Poisson_mesh_merging`, `parameters` names this namespace: make CGAL's own
-// helpers and packs available under it too, so that the package's code and its users can write
-// `parameters::default_values()`, `parameters::choose_parameter(...)` as everywhere in CGAL.
-using CGAL::parameters::Default_named_parameters;
-using CGAL::parameters::default_values;
-using CGAL::parameters::choose_parameter;
-using CGAL::parameters::get_parameter;
-using CGAL::parameters::get_parameter_reference;
-using CGAL::parameters::is_default_parameter;
+// Inside `CGAL::Poisson_mesh_merging`, `parameters` and `internal_np` name the package's
+// namespaces: they also show all of CGAL's, so that `parameters::vertex_point_map(...)`,
+// `parameters::default_values()` and `parameters::choose_parameter(...)` work there as
+// everywhere in CGAL.
+using namespace CGAL::parameters;
 
 #define CGAL_PMM_ADD_NAMED_PARAMETER(NAME)                                                       \
   template <typename K>                                                                          \

@@ -1,0 +1,287 @@
+// Copyright (c) 2026 Poisson_mesh_merging contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Author(s): Poisson_mesh_merging founding engineers
+//
+// The optimal merging boundary (paper, §4): alternate a Horn fit of the similarity T on the
+// current loop with the cheapest enclosing loop for T, from ∂Ω0, until the loop stops changing.
+
+#ifndef CGAL_POISSON_MESH_MERGING_OPTIMAL_BOUNDARY_H
+#define CGAL_POISSON_MESH_MERGING_OPTIMAL_BOUNDARY_H
+
+#include <CGAL/Poisson_mesh_merging/Error.h>
+#include <CGAL/Poisson_mesh_merging/parameters.h>
+#include <CGAL/Poisson_mesh_merging/regions.h>
+#include <CGAL/Poisson_mesh_merging/shortest_enclosing_loop.h>
+#include <CGAL/Poisson_mesh_merging/similarity_transform.h>
+#include <CGAL/Poisson_mesh_merging/internal/face_set.h>
+
+#include <CGAL/boost/graph/helpers.h>
+#include <CGAL/boost/graph/named_params_helper.h>
+#include <CGAL/Named_function_parameters.h>
+
+#include <algorithm>
+#include <cstddef>
+#include <limits>
+#include <map>
+#include <unordered_set>
+#include <vector>
+
+namespace CGAL {
+namespace Poisson_mesh_merging {
+
+/// \ingroup PkgPoissonMeshMergingRef
+/// The result of `compute_optimal_boundary()`.
+///
+/// The reported pair (`boundary`, `transform`) is the pair of lowest energy among those the
+/// alternation produced: `transform` is the Horn fit of the loop `fitted_on`, and `boundary` is
+/// a globally cheapest enclosing loop for `transform` (with `Loop_search::EXACT`), so `energy`
+/// is the exact optimum of `E(·, transform)`.
+template <typename TriangleMesh, typename Kernel>
+struct Optimal_boundary
+{
+  using vertex_descriptor = typename boost::graph_traits<TriangleMesh>::vertex_descriptor;
+  using halfedge_descriptor = typename boost::graph_traits<TriangleMesh>::halfedge_descriptor;
+  using face_descriptor = typename boost::graph_traits<TriangleMesh>::face_descriptor;
+
+  /// the loop `∂Ω` in order, `target(halfedges[i]) == source(halfedges[i+1])` cyclically, with
+  /// the enclosed region `Ω` on its left
+  std::vector<halfedge_descriptor> halfedges;
+  /// `vertices[i] == source(halfedges[i])`
+  std::vector<vertex_descriptor> vertices;
+  /// the faces of `Ω`: the feature and the part of the band inside the loop
+  std::vector<face_descriptor> enclosed_faces;
+  /// the similarity the loop was searched with, `q ≈ s R p + t`
+  Similarity_transformation_3<Kernel> transform;
+  /// the loop `transform` was fitted on (equal to `vertices` at a fixed point)
+  std::vector<vertex_descriptor> fitted_on;
+  /// `E(boundary, transform) = Σ ‖s R e − e*‖ · |e|` over the loop's edges
+  double energy = (std::numeric_limits<double>::infinity)();
+  /// the energy `E(L_{k+1}, T_k)` of every iteration `k`, `T_k` fitted on `L_k`, `L_0 = ∂Ω0`
+  std::vector<double> energy_history;
+  /// the number of loop searches done
+  std::size_t iterations = 0;
+  /// `true` if the alternation reached a fixed point (the loop found equals the loop fitted on)
+  bool converged = false;
+  /// `true` if the alternation came back to an earlier loop that was not a fixed point (a cycle)
+  bool cycle_detected = false;
+};
+
+namespace internal {
+
+struct No_progress_visitor
+{
+  void operator()(std::size_t /*iteration*/, double /*energy*/) const {}
+};
+
+// the loop's edges as a sorted list: two loops are the same iff their keys are equal
+template <typename TriangleMesh>
+std::vector<int> loop_key(const Annulus_loop_searcher<TriangleMesh>& searcher,
+                          const TriangleMesh& tm,
+                          const std::vector<typename boost::graph_traits<TriangleMesh>::halfedge_descriptor>& hs)
+{
+  std::vector<int> key;
+  key.reserve(hs.size());
+  for(auto h : hs) key.push_back(searcher.edge_id(edge(h, tm)));
+  std::sort(key.begin(), key.end());
+  return key;
+}
+
+} // namespace internal
+
+/// \ingroup PkgPoissonMeshMergingRef
+/// computes the optimal merging boundary of the paper (§4): a closed loop of edges of the band
+/// `Ω0 \ Ωf` that encloses the feature and whose change towards its corresponding points is
+/// closest to a similarity.
+///
+/// Starting from `∂Ω0`, the function alternates (1) the fit of a similarity `T` to the current
+/// loop's vertices and their corresponding points (`fit_similarity_transformation()`: Horn 1987
+/// rotation, scale `Σ|e*| / Σ|e|` over the loop's edges) and (2) the cheapest enclosing loop for
+/// `T`, the edge `e = (u,v)` costing `‖s R (p_v − p_u) − (q_v − q_u)‖ · ‖p_v − p_u‖`
+/// (`shortest_enclosing_loop()`), until the loop no longer changes or `number_of_iterations`
+/// searches were done. The energy is not monotone along the alternation and it can cycle; the
+/// function stops when a loop comes back, and returns the pair (loop, `T`) of lowest energy.
+/// With `number_of_iterations = 0` it returns `∂Ω0` and the `T` fitted on it (the unoptimized
+/// boundary).
+///
+/// \tparam TriangleMesh a model of `FaceListGraph` (triangles)
+/// \tparam FaceRange1, FaceRange2 ranges of `face_descriptor`
+/// \tparam CorrespondenceMap a model of `ReadablePropertyMap` from `vertex_descriptor` to a
+///         point of the kernel; read for the band vertices only (a non-finite point: missing)
+///
+/// \param tm the source mesh
+/// \param roi_faces `Ω0`, a topological disk
+/// \param feature_faces `Ωf ⊂ Ω0`, connected with one border, not touching `∂Ω0`
+/// \param correspondence the point `q_v` on the target of each band vertex `v`
+/// \param np optional named parameters:
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{vertex_point_map}
+///     \cgalParamDefault{`boost::get(CGAL::vertex_point, tm)`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{geom_traits}
+///     \cgalParamDefault{the kernel of the vertex points}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{number_of_iterations}
+///     \cgalParamDescription{the maximal number of loop searches}
+///     \cgalParamDefault{50}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{loop_search}
+///     \cgalParamDescription{`Loop_search::EXACT` (the globally cheapest loop for each `T`) or
+///       `Loop_search::PAPER` (the paper's search, not always the cheapest)}
+///     \cgalParamDefault{`Loop_search::EXACT`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{visitor}
+///     \cgalParamDescription{called as `visitor(iteration, energy)` after each search}
+///     \cgalParamDefault{no call}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{vertex_index_map, face_index_map}
+///     \cgalParamDescription{the indices reported in errors}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
+///
+/// \throws Invalid_input as `extract_band()` and `check_correspondence()` do, for bad regions
+///         or a missing corresponding point; `DEGENERATE_INPUT` if a loop has zero length.
+template <typename TriangleMesh, typename FaceRange1, typename FaceRange2,
+          typename CorrespondenceMap,
+          typename NamedParameters = parameters::Default_named_parameters>
+#ifdef DOXYGEN_RUNNING
+Optimal_boundary<TriangleMesh, GeomTraits>
+#else
+Optimal_boundary<TriangleMesh, typename GetGeomTraits<TriangleMesh, NamedParameters>::type>
+#endif
+compute_optimal_boundary(const TriangleMesh& tm, const FaceRange1& roi_faces,
+                         const FaceRange2& feature_faces, CorrespondenceMap correspondence,
+                         const NamedParameters& np = parameters::default_values())
+{
+  using parameters::choose_parameter;
+  using parameters::get_parameter;
+  using GT = boost::graph_traits<TriangleMesh>;
+  using K = typename GetGeomTraits<TriangleMesh, NamedParameters>::type;
+  using Vector_3 = typename K::Vector_3;
+  using Point_3 = typename K::Point_3;
+  using halfedge_descriptor = typename GT::halfedge_descriptor;
+  using vertex_descriptor = typename GT::vertex_descriptor;
+  using face_descriptor = typename GT::face_descriptor;
+  using Result = Optimal_boundary<TriangleMesh, K>;
+
+  const auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
+                                    get_const_property_map(CGAL::vertex_point, tm));
+  const std::size_t max_iterations =
+    choose_parameter(get_parameter(np, CGAL::internal_np::number_of_iterations), 50);
+  const Loop_search mode =
+    choose_parameter(get_parameter(np, internal_np::loop_search), Loop_search::EXACT);
+  const auto visitor = choose_parameter(get_parameter(np, CGAL::internal_np::visitor),
+                                        internal::No_progress_visitor());
+
+  const Band<TriangleMesh> band = extract_band(tm, roi_faces, feature_faces, np);
+  check_correspondence(tm, band, correspondence, np);
+  internal::Annulus_loop_searcher<TriangleMesh> searcher(tm, band.faces, band.inner_border.front());
+
+  auto point = [&](vertex_descriptor v) -> Point_3 {
+    const auto& p = get(vpm, v);
+    return Point_3(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
+  };
+  auto corresponding = [&](vertex_descriptor v) -> Point_3 {
+    const auto& q = get(correspondence, v);
+    return Point_3(CGAL::to_double(q.x()), CGAL::to_double(q.y()), CGAL::to_double(q.z()));
+  };
+  // the edge vectors e, e* and lengths |e| of every band edge, once
+  const std::size_t m = searcher.number_of_edges();
+  std::vector<Vector_3> e_src(m), e_tgt(m);
+  std::vector<double> length(m);
+  for(std::size_t i = 0; i < m; ++i) {
+    const halfedge_descriptor h = halfedge(searcher.edges()[i], tm);
+    e_src[i] = point(target(h, tm)) - point(source(h, tm));
+    e_tgt[i] = corresponding(target(h, tm)) - corresponding(source(h, tm));
+    length[i] = std::sqrt(CGAL::to_double(e_src[i].squared_length()));
+  }
+  auto fit = [&](const std::vector<vertex_descriptor>& loop) {
+    std::vector<Point_3> p, q;
+    for(vertex_descriptor v : loop) { p.push_back(point(v)); q.push_back(corresponding(v)); }
+    return fit_similarity_transformation(p, q, parameters::geom_traits(K()));
+  };
+  std::vector<double> w(m);
+  auto set_weights = [&](const Similarity_transformation_3<K>& T) {
+    for(std::size_t i = 0; i < m; ++i) w[i] = T.edge_deviation(e_src[i], e_tgt[i]) * length[i];
+  };
+  auto energy_of = [&](const std::vector<halfedge_descriptor>& hs) {
+    double E = 0.;
+    for(halfedge_descriptor h : hs) E += w[searcher.edge_id(edge(h, tm))];
+    return E;
+  };
+  const std::vector<double> cut_lengths =
+    mode == Loop_search::PAPER ? length : std::vector<double>();
+
+  Result result;
+  std::vector<halfedge_descriptor> loop = band.outer_border; // Ω0 on their left
+  std::vector<vertex_descriptor> loop_vertices;
+  for(halfedge_descriptor h : loop) loop_vertices.push_back(source(h, tm));
+  std::map<std::vector<int>, std::size_t> seen;
+  seen.emplace(internal::loop_key(searcher, tm, loop), 0);
+
+  if(max_iterations == 0) { // the unoptimized boundary: ∂Ω0 with the T fitted on it
+    result.transform = fit(loop_vertices);
+    set_weights(result.transform);
+    result.halfedges = loop;
+    result.vertices = loop_vertices;
+    result.fitted_on = loop_vertices;
+    result.energy = energy_of(loop);
+  }
+  for(std::size_t it = 1; it <= max_iterations; ++it) {
+    const Similarity_transformation_3<K> T = fit(loop_vertices);
+    set_weights(T);
+    std::vector<halfedge_descriptor> next_loop;
+    if(mode == Loop_search::EXACT) {
+      // The current loop is feasible: only a strictly cheaper one may replace it, which also
+      // keeps the alternation from jumping between loops of equal energy.
+      Enclosing_loop<TriangleMesh> found = searcher.search(w, w, energy_of(loop));
+      next_loop = found.halfedges.empty() ? loop : std::move(found.halfedges);
+    } else {
+      next_loop = searcher.search(w, cut_lengths).halfedges;
+    }
+    const double E = energy_of(next_loop);
+    result.energy_history.push_back(E);
+    result.iterations = it;
+    visitor(it, E);
+    if(E < result.energy) {
+      result.energy = E;
+      result.transform = T;
+      result.halfedges = next_loop;
+      result.fitted_on = loop_vertices;
+      result.vertices.clear();
+      for(halfedge_descriptor h : next_loop) result.vertices.push_back(source(h, tm));
+    }
+    const std::vector<int> key = internal::loop_key(searcher, tm, next_loop);
+    auto previous = seen.find(key);
+    if(previous != seen.end()) {
+      if(previous->second + 1 == it) result.converged = true; // same loop as the one fitted on
+      else result.cycle_detected = true;
+      break;
+    }
+    seen.emplace(key, it);
+    loop = std::move(next_loop);
+    loop_vertices.clear();
+    for(halfedge_descriptor h : loop) loop_vertices.push_back(source(h, tm));
+  }
+
+  // Ω: the feature and the band faces reached from it without crossing the loop
+  internal::Face_set<TriangleMesh> roi(tm, roi_faces), enclosed(tm, feature_faces);
+  std::unordered_set<typename GT::edge_descriptor> wall;
+  for(halfedge_descriptor h : result.halfedges) wall.insert(edge(h, tm));
+  std::vector<face_descriptor> stack(enclosed.faces().begin(), enclosed.faces().end());
+  while(!stack.empty()) {
+    const face_descriptor f = stack.back();
+    stack.pop_back();
+    for(halfedge_descriptor h : halfedges_around_face(halfedge(f, tm), tm)) {
+      const face_descriptor g = face(opposite(h, tm), tm);
+      if(!wall.count(edge(h, tm)) && roi.contains(g) && enclosed.insert(g)) stack.push_back(g);
+    }
+  }
+  result.enclosed_faces = enclosed.faces();
+  return result;
+}
+
+} // namespace Poisson_mesh_merging
+} // namespace CGAL
+
+#endif // CGAL_POISSON_MESH_MERGING_OPTIMAL_BOUNDARY_H

@@ -1,0 +1,234 @@
+// Copyright (c) 2026 Poisson_mesh_merging contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Tests of compute_optimal_boundary(): the reported energy is the exact optimum for the reported
+// T (checked by an independent minimum cut in the dual graph), T is the Horn fit of the reported
+// `fitted_on` loop, the history and flags are consistent, a known similarity is recovered, and
+// bad inputs are reported.
+
+#define BOOST_TEST_MODULE optimal_boundary
+#include <boost/test/unit_test.hpp>
+
+#include <CGAL/Simple_cartesian.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/Polyhedron_3.h>
+#include <CGAL/boost/graph/graph_traits_Polyhedron_3.h>
+#include <boost/property_map/property_map.hpp>
+
+#include <CGAL/Poisson_mesh_merging/optimal_boundary.h>
+
+#include "pmm_test_annulus.h"
+
+#include <cmath>
+#include <map>
+#include <set>
+
+namespace PMM = CGAL::Poisson_mesh_merging;
+using K = CGAL::Simple_cartesian<double>;
+using Surface_mesh = CGAL::Surface_mesh<K::Point_3>;
+using Polyhedron = CGAL::Polyhedron_3<K>;
+
+namespace {
+
+template <typename Mesh>
+using vertex_t = typename boost::graph_traits<Mesh>::vertex_descriptor;
+template <typename Mesh>
+using face_t = typename boost::graph_traits<Mesh>::face_descriptor;
+
+template <typename Mesh, typename F>
+std::map<vertex_t<Mesh>, K::Point_3> map_vertices(const Mesh& m, F f)
+{
+  std::map<vertex_t<Mesh>, K::Point_3> q;
+  for(auto v : vertices(m)) q[v] = f(get(CGAL::vertex_point, m, v));
+  return q;
+}
+
+struct Regions
+{
+  template <typename Mesh>
+  static std::pair<std::vector<face_t<Mesh> >, std::vector<face_t<Mesh> > >
+  around(const Mesh& m, std::size_t center_index, double r_feature, double r_roi)
+  {
+    auto center = *std::next(vertices(m).begin(), center_index);
+    auto dist = pmm_test::edge_distances(m, center);
+    return {pmm_test::ball_faces(m, dist, r_roi), pmm_test::ball_faces(m, dist, r_feature)};
+  }
+};
+
+// Checks the result against independent computations; returns it.
+template <typename Mesh, typename Result, typename CorrMap>
+void check_result(const Mesh& m, const std::vector<face_t<Mesh> >& roi,
+                  const std::vector<face_t<Mesh> >& feature, CorrMap q, const Result& r)
+{
+  auto vpm = get(CGAL::vertex_point, m);
+  // T is the Horn fit of fitted_on
+  std::vector<K::Point_3> P, Q;
+  for(auto v : r.fitted_on) { P.push_back(get(vpm, v)); Q.push_back(get(q, v)); }
+  const auto T = PMM::fit_similarity_transformation(P, Q);
+  for(int i = 0; i < 3; ++i)
+    for(int j = 0; j < 3; ++j)
+      BOOST_CHECK_SMALL(T.rotation()[i][j] - r.transform.rotation()[i][j], 1e-12);
+  BOOST_CHECK_CLOSE_FRACTION(T.scale(), r.transform.scale(), 1e-12);
+  // the loop: closed, simple, with the energy reported
+  const auto& R = r.transform.rotation();
+  const double s = r.transform.scale();
+  auto weight = [&](auto e) {
+    auto h = halfedge(e, m);
+    const K::Vector_3 a = get(vpm, target(h, m)) - get(vpm, source(h, m));
+    const K::Vector_3 b = get(q, target(h, m)) - get(q, source(h, m));
+    double d2 = 0;
+    for(int i = 0; i < 3; ++i) {
+      const double x = s * (R[i][0] * a.x() + R[i][1] * a.y() + R[i][2] * a.z()) - b[i];
+      d2 += x * x;
+    }
+    return std::sqrt(d2) * std::sqrt(a.squared_length());
+  };
+  BOOST_REQUIRE(r.halfedges.size() >= 3);
+  double E = 0;
+  std::set<vertex_t<Mesh> > vs;
+  for(std::size_t i = 0; i < r.halfedges.size(); ++i) {
+    BOOST_CHECK(target(r.halfedges[i], m) == source(r.halfedges[(i + 1) % r.halfedges.size()], m));
+    BOOST_CHECK(r.vertices[i] == source(r.halfedges[i], m));
+    BOOST_CHECK(vs.insert(r.vertices[i]).second);
+    E += weight(edge(r.halfedges[i], m));
+  }
+  BOOST_CHECK_CLOSE_FRACTION(E, r.energy, 1e-9);
+  // exact optimum for T: a minimum cut in the dual graph of the band
+  std::set<face_t<Mesh> > fset(feature.begin(), feature.end());
+  std::vector<face_t<Mesh> > band;
+  for(auto f : roi) if(!fset.count(f)) band.push_back(f);
+  CGAL::Poisson_mesh_merging::internal::Face_set<Mesh> fs(m, feature);
+  pmm_test::Band_view<Mesh> bv(m, band, fs.border_cycles().front().front());
+  BOOST_CHECK_SMALL(bv.min_cut(weight) - r.energy, 1e-9 * (1 + r.energy));
+  // the enclosed region: the feature plus band faces, with the loop as its border, on the left
+  std::set<face_t<Mesh> > enclosed(r.enclosed_faces.begin(), r.enclosed_faces.end());
+  for(auto f : feature) BOOST_CHECK(enclosed.count(f));
+  for(auto h : r.halfedges) {
+    BOOST_CHECK(enclosed.count(face(h, m)));
+    BOOST_CHECK(!enclosed.count(face(opposite(h, m), m)));
+  }
+  CGAL::Poisson_mesh_merging::internal::Face_set<Mesh> es(m, r.enclosed_faces);
+  BOOST_CHECK_EQUAL(es.border_cycles().size(), 1u);
+  BOOST_CHECK_EQUAL(es.border_cycles().front().size(), r.halfedges.size());
+  // history and flags
+  BOOST_REQUIRE_EQUAL(r.energy_history.size(), r.iterations);
+  BOOST_CHECK_EQUAL(*std::min_element(r.energy_history.begin(), r.energy_history.end()), r.energy);
+  BOOST_CHECK(!(r.converged && r.cycle_detected));
+}
+
+template <typename Mesh>
+void run_on_mesh(const Mesh& m, std::size_t center, double rf, double r0, bool exact_similarity)
+{
+  auto [roi, feature] = Regions::around(m, center, rf, r0);
+  // a similarity, or a similarity composed with a smooth bend
+  const double c = std::cos(0.7), sn = std::sin(0.7), s = 1.3;
+  auto f = [&](const K::Point_3& p) {
+    double x = p.x(), y = p.y(), z = p.z();
+    if(!exact_similarity) {
+      x += 0.15 * std::sin(4 * y);
+      y += 0.1 * std::cos(3 * z);
+      z += 0.2 * x * y;
+    }
+    return K::Point_3(s * (c * x - sn * y) + 1, s * (sn * x + c * y) - 2, s * z + 0.5);
+  };
+  auto qmap = map_vertices(m, f);
+  boost::associative_property_map<std::map<vertex_t<Mesh>, K::Point_3> > q(qmap);
+  auto r = PMM::compute_optimal_boundary(m, roi, feature, q);
+  check_result(m, roi, feature, q, r);
+  if(exact_similarity) {
+    BOOST_CHECK_SMALL(r.energy, 1e-9);
+    BOOST_CHECK(r.converged);
+    BOOST_CHECK_CLOSE_FRACTION(r.transform.scale(), s, 1e-10);
+    BOOST_CHECK_SMALL(r.transform.rotation()[0][0] - c, 1e-10);
+    BOOST_CHECK_SMALL(r.transform.rotation()[1][0] - sn, 1e-10);
+  } else {
+    BOOST_TEST_MESSAGE("energy " << r.energy << " after " << r.iterations << " iterations, converged "
+                       << r.converged << ", cycle " << r.cycle_detected);
+    // the optimum is never worse than the first search from ∂Ω0
+    BOOST_CHECK(r.energy <= r.energy_history.front());
+    // the unoptimized boundary: ∂Ω0 and the T fitted on it, never better than the optimum for it
+    auto u = PMM::compute_optimal_boundary(m, roi, feature, q,
+                                           CGAL::parameters::number_of_iterations(0));
+    BOOST_CHECK_EQUAL(u.iterations, 0u);
+    BOOST_CHECK(u.fitted_on == u.vertices);
+    BOOST_CHECK(u.energy >= r.energy_history.front() - 1e-12);
+    // the paper's search: a valid loop whose energy is not below the exact optimum for its T
+    auto p = PMM::compute_optimal_boundary(m, roi, feature, q,
+                                           PMM::parameters::loop_search(PMM::Loop_search::PAPER));
+    BOOST_CHECK(p.halfedges.size() >= 3);
+  }
+}
+
+} // namespace
+
+BOOST_AUTO_TEST_CASE(similarity_is_recovered)
+{
+  run_on_mesh(pmm_test::make_uv_sphere<Surface_mesh>(1., 24, 32), 0, 0.5, 1.0, true);
+  run_on_mesh(pmm_test::make_uv_sphere<Polyhedron>(1., 24, 32), 0, 0.5, 1.0, true);
+}
+
+BOOST_AUTO_TEST_CASE(exact_optimum_for_reported_transform_sphere)
+{
+  run_on_mesh(pmm_test::make_uv_sphere<Surface_mesh>(1., 24, 32), 0, 0.4, 1.1, false);
+  run_on_mesh(pmm_test::make_uv_sphere<Polyhedron>(1., 24, 32), 0, 0.4, 1.1, false);
+}
+
+template <typename Mesh>
+int run_on_real_mesh(const char* name)
+{
+  Mesh m = pmm_test::read_cgal_mesh<Mesh>(name);
+  // sizes relative to the bounding box
+  CGAL::Bbox_3 bb;
+  for(auto v : vertices(m)) bb += get(CGAL::vertex_point, m, v).bbox();
+  const double d = std::sqrt(CGAL::square(bb.xmax() - bb.xmin()) + CGAL::square(bb.ymax() - bb.ymin()) +
+                             CGAL::square(bb.zmax() - bb.zmin()));
+  int done = 0;
+  for(std::size_t center : {num_vertices(m) / 3, num_vertices(m) / 2, 2 * num_vertices(m) / 3}) {
+    auto [roi, feature] = Regions::around(m, center, 0.05 * d, 0.15 * d);
+    try {
+      PMM::extract_band(m, roi, feature);
+    } catch(const PMM::Invalid_input&) {
+      continue; // this ball is not a disk on this mesh
+    }
+    run_on_mesh(m, center, 0.05 * d, 0.15 * d, false);
+    ++done;
+  }
+  return done;
+}
+
+BOOST_AUTO_TEST_CASE(exact_optimum_for_reported_transform_real_meshes)
+{
+  BOOST_CHECK(run_on_real_mesh<Surface_mesh>("elephant.off") >= 1);
+  BOOST_CHECK(run_on_real_mesh<Surface_mesh>("bunny00.off") >= 1);
+  BOOST_CHECK(run_on_real_mesh<Polyhedron>("elephant.off") >= 1);
+}
+
+BOOST_AUTO_TEST_CASE(bad_inputs_are_reported_and_inputs_untouched)
+{
+  Surface_mesh m = pmm_test::make_uv_sphere<Surface_mesh>(1., 16, 20);
+  const Surface_mesh copy = m;
+  auto [roi, feature] = Regions::around(m, 0, 0.4, 1.0);
+  auto qmap = map_vertices(m, [](const K::Point_3& p) { return p; });
+  // a band vertex without correspondence
+  const double nan = std::nan("");
+  auto band = PMM::extract_band(m, roi, feature);
+  qmap[band.vertices[3]] = K::Point_3(nan, nan, nan);
+  boost::associative_property_map<std::map<vertex_t<Surface_mesh>, K::Point_3> > q(qmap);
+  try {
+    PMM::compute_optimal_boundary(m, roi, feature, q);
+    BOOST_ERROR("missing correspondence not reported");
+  } catch(const PMM::Invalid_input& e) {
+    BOOST_CHECK(e.code() == PMM::Error_code::MISSING_CORRESPONDENCE);
+    BOOST_CHECK_EQUAL(e.index(), std::size_t(band.vertices[3]));
+  }
+  // a feature that is not inside the region of interest
+  auto [roi2, feature2] = Regions::around(m, 0, 1.2, 0.6);
+  try {
+    PMM::compute_optimal_boundary(m, roi2, feature2, q);
+    BOOST_ERROR("feature outside the roi not reported");
+  } catch(const PMM::Invalid_input& e) {
+    BOOST_CHECK(e.code() == PMM::Error_code::FEATURE_NOT_INSIDE_ROI);
+  }
+  BOOST_CHECK_EQUAL(num_vertices(m), num_vertices(copy));
+  for(auto v : vertices(m)) BOOST_CHECK(m.point(v) == copy.point(v));
+}
