@@ -127,6 +127,123 @@ Mesh make_uv_sphere(double r, int n_lat, int n_lon, double cx = 0, double cy = 0
   return m;
 }
 
+/// a UV sphere of radius r (n_lat >= 3 bands, n_lon >= 3 sectors) without its north cap (the
+/// pole and its fan): a disk whose border is the first ring, a closed polyline of n_lon edges.
+/// The first ring is made wavy: radius * (1 + wave * cos(5 phi)), z + wave * r * sin(7 phi).
+template <typename Mesh>
+Mesh make_open_wavy_sphere(double r, int n_lat, int n_lon, double wave = 0.1)
+{
+  using Point = typename boost::property_traits<
+    typename boost::property_map<Mesh, CGAL::vertex_point_t>::type>::value_type;
+  const double pi = std::acos(-1.);
+  std::vector<Point> pts;
+  for(int i = 1; i < n_lat; ++i) {
+    const double th = pi * i / n_lat;
+    for(int j = 0; j < n_lon; ++j) {
+      const double ph = 2 * pi * j / n_lon;
+      const double rr = (i == 1) ? r * (1 + wave * std::cos(5 * ph)) : r;
+      const double dz = (i == 1) ? wave * r * std::sin(7 * ph) : 0.;
+      pts.emplace_back(rr * std::sin(th) * std::cos(ph), rr * std::sin(th) * std::sin(ph),
+                       r * std::cos(th) + dz);
+    }
+  }
+  const int south = static_cast<int>(pts.size());
+  pts.emplace_back(0., 0., -r);
+  auto id = [n_lon](int ring, int j) { return (ring - 1) * n_lon + (j % n_lon); };
+  std::vector<std::array<int, 3> > tris;
+  for(int i = 1; i + 1 < n_lat; ++i)
+    for(int j = 0; j < n_lon; ++j) {
+      tris.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1)});
+      tris.push_back({id(i, j), id(i + 1, j + 1), id(i, j + 1)});
+    }
+  for(int j = 0; j < n_lon; ++j) tris.push_back({south, id(n_lat - 1, j + 1), id(n_lat - 1, j)});
+  Mesh m;
+  build_mesh(pts, tris, m);
+  return m;
+}
+
+/// a closed torus around the z axis: major radius R, minor radius r, nu x nv quads split in two
+template <typename Mesh>
+Mesh make_torus(double R, double r, int nu, int nv)
+{
+  using Point = typename boost::property_traits<
+    typename boost::property_map<Mesh, CGAL::vertex_point_t>::type>::value_type;
+  const double pi = std::acos(-1.);
+  std::vector<Point> pts;
+  for(int i = 0; i < nu; ++i)
+    for(int j = 0; j < nv; ++j) {
+      const double u = 2 * pi * i / nu, v = 2 * pi * j / nv;
+      pts.emplace_back((R + r * std::cos(v)) * std::cos(u), (R + r * std::cos(v)) * std::sin(u),
+                       r * std::sin(v));
+    }
+  auto id = [nu, nv](int i, int j) { return ((i + nu) % nu) * nv + ((j + nv) % nv); };
+  std::vector<std::array<int, 3> > tris;
+  for(int i = 0; i < nu; ++i)
+    for(int j = 0; j < nv; ++j) {
+      tris.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1)});
+      tris.push_back({id(i, j), id(i + 1, j + 1), id(i, j + 1)});
+    }
+  Mesh m;
+  build_mesh(pts, tris, m);
+  return m;
+}
+
+/// the flat grid [0,12]x[0,12] (unit cells, z = 0) with the 2x2-cell holes [3,5]x[5,7] and
+/// [7,9]x[5,7] joined by a tube arching above the plane (`n_rings` >= 2 segments): an open
+/// surface of genus 1. The plane's faces come first, the tube's faces (z > 0 except on the hole
+/// borders) last; vertices are numbered in the order faces first use them.
+template <typename Mesh>
+Mesh make_plane_with_handle(int n_rings = 6)
+{
+  using Point = typename boost::property_traits<
+    typename boost::property_map<Mesh, CGAL::vertex_point_t>::type>::value_type;
+  const int n = 12;
+  const double pi = std::acos(-1.);
+  auto gid = [n](int i, int j) { return j * (n + 1) + i; };
+  std::vector<Point> pts;
+  for(int j = 0; j <= n; ++j)
+    for(int i = 0; i <= n; ++i) pts.emplace_back(i, j, 0.);
+  auto in_hole = [](int i, int j) { return j >= 5 && j < 7 && ((i >= 3 && i < 5) || (i >= 7 && i < 9)); };
+  std::vector<std::array<int, 3> > tris;
+  for(int j = 0; j < n; ++j)
+    for(int i = 0; i < n; ++i) {
+      if(in_hole(i, j)) continue;
+      tris.push_back({gid(i, j), gid(i + 1, j), gid(i + 1, j + 1)});
+      tris.push_back({gid(i, j), gid(i + 1, j + 1), gid(i, j + 1)});
+    }
+  // counterclockwise offsets of the hole border around the hole centre
+  const int off[8][2] = {{-1, -1}, {0, -1}, {1, -1}, {1, 0}, {1, 1}, {0, 1}, {-1, 1}, {-1, 0}};
+  const double ax = 4, bx = 8, cy = 6, half = (bx - ax) / 2;
+  std::vector<std::vector<int> > ring(n_rings + 1, std::vector<int>(8));
+  for(int k = 0; k <= n_rings; ++k)
+    for(int i = 0; i < 8; ++i) {
+      if(k == 0) { ring[k][i] = gid(int(ax) + off[i][0], int(cy) + off[i][1]); continue; }
+      // the ring turns about the y axis along the arch; at the end it is the mirrored hole B
+      if(k == n_rings) { ring[k][i] = gid(int(bx) - off[i][0], int(cy) + off[i][1]); continue; }
+      const double t = double(k) / n_rings, c = std::cos(pi * t), s = std::sin(pi * t);
+      const double mx = (ax + bx) / 2 - half * c, mz = half * s;
+      ring[k][i] = static_cast<int>(pts.size());
+      pts.emplace_back(mx + off[i][0] * c, cy + off[i][1], mz - off[i][0] * s);
+    }
+  for(int k = 0; k < n_rings; ++k)
+    for(int i = 0; i < 8; ++i) {
+      const int i1 = (i + 1) % 8;
+      tris.push_back({ring[k][i], ring[k][i1], ring[k + 1][i1]});
+      tris.push_back({ring[k][i], ring[k + 1][i1], ring[k + 1][i]});
+    }
+  // drop the two grid points at the hole centres (no face uses them)
+  std::vector<int> new_id(pts.size(), -1);
+  std::vector<Point> used;
+  for(auto& t : tris)
+    for(int& v : t) {
+      if(new_id[v] < 0) { new_id[v] = static_cast<int>(used.size()); used.push_back(pts[v]); }
+      v = new_id[v];
+    }
+  Mesh m;
+  build_mesh(used, tris, m);
+  return m;
+}
+
 } // namespace pmm_test
 
 #endif // PMM_TEST_MESHES_H

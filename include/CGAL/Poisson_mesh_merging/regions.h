@@ -1,0 +1,703 @@
+// Copyright (c) 2026 Poisson_mesh_merging contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Author(s): Poisson_mesh_merging contributors
+//
+// The user's regions: validation of the region of interest Ω0 and of the feature Ωf, extraction
+// of the band B = Ω0 \ Ωf (an annulus), checks of a correspondence on the band, and a
+// geodesic-disk selection helper.
+
+#ifndef CGAL_POISSON_MESH_MERGING_REGIONS_H
+#define CGAL_POISSON_MESH_MERGING_REGIONS_H
+
+#include <CGAL/Poisson_mesh_merging/Error.h>
+#include <CGAL/Poisson_mesh_merging/internal/face_set.h>
+
+#include <CGAL/Heat_method_3/Surface_mesh_geodesic_distances_3.h>
+#include <CGAL/Named_function_parameters.h>
+#include <CGAL/Simple_cartesian.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/boost/graph/Face_filtered_graph.h>
+#include <CGAL/boost/graph/copy_face_graph.h>
+#include <CGAL/boost/graph/helpers.h>
+#include <CGAL/boost/graph/iterator.h>
+#include <CGAL/boost/graph/named_params_helper.h>
+#include <CGAL/number_utils.h>
+#include <CGAL/property_map.h>
+
+#include <boost/graph/dijkstra_shortest_paths.hpp>
+#include <boost/property_map/function_property_map.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <functional>
+#include <limits>
+#include <sstream>
+#include <string>
+#include <unordered_map>
+#include <unordered_set>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Poisson_mesh_merging {
+
+/// \ingroup PkgPoissonMeshMergingRef
+/// The band `B = Ω0 \ Ωf` between the border of the region of interest and the border of the
+/// feature, as computed by `extract_band()`.
+template <typename TriangleMesh>
+struct Band
+{
+  using face_descriptor = typename boost::graph_traits<TriangleMesh>::face_descriptor;
+  using halfedge_descriptor = typename boost::graph_traits<TriangleMesh>::halfedge_descriptor;
+  using vertex_descriptor = typename boost::graph_traits<TriangleMesh>::vertex_descriptor;
+
+  /// the faces of `Ω0` that are not in `Ωf`, in the order of the region-of-interest range
+  std::vector<face_descriptor> faces;
+  /// `∂Ω0` as halfedges of band faces (the band on their left), in cycle order:
+  /// `target(outer_border[i]) == source(outer_border[i+1])`, cyclically; it starts at the
+  /// halfedge whose source has the smallest vertex index
+  std::vector<halfedge_descriptor> outer_border;
+  /// `∂Ωf` as halfedges of band faces (the band on their left, so the opposite halfedges are in
+  /// `Ωf`), in cycle order, starting at the halfedge whose source has the smallest vertex index
+  std::vector<halfedge_descriptor> inner_border;
+  /// all the vertices of the band faces (including both borders), each once
+  std::vector<vertex_descriptor> vertices;
+};
+
+#ifndef DOXYGEN_RUNNING
+namespace internal {
+
+inline std::string format_number(double x)
+{
+  std::ostringstream os;
+  os << x;
+  return os.str();
+}
+
+/// what is wrong with a face set (empty message: nothing)
+struct Topology_defect
+{
+  std::string message;
+  std::size_t index = Invalid_input::no_index;
+  bool found() const { return !message.empty(); }
+};
+
+/// Checks that a non-empty face set is edge-connected, has no pinched (non-manifold) vertex and
+/// has exactly `expected_cycles` border cycles, each simple. Euler characteristic: the caller.
+/// `face_id`, `vertex_id`: the indices used in the messages.
+template <typename TriangleMesh, typename FaceId, typename VertexId>
+Topology_defect find_topology_defect(const Face_set<TriangleMesh>& fs, const FaceId& face_id,
+                                     const VertexId& vertex_id, const std::string& name,
+                                     std::size_t expected_cycles)
+{
+  using GT = boost::graph_traits<TriangleMesh>;
+  using face_descriptor = typename GT::face_descriptor;
+  using vertex_descriptor = typename GT::vertex_descriptor;
+  using halfedge_descriptor = typename GT::halfedge_descriptor;
+  const TriangleMesh& tm = fs.mesh();
+  Topology_defect d;
+  if(fs.size() == 0) {
+    d.message = name + " is empty";
+    return d;
+  }
+
+  // 1. edge-connected
+  {
+    std::unordered_set<face_descriptor> seen;
+    std::vector<face_descriptor> stack(1, fs.faces().front());
+    seen.insert(fs.faces().front());
+    while(!stack.empty()) {
+      face_descriptor f = stack.back();
+      stack.pop_back();
+      for(halfedge_descriptor h : halfedges_around_face(halfedge(f, tm), tm)) {
+        face_descriptor g = face(opposite(h, tm), tm);
+        if(fs.contains(g) && seen.insert(g).second) stack.push_back(g);
+      }
+    }
+    if(seen.size() != fs.size()) {
+      for(face_descriptor f : fs.faces())
+        if(!seen.count(f)) {
+          d.message = name + " is not connected: its faces form " +
+                      std::to_string(fs.number_of_edge_connected_components()) +
+                      " pieces (connected through shared edges); face " +
+                      std::to_string(face_id(fs.faces().front())) + " and face " +
+                      std::to_string(face_id(f)) +
+                      " are in different pieces; keep a single piece";
+          d.index = face_id(f);
+          return d;
+        }
+    }
+  }
+
+  // 2. pinched vertices: the faces around a vertex form one fan, so a vertex is the source of at
+  //    most one border halfedge of the set
+  {
+    std::unordered_map<vertex_descriptor, int> outgoing;
+    for(face_descriptor f : fs.faces())
+      for(halfedge_descriptor h : halfedges_around_face(halfedge(f, tm), tm))
+        if(fs.is_border_halfedge(h)) ++outgoing[source(h, tm)];
+    for(face_descriptor f : fs.faces())
+      for(halfedge_descriptor h : halfedges_around_face(halfedge(f, tm), tm)) {
+        vertex_descriptor v = source(h, tm);
+        auto it = outgoing.find(v);
+        if(it != outgoing.end() && it->second >= 2) {
+          d.message = "vertex " + std::to_string(vertex_id(v)) + " of " + name +
+                      " is pinched (non-manifold): the faces of " + name +
+                      " around it form " + std::to_string(it->second) +
+                      " separate fans, so two parts of the region touch only at this vertex;"
+                      " add the faces between the fans or remove all but one fan";
+          d.index = vertex_id(v);
+          return d;
+        }
+      }
+  }
+
+  // 3. border cycles
+  std::vector<std::vector<halfedge_descriptor> > cycles = fs.border_cycles();
+  if(cycles.size() != expected_cycles) {
+    if(cycles.empty()) {
+      d.message = name + " has no border: it covers a whole closed component of the mesh;"
+                         " remove faces from it";
+      d.index = face_id(fs.faces().front());
+      return d;
+    }
+    // report a vertex on the shortest cycle (for a region with holes: a hole)
+    std::size_t shortest = 0;
+    for(std::size_t i = 1; i < cycles.size(); ++i)
+      if(cycles[i].size() < cycles[shortest].size()) shortest = i;
+    const vertex_descriptor v = source(cycles[shortest].front(), tm);
+    d.message = name + " has " + std::to_string(cycles.size()) + " border cycles instead of " +
+                std::to_string(expected_cycles) +
+                (cycles.size() > expected_cycles
+                   ? " (it has a hole, or it wraps around the mesh); fill its holes"
+                   : "") +
+                "; vertex " + std::to_string(vertex_id(v)) + " lies on a border cycle of " +
+                std::to_string(cycles[shortest].size()) + " edges";
+    d.index = vertex_id(v);
+    return d;
+  }
+  for(const auto& cycle : cycles) {
+    std::unordered_set<vertex_descriptor> on_cycle;
+    for(halfedge_descriptor h : cycle)
+      if(!on_cycle.insert(source(h, tm)).second) {
+        d.message = "the border of " + name + " visits vertex " +
+                    std::to_string(vertex_id(source(h, tm))) +
+                    " twice (pinched border); add or remove faces around it";
+        d.index = vertex_id(source(h, tm));
+        return d;
+      }
+  }
+  return d;
+}
+
+template <typename TriangleMesh>
+std::vector<typename boost::graph_traits<TriangleMesh>::face_descriptor>
+edge_connected_component(const Face_set<TriangleMesh>& fs,
+                         typename boost::graph_traits<TriangleMesh>::face_descriptor seed,
+                         std::unordered_set<typename boost::graph_traits<TriangleMesh>::face_descriptor>& seen)
+{
+  using face_descriptor = typename boost::graph_traits<TriangleMesh>::face_descriptor;
+  const TriangleMesh& tm = fs.mesh();
+  std::vector<face_descriptor> comp, stack(1, seed);
+  seen.insert(seed);
+  while(!stack.empty()) {
+    face_descriptor f = stack.back();
+    stack.pop_back();
+    comp.push_back(f);
+    for(auto h : halfedges_around_face(halfedge(f, tm), tm)) {
+      face_descriptor g = face(opposite(h, tm), tm);
+      if(fs.contains(g) && seen.insert(g).second) stack.push_back(g);
+    }
+  }
+  return comp;
+}
+
+/// rotates a cycle of halfedges so that it starts at the halfedge whose source has the smallest id
+template <typename TriangleMesh, typename Halfedges, typename VertexId>
+void rotate_to_smallest_source(Halfedges& cycle, const TriangleMesh& tm, const VertexId& vertex_id)
+{
+  if(cycle.empty()) return;
+  std::size_t best = 0;
+  for(std::size_t i = 1; i < cycle.size(); ++i)
+    if(vertex_id(source(cycle[i], tm)) < vertex_id(source(cycle[best], tm))) best = i;
+  std::rotate(cycle.begin(), cycle.begin() + static_cast<std::ptrdiff_t>(best), cycle.end());
+}
+
+} // namespace internal
+#endif // DOXYGEN_RUNNING
+
+/// \ingroup PkgPoissonMeshMergingRef
+/// returns whether the faces of `faces` form a topological disk: non-empty, connected through
+/// edges, no pinched (non-manifold) vertex, exactly one border cycle which is simple, and Euler
+/// characteristic 1. A region may touch the border of an open mesh: mesh border edges are
+/// border edges of the region then. Null faces make the answer `false`; repeated faces are
+/// counted once.
+/// \tparam TriangleMesh a model of `FaceListGraph`
+/// \tparam FaceRange a range of `boost::graph_traits<TriangleMesh>::face_descriptor`
+/// \pre the faces are faces of `tm`
+template <typename TriangleMesh, typename FaceRange>
+bool is_topological_disk(const TriangleMesh& tm, const FaceRange& faces)
+{
+  internal::Face_set<TriangleMesh> fs(tm);
+  for(auto f : faces) {
+    if(f == boost::graph_traits<TriangleMesh>::null_face()) return false;
+    fs.insert(f);
+  }
+  if(fs.size() == 0) return false;
+  auto zero = [](const auto&) { return std::size_t(0); };
+  if(internal::find_topology_defect(fs, zero, zero, "the region", 1).found()) return false;
+  return fs.euler_characteristic() == 1;
+}
+
+/// \ingroup PkgPoissonMeshMergingRef
+/// validates the region of interest `Ω0` and the feature `Ωf` and returns the band
+/// `B = Ω0 \ Ωf` with its two borders.
+///
+/// Requirements, each checked in this order, with the exception thrown when it fails
+/// (indices are those of the face and vertex index maps, that is the iteration order of
+/// `faces(tm)` / `vertices(tm)`, the file order for a mesh just read from a file):
+/// - every face of both ranges is a face of `tm` (`INVALID_FACE`, index: the position in the
+///   range), is a triangle (`NOT_A_TRIANGLE_MESH`, index: the face) and appears once in its range
+///   (`INVALID_FACE`, index: the face);
+/// - neither range is empty (`EMPTY_REGION`);
+/// - `Ω0` is connected through edges, has no pinched vertex (a vertex whose faces in `Ω0` form
+///   several fans) and exactly one border cycle, which is simple (`REGION_NOT_A_DISK`, index: a
+///   face of a second piece, the pinched vertex, a vertex of an extra border cycle);
+/// - every face of `Ωf` is a face of `Ω0` (`FEATURE_NOT_INSIDE_ROI`, index: that face);
+/// - `Ωf` is connected, has no pinched vertex and exactly one simple border cycle
+///   (`REGION_NOT_A_DISK`); any genus is allowed for `Ωf` (its handles never enter the
+///   parameterization, see the paper's Fig. 8);
+/// - `Ω0` is a disk apart from the handles of `Ωf`: the genus of `Ω0` (with one border cycle,
+///   `(1 - χ(Ω0)) / 2`) equals that of `Ωf`; for a feature without handles this is
+///   `χ(Ω0) = 1`, that is `Ω0` is a topological disk (`REGION_NOT_A_DISK`, index: a face of `Ω0`);
+/// - no vertex of `Ωf` lies on `∂Ω0` (`FEATURE_TOUCHES_ROI_BORDER`, index: that vertex);
+/// - the band is connected, without pinched vertex, with exactly two simple border cycles and
+///   Euler characteristic 0 (`BAND_NOT_ANNULUS`), which the checks above already imply.
+///
+/// Regions may touch the border of an open mesh: mesh border edges in a region's border count
+/// as border edges of the region.
+///
+/// \tparam TriangleMesh a model of `FaceListGraph`
+/// \tparam FaceRange1, FaceRange2 ranges of `boost::graph_traits<TriangleMesh>::face_descriptor`
+/// \tparam NamedParameters a sequence of named parameters
+/// \param tm the source mesh (not modified)
+/// \param roi_faces the region of interest `Ω0`
+/// \param feature_faces the feature `Ωf ⊂ Ω0`
+/// \param np an optional sequence of named parameters among the ones listed below
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{face_index_map}
+///     \cgalParamDescription{a property map associating to each face of `tm` the index reported
+///       in the exceptions}
+///     \cgalParamType{a model of `ReadablePropertyMap` with `face_descriptor` as key type and
+///       `std::size_t` as value type}
+///     \cgalParamDefault{an automatically indexed internal map (iteration order)}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{vertex_index_map}
+///     \cgalParamDescription{a property map associating to each vertex of `tm` the index reported
+///       in the exceptions and used to choose the start of the border cycles}
+///     \cgalParamType{a model of `ReadablePropertyMap` with `vertex_descriptor` as key type and
+///       `std::size_t` as value type}
+///     \cgalParamDefault{an automatically indexed internal map (iteration order)}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
+/// \returns the band: its faces, its outer border `∂Ω0`, its inner border `∂Ωf` and its vertices
+/// \throws Invalid_input as listed above; `tm` and the ranges are not modified.
+template <typename TriangleMesh, typename FaceRange1, typename FaceRange2,
+          typename NamedParameters = parameters::Default_named_parameters>
+Band<TriangleMesh> extract_band(const TriangleMesh& tm, const FaceRange1& roi_faces,
+                                const FaceRange2& feature_faces,
+                                const NamedParameters& np = parameters::default_values())
+{
+  using GT = boost::graph_traits<TriangleMesh>;
+  using face_descriptor = typename GT::face_descriptor;
+  using vertex_descriptor = typename GT::vertex_descriptor;
+  using halfedge_descriptor = typename GT::halfedge_descriptor;
+
+  const auto fim = CGAL::get_initialized_face_index_map(tm, np);
+  const auto vim = CGAL::get_initialized_vertex_index_map(tm, np);
+  auto face_id = [&fim](face_descriptor f) { return static_cast<std::size_t>(get(fim, f)); };
+  auto vertex_id = [&vim](vertex_descriptor v) { return static_cast<std::size_t>(get(vim, v)); };
+
+  std::unordered_set<face_descriptor> mesh_faces;
+  mesh_faces.reserve(num_faces(tm));
+  for(face_descriptor f : faces(tm)) mesh_faces.insert(f);
+
+  auto load = [&](const auto& range, const std::string& name, internal::Face_set<TriangleMesh>& fs) {
+    std::size_t position = 0;
+    for(face_descriptor f : range) {
+      if(f == GT::null_face() || !mesh_faces.count(f))
+        throw Invalid_input(Error_code::INVALID_FACE,
+                            "face number " + std::to_string(position) + " of " + name +
+                              " is not a face of the mesh (null, removed or of another mesh)",
+                            position);
+      if(degree(f, tm) != 3)
+        throw Invalid_input(Error_code::NOT_A_TRIANGLE_MESH,
+                            "face " + std::to_string(face_id(f)) + " of " + name + " has " +
+                              std::to_string(degree(f, tm)) +
+                              " vertices; triangulate the mesh first"
+                              " (Polygon_mesh_processing::triangulate_faces)",
+                            face_id(f));
+      if(!fs.insert(f))
+        throw Invalid_input(Error_code::INVALID_FACE,
+                            "face " + std::to_string(face_id(f)) + " appears twice in " + name +
+                              "; list each face once",
+                            face_id(f));
+      ++position;
+    }
+    if(fs.size() == 0)
+      throw Invalid_input(Error_code::EMPTY_REGION, name + " has no face; select at least one");
+  };
+
+  const std::string roi_name = "the region of interest (Omega0)";
+  const std::string feature_name = "the feature region (Omega_f)";
+  internal::Face_set<TriangleMesh> roi(tm), feature(tm);
+  load(roi_faces, roi_name, roi);
+  load(feature_faces, feature_name, feature);
+
+  internal::Topology_defect d = internal::find_topology_defect(roi, face_id, vertex_id, roi_name, 1);
+  if(d.found()) throw Invalid_input(Error_code::REGION_NOT_A_DISK, d.message, d.index);
+
+  for(face_descriptor f : feature.faces())
+    if(!roi.contains(f))
+      throw Invalid_input(Error_code::FEATURE_NOT_INSIDE_ROI,
+                          "face " + std::to_string(face_id(f)) +
+                            " of the feature is not in the region of interest; the feature must"
+                            " lie inside Omega0 (grow Omega0 or shrink the feature)",
+                          face_id(f));
+
+  d = internal::find_topology_defect(feature, face_id, vertex_id, feature_name, 1);
+  if(d.found())
+    throw Invalid_input(Error_code::REGION_NOT_A_DISK,
+                        d.message + " (the feature may have handles, but it must be connected"
+                                    " with a single simple border)",
+                        d.index);
+
+  // with one border cycle, chi = 1 - 2 genus
+  const long chi_roi = roi.euler_characteristic(), chi_feature = feature.euler_characteristic();
+  if(chi_roi != chi_feature) {
+    std::ostringstream os;
+    os << roi_name << " is not a topological disk: its Euler characteristic is " << chi_roi
+       << " (genus " << (1 - chi_roi) / 2 << ")";
+    if(chi_feature == 1)
+      os << " instead of 1; it has handles: remove them from the region";
+    else
+      os << " but the feature's is " << chi_feature << " (genus " << (1 - chi_feature) / 2
+         << "); only handles inside the feature are allowed";
+    throw Invalid_input(Error_code::REGION_NOT_A_DISK, os.str(), face_id(roi.faces().front()));
+  }
+
+  const std::vector<std::vector<halfedge_descriptor> > roi_cycles = roi.border_cycles();
+  std::unordered_set<vertex_descriptor> on_roi_border;
+  for(halfedge_descriptor h : roi_cycles.front()) on_roi_border.insert(source(h, tm));
+  for(vertex_descriptor v : feature.vertices())
+    if(on_roi_border.count(v))
+      throw Invalid_input(Error_code::FEATURE_TOUCHES_ROI_BORDER,
+                          "vertex " + std::to_string(vertex_id(v)) +
+                            " of the feature lies on the border of the region of interest, so"
+                            " the band Omega0 \\ Omega_f would be pinched there; grow Omega0 or"
+                            " shrink the feature so that band faces separate them",
+                          vertex_id(v));
+
+  Band<TriangleMesh> band;
+  internal::Face_set<TriangleMesh> band_set(tm);
+  for(face_descriptor f : roi.faces())
+    if(!feature.contains(f)) band_set.insert(f);
+  const std::string band_name = "the band (Omega0 minus the feature)";
+  d = internal::find_topology_defect(band_set, face_id, vertex_id, band_name, 2);
+  if(d.found()) throw Invalid_input(Error_code::BAND_NOT_ANNULUS, d.message, d.index);
+  if(band_set.euler_characteristic() != 0)
+    throw Invalid_input(Error_code::BAND_NOT_ANNULUS,
+                        band_name + " has Euler characteristic " +
+                          std::to_string(band_set.euler_characteristic()) +
+                          " instead of 0: it has handles; remove them from the band",
+                        face_id(band_set.faces().front()));
+
+  std::vector<std::vector<halfedge_descriptor> > cycles = band_set.border_cycles();
+  for(auto& cycle : cycles) {
+    const bool inner = feature.contains(face(opposite(cycle.front(), tm), tm));
+    internal::rotate_to_smallest_source(cycle, tm, vertex_id);
+    (inner ? band.inner_border : band.outer_border) = std::move(cycle);
+  }
+  if(band.inner_border.empty() || band.outer_border.empty()) // not reachable after the checks
+    throw Invalid_input(Error_code::BAND_NOT_ANNULUS,
+                        "the band's two border cycles are not the borders of Omega0 and of the"
+                        " feature");
+  band.faces = band_set.faces();
+  band.vertices = band_set.vertices();
+  return band;
+}
+
+/// \ingroup PkgPoissonMeshMergingRef
+/// checks that every band vertex has a corresponding point.
+///
+/// Convention: a vertex without a corresponding point has a point with a non-finite coordinate
+/// (NaN, e.g. `Point_3(nan, nan, nan)`) in `correspondence`.
+/// \tparam CorrespondenceMap a model of `ReadablePropertyMap` with
+///         `boost::graph_traits<TriangleMesh>::vertex_descriptor` as key type and a point type
+///         with `x()`, `y()`, `z()` as value type
+/// \param tm the mesh of the band
+/// \param band a band of `tm` returned by `extract_band()`
+/// \param correspondence the corresponding points, read for the band vertices only
+/// \param np optional named parameters: `vertex_index_map`, the indices reported (default: the
+///        iteration order of `vertices(tm)`)
+/// \throws Invalid_input with `Error_code::MISSING_CORRESPONDENCE` and the vertex index for the
+///         first band vertex whose corresponding point has a non-finite coordinate.
+template <typename TriangleMesh, typename CorrespondenceMap,
+          typename NamedParameters = parameters::Default_named_parameters>
+void check_correspondence(const TriangleMesh& tm, const Band<TriangleMesh>& band,
+                          const CorrespondenceMap& correspondence,
+                          const NamedParameters& np = parameters::default_values())
+{
+  const auto vim = CGAL::get_initialized_vertex_index_map(tm, np);
+  for(auto v : band.vertices) {
+    const auto p = get(correspondence, v);
+    const double x = CGAL::to_double(p.x()), y = CGAL::to_double(p.y()), z = CGAL::to_double(p.z());
+    if(!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z)) {
+      const std::size_t id = static_cast<std::size_t>(get(vim, v));
+      throw Invalid_input(Error_code::MISSING_CORRESPONDENCE,
+                          "band vertex " + std::to_string(id) +
+                            " has no corresponding point (non-finite coordinates); the target"
+                            " region must cover the whole band: enlarge Omega1 or adjust the"
+                            " alignment",
+                          id);
+    }
+  }
+}
+
+/// \ingroup PkgPoissonMeshMergingRef
+/// selects the faces of a geodesic disk around a vertex: the faces whose three vertices are
+/// within geodesic distance `radius` of `center`, restricted to the edge-connected piece that
+/// contains a face incident to `center` (the largest one if several do), with its holes filled.
+///
+/// Geodesic distances are estimated with CGAL's heat method
+/// (`Heat_method_3::Surface_mesh_geodesic_distances_3` with an intrinsic Delaunay triangulation)
+/// on a copy of the connected component of `center`; if that yields non-finite distances
+/// (degenerate faces), Dijkstra distances along the edges are used instead. The heat method is an
+/// approximation: faces near the radius may be in or out.
+///
+/// Hole filling: every edge-connected piece of the complement of the selection in the component
+/// is added to the selection, except the pieces that touch the mesh border (open component) or,
+/// when no piece does, except the largest piece (by number of faces). So the result is a
+/// topological disk whenever the geodesic ball is one; it is checked.
+///
+/// \tparam TriangleMesh a model of `FaceListGraph`
+/// \tparam FaceOutputIterator an output iterator accepting `face_descriptor`s
+/// \param tm the mesh (not modified)
+/// \param center the center vertex
+/// \param radius the geodesic radius, in the units of the mesh
+/// \param out receives the selected faces, in the iteration order of `faces(tm)`
+/// \param np an optional sequence of named parameters among the ones listed below
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{vertex_point_map}
+///     \cgalParamDescription{a property map associating points to the vertices of `tm`}
+///     \cgalParamType{a model of `ReadablePropertyMap` with `vertex_descriptor` as key type and
+///       a `Point_3` of a CGAL kernel as value type}
+///     \cgalParamDefault{`boost::get(CGAL::vertex_point, tm)`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{vertex_index_map}
+///     \cgalParamDescription{the vertex indices reported in the exceptions}
+///     \cgalParamType{a model of `ReadablePropertyMap` with `vertex_descriptor` as key type and
+///       `std::size_t` as value type}
+///     \cgalParamDefault{an automatically indexed internal map (iteration order)}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{face_index_map}
+///     \cgalParamDescription{a face index map, used to filter the component}
+///     \cgalParamType{a model of `ReadablePropertyMap` with `face_descriptor` as key type and
+///       `std::size_t` as value type}
+///     \cgalParamDefault{an automatically indexed internal map}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
+/// \returns `out` after the selected faces were written
+/// \throws Invalid_input with `INVALID_PARAMETER` if `radius` is not a finite positive number or
+///         `center` is not a vertex of `tm` with an incident face; `NOT_A_TRIANGLE_MESH` if the
+///         component of `center` has a face that is not a triangle; `EMPTY_REGION` if no face
+///         incident to `center` is within the radius (use a larger radius);
+///         `REGION_NOT_A_DISK` if the selection is not a topological disk (the ball wraps around
+///         a handle or covers a closed component: use a smaller radius).
+///         Nothing is written to `out` then.
+template <typename TriangleMesh, typename FaceOutputIterator,
+          typename NamedParameters = parameters::Default_named_parameters>
+FaceOutputIterator
+select_geodesic_disk(const TriangleMesh& tm,
+                     typename boost::graph_traits<TriangleMesh>::vertex_descriptor center,
+                     double radius, FaceOutputIterator out,
+                     const NamedParameters& np = parameters::default_values())
+{
+  using GT = boost::graph_traits<TriangleMesh>;
+  using face_descriptor = typename GT::face_descriptor;
+  using vertex_descriptor = typename GT::vertex_descriptor;
+  using halfedge_descriptor = typename GT::halfedge_descriptor;
+  using parameters::choose_parameter;
+  using parameters::get_parameter;
+
+  using SC = CGAL::Simple_cartesian<double>;
+  using Copy = CGAL::Surface_mesh<SC::Point_3>;
+  using copy_vertex = typename boost::graph_traits<Copy>::vertex_descriptor;
+
+  if(!(radius > 0.) || !std::isfinite(radius))
+    throw Invalid_input(Error_code::INVALID_PARAMETER,
+                        "the radius of the geodesic disk must be a finite positive number, not " +
+                          internal::format_number(radius));
+
+  const auto vim = CGAL::get_initialized_vertex_index_map(tm, np);
+  auto vertex_id = [&vim](vertex_descriptor v) { return static_cast<std::size_t>(get(vim, v)); };
+  auto face_id = [](face_descriptor) { return std::size_t(0); };
+
+  bool found = false;
+  if(center != GT::null_vertex())
+    for(vertex_descriptor v : vertices(tm))
+      if(v == center) { found = true; break; }
+  if(!found)
+    throw Invalid_input(Error_code::INVALID_PARAMETER,
+                        "the center of the geodesic disk is not a vertex of the mesh");
+  const std::size_t center_id = vertex_id(center);
+
+  // the edge-connected faces around the center
+  std::vector<face_descriptor> around;
+  if(halfedge(center, tm) != GT::null_halfedge())
+    for(halfedge_descriptor h : halfedges_around_target(center, tm))
+      if(face(h, tm) != GT::null_face()) around.push_back(face(h, tm));
+  if(around.empty())
+    throw Invalid_input(Error_code::INVALID_PARAMETER,
+                        "the center vertex " + std::to_string(center_id) +
+                          " has no incident face; choose another vertex",
+                        center_id);
+
+  internal::Face_set<TriangleMesh> all(tm);
+  for(face_descriptor f : faces(tm)) all.insert(f);
+  std::unordered_set<face_descriptor> seen;
+  const std::vector<face_descriptor> component =
+    internal::edge_connected_component(all, around.front(), seen);
+  for(face_descriptor f : component)
+    if(degree(f, tm) != 3)
+      throw Invalid_input(Error_code::NOT_A_TRIANGLE_MESH,
+                          "the mesh around vertex " + std::to_string(center_id) +
+                            " has a face with " + std::to_string(degree(f, tm)) +
+                            " vertices; triangulate it first");
+
+  // geodesic distances on a copy of the component (a Surface_mesh with the internal point map
+  // that the intrinsic Delaunay mode of the heat method requires)
+  const auto vpm = choose_parameter(get_parameter(np, internal_np::vertex_point),
+                                    get_const_property_map(CGAL::vertex_point, tm));
+  Copy copy;
+  std::vector<std::pair<vertex_descriptor, copy_vertex> > v2v;
+  {
+    CGAL::Face_filtered_graph<TriangleMesh> ffg(tm, component, np);
+    CGAL::copy_face_graph(ffg, copy,
+                          parameters::vertex_point_map(vpm).vertex_to_vertex_output_iterator(
+                            std::back_inserter(v2v)));
+  }
+  std::unordered_map<vertex_descriptor, double> distance;
+  {
+    copy_vertex copy_center = Copy::null_vertex();
+    for(const auto& p : v2v)
+      if(p.first == center) copy_center = p.second;
+    CGAL_assertion(copy_center != Copy::null_vertex());
+    auto dist = copy.template add_property_map<copy_vertex, double>("v:pmm_geodesic", 0.).first;
+    bool finite = true;
+    try {
+      CGAL::Heat_method_3::Surface_mesh_geodesic_distances_3<Copy, CGAL::Heat_method_3::Intrinsic_Delaunay>
+        heat(copy);
+      heat.add_source(copy_center);
+      heat.estimate_geodesic_distances(dist);
+      for(copy_vertex v : vertices(copy))
+        if(!std::isfinite(get(dist, v))) { finite = false; break; }
+    } catch(const std::exception&) {
+      finite = false;
+    }
+    if(!finite) {
+      // Fallback for meshes where the heat method fails (degenerate faces make its cotangent
+      // Laplacian singular): graph distances along the edges, an upper bound of the geodesic one.
+      auto length = [&copy](typename boost::graph_traits<Copy>::edge_descriptor e) {
+        return std::sqrt(CGAL::squared_distance(copy.point(source(e, copy)), copy.point(target(e, copy))));
+      };
+      boost::dijkstra_shortest_paths(
+        copy, copy_center,
+        boost::distance_map(dist)
+          .weight_map(boost::make_function_property_map<typename boost::graph_traits<Copy>::edge_descriptor>(length))
+          .vertex_index_map(get(boost::vertex_index, copy)));
+    }
+    for(const auto& p : v2v) distance[p.first] = get(dist, p.second);
+  }
+
+  // faces within the radius
+  internal::Face_set<TriangleMesh> ball(tm);
+  for(face_descriptor f : component) {
+    bool inside = true;
+    for(halfedge_descriptor h : halfedges_around_face(halfedge(f, tm), tm))
+      if(!(distance[target(h, tm)] <= radius)) { inside = false; break; }
+    if(inside) ball.insert(f);
+  }
+
+  // the piece of the ball that contains a face incident to the center (the largest if several)
+  std::vector<face_descriptor> kept;
+  {
+    std::unordered_set<face_descriptor> seen_ball;
+    for(face_descriptor f : around)
+      if(ball.contains(f) && !seen_ball.count(f)) {
+        std::vector<face_descriptor> piece = internal::edge_connected_component(ball, f, seen_ball);
+        if(piece.size() > kept.size()) kept.swap(piece);
+      }
+  }
+  if(kept.empty())
+    throw Invalid_input(Error_code::EMPTY_REGION,
+                        "no face around vertex " + std::to_string(center_id) +
+                          " has all its vertices within geodesic distance " +
+                          internal::format_number(radius) + "; use a larger radius",
+                        center_id);
+
+  internal::Face_set<TriangleMesh> selection(tm, kept);
+  // hole filling: pieces of the complement in the component
+  {
+    internal::Face_set<TriangleMesh> complement(tm);
+    for(face_descriptor f : component)
+      if(!selection.contains(f)) complement.insert(f);
+    std::unordered_set<face_descriptor> seen_complement;
+    std::vector<std::vector<face_descriptor> > pieces;
+    std::vector<bool> touches_border;
+    for(face_descriptor f : complement.faces())
+      if(!seen_complement.count(f)) {
+        pieces.push_back(internal::edge_connected_component(complement, f, seen_complement));
+        bool border = false;
+        for(face_descriptor g : pieces.back())
+          for(halfedge_descriptor h : halfedges_around_face(halfedge(g, tm), tm))
+            if(is_border(opposite(h, tm), tm)) border = true;
+        touches_border.push_back(border);
+      }
+    const bool some_touch = std::find(touches_border.begin(), touches_border.end(), true) !=
+                            touches_border.end();
+    std::size_t largest = 0;
+    for(std::size_t i = 1; i < pieces.size(); ++i)
+      if(pieces[i].size() > pieces[largest].size()) largest = i;
+    for(std::size_t i = 0; i < pieces.size(); ++i) {
+      const bool keep_out = some_touch ? bool(touches_border[i]) : (i == largest);
+      if(!keep_out)
+        for(face_descriptor g : pieces[i]) selection.insert(g);
+    }
+  }
+
+  internal::Topology_defect d =
+    internal::find_topology_defect(selection, face_id, vertex_id, "the geodesic disk", 1);
+  if(!d.found() && selection.euler_characteristic() != 1)
+    d.message = "the geodesic disk has Euler characteristic " +
+                std::to_string(selection.euler_characteristic()) + " instead of 1";
+  if(d.found())
+    throw Invalid_input(Error_code::REGION_NOT_A_DISK,
+                        "the faces within geodesic distance " + internal::format_number(radius) +
+                          " of vertex " + std::to_string(center_id) +
+                          " do not form a topological disk (" + d.message +
+                          "): the ball wraps around a handle or covers a whole closed part of"
+                          " the mesh; use a smaller radius",
+                        center_id);
+
+  for(face_descriptor f : faces(tm))
+    if(selection.contains(f)) *out++ = f;
+  return out;
+}
+
+} // namespace Poisson_mesh_merging
+} // namespace CGAL
+
+#endif // CGAL_POISSON_MESH_MERGING_REGIONS_H
