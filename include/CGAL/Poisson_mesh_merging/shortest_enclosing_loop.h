@@ -205,6 +205,7 @@ public:
         m_corner_vertex.push_back(iv.first->second);
         auto ie = eid.emplace(edge(h, tm), int(m_edges.size()));
         if(ie.second) m_edges.push_back(edge(h, tm));
+        m_corner_edge.push_back(ie.first->second);
       }
     }
     m_vertex_id = std::move(vid);
@@ -277,61 +278,44 @@ public:
   {
     check_weights(weights);
     check_weights(cut_weights);
+    m_weights = &weights;
     m_cut = shortest_cut(cut_weights);
-    const std::vector<int>& cut = m_cut;
     const int N = int(m_vertices.size());
-    const int K = int(cut.size());
+    const int K = int(m_cut.size());
+    const int F = int(m_faces.size());
 
     // Node of every face corner in the band opened along the cut: the left copy of a cut
     // vertex keeps the vertex's id, the right copy is N + (its index on the cut).
-    std::vector<int> corner_node(m_corner_vertex);
-    for(int i = 0; i < K; ++i) assign_sides(cut, i, N + i, corner_node);
-
-    std::vector<std::array<int, 3> > arcs;
-    std::vector<double> arc_weights;
-    arcs.reserve(m_edges.size() + K);
-    arc_weights.reserve(m_edges.size() + K);
+    m_corner_node = m_corner_vertex;
+    for(int i = 0; i < K; ++i) assign_sides(m_cut, i, N + i, m_corner_node);
+    // neighbours of the faces in the opened band (-1 across its border and across the cut)
+    m_neighbor.assign(3 * F, -1);
     for(std::size_t e = 0; e < m_edges.size(); ++e) {
       const auto& c = m_edge_corners[e];
-      int u1 = -1, v1 = -1;
-      if(c[0] >= 0) {
-        u1 = corner_node[c[0]]; v1 = corner_node[c[1]];
-        arcs.push_back({u1, v1, int(e)});
-        arc_weights.push_back(weights[e]);
-      }
-      if(c[2] >= 0) {
-        const int u2 = corner_node[c[2]], v2 = corner_node[c[3]];
-        if(u2 != u1 || v2 != v1) { // a cut edge: one copy on each side
-          arcs.push_back({u2, v2, int(e)});
-          arc_weights.push_back(weights[e]);
-        }
+      if(c[0] >= 0 && c[2] >= 0 && m_corner_node[c[0]] == m_corner_node[c[2]] &&
+         m_corner_node[c[1]] == m_corner_node[c[3]]) {
+        m_neighbor[c[0]] = c[2] / 3; // the corner of a halfedge's source names that halfedge
+        m_neighbor[c[3]] = c[0] / 3;
       }
     }
-    Csr_graph g;
-    g.build(N + K, arcs, arc_weights);
-    m_dijkstra.resize(N + K);
+    m_local.assign(N + K, -1);
+    m_in_region.assign(F, 0);
+    m_blocked.assign(m_edges.size(), 0);
+    m_paths.assign(K, {});
+    m_best = upper_bound;
+    m_best_index = -1;
 
-    // one bounded Dijkstra per cut vertex, from its right copy to its left copy
-    double best = upper_bound;
-    std::vector<int> best_path; // arcs
-    for(int i = 0; i < K; ++i) {
-      const double d = m_dijkstra.run(g, {N + i}, cut[i], best);
-      if(d < best) {
-        best = d;
-        best_path.clear();
-        for(int v = cut[i]; v != N + i;) {
-          const int a = m_dijkstra.predecessor_arc(v);
-          best_path.push_back(a);
-          v = g.tails[a];
-        }
-        std::reverse(best_path.begin(), best_path.end());
-      }
-    }
+    // Shortest paths from right to left copies of the cut vertices, by divide and conquer on the
+    // cut (Reif 1983): the paths of two cut vertices can be taken non-crossing, so once the path
+    // of the middle cut vertex is known, each half searches only on its side of that path.
+    std::vector<int> all(F);
+    for(int f = 0; f < F; ++f) all[f] = f;
+    solve(0, K - 1, std::move(all), -1, -1);
 
     Loop loop;
-    for(int v : cut) loop.cut.push_back(m_vertices[v]);
-    if(best_path.empty()) return loop;
-    make_simple_loop(g, best_path, N, loop);
+    for(int v : m_cut) loop.cut.push_back(m_vertices[v]);
+    if(m_best_index < 0) return loop;
+    make_simple_loop(m_paths[m_best_index], N, loop);
     loop.cost = 0.;
     for(halfedge_descriptor h : loop.halfedges) loop.cost += weights[m_edge_id.at(edge(h, m_tm))];
     return loop;
@@ -411,16 +395,135 @@ private:
     } while(h != start);
   }
 
-  // Turns the arcs of a path from a right copy to a left copy into a simple loop, keeping a
-  // sub-loop whose lift joins two different copies of a vertex (an odd loop: it separates the
-  // borders) and dropping closed sub-walks of the opened band (even: weights >= 0, so the
-  // result is not more expensive).
-  void make_simple_loop(const Csr_graph& g, const std::vector<int>& arcs, int N, Loop& loop) const
+  // One directed arc of the opened band: the edge `edge` from node `tail` to node `head`, along
+  // the edge's reference halfedge if `forward`.
+  struct Arc
   {
-    // nodes along the path
+    int tail, head, edge;
+    bool forward;
+  };
+
+  // the arc of face corner `c` (the face's halfedge from corner c to the next corner)
+  Arc corner_arc(int c) const
+  {
+    const int f = c / 3, j = c % 3;
+    const int n = 3 * f + (j + 1) % 3;
+    const int e = m_corner_edge[c];
+    return Arc{m_corner_node[c], m_corner_node[n], e, m_edge_corners[e][0] == c};
+  }
+
+  // Solves the cut vertices first..last in the region made of `faces` and bounded by the paths
+  // of cut vertices `low` (on the outer side, -1: none) and `high` (inner side, -1: none).
+  void solve(int first, int last, std::vector<int> faces, int low, int high)
+  {
+    if(first > last) return;
+    const int N = int(m_vertices.size());
+    const int mid = (first + last) / 2;
+    // the region's graph: its faces' edges (each once) and its bounding paths
+    std::vector<Arc> arcs;
+    arcs.reserve(3 * faces.size() / 2 + 16);
+    for(int f : faces) m_in_region[f] = 1;
+    for(int f : faces)
+      for(int j = 0; j < 3; ++j) {
+        const int g = m_neighbor[3 * f + j];
+        if(g < 0 || !m_in_region[g] || g > f) arcs.push_back(corner_arc(3 * f + j));
+      }
+    for(int b : {low, high})
+      if(b >= 0) arcs.insert(arcs.end(), m_paths[b].begin(), m_paths[b].end());
     std::vector<int> nodes;
-    nodes.push_back(g.tails[arcs.front()]);
-    for(int a : arcs) nodes.push_back(g.heads[a]);
+    for(const Arc& a : arcs)
+      for(int v : {a.tail, a.head})
+        if(m_local[v] < 0) { m_local[v] = int(nodes.size()); nodes.push_back(v); }
+    std::vector<std::array<int, 3> > local_edges;
+    std::vector<double> local_weights;
+    local_edges.reserve(arcs.size());
+    local_weights.reserve(arcs.size());
+    for(std::size_t i = 0; i < arcs.size(); ++i) {
+      local_edges.push_back({m_local[arcs[i].tail], m_local[arcs[i].head], int(i)});
+      local_weights.push_back((*m_weights)[arcs[i].edge]);
+    }
+    Csr_graph g;
+    g.build(int(nodes.size()), local_edges, local_weights);
+    const int from = m_local[N + mid], to = m_local[m_cut[mid]];
+    std::vector<Arc>& path = m_paths[mid];
+    if(from >= 0 && to >= 0) {
+      m_dijkstra.resize(nodes.size());
+      const double d = m_dijkstra.run(g, {from}, to, Bounded_dijkstra::infinity);
+      if(d < Bounded_dijkstra::infinity) {
+        for(int v = to; v != from;) {
+          const int a = m_dijkstra.predecessor_arc(v);
+          Arc arc = arcs[g.arc_edges[a]];
+          if(!g.arc_forward[a]) { std::swap(arc.tail, arc.head); arc.forward = !arc.forward; }
+          path.push_back(arc);
+          v = g.tails[a];
+        }
+        std::reverse(path.begin(), path.end());
+        if(d < m_best) { m_best = d; m_best_index = mid; }
+      }
+    }
+    for(int v : nodes) m_local[v] = -1;
+
+    // split the region by the path: the left side holds the inner border (cut vertices after
+    // mid), the right side the outer border (cut vertices before mid)
+    std::vector<int> left, right;
+    if(path.empty()) { // cannot happen in an annulus; stay correct anyway: no split
+      left = faces;
+      right = faces;
+    } else {
+      for(const Arc& a : path) m_blocked[a.edge] = 1;
+      std::vector<std::pair<int, std::vector<int>*> > seeds;
+      for(const Arc& a : path) {
+        const auto& c = m_edge_corners[a.edge];
+        // the face of the reference halfedge has corners c[0] (source), c[1]; the other c[2], c[3]
+        const bool along_ref = a.forward;
+        for(int k = 0; k < 2; ++k) {
+          const int cs = c[2 * k], ct = c[2 * k + 1];
+          if(cs < 0) continue;
+          const int f = cs / 3;
+          if(!m_in_region[f]) continue;
+          if(m_corner_node[cs] != (along_ref ? a.tail : a.head) ||
+             m_corner_node[ct] != (along_ref ? a.head : a.tail))
+            continue; // this face is attached to the other copy of a cut edge
+          // k == 0: the face on the left of the reference halfedge
+          const bool on_left = (k == 0) == along_ref;
+          seeds.push_back({f, on_left ? &left : &right});
+        }
+      }
+      for(auto& seed : seeds) {
+        if(m_in_region[seed.first] != 1) continue;
+        std::vector<int>& out = *seed.second;
+        const unsigned char mark = (&out == &left) ? 2 : 3;
+        m_in_region[seed.first] = mark;
+        out.push_back(seed.first);
+        for(std::size_t i = out.size() - 1; i < out.size(); ++i) {
+          const int f = out[i];
+          for(int j = 0; j < 3; ++j) {
+            const int gf = m_neighbor[3 * f + j];
+            if(gf >= 0 && m_in_region[gf] == 1 && !m_blocked[m_corner_edge[3 * f + j]]) {
+              m_in_region[gf] = mark;
+              out.push_back(gf);
+            }
+          }
+        }
+      }
+      for(const Arc& a : path) m_blocked[a.edge] = 0;
+    }
+    for(int f : faces) m_in_region[f] = 0;
+    faces.clear();
+    faces.shrink_to_fit();
+    solve(first, mid - 1, std::move(right), low, path.empty() ? high : mid);
+    solve(mid + 1, last, std::move(left), path.empty() ? low : mid, high);
+  }
+
+  // Turns a path from a right copy to a left copy into a simple loop, keeping a sub-loop whose
+  // lift joins two different copies of a vertex (an odd loop: it separates the borders) and
+  // dropping closed sub-walks of the opened band (even: weights >= 0, so the result is not more
+  // expensive).
+  void make_simple_loop(const std::vector<Arc>& arcs, int N, Loop& loop) const
+  {
+    std::vector<int> nodes;
+    nodes.push_back(arcs.front().tail);
+    for(const Arc& a : arcs) nodes.push_back(a.head);
     std::vector<int> vertex(nodes.size());
     for(std::size_t i = 0; i < nodes.size(); ++i)
       vertex[i] = nodes[i] < N ? nodes[i] : m_cut[nodes[i] - N];
@@ -428,7 +531,7 @@ private:
     std::vector<std::size_t> stack;                // positions of the path kept so far
     std::size_t first = 0, last = 0;
     bool found = false;
-    for(std::size_t i = 0; i < nodes.size() && !found; ++i) {
+    for(std::size_t i = 0; i < nodes.size(); ++i) {
       auto it = position.find(vertex[i]);
       if(it != position.end()) {
         const std::size_t p = it->second;
@@ -444,18 +547,17 @@ private:
       stack.push_back(i);
     }
     CGAL_assertion(found);
-    // the loop: stack[first..] then the arcs up to `last`
+    CGAL_USE(found);
     std::vector<std::size_t> kept(stack.begin() + first, stack.end());
     kept.push_back(last);
     const bool counter_clockwise = nodes[kept.front()] >= N; // right copy -> left copy
     std::vector<halfedge_descriptor> hs;
     for(std::size_t k = 0; k + 1 < kept.size(); ++k) {
-      // the arc entering position kept[k+1] is arcs[kept[k+1]-1]; since dropped walks start and
-      // end at the same node, positions kept[k] and kept[k+1]-1 are the same node
-      const int a = arcs[kept[k + 1] - 1];
-      const edge_descriptor e = m_edges[g.arc_edges[a]];
-      halfedge_descriptor h = halfedge(e, m_tm);
-      hs.push_back(g.arc_forward[a] ? h : opposite(h, m_tm));
+      // the arc entering position kept[k+1]; dropped walks start and end at the same node, so
+      // it leaves the node of position kept[k]
+      const Arc& a = arcs[kept[k + 1] - 1];
+      const halfedge_descriptor h = halfedge(m_edges[a.edge], m_tm);
+      hs.push_back(a.forward ? h : opposite(h, m_tm));
     }
     if(!counter_clockwise) {
       std::reverse(hs.begin(), hs.end());
@@ -477,7 +579,18 @@ private:
   std::vector<std::array<int, 4> > m_edge_corners;   // see the constructor
   std::vector<std::array<int, 3> > m_primal_edges;
   std::vector<int> m_side;                           // 0 interior, 1 outer border, 2 inner border
-  std::vector<int> m_cut;                            // the cut of the last search (vertex ids)
+  std::vector<int> m_corner_edge;                    // local edge of each face corner's halfedge
+  // state of the current search
+  const std::vector<double>* m_weights = nullptr;
+  std::vector<int> m_cut;                            // the cut (vertex ids)
+  std::vector<int> m_corner_node;                    // node of each corner in the opened band
+  std::vector<int> m_neighbor;                       // face across each corner's halfedge
+  std::vector<int> m_local;                          // node -> local node of a region
+  std::vector<unsigned char> m_in_region;            // 1: in the region; 2, 3: left, right
+  std::vector<unsigned char> m_blocked;              // edges of the splitting path
+  std::vector<std::vector<Arc> > m_paths;            // shortest path of each cut vertex
+  double m_best = 0.;
+  int m_best_index = -1;
   Bounded_dijkstra m_dijkstra;
 };
 

@@ -1,0 +1,155 @@
+// Copyright (c) 2026 Poisson_mesh_merging contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Benchmark of the loop search: on annuli of about 1K, 10K, 100K and 1M vertices, the time of one
+// exact search, one paper search and (the baseline) one full Dijkstra over the band, their
+// ratios, and the peak memory. Also one whole compute_optimal_boundary() run per size.
+//
+// Usage: bench_shortest_enclosing_loop [max_vertices (default 1100000)]
+
+#include <CGAL/Simple_cartesian.h>
+#include <CGAL/Surface_mesh.h>
+
+#include <CGAL/Poisson_mesh_merging/optimal_boundary.h>
+#include <CGAL/Poisson_mesh_merging/shortest_enclosing_loop.h>
+
+#include <sys/resource.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <vector>
+
+namespace PMM = CGAL::Poisson_mesh_merging;
+using K = CGAL::Simple_cartesian<double>;
+using Mesh = CGAL::Surface_mesh<K::Point_3>;
+
+namespace {
+
+double now()
+{
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+double peak_rss_mb()
+{
+  rusage u;
+  getrusage(RUSAGE_SELF, &u);
+  return u.ru_maxrss / 1024.;
+}
+
+// A bumpy disk of radius 2 with `rings` x `sectors` vertices around a small central polygon:
+// Ω0 = everything, Ωf = the faces within radius 1 (a disk), band = the rest.
+Mesh make_disk(int rings, int sectors)
+{
+  Mesh m;
+  const double pi = std::acos(-1.);
+  std::vector<Mesh::Vertex_index> v;
+  for(int r = 0; r <= rings; ++r)
+    for(int s = 0; s < sectors; ++s) {
+      const double rad = 0.5 + 1.5 * r / rings, th = 2 * pi * (s + 0.5 * (r % 2)) / sectors;
+      const double x = rad * std::cos(th), y = rad * std::sin(th);
+      v.push_back(m.add_vertex(K::Point_3(x, y, 0.1 * std::sin(3 * x) * std::cos(2 * y))));
+    }
+  auto id = [&](int r, int s) { return v[r * sectors + ((s % sectors) + sectors) % sectors]; };
+  for(int r = 0; r < rings; ++r)
+    for(int s = 0; s < sectors; ++s) {
+      if(r % 2 == 0) {
+        m.add_face(id(r, s), id(r, s + 1), id(r + 1, s));
+        m.add_face(id(r, s + 1), id(r + 1, s + 1), id(r + 1, s));
+      } else {
+        m.add_face(id(r, s), id(r, s + 1), id(r + 1, s + 1));
+        m.add_face(id(r, s), id(r + 1, s + 1), id(r + 1, s));
+      }
+    }
+  // close the centre with a fan
+  auto c = m.add_vertex(K::Point_3(0, 0, 0));
+  for(int s = 0; s < sectors; ++s) m.add_face(c, id(0, s + 1), id(0, s));
+  return m;
+}
+
+// a smooth non-similar correspondence
+K::Point_3 bend(const K::Point_3& p)
+{
+  return K::Point_3(1.2 * p.x() + 0.1 * std::sin(2 * p.y()), 1.1 * p.y() + 0.05 * p.x() * p.x(),
+                    p.z() + 0.2 * std::cos(p.x()));
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+  const double max_vertices = argc > 1 ? std::atof(argv[1]) : 1.1e6;
+  std::printf("%9s %7s %10s %10s %10s %8s %8s %11s %8s %9s %8s\n", "band_vtx", "cut", "dijkstra_s",
+              "exact_s", "paper_s", "exact/dj", "paper/dj", "boundary_s", "iters", "peak_MB", "B/vtx");
+  for(int rings : {16, 50, 160, 500}) {
+    const int sectors = 4 * rings;
+    if(double(rings + 1) * sectors > max_vertices) break;
+    Mesh m = make_disk(rings, sectors);
+    std::vector<Mesh::Face_index> roi(faces(m).begin(), faces(m).end()), feature, band;
+    for(auto f : faces(m)) {
+      bool inside = true;
+      for(auto vv : vertices_around_face(halfedge(f, m), m)) {
+        const auto& p = m.point(vv);
+        if(std::hypot(p.x(), p.y()) > 1.0) inside = false;
+      }
+      (inside ? feature : band).push_back(f);
+    }
+    auto q = m.add_property_map<Mesh::Vertex_index, K::Point_3>("v:q").first;
+    for(auto vv : vertices(m)) q[vv] = bend(m.point(vv));
+    const double rss0 = peak_rss_mb();
+
+    PMM::Band<Mesh> b = PMM::extract_band(m, roi, feature);
+    PMM::internal::Annulus_loop_searcher<Mesh> searcher(m, b.faces, b.inner_border.front());
+    // the weights of the first iteration: T fitted on ∂Ω0
+    std::vector<K::Point_3> P, Q;
+    for(auto h : b.outer_border) { P.push_back(m.point(source(h, m))); Q.push_back(q[source(h, m)]); }
+    const auto T = PMM::fit_similarity_transformation(P, Q);
+    std::vector<double> w, len;
+    for(auto e : searcher.edges()) {
+      auto h = halfedge(e, m);
+      const K::Vector_3 a = m.point(target(h, m)) - m.point(source(h, m));
+      const K::Vector_3 c = q[target(h, m)] - q[source(h, m)];
+      len.push_back(std::sqrt(a.squared_length()));
+      w.push_back(T.edge_deviation(a, c) * len.back());
+    }
+    // baseline: one full Dijkstra over the band graph (CSR, same heap)
+    PMM::internal::Csr_graph g;
+    {
+      std::vector<std::array<int, 3> > es;
+      std::map<Mesh::Vertex_index, int> vid;
+      for(auto vv : searcher.vertices()) vid.emplace(vv, int(vid.size()));
+      for(std::size_t i = 0; i < searcher.edges().size(); ++i) {
+        auto h = halfedge(searcher.edges()[i], m);
+        es.push_back({vid[source(h, m)], vid[target(h, m)], int(i)});
+      }
+      g.build(int(vid.size()), es, w);
+    }
+    PMM::internal::Bounded_dijkstra dj;
+    dj.resize(searcher.vertices().size());
+    double t0 = now();
+    dj.run(g, {0}, -1, PMM::internal::Bounded_dijkstra::infinity);
+    const double t_dj = now() - t0;
+    t0 = now();
+    auto exact = searcher.search(w, w);
+    const double t_exact = now() - t0;
+    t0 = now();
+    auto paper = searcher.search(w, len);
+    const double t_paper = now() - t0;
+    t0 = now();
+    auto r = PMM::compute_optimal_boundary(m, roi, feature, q);
+    const double t_boundary = now() - t0;
+    const double rss = peak_rss_mb();
+    const double nb = double(searcher.vertices().size());
+    std::printf("%9.0f %7zu %10.4f %10.4f %10.4f %8.1f %8.1f %11.3f %8zu %9.1f %8.0f\n", nb,
+                exact.cut.size(), t_dj, t_exact, t_paper, t_exact / t_dj, t_paper / t_dj, t_boundary,
+                r.iterations, rss, (rss - rss0) * 1024 * 1024 / nb);
+    if(paper.cost < exact.cost - 1e-9 * (1 + exact.cost)) {
+      std::printf("ERROR: paper search below the exact one (%g < %g)\n", paper.cost, exact.cost);
+      return 1;
+    }
+    std::fflush(stdout);
+  }
+  return 0;
+}
