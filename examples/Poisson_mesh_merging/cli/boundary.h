@@ -1,0 +1,164 @@
+// Copyright (c) 2026 Poisson_mesh_merging contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// `poisson_mesh_merge boundary`: the optimal boundary of a source region for a given
+// correspondence file, written as a JSON report.
+
+#ifndef PMM_CLI_BOUNDARY_H
+#define PMM_CLI_BOUNDARY_H
+
+#include "common.h"
+
+#include <CGAL/Poisson_mesh_merging/IO/selection_file.h>
+#include <CGAL/Poisson_mesh_merging/optimal_boundary.h>
+
+#include <chrono>
+#include <fstream>
+#include <limits>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace pmm_cli {
+
+inline const char* boundary_usage()
+{
+  return "poisson_mesh_merge boundary --mesh S --source-roi SEL --feature SEL --correspondence C.txt\n"
+         "                            --report R.json [--loop-search exact|paper] [--max-iterations N]\n"
+         "  the optimal merging boundary of the band SEL(roi) minus SEL(feature) of mesh S, for the\n"
+         "  corresponding points of C.txt (one band vertex a line: 'vertex_index x y z')";
+}
+
+inline CGAL::Poisson_mesh_merging::Loop_search parse_loop_search(const Arguments& args)
+{
+  const std::string s = args.get("--loop-search", "exact");
+  if(s == "exact") return CGAL::Poisson_mesh_merging::Loop_search::EXACT;
+  if(s == "paper") return CGAL::Poisson_mesh_merging::Loop_search::PAPER;
+  throw Usage_error("option --loop-search needs 'exact' or 'paper', not '" + s + "'");
+}
+
+/// reads `vertex_index x y z` lines; every vertex not listed gets NaN (missing)
+template <typename PointMap>
+void read_correspondence_file(const std::string& filename, const Mesh& mesh, PointMap q)
+{
+  namespace PMM = CGAL::Poisson_mesh_merging;
+  std::ifstream in(filename);
+  if(!in)
+    throw PMM::Invalid_input(PMM::Error_code::IO_ERROR, "cannot open correspondence file '" + filename + "'");
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  for(Mesh::Vertex_index v : vertices(mesh)) put(q, v, Point_3(nan, nan, nan));
+  std::vector<bool> seen(num_vertices(mesh), false);
+  std::string line;
+  for(std::size_t line_number = 1; std::getline(in, line); ++line_number) {
+    std::istringstream ls(line);
+    std::string first;
+    if(!(ls >> first) || first[0] == '#') continue; // blank or comment line
+    auto where = [&] { return "correspondence file '" + filename + "', line " + std::to_string(line_number); };
+    char* end = nullptr;
+    const long long index = std::strtoll(first.c_str(), &end, 10);
+    double x, y, z;
+    std::string extra;
+    if(*end != '\0' || index < 0 || !(ls >> x >> y >> z) || (ls >> extra))
+      throw PMM::Invalid_input(PMM::Error_code::IO_ERROR, where() + ": expected 'vertex_index x y z', got '" + line + "'");
+    if(static_cast<std::size_t>(index) >= num_vertices(mesh))
+      throw PMM::Invalid_input(PMM::Error_code::INVALID_CORRESPONDENCE,
+                               where() + ": vertex " + std::to_string(index) + " does not exist (the mesh has " +
+                                 std::to_string(num_vertices(mesh)) + " vertices)", std::size_t(index));
+    if(!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z))
+      throw PMM::Invalid_input(PMM::Error_code::INVALID_CORRESPONDENCE, where() + ": non-finite point", std::size_t(index));
+    if(seen[index])
+      throw PMM::Invalid_input(PMM::Error_code::INVALID_CORRESPONDENCE,
+                               where() + ": vertex " + std::to_string(index) + " listed twice", std::size_t(index));
+    seen[index] = true;
+    put(q, Mesh::Vertex_index(static_cast<Mesh::size_type>(index)), Point_3(x, y, z));
+  }
+}
+
+/// the JSON fields common to `boundary` and `merge` (no braces)
+template <typename Result>
+std::string boundary_report_fields(const Result& r, CGAL::Poisson_mesh_merging::Loop_search mode)
+{
+  std::ostringstream os;
+  std::vector<std::size_t> boundary, fitted_on;
+  for(auto v : r.vertices) boundary.push_back(std::size_t(v));
+  for(auto v : r.fitted_on) fitted_on.push_back(std::size_t(v));
+  std::vector<std::string> history;
+  for(double e : r.energy_history) history.push_back(json_number(e));
+  const auto& R = r.transform.rotation();
+  const auto& t = r.transform.translation_array();
+  os << "  \"boundary\": " << json_array(boundary) << ",\n"
+     << "  \"energy\": " << json_number(r.energy) << ",\n"
+     << "  \"transform\": {\"rotation\": [";
+  for(int i = 0; i < 3; ++i)
+    os << (i ? ", " : "") << "[" << json_number(R[i][0]) << ", " << json_number(R[i][1]) << ", "
+       << json_number(R[i][2]) << "]";
+  os << "], \"scale\": " << json_number(r.transform.scale()) << ", \"translation\": ["
+     << json_number(t[0]) << ", " << json_number(t[1]) << ", " << json_number(t[2]) << "]},\n"
+     << "  \"fitted_on\": " << json_array(fitted_on) << ",\n"
+     << "  \"iterations\": " << r.iterations << ",\n"
+     << "  \"converged\": " << (r.converged ? "true" : "false") << ",\n"
+     << "  \"cycle_detected\": " << (r.cycle_detected ? "true" : "false") << ",\n"
+     << "  \"energy_history\": " << json_array(history) << ",\n"
+     << "  \"loop_search\": \""
+     << (mode == CGAL::Poisson_mesh_merging::Loop_search::EXACT ? "exact" : "paper") << "\"";
+  return os.str();
+}
+
+/// prints the progress of the alternation on stderr
+struct Progress_printer
+{
+  void operator()(std::size_t iteration, double energy) const
+  {
+    std::cerr << "boundary: iteration " << iteration << ": energy " << json_number(energy) << "\n";
+  }
+};
+
+/// runs `boundary`; returns 0 on success, 1 on an input error (message on stderr);
+/// throws `Usage_error` for a usage error
+inline int run_boundary(const Arguments& args)
+{
+  namespace PMM = CGAL::Poisson_mesh_merging;
+  args.check_known({"--mesh", "--source-roi", "--feature", "--correspondence", "--report",
+                    "--loop-search", "--max-iterations"});
+  const std::string mesh_file = args.get("--mesh"), roi_file = args.get("--source-roi"),
+                    feature_file = args.get("--feature"), corr_file = args.get("--correspondence"),
+                    report_file = args.get("--report");
+  const PMM::Loop_search mode = parse_loop_search(args);
+  const long max_iterations = args.get_integer("--max-iterations", 50, 0);
+  try {
+    const auto t0 = std::chrono::steady_clock::now();
+    Mesh mesh = read_mesh(mesh_file); // not modified, but holds the correspondence property
+    const auto roi = PMM::IO::faces_from_indices(mesh, PMM::IO::read_selection_file(roi_file).faces);
+    const auto feature = PMM::IO::faces_from_indices(mesh, PMM::IO::read_selection_file(feature_file).faces);
+    auto q = mesh.add_property_map<Mesh::Vertex_index, Point_3>("v:pmm_correspondence").first;
+    read_correspondence_file(corr_file, mesh, q);
+    const auto t1 = std::chrono::steady_clock::now();
+    const auto r = PMM::compute_optimal_boundary(
+      mesh, roi, feature, q,
+      PMM::parameters::loop_search(mode, CGAL::parameters::number_of_iterations(std::size_t(max_iterations))
+                                           .visitor(Progress_printer())));
+    const auto t2 = std::chrono::steady_clock::now();
+    const double ms_read = std::chrono::duration<double, std::milli>(t1 - t0).count();
+    const double ms_boundary = std::chrono::duration<double, std::milli>(t2 - t1).count();
+    std::ofstream out(report_file);
+    out << "{\n" << boundary_report_fields(r, mode) << ",\n"
+        << "  \"timings_ms\": {\"read\": " << json_number(ms_read) << ", \"boundary\": "
+        << json_number(ms_boundary) << "}\n}\n";
+    out.close();
+    if(!out)
+      throw PMM::Invalid_input(PMM::Error_code::IO_ERROR, "cannot write report '" + report_file + "'");
+    std::cerr << "boundary: " << r.vertices.size() << " vertices, energy " << json_number(r.energy)
+              << ", " << r.iterations << " iterations, "
+              << (r.converged ? "fixed point reached" : r.cycle_detected ? "cycle detected, best pair kept"
+                                                                          : "iteration limit reached")
+              << ", " << ms_boundary << " ms; report written to " << report_file << "\n";
+  } catch(const PMM::Invalid_input& e) {
+    std::cerr << "poisson_mesh_merge boundary: error: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}
+
+} // namespace pmm_cli
+
+#endif // PMM_CLI_BOUNDARY_H

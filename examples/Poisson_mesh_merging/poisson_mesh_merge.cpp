@@ -1,0 +1,61 @@
+// Copyright (c) 2026 Poisson_mesh_merging contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// The command-line program `poisson_mesh_merge`: one subcommand per pipeline step (see
+// doc/Poisson_mesh_merging and DESIGN.md). Exit codes: 0 success, 1 bad input, 2 bad usage.
+
+#include "cli/common.h"
+#include "cli/boundary.h"
+// #include "cli/correspondence.h"  (wired in when ready)
+#include "cli/select.h"
+
+#include <cstring>
+#include <iostream>
+#include <string>
+
+namespace {
+
+struct Subcommand
+{
+  const char* name;
+  int (*run)(const pmm_cli::Arguments&);
+  const char* (*usage)();
+  std::set<std::string> flags;
+};
+
+const Subcommand subcommands[] = {
+  {"boundary", pmm_cli::run_boundary, pmm_cli::boundary_usage, {}},
+  // {"correspondence", ...}
+  {"select", pmm_cli::run_select, pmm_cli::select_usage, {}},
+};
+
+void print_usage(std::ostream& os)
+{
+  os << "usage: poisson_mesh_merge SUBCOMMAND [options]\n\n";
+  for(const Subcommand& s : subcommands) os << s.usage() << "\n\n";
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+  if(argc < 2 || !std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h")) {
+    print_usage(argc < 2 ? std::cerr : std::cout);
+    return argc < 2 ? 2 : 0;
+  }
+  for(const Subcommand& s : subcommands) {
+    if(std::strcmp(argv[1], s.name)) continue;
+    try {
+      return s.run(pmm_cli::Arguments(argc, argv, 2, s.flags));
+    } catch(const pmm_cli::Usage_error& e) {
+      std::cerr << "poisson_mesh_merge " << s.name << ": " << e.what() << "\nusage: " << s.usage() << "\n";
+      return 2;
+    } catch(const std::exception& e) { // a failure that is not the user's input: say so
+      std::cerr << "poisson_mesh_merge " << s.name << ": internal error: " << e.what() << "\n";
+      return 3;
+    }
+  }
+  std::cerr << "poisson_mesh_merge: unknown subcommand '" << argv[1] << "'\n";
+  print_usage(std::cerr);
+  return 2;
+}
