@@ -108,7 +108,7 @@ CGAL_PMM_ADD_NAMED_PARAMETER(deformation)
 CGAL_PMM_ADD_NAMED_PARAMETER(boundary)
 /// `scale(double)`: a fixed scale for `fit_similarity_transformation()`
 CGAL_PMM_ADD_NAMED_PARAMETER(scale)
-/// `snap_tolerance(double)`: relative snapping distance of `stitch_into_target()` (default 1e-3)
+/// `snap_tolerance(double)`: relative snapping distance of `stitch_into_target()` (default 0.1)
 CGAL_PMM_ADD_NAMED_PARAMETER(snap_tolerance)
 /// `convergence_threshold(double)`: an iteration stops when its step is at most this fraction of the region's size
 CGAL_PMM_ADD_NAMED_PARAMETER(convergence_threshold)

@@ -1,0 +1,400 @@
+// Copyright (c) 2026 Poisson_mesh_merging contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Author(s): Poisson_mesh_merging founding engineers
+//
+// Deformation of the source region inside the merging boundary so that its border lands on the
+// target points: dual Laplacian editing (Au, Tai, Liu, Fu, "Dual Laplacian Editing for Meshes",
+// IEEE TVCG 12(3), 2006), as "Optimal Boundaries for Poisson Mesh Merging" uses it, or CGAL's
+// Surface_mesh_deformation (SR-ARAP) applied to the residual of the best similarity.
+
+#ifndef CGAL_POISSON_MESH_MERGING_DUAL_LAPLACIAN_DEFORMATION_H
+#define CGAL_POISSON_MESH_MERGING_DUAL_LAPLACIAN_DEFORMATION_H
+
+#include <CGAL/Poisson_mesh_merging/Error.h>
+#include <CGAL/Poisson_mesh_merging/parameters.h>
+#include <CGAL/Poisson_mesh_merging/internal/dual_laplacian_solver.h>
+
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/Surface_mesh_deformation.h>
+#include <CGAL/boost/graph/Face_filtered_graph.h>
+#include <CGAL/boost/graph/copy_face_graph.h>
+#include <CGAL/boost/graph/helpers.h>
+#include <CGAL/boost/graph/iterator.h>
+#include <CGAL/boost/graph/named_params_helper.h>
+#include <CGAL/Named_function_parameters.h>
+
+#include <Eigen/Dense>
+
+#include <chrono>
+#include <cmath>
+#include <cstddef>
+#include <iterator>
+#include <string>
+#include <unordered_map>
+#include <unordered_set>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Poisson_mesh_merging {
+
+/// \ingroup PkgPoissonMeshMergingRef
+/// What `deform_dual_laplacian()` did.
+struct Deformation_result
+{
+  /// number of iterations done (linear solves for dual Laplacian editing, ARAP iterations for ARAP)
+  std::size_t number_of_iterations = 0;
+  /// largest vertex displacement during the last iteration, divided by the bounding-box diagonal
+  /// of the region's initial guess
+  double last_step = 0.;
+  /// `true` if `last_step` reached the convergence threshold before the iteration cap
+  bool converged = false;
+  /// largest distance between a constrained vertex's new position and its target (the border is
+  /// a hard constraint: 0 up to rounding)
+  double constraint_residual = 0.;
+  /// dual Laplacian editing only: `‖L D x − s R δ‖ / ‖s δ‖` at the end (0 when the border moves by
+  /// a similarity of scale `s`); `-1` for ARAP
+  double relative_laplacian_residual = -1.;
+  /// `true` if the dual Laplacian normal matrix was singular and a tiny proximal term was added
+  bool regularized = false;
+  /// time spent building and factoring the system (seconds)
+  double preprocessing_seconds = 0.;
+  /// time spent iterating (seconds); divide by `number_of_iterations` for the time per iteration
+  double iteration_seconds = 0.;
+};
+
+namespace internal {
+
+template <typename Point>
+Eigen::Vector3d dl_to_eigen(const Point& p)
+{
+  return Eigen::Vector3d(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
+}
+
+inline double dl_bbox_diagonal(const std::vector<Eigen::Vector3d>& x)
+{
+  if(x.empty()) return 0.;
+  Eigen::Vector3d lo = x.front(), hi = x.front();
+  for(const Eigen::Vector3d& p : x) { lo = lo.cwiseMin(p); hi = hi.cwiseMax(p); }
+  return (hi - lo).norm();
+}
+
+} // namespace internal
+
+/// \ingroup PkgPoissonMeshMergingRef
+///
+/// deforms the region `region_faces` of `tm` so that each of its border vertices lands on its
+/// target point, and writes the new position of every vertex of the region to `new_positions`.
+///
+/// With `deformation = Deformation::DUAL_LAPLACIAN` (default) this is dual Laplacian editing
+/// (Au et al. 2006): the dual vertices are the face centroids `c = D x`; each has three neighbour
+/// slots, the centroids of the faces across its edges, or, across a border edge of the region, the
+/// edge's midpoint (fixed by the constraints; with only the existing neighbours the system is
+/// singular on some common connectivities, e.g. grids with alternating diagonals). Its dual
+/// Laplacian coordinate is stored in its local frame as in the paper: the barycentric coordinates
+/// of its projection on the plane of its slots (rotation invariant) and its height `h` along that
+/// plane's normal `n`. Each iteration takes the normals of the current surface and solves
+/// `min ‖(D − W S) x − s h n‖²` for the free vertices directly in least squares, the border
+/// vertices being hard constraints eliminated from the unknowns; the iteration stops when the
+/// largest vertex displacement is small. The sparse normal matrix does not change: it is factored
+/// once (`Eigen::SimplicialLDLT`, used directly) and each iteration is a back-substitution. The
+/// initial guess is the region moved by the least-squares similarity of its border onto the
+/// targets. When the border moves by a similarity of scale `s` and `scale(s)` is given, the result
+/// is that similarity's image of the region (to rounding). A planar region with planar targets is
+/// solved in one linear solve (all heights are 0).
+///
+/// With `deformation = Deformation::ARAP`, CGAL's `Surface_mesh_deformation<..., SRE_ARAP>` is run
+/// on a `Surface_mesh` copy of the region (`Face_filtered_graph` + `copy_face_graph`, so `tm` stays
+/// untouched), after moving the copy by the border's best rotation and translation with scale `s`
+/// (SR-ARAP cannot absorb a scale change and converges slowly on large rotations): ARAP deforms
+/// only the residual, the border vertices being its control vertices, placed on their targets.
+///
+/// The region may have any topology (handles, several components).
+///
+/// \tparam TriangleMesh a model of `FaceListGraph` and `HalfedgeListGraph`
+/// \tparam FaceRange a range of `boost::graph_traits<TriangleMesh>::face_descriptor`
+/// \tparam ConstraintRange a range whose value type has `first` (a vertex descriptor) and `second`
+///         (a point convertible to `double` coordinates), e.g. `std::vector<std::pair<vertex_descriptor, Point_3>>`
+///         or `std::map<vertex_descriptor, Point_3>`
+/// \tparam VertexPositionOutputMap a model of `WritablePropertyMap` with key `vertex_descriptor`
+///         and value the point type of the vertex point map
+/// \tparam NamedParameters a sequence of named parameters
+///
+/// \param tm the mesh (not modified)
+/// \param region_faces the faces of the region to deform
+/// \param constraints one target point for each border vertex of the region (every border vertex
+///        must appear once; no other vertex may appear)
+/// \param new_positions receives the new position of every vertex of the region (border vertices:
+///        exactly their targets); nothing is written if an exception is thrown
+/// \param np an optional sequence of named parameters among the ones listed below
+///
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{vertex_point_map}
+///     \cgalParamDescription{a property map associating points to the vertices of `tm`}
+///     \cgalParamDefault{`boost::get(CGAL::vertex_point, tm)`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{geom_traits}
+///     \cgalParamDescription{an instance of a geometric traits class (its `Point_3` is written)}
+///     \cgalParamDefault{a \cgal Kernel deduced from the point type}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{vertex_index_map}
+///     \cgalParamDescription{used only to report the index of an offending vertex}
+///     \cgalParamDefault{an automatically indexed internal map}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{number_of_iterations}
+///     \cgalParamDescription{the maximal number of iterations (at least 1)}
+///     \cgalParamType{unsigned int}
+///     \cgalParamDefault{50}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{Poisson_mesh_merging::parameters::convergence_threshold}
+///     \cgalParamDescription{stop when the largest vertex displacement of an iteration is at most
+///                           this fraction of the bounding-box diagonal of the initial guess}
+///     \cgalParamType{double}
+///     \cgalParamDefault{1e-5}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{Poisson_mesh_merging::parameters::scale}
+///     \cgalParamDescription{the uniform scale `s` of the Laplacian coordinates (for ARAP: of the
+///                           rest shape), e.g. the scale of the fitted similarity (paper, §5)}
+///     \cgalParamType{double, finite and positive}
+///     \cgalParamDefault{1}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{Poisson_mesh_merging::parameters::deformation}
+///     \cgalParamDescription{the deformer}
+///     \cgalParamType{`Deformation`}
+///     \cgalParamDefault{`Deformation::DUAL_LAPLACIAN`}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
+///
+/// \returns the number of iterations, the last step, whether it converged, and the residuals
+///
+/// \throws Invalid_input with `EMPTY_REGION` if `region_faces` is empty; `INVALID_FACE` for a null
+///         or repeated face; `NOT_A_TRIANGLE_MESH` for a face that is not a triangle;
+///         `INVALID_CORRESPONDENCE` for a constraint on a vertex that is not a border vertex of
+///         the region, a repeated constrained vertex, or a target that is not finite;
+///         `MISSING_CORRESPONDENCE` for a border vertex without target; `INVALID_PARAMETER` for
+///         `number_of_iterations` 0, a non-finite or non-positive `scale`, a negative or non-finite
+///         `convergence_threshold`; `DEGENERATE_INPUT` if the linear system cannot be factored.
+///         In every case nothing has been written to `new_positions`.
+template <typename TriangleMesh, typename FaceRange, typename ConstraintRange,
+          typename VertexPositionOutputMap,
+          typename NamedParameters = CGAL::parameters::Default_named_parameters>
+Deformation_result deform_dual_laplacian(const TriangleMesh& tm,
+                                         const FaceRange& region_faces,
+                                         const ConstraintRange& constraints,
+                                         VertexPositionOutputMap new_positions,
+                                         const NamedParameters& np = CGAL::parameters::default_values())
+{
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
+  using vertex_descriptor = typename boost::graph_traits<TriangleMesh>::vertex_descriptor;
+  using face_descriptor = typename boost::graph_traits<TriangleMesh>::face_descriptor;
+  using halfedge_descriptor = typename boost::graph_traits<TriangleMesh>::halfedge_descriptor;
+  using VPM = typename GetVertexPointMap<TriangleMesh, NamedParameters>::const_type;
+  using GT = typename GetGeomTraits<TriangleMesh, NamedParameters>::type;
+  using Point_3 = typename GT::Point_3;
+  using Vec3 = Eigen::Vector3d;
+
+  const VPM vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
+                                   get_const_property_map(CGAL::vertex_point, tm));
+  const auto vim = CGAL::get_initialized_vertex_index_map(tm, np);
+  const auto fim = CGAL::get_initialized_face_index_map(tm, np);
+
+  // ---- options
+  const unsigned int max_iterations =
+    choose_parameter(get_parameter(np, CGAL::internal_np::number_of_iterations), 50u);
+  const double threshold = choose_parameter(get_parameter(np, internal_np::convergence_threshold), 1e-5);
+  const double s = choose_parameter(get_parameter(np, internal_np::scale), 1.);
+  const Deformation method = choose_parameter(get_parameter(np, internal_np::deformation),
+                                              Deformation::DUAL_LAPLACIAN);
+  if(max_iterations == 0)
+    throw Invalid_input(Error_code::INVALID_PARAMETER, "number_of_iterations must be at least 1");
+  if(!std::isfinite(threshold) || threshold < 0.)
+    throw Invalid_input(Error_code::INVALID_PARAMETER,
+                        "convergence_threshold must be finite and non-negative");
+  if(!std::isfinite(s) || s <= 0.)
+    throw Invalid_input(Error_code::INVALID_PARAMETER, "scale must be finite and positive");
+
+  // ---- region: faces, vertices, border
+  std::size_t face_index_bound = 0; // indices need not be contiguous (e.g. Surface_mesh with garbage)
+  for(face_descriptor f : faces(tm))
+    face_index_bound = (std::max)(face_index_bound, std::size_t(get(fim, f)) + 1);
+  std::unordered_set<face_descriptor> face_set;
+  std::vector<face_descriptor> faces;
+  for(face_descriptor f : region_faces) {
+    if(f == boost::graph_traits<TriangleMesh>::null_face())
+      throw Invalid_input(Error_code::INVALID_FACE, "the region contains a null face");
+    if(std::size_t(get(fim, f)) >= face_index_bound)
+      throw Invalid_input(Error_code::INVALID_FACE, "a region face is not a face of the mesh",
+                          std::size_t(get(fim, f)));
+    if(!face_set.insert(f).second)
+      throw Invalid_input(Error_code::INVALID_FACE, "face " + std::to_string(get(fim, f)) +
+                          " appears twice in the region", std::size_t(get(fim, f)));
+    if(degree(f, tm) != 3)
+      throw Invalid_input(Error_code::NOT_A_TRIANGLE_MESH, "region face " +
+                          std::to_string(get(fim, f)) + " is not a triangle", std::size_t(get(fim, f)));
+    faces.push_back(f);
+  }
+  if(faces.empty())
+    throw Invalid_input(Error_code::EMPTY_REGION, "the region to deform has no face");
+
+  std::unordered_map<vertex_descriptor, std::size_t> local; // vertex -> local index
+  std::vector<vertex_descriptor> vertices;
+  std::vector<std::array<std::size_t, 3> > tris;
+  std::vector<bool> is_border;
+  for(face_descriptor f : faces) {
+    std::array<std::size_t, 3> t;
+    int k = 0;
+    for(halfedge_descriptor h : CGAL::halfedges_around_face(halfedge(f, tm), tm)) {
+      const vertex_descriptor v = target(h, tm);
+      auto ins = local.emplace(v, vertices.size());
+      if(ins.second) { vertices.push_back(v); is_border.push_back(false); }
+      t[k++] = ins.first->second;
+      const face_descriptor g = face(opposite(h, tm), tm);
+      if(g == boost::graph_traits<TriangleMesh>::null_face() || face_set.count(g) == 0) {
+        is_border[local[v]] = true;
+        auto ins2 = local.emplace(source(h, tm), vertices.size());
+        if(ins2.second) { vertices.push_back(source(h, tm)); is_border.push_back(false); }
+        is_border[ins2.first->second] = true;
+      }
+    }
+    tris.push_back(t);
+  }
+  const std::size_t nv = vertices.size();
+
+  // ---- constraints
+  std::vector<Vec3> x(nv);
+  std::vector<bool> has_target(nv, false);
+  for(const auto& c : constraints) {
+    const vertex_descriptor v = c.first;
+    auto it = local.find(v);
+    const std::size_t vid = std::size_t(get(vim, v));
+    if(it == local.end() || !is_border[it->second])
+      throw Invalid_input(Error_code::INVALID_CORRESPONDENCE, "vertex " + std::to_string(vid) +
+                          (it == local.end() ? " is not a vertex of the region"
+                                             : " is inside the region; only its border vertices are constrained"),
+                          vid);
+    if(has_target[it->second])
+      throw Invalid_input(Error_code::INVALID_CORRESPONDENCE, "vertex " + std::to_string(vid) +
+                          " has two targets", vid);
+    const Vec3 q = internal::dl_to_eigen(c.second);
+    if(!q.allFinite())
+      throw Invalid_input(Error_code::INVALID_CORRESPONDENCE, "the target of vertex " +
+                          std::to_string(vid) + " is not finite", vid);
+    has_target[it->second] = true;
+    x[it->second] = q;
+  }
+  std::vector<Vec3> rest(nv), border_src, border_tgt;
+  for(std::size_t i = 0; i < nv; ++i) {
+    rest[i] = internal::dl_to_eigen(get(vpm, vertices[i]));
+    if(!rest[i].allFinite())
+      throw Invalid_input(Error_code::DEGENERATE_INPUT, "vertex " +
+                          std::to_string(get(vim, vertices[i])) + " has a non-finite position",
+                          std::size_t(get(vim, vertices[i])));
+    if(is_border[i]) {
+      if(!has_target[i])
+        throw Invalid_input(Error_code::MISSING_CORRESPONDENCE, "border vertex " +
+                            std::to_string(get(vim, vertices[i])) + " of the region has no target",
+                            std::size_t(get(vim, vertices[i])));
+      border_src.push_back(rest[i]);
+      border_tgt.push_back(x[i]);
+    }
+  }
+
+  Deformation_result result;
+  const auto t0 = std::chrono::steady_clock::now();
+
+  if(method == Deformation::DUAL_LAPLACIAN) {
+    // ---- initial guess: best similarity of the border
+    const internal::Dual_laplacian_similarity T =
+      internal::dual_laplacian_fit_similarity(border_src, border_tgt);
+    for(std::size_t i = 0; i < nv; ++i)
+      if(!is_border[i]) x[i] = T(rest[i]);
+    const double diag = internal::dl_bbox_diagonal(x);
+
+    internal::Dual_laplacian_system system(tris, is_border, rest);
+    if(!system.factorization_ok())
+      throw Invalid_input(Error_code::DEGENERATE_INPUT,
+                          "the dual Laplacian system of the region could not be factored");
+    const internal::Dual_laplacian_iteration_report rep =
+      system.iterate(x, s, max_iterations, threshold * diag);
+    result.number_of_iterations = rep.iterations;
+    result.last_step = diag > 0. ? rep.last_step / diag : rep.last_step;
+    result.converged = rep.converged;
+    result.relative_laplacian_residual = rep.relative_residual;
+    result.regularized = system.is_regularized();
+    result.preprocessing_seconds = system.factorization_seconds();
+    result.iteration_seconds = rep.solve_seconds;
+  } else {
+    // ---- SR-ARAP on a copy of the region, after the similarity (scale s) of the border
+    using Copy = CGAL::Surface_mesh<Point_3>;
+    using copy_vertex = typename boost::graph_traits<Copy>::vertex_descriptor;
+    const internal::Dual_laplacian_similarity T =
+      internal::dual_laplacian_fit_similarity(border_src, border_tgt, s);
+    CGAL::Face_filtered_graph<TriangleMesh> ffg(tm, faces, np);
+    Copy copy;
+    std::vector<std::pair<vertex_descriptor, copy_vertex> > v2v;
+    CGAL::copy_face_graph(ffg, copy,
+                          CGAL::parameters::vertex_point_map(vpm)
+                            .vertex_to_vertex_output_iterator(std::back_inserter(v2v)));
+    std::vector<copy_vertex> to_copy(nv);
+    for(const auto& p : v2v) to_copy[local.at(p.first)] = p.second;
+    for(std::size_t i = 0; i < nv; ++i) {
+      const Vec3 y = T(rest[i]);
+      copy.point(to_copy[i]) = Point_3(y.x(), y.y(), y.z());
+    }
+    std::vector<Vec3> init(nv);
+    for(std::size_t i = 0; i < nv; ++i) init[i] = is_border[i] ? x[i] : T(rest[i]);
+    const double diag = internal::dl_bbox_diagonal(init);
+
+    CGAL::Surface_mesh_deformation<Copy, CGAL::Default, CGAL::Default, CGAL::SRE_ARAP> deformer(copy);
+    for(std::size_t i = 0; i < nv; ++i) {
+      if(is_border[i]) deformer.insert_control_vertex(to_copy[i]);
+      else deformer.insert_roi_vertex(to_copy[i]);
+    }
+    for(std::size_t i = 0; i < nv; ++i)
+      if(is_border[i]) deformer.set_target_position(to_copy[i], Point_3(x[i].x(), x[i].y(), x[i].z()));
+    if(!deformer.preprocess())
+      throw Invalid_input(Error_code::DEGENERATE_INPUT,
+                          "CGAL's ARAP deformer could not factor its system on this region");
+    const auto t1 = std::chrono::steady_clock::now();
+    result.preprocessing_seconds = std::chrono::duration<double>(t1 - t0).count();
+    std::vector<Vec3> prev(nv);
+    for(std::size_t i = 0; i < nv; ++i) prev[i] = internal::dl_to_eigen(copy.point(to_copy[i]));
+    const double tol = threshold * diag;
+    while(result.number_of_iterations < max_iterations) {
+      deformer.deform(1, 0.);
+      ++result.number_of_iterations;
+      double step = 0.;
+      for(std::size_t i = 0; i < nv; ++i) {
+        const Vec3 y = internal::dl_to_eigen(copy.point(to_copy[i]));
+        step = (std::max)(step, (y - prev[i]).norm());
+        prev[i] = y;
+      }
+      result.last_step = diag > 0. ? step / diag : step;
+      if(step <= tol) { result.converged = true; break; }
+    }
+    result.iteration_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
+    for(std::size_t i = 0; i < nv; ++i)
+      if(!is_border[i]) x[i] = prev[i];
+    for(std::size_t i = 0; i < nv; ++i)
+      if(!x[i].allFinite())
+        throw Invalid_input(Error_code::DEGENERATE_INPUT,
+                            "CGAL's ARAP deformer produced non-finite positions on this region");
+  }
+
+  // ---- output (border vertices: exactly their targets)
+  for(std::size_t i = 0; i < nv; ++i) {
+    const Point_3 p(x[i].x(), x[i].y(), x[i].z());
+    put(new_positions, vertices[i], p);
+    if(is_border[i]) // the hard constraint, measured on what is written
+      result.constraint_residual = (std::max)(result.constraint_residual, (internal::dl_to_eigen(p) - x[i]).norm());
+  }
+  return result;
+}
+
+} // namespace Poisson_mesh_merging
+} // namespace CGAL
+
+#endif // CGAL_POISSON_MESH_MERGING_DUAL_LAPLACIAN_DEFORMATION_H

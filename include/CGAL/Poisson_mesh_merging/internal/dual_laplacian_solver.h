@@ -1,0 +1,361 @@
+// Copyright (c) 2026 Poisson_mesh_merging contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Author(s): Poisson_mesh_merging founding engineers
+//
+// The mesh-independent core of dual Laplacian editing (Au, Tai, Liu, Fu, TVCG 2006) on an
+// indexed triangle set: the sparse least-squares system, its one-time factorisation and the
+// fixed-point iteration that rotates the dual Laplacian coordinates with the surface. Also a
+// small absolute-orientation fit (Horn 1987 / Umeyama 1991) used for the initial guess.
+//
+// Written by hand because no library has it: CGAL's Surface_mesh_deformation is a primal
+// (SR-)ARAP deformer; Eigen supplies the sparse algebra (Eigen::SimplicialLDLT, used directly).
+
+#ifndef CGAL_POISSON_MESH_MERGING_INTERNAL_DUAL_LAPLACIAN_SOLVER_H
+#define CGAL_POISSON_MESH_MERGING_INTERNAL_DUAL_LAPLACIAN_SOLVER_H
+
+#include <Eigen/Dense>
+#include <Eigen/Sparse>
+#include <Eigen/SparseCholesky>
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <cstddef>
+#include <limits>
+#include <vector>
+
+namespace CGAL {
+namespace Poisson_mesh_merging {
+namespace internal {
+
+// TODO(unify with similarity_transform.h): a private copy of the similarity fit so that this
+// header does not depend on the one being written at the same time.
+/// `q ~ scale * rotation * p + translation`, fitted in the least-squares sense (Umeyama's closed
+/// form of Horn's absolute orientation; the rotation is proper, the scale is the least-squares one).
+struct Dual_laplacian_similarity
+{
+  Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();
+  double scale = 1.;
+  Eigen::Vector3d translation = Eigen::Vector3d::Zero();
+
+  Eigen::Vector3d operator()(const Eigen::Vector3d& p) const
+  {
+    return scale * (rotation * p) + translation;
+  }
+};
+
+/// fits the similarity from `src` to `tgt` (same size). If `fixed_scale > 0`, the scale is that
+/// value and only the rotation and the translation are fitted. Degenerate inputs (fewer than
+/// one point, all points equal) give the identity rotation and scale 1 (or `fixed_scale`).
+inline Dual_laplacian_similarity
+dual_laplacian_fit_similarity(const std::vector<Eigen::Vector3d>& src,
+                              const std::vector<Eigen::Vector3d>& tgt,
+                              double fixed_scale = -1.)
+{
+  Dual_laplacian_similarity T;
+  const std::size_t n = src.size();
+  if(n == 0) return T;
+  Eigen::Vector3d cs = Eigen::Vector3d::Zero(), ct = Eigen::Vector3d::Zero();
+  for(std::size_t i = 0; i < n; ++i) { cs += src[i]; ct += tgt[i]; }
+  cs /= double(n); ct /= double(n);
+  Eigen::Matrix3d H = Eigen::Matrix3d::Zero();
+  double var_s = 0.;
+  for(std::size_t i = 0; i < n; ++i) {
+    const Eigen::Vector3d a = src[i] - cs, b = tgt[i] - ct;
+    H += b * a.transpose();
+    var_s += a.squaredNorm();
+  }
+  if(var_s > 0.) {
+    Eigen::JacobiSVD<Eigen::Matrix3d> svd(H, Eigen::ComputeFullU | Eigen::ComputeFullV);
+    Eigen::Matrix3d S = Eigen::Matrix3d::Identity();
+    if((svd.matrixU() * svd.matrixV().transpose()).determinant() < 0.) S(2, 2) = -1.;
+    T.rotation = svd.matrixU() * S * svd.matrixV().transpose();
+    const double trace = (svd.singularValues().asDiagonal() * S).trace();
+    T.scale = trace > 0. ? trace / var_s : 1.;
+  }
+  if(fixed_scale > 0.) T.scale = fixed_scale;
+  T.translation = ct - T.scale * (T.rotation * cs);
+  return T;
+}
+
+/// the proper rotation closest to `C` (polar decomposition through an SVD)
+inline Eigen::Matrix3d dual_laplacian_closest_rotation(const Eigen::Matrix3d& C)
+{
+  Eigen::JacobiSVD<Eigen::Matrix3d> svd(C, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  Eigen::Matrix3d S = Eigen::Matrix3d::Identity();
+  if((svd.matrixU() * svd.matrixV().transpose()).determinant() < 0.) S(2, 2) = -1.;
+  return svd.matrixU() * S * svd.matrixV().transpose();
+}
+
+struct Dual_laplacian_iteration_report
+{
+  std::size_t iterations = 0;
+  double last_step = 0.;          // absolute: max vertex displacement of the last iteration
+  bool converged = false;
+  double relative_residual = 0.;  // ||L D x - s R delta|| / ||s delta|| at the end
+  double solve_seconds = 0.;
+};
+
+/// The dual Laplacian system of a triangle set with fixed (hard-constrained) vertices.
+///
+/// Unknowns: the free vertices. One row per face `f` (dual vertex `c_f = D_f x`, its centroid).
+/// Each dual vertex has three neighbour slots, one per edge (the centroid of the face across the
+/// edge, or the edge midpoint on a border edge of the set: see the constructor); the dual Laplacian
+/// coordinate `c_f - mean(slots)` is encoded as in Au et al. 2006: barycentric weights `w_fk` of the
+/// projection of `c_f` on the plane of its slots (rotation invariant) and the height `h_f` along the
+/// unit normal `n_f` of that plane. The rows `(D_f - sum_k w_fk slot_k) x = s h_f n_f(x)` have a fixed
+/// matrix; each iteration recomputes the normals `n_f` from the current surface (so the coordinates
+/// rotate with it, and only their normal part is scaled by `s`) and solves the least-squares system.
+/// For a similarity of scale `s` the image of the rest surface is an exact fixed point.
+/// The normal matrix `A = M_U^T M_U` is factored once (Eigen::SimplicialLDLT, used directly); each
+/// iteration is a back-substitution with three right-hand sides. If `A` is numerically singular
+/// (connectivity that leaves some free vertex undetermined), a proximal term `mu ||x - x_prev||^2`
+/// with a tiny `mu` is added: the fixed points are the same least-squares solutions, and the
+/// undetermined directions keep their initial values.
+class Dual_laplacian_system
+{
+public:
+  using Vec3 = Eigen::Vector3d;
+  using SpMat = Eigen::SparseMatrix<double>;
+
+  /// `faces`: vertex index triples (indices in [0, n)); `fixed[v]`: whether vertex v is constrained;
+  /// `rest[v]`: rest positions.
+  Dual_laplacian_system(const std::vector<std::array<std::size_t, 3> >& faces,
+                        const std::vector<bool>& fixed,
+                        const std::vector<Vec3>& rest)
+    : m_faces(faces), m_fixed(fixed)
+  {
+    const auto t0 = std::chrono::steady_clock::now();
+    const std::size_t nv = rest.size(), nf = faces.size();
+    m_col.assign(nv, 0);
+    for(std::size_t v = 0; v < nv; ++v) {
+      if(fixed[v]) m_col[v] = m_nc++;
+      else m_col[v] = m_nu++;
+    }
+
+    // face adjacency through shared edges: for each face and each of its edges, the other faces
+    // of the set on that edge (one on a manifold edge, none on a border edge)
+    std::vector<std::array<std::vector<std::size_t>, 3> > across(nf);
+    {
+      std::vector<std::array<std::size_t, 4> > edges; // (min, max, face, k)
+      edges.reserve(3 * nf);
+      for(std::size_t f = 0; f < nf; ++f)
+        for(std::size_t k = 0; k < 3; ++k) {
+          std::size_t a = faces[f][k], b = faces[f][(k + 1) % 3];
+          if(a > b) std::swap(a, b);
+          edges.push_back({a, b, f, k});
+        }
+      std::sort(edges.begin(), edges.end());
+      for(std::size_t i = 0; i < edges.size();) {
+        std::size_t j = i;
+        while(j < edges.size() && edges[j][0] == edges[i][0] && edges[j][1] == edges[i][1]) ++j;
+        for(std::size_t a = i; a < j; ++a)
+          for(std::size_t b = i; b < j; ++b)
+            if(a != b && edges[a][2] != edges[b][2]) across[edges[a][2]][edges[a][3]].push_back(edges[b][2]);
+        i = j;
+      }
+    }
+
+    // Neighbour slots of each dual vertex (face), one per edge: the centroid of the face across
+    // the edge (the mean of them on a non-manifold edge) or, on a border edge of the set, the edge
+    // midpoint (a "ghost" dual vertex, fixed by the hard constraints). Without the ghosts, L_dual
+    // annihilates a translation of the dual mesh, and on connectivities where a vertex set meets
+    // every triangle exactly once (e.g. the valence-4 vertices of a grid with alternating
+    // diagonals) that translation is a primal motion which leaves the border in place: the system
+    // would be singular. A slot is a linear combination of vertices.
+    m_slots.resize(nf);
+    for(std::size_t f = 0; f < nf; ++f)
+      for(std::size_t k = 0; k < 3; ++k) {
+        const std::vector<std::size_t>& g = across[f][k];
+        std::vector<std::pair<std::size_t, double> >& slot = m_slots[f][k];
+        if(g.empty()) {
+          slot.emplace_back(faces[f][k], 0.5);
+          slot.emplace_back(faces[f][(k + 1) % 3], 0.5);
+        } else {
+          const double w = 1. / (3. * double(g.size()));
+          for(std::size_t h : g)
+            for(int l = 0; l < 3; ++l) slot.emplace_back(faces[h][l], w);
+        }
+      }
+
+    // Au et al.'s encoding of the dual Laplacian coordinate: the rest centroid c_f is written as
+    // its projection on the plane of its three slots, in barycentric coordinates w_fk of the slots
+    // (rotation invariant, linear in x), plus h_f times the unit normal n_f of that plane. So the
+    // rows are (D_f - sum_k w_fk slot_k) x = s h_f n_f(x): only the normals depend on the current
+    // surface; the matrix is fixed. For a similarity of scale s the rest solution maps exactly.
+    std::vector<Eigen::Triplet<double> > tu, tc;
+    m_height.assign(nf, 0.);
+    double rest_delta2 = 0.;
+    for(std::size_t f = 0; f < nf; ++f) {
+      const std::size_t row = f;
+      auto add = [&](std::size_t v, double w) {
+        if(fixed[v]) tc.emplace_back(int(row), int(m_col[v]), w);
+        else tu.emplace_back(int(row), int(m_col[v]), w);
+      };
+      const Vec3 c = (rest[faces[f][0]] + rest[faces[f][1]] + rest[faces[f][2]]) / 3.;
+      std::array<Vec3, 3> p = slot_positions(rest, f);
+      rest_delta2 += (c - (p[0] + p[1] + p[2]) / 3.).squaredNorm();
+      const Vec3 cr = (p[1] - p[0]).cross(p[2] - p[0]);
+      const double l2 = (std::max)({(p[1] - p[0]).squaredNorm(), (p[2] - p[1]).squaredNorm(),
+                                    (p[0] - p[2]).squaredNorm()});
+      std::array<double, 3> w = {1. / 3., 1. / 3., 1. / 3.};
+      if(cr.norm() > 1e-12 * l2) {
+        const Vec3 n = cr.normalized();
+        m_height[f] = (c - p[0]).dot(n);
+        const Vec3 q = c - m_height[f] * n; // projection on the plane of the slots
+        const double area2 = cr.norm();
+        w[0] = (p[1] - q).cross(p[2] - q).dot(n) / area2;
+        w[1] = (p[2] - q).cross(p[0] - q).dot(n) / area2;
+        w[2] = 1. - w[0] - w[1];
+      } // else: collinear slots, the coordinate is dropped (height 0, centroid weights)
+      for(int k = 0; k < 3; ++k) add(faces[f][k], 1. / 3.);
+      for(std::size_t k = 0; k < 3; ++k)
+        for(const auto& e : m_slots[f][k]) add(e.first, -w[k] * e.second);
+    }
+    m_rest_delta_norm = std::sqrt(rest_delta2);
+    const int nr = int(nf);
+    m_MU.resize(nr, int(m_nu));
+    m_MU.setFromTriplets(tu.begin(), tu.end()); // duplicates are summed
+    m_MUt = SpMat(m_MU.transpose());
+    m_MC.resize(nr, int(m_nc));
+    m_MC.setFromTriplets(tc.begin(), tc.end());
+    m_normal.resize(nf);
+    for(std::size_t f = 0; f < nf; ++f) m_normal[f] = current_normal(rest, f, Vec3::Zero());
+
+    // normal matrix, factored once
+    if(m_nu > 0) {
+      SpMat A = m_MUt * m_MU;
+      A.makeCompressed();
+      double max_diag = 0.;
+      for(int i = 0; i < A.rows(); ++i) max_diag = (std::max)(max_diag, A.coeff(i, i));
+      m_ldlt.compute(A);
+      bool ok = (m_ldlt.info() == Eigen::Success) && max_diag > 0.;
+      if(ok) {
+        const Eigen::VectorXd d = m_ldlt.vectorD();
+        ok = d.minCoeff() > 1e-10 * d.maxCoeff();
+      }
+      if(!ok) {
+        m_mu = 1e-6 * (max_diag > 0. ? max_diag : 1.);
+        SpMat I(A.rows(), A.cols());
+        I.setIdentity();
+        SpMat Ar = A + m_mu * I;
+        m_ldlt.compute(Ar);
+      }
+      m_factorization_ok = (m_ldlt.info() == Eigen::Success);
+    }
+    m_factorization_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  }
+
+  bool factorization_ok() const { return m_factorization_ok; }
+  bool is_regularized() const { return m_mu > 0.; }
+  double factorization_seconds() const { return m_factorization_seconds; }
+  std::size_t number_of_free_vertices() const { return m_nu; }
+  /// the block of `L D` acting on the free vertices (for tests)
+  const SpMat& free_block() const { return m_MU; }
+
+  /// iterates from `x` (fixed vertices already at their targets, others at the initial guess) with
+  /// the Laplacian coordinates scaled by `s`, until the largest vertex displacement of an iteration
+  /// is at most `tol` or `max_iterations` solves were done. `x` holds the result.
+  Dual_laplacian_iteration_report iterate(std::vector<Vec3>& x, double s,
+                                          std::size_t max_iterations, double tol) const
+  {
+    Dual_laplacian_iteration_report rep;
+    const auto t0 = std::chrono::steady_clock::now();
+    const std::size_t nv = x.size();
+    Eigen::MatrixXd XC(m_nc, 3), XU(m_nu, 3);
+    for(std::size_t v = 0; v < nv; ++v) {
+      if(m_fixed[v]) XC.row(m_col[v]) = x[v].transpose();
+      else XU.row(m_col[v]) = x[v].transpose();
+    }
+    const Eigen::MatrixXd fixed_part = m_MC * XC; // constant over the iterations
+    Eigen::MatrixXd target(m_faces.size(), 3);
+    std::vector<Vec3> normal = m_normal;
+    if(m_nu == 0) {
+      rep.converged = true;
+    }
+    while(m_nu > 0 && rep.iterations < max_iterations) {
+      normal_targets(x, s, normal, target);
+      Eigen::MatrixXd rhs = m_MUt * (target - fixed_part);
+      if(m_mu > 0.) rhs += m_mu * XU;
+      Eigen::MatrixXd XN = m_ldlt.solve(rhs);
+      if(!XN.allFinite()) break;
+      rep.last_step = std::sqrt((XN - XU).rowwise().squaredNorm().maxCoeff());
+      XU = XN;
+      for(std::size_t v = 0; v < nv; ++v)
+        if(!m_fixed[v]) x[v] = XU.row(m_col[v]).transpose();
+      ++rep.iterations;
+      if(rep.last_step <= tol) { rep.converged = true; break; }
+    }
+    // residual at the end
+    normal_targets(x, s, normal, target);
+    Eigen::MatrixXd Xall(nv, 3);
+    for(std::size_t v = 0; v < nv; ++v) Xall.row(v) = x[v].transpose();
+    const double num = (full_product(Xall) - target).norm();
+    const double den = s * m_rest_delta_norm;
+    rep.relative_residual = den > 0. ? num / den : num;
+    rep.solve_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return rep;
+  }
+
+private:
+  Eigen::MatrixXd full_product(const Eigen::MatrixXd& X) const
+  {
+    Eigen::MatrixXd XC(m_nc, 3), XU(m_nu, 3);
+    for(std::size_t v = 0; v < m_fixed.size(); ++v) {
+      if(m_fixed[v]) XC.row(m_col[v]) = X.row(v);
+      else XU.row(m_col[v]) = X.row(v);
+    }
+    return m_MU * XU + m_MC * XC;
+  }
+
+  std::array<Vec3, 3> slot_positions(const std::vector<Vec3>& x, std::size_t f) const
+  {
+    std::array<Vec3, 3> p;
+    for(std::size_t k = 0; k < 3; ++k) {
+      p[k].setZero();
+      for(const auto& e : m_slots[f][k]) p[k] += e.second * x[e.first];
+    }
+    return p;
+  }
+
+  // unit normal of the plane of the slots of f at x; `fallback` if degenerate
+  Vec3 current_normal(const std::vector<Vec3>& x, std::size_t f, const Vec3& fallback) const
+  {
+    const std::array<Vec3, 3> p = slot_positions(x, f);
+    const Vec3 cr = (p[1] - p[0]).cross(p[2] - p[0]);
+    const double l = cr.norm();
+    return l > 0. ? Vec3(cr / l) : fallback;
+  }
+
+  void normal_targets(const std::vector<Vec3>& x, double s, std::vector<Vec3>& normal,
+                      Eigen::MatrixXd& target) const
+  {
+    for(std::size_t f = 0; f < m_faces.size(); ++f) {
+      normal[f] = current_normal(x, f, normal[f]);
+      target.row(f) = (s * m_height[f] * normal[f]).transpose();
+    }
+  }
+
+  std::vector<std::array<std::size_t, 3> > m_faces;
+  std::vector<bool> m_fixed;
+  std::vector<std::size_t> m_col;
+  std::size_t m_nu = 0, m_nc = 0;
+  SpMat m_MU, m_MUt, m_MC;
+  std::vector<std::array<std::vector<std::pair<std::size_t, double> >, 3> > m_slots;
+  std::vector<double> m_height;    // h_f
+  std::vector<Vec3> m_normal;      // rest normals n_f
+  double m_rest_delta_norm = 0.;
+  Eigen::SimplicialLDLT<SpMat> m_ldlt;
+  double m_mu = 0.;
+  bool m_factorization_ok = true;
+  double m_factorization_seconds = 0.;
+};
+
+} // namespace internal
+} // namespace Poisson_mesh_merging
+} // namespace CGAL
+
+#endif // CGAL_POISSON_MESH_MERGING_INTERNAL_DUAL_LAPLACIAN_SOLVER_H
