@@ -6,7 +6,8 @@
 
 #include "cli/common.h"
 #include "cli/boundary.h"
-// #include "cli/correspondence.h"  (wired in when ready)
+#include "cli/correspondence.h"
+#include "cli/merge.h"
 #include "cli/select.h"
 
 #include <cstring>
@@ -25,7 +26,9 @@ struct Subcommand
 
 const Subcommand subcommands[] = {
   {"boundary", pmm_cli::run_boundary, pmm_cli::boundary_usage, {}},
-  // {"correspondence", ...}
+  {"correspondence", pmm_cli::run_correspondence, pmm_cli::correspondence_usage, {}},
+  {"demo", pmm_cli::run_demo, pmm_cli::demo_usage, {}},
+  {"merge", pmm_cli::run_merge, pmm_cli::merge_usage, {}},
   {"select", pmm_cli::run_select, pmm_cli::select_usage, {}},
 };
 

@@ -8,3 +8,8 @@ foreach(src ${pmm_test_sources})
   add_test(NAME ${name} COMMAND ${name} --log_level=test_suite --report_level=short)
   set_tests_properties(${name} PROPERTIES TIMEOUT 600)
 endforeach()
+
+# the command-line program, end to end (exit codes, messages, the select -> merge chain)
+add_test(NAME test_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_cli.sh
+                               $<TARGET_FILE:poisson_mesh_merge> ${CGAL_DATA_DIR})
+set_tests_properties(test_cli PROPERTIES TIMEOUT 600)

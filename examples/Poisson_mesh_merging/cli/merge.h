@@ -1,0 +1,277 @@
+// Copyright (c) 2026 Poisson_mesh_merging contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// `poisson_mesh_merge merge` (the whole pipeline on user inputs) and `poisson_mesh_merge demo`
+// (optimal against unoptimized boundary on CGAL's meshes, with heat maps and pictures).
+
+#ifndef PMM_CLI_MERGE_H
+#define PMM_CLI_MERGE_H
+
+#include "common.h"
+#include "boundary.h"
+#include "correspondence.h"
+
+#include <CGAL/Poisson_mesh_merging/IO/selection_file.h>
+#include <CGAL/Poisson_mesh_merging/merge_meshes.h>
+#include <CGAL/Poisson_mesh_merging/regions.h>
+
+#include <boost/property_map/property_map.hpp>
+
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+namespace pmm_cli {
+
+inline const char* merge_usage()
+{
+  return "poisson_mesh_merge merge    --source S --target T --source-roi SEL --feature SEL --target-roi SEL\n"
+         "                            -o OUT [--report R.json] [--boundary optimal|unoptimized]\n"
+         "                            [--loop-search exact|paper] [--max-iterations N]\n"
+         "                            [--alignment auto|TX,TY,ANGLE_DEG,SCALE] [--deformation dual-laplacian|arap]\n"
+         "                            [--distortion-ply D.ply]\n"
+         "  pastes the feature SEL(feature) of S, cut along the optimal boundary inside SEL(roi), onto\n"
+         "  the region SEL(target-roi) of T, and writes the merged mesh OUT";
+}
+
+inline const char* demo_usage()
+{
+  return "poisson_mesh_merge demo     [-o DIR]\n"
+         "  merges a feature of a CGAL example mesh onto another one with the optimal and with the\n"
+         "  unoptimized boundary; writes both meshes, heat maps, reports and pictures to DIR (default\n"
+         "  pmm_demo) and prints a table";
+}
+
+struct Merge_options
+{
+  CGAL::Poisson_mesh_merging::Boundary_choice boundary = CGAL::Poisson_mesh_merging::Boundary_choice::OPTIMAL;
+  CGAL::Poisson_mesh_merging::Loop_search loop_search = CGAL::Poisson_mesh_merging::Loop_search::EXACT;
+  std::size_t max_iterations = 50;
+  CGAL::Poisson_mesh_merging::Chart_alignment alignment;
+  CGAL::Poisson_mesh_merging::Deformation deformation = CGAL::Poisson_mesh_merging::Deformation::DUAL_LAPLACIAN;
+};
+
+using Merger = CGAL::Poisson_mesh_merging::Mesh_merger<Mesh, Mesh>;
+
+inline std::string distortion_json(const CGAL::Poisson_mesh_merging::Distortion_statistics& d)
+{
+  std::ostringstream os;
+  os << "{\"mean_conformal\": " << json_number(d.mean_conformal)
+     << ", \"max_conformal\": " << json_number(d.max_conformal)
+     << ", \"mean_area\": " << json_number(d.mean_area) << ", \"min_area\": " << json_number(d.min_area)
+     << ", \"max_area\": " << json_number(d.max_area)
+     << ", \"mean_similarity_deviation\": " << json_number(d.mean_similarity_deviation)
+     << ", \"max_similarity_deviation\": " << json_number(d.max_similarity_deviation)
+     << ", \"faces\": " << d.number_of_faces << "}";
+  return os.str();
+}
+
+/// runs one merge and writes the mesh, and on request the report and the heat map
+inline Merger::Result merge_and_write(const Merger& merger, const Mesh& source, const Merge_options& o,
+                                      const std::string& out_file, const std::string& report_file,
+                                      const std::string& ply_file)
+{
+  namespace PMM = CGAL::Poisson_mesh_merging;
+  Mesh out;
+  const Merger::Result r = merger.merge(
+    out, PMM::parameters::boundary(o.boundary,
+           PMM::parameters::loop_search(o.loop_search,
+             PMM::parameters::deformation(o.deformation,
+               PMM::parameters::parameterization_alignment(o.alignment,
+                 CGAL::parameters::number_of_iterations(o.max_iterations).visitor(Progress_printer()))))));
+  if(!CGAL::IO::write_polygon_mesh(out_file, out, CGAL::parameters::stream_precision(17)))
+    throw PMM::Invalid_input(PMM::Error_code::IO_ERROR, "cannot write mesh '" + out_file + "'");
+  if(!ply_file.empty()) {
+    std::unordered_map<Mesh::Face_index, PMM::Face_distortion> per_face;
+    PMM::measure_face_distortions(source, r.boundary.enclosed_faces,
+                                  boost::make_assoc_property_map(r.deformed_positions),
+                                  r.boundary.transform.scale(), boost::make_assoc_property_map(per_face));
+    std::unordered_map<Mesh::Face_index, double> conformal;
+    for(const auto& kv : per_face) conformal[kv.first] = kv.second.conformal;
+    PMM::write_distortion_ply(ply_file, source, r.boundary.enclosed_faces,
+                              boost::make_assoc_property_map(r.deformed_positions),
+                              boost::make_assoc_property_map(conformal));
+  }
+  if(!report_file.empty()) {
+    std::ofstream rep(report_file);
+    rep << "{\n" << boundary_report_fields(r.boundary, o.loop_search) << ",\n"
+        << "  \"boundary_choice\": \""
+        << (o.boundary == PMM::Boundary_choice::OPTIMAL ? "optimal" : "unoptimized") << "\",\n"
+        << "  \"alignment\": [" << json_number(r.alignment.tx) << ", " << json_number(r.alignment.ty)
+        << ", " << json_number(r.alignment.angle_degrees) << ", " << json_number(r.alignment.scale) << "],\n"
+        << "  \"timings_ms\": {\"correspondence\": " << json_number(r.timings_ms.correspondence)
+        << ", \"boundary\": " << json_number(r.timings_ms.boundary)
+        << ", \"deformation\": " << json_number(r.timings_ms.deformation)
+        << ", \"stitching\": " << json_number(r.timings_ms.stitching)
+        << ", \"distortion\": " << json_number(r.timings_ms.distortion) << "},\n"
+        << "  \"deformation\": {\"iterations\": " << r.deformation.number_of_iterations
+        << ", \"converged\": " << (r.deformation.converged ? "true" : "false") << "},\n"
+        << "  \"source_to_output\": " << json_array(r.stitch.source_to_output) << ",\n"
+        << "  \"target_to_output\": " << json_array(r.stitch.target_to_output) << ",\n"
+        << "  \"distortion\": " << distortion_json(r.region_distortion) << ",\n"
+        << "  \"feature_distortion\": " << distortion_json(r.feature_distortion) << "\n}\n";
+    rep.close();
+    if(!rep) throw PMM::Invalid_input(PMM::Error_code::IO_ERROR, "cannot write report '" + report_file + "'");
+  }
+  return r;
+}
+
+inline Merge_options parse_merge_options(const Arguments& args)
+{
+  namespace PMM = CGAL::Poisson_mesh_merging;
+  Merge_options o;
+  const std::string b = args.get("--boundary", "optimal");
+  if(b == "unoptimized") o.boundary = PMM::Boundary_choice::UNOPTIMIZED;
+  else if(b != "optimal") throw Usage_error("option --boundary needs 'optimal' or 'unoptimized', not '" + b + "'");
+  o.loop_search = parse_loop_search(args);
+  o.max_iterations = std::size_t(args.get_integer("--max-iterations", 50, 0));
+  o.alignment = parse_alignment(args.get("--alignment", "auto"));
+  const std::string d = args.get("--deformation", "dual-laplacian");
+  if(d == "arap") o.deformation = PMM::Deformation::ARAP;
+  else if(d != "dual-laplacian")
+    throw Usage_error("option --deformation needs 'dual-laplacian' or 'arap', not '" + d + "'");
+  return o;
+}
+
+inline int run_merge(const Arguments& args)
+{
+  namespace PMM = CGAL::Poisson_mesh_merging;
+  args.check_known({"--source", "--target", "--source-roi", "--feature", "--target-roi", "-o", "--report",
+                    "--boundary", "--loop-search", "--max-iterations", "--alignment", "--deformation",
+                    "--distortion-ply"});
+  const Merge_options o = parse_merge_options(args);
+  const std::string out_file = args.get("-o");
+  try {
+    const Mesh source = read_mesh(args.get("--source"));
+    const Mesh target = read_mesh(args.get("--target"));
+    const auto roi = PMM::IO::faces_from_indices(source, PMM::IO::read_selection_file(args.get("--source-roi")).faces);
+    const auto feature = PMM::IO::faces_from_indices(source, PMM::IO::read_selection_file(args.get("--feature")).faces);
+    const auto target_roi =
+      PMM::IO::faces_from_indices(target, PMM::IO::read_selection_file(args.get("--target-roi")).faces);
+    const Merger merger(source, roi, feature, target, target_roi);
+    const Merger::Result r =
+      merge_and_write(merger, source, o, out_file, args.get("--report", ""), args.get("--distortion-ply", ""));
+    std::cerr << "merge: boundary of " << r.boundary.vertices.size() << " vertices, energy "
+              << r.boundary.energy << "; feature distortion (conformal) mean "
+              << r.feature_distortion.mean_conformal << ", max " << r.feature_distortion.max_conformal
+              << "; " << r.timings_ms.total() << " ms; written to " << out_file << "\n";
+  } catch(const PMM::Invalid_input& e) {
+    std::cerr << "poisson_mesh_merge merge: error: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}
+
+/// renders a mesh to PNG with f3d under xvfb, if both are installed; returns false otherwise
+inline bool render_png(const std::string& mesh_file, const std::string& png_file, bool scalar_colors)
+{
+  if(std::system("command -v f3d >/dev/null 2>&1 && command -v xvfb-run >/dev/null 2>&1") != 0) return false;
+  const std::string cmd = "xvfb-run -a f3d '" + mesh_file + "' --output '" + png_file +
+                          "' --resolution 900,700 --up +Z -q" + (scalar_colors ? " -s" : "") +
+                          " >/dev/null 2>&1";
+  return std::system(cmd.c_str()) == 0;
+}
+
+/// The demo's data: a feature of one CGAL mesh onto a smooth part of another.
+struct Demo_case
+{
+  const char* source;
+  std::size_t source_center;
+  double feature_radius, roi_radius; // fractions of the source's bounding-box diagonal
+  const char* target;
+  std::size_t target_center;
+  double target_radius;              // fraction of the target's bounding-box diagonal
+};
+
+/// the default demo case (chosen by looking at the results: see doc/Poisson_mesh_merging)
+inline Demo_case default_demo_case()
+{
+  return Demo_case{"elephant.off", 97, 0.07, 0.15, "bunny00.off", 0, 0.3};
+}
+
+inline double bbox_diagonal(const Mesh& m)
+{
+  CGAL::Bbox_3 b;
+  for(auto v : vertices(m)) b += m.point(v).bbox();
+  return std::sqrt(CGAL::square(b.xmax() - b.xmin()) + CGAL::square(b.ymax() - b.ymin()) +
+                   CGAL::square(b.zmax() - b.zmin()));
+}
+
+inline int run_demo(const Arguments& args)
+{
+  namespace PMM = CGAL::Poisson_mesh_merging;
+  args.check_known({"-o"});
+  const std::string dir = args.get("-o", "pmm_demo");
+  const Demo_case c = default_demo_case();
+  try {
+    if(std::system(("mkdir -p '" + dir + "'").c_str()) != 0)
+      throw PMM::Invalid_input(PMM::Error_code::IO_ERROR, "cannot create directory '" + dir + "'");
+    const std::string data = std::string(CGAL_DATA_DIR) + "/meshes/";
+    const Mesh source = read_mesh(data + c.source);
+    const Mesh target = read_mesh(data + c.target);
+    const double ds = bbox_diagonal(source), dt = bbox_diagonal(target);
+    auto disk = [](const Mesh& m, std::size_t center, double radius) {
+      std::vector<Mesh::Face_index> f;
+      PMM::select_geodesic_disk(m, Mesh::Vertex_index(Mesh::size_type(center)), radius, std::back_inserter(f));
+      return f;
+    };
+    const auto roi = disk(source, c.source_center, c.roi_radius * ds);
+    const auto feature = disk(source, c.source_center, c.feature_radius * ds);
+    const auto target_roi = disk(target, c.target_center, c.target_radius * dt);
+    std::cerr << "demo: source " << c.source << " (Omega0 " << roi.size() << " faces, feature "
+              << feature.size() << "), target " << c.target << " (Omega1 " << target_roi.size() << " faces)\n";
+    const Merger merger(source, roi, feature, target, target_roi);
+    struct Row { const char* name; Merger::Result r; };
+    std::vector<Row> rows;
+    for(auto choice : {PMM::Boundary_choice::UNOPTIMIZED, PMM::Boundary_choice::OPTIMAL}) {
+      Merge_options o;
+      o.boundary = choice;
+      const std::string name = choice == PMM::Boundary_choice::OPTIMAL ? "optimal" : "unoptimized";
+      std::cerr << "demo: merging with the " << name << " boundary\n";
+      rows.push_back({choice == PMM::Boundary_choice::OPTIMAL ? "optimal" : "unoptimized",
+                      merge_and_write(merger, source, o, dir + "/merged_" + name + ".off",
+                                      dir + "/report_" + name + ".json", dir + "/distortion_" + name + ".ply")});
+    }
+    PMM::IO::Selection sel;
+    sel.faces = PMM::IO::face_indices(source, roi);
+    PMM::IO::write_selection_file(dir + "/source_roi.selection.txt", sel);
+    sel.faces = PMM::IO::face_indices(source, feature);
+    PMM::IO::write_selection_file(dir + "/feature.selection.txt", sel);
+    sel.faces = PMM::IO::face_indices(target, target_roi);
+    PMM::IO::write_selection_file(dir + "/target_roi.selection.txt", sel);
+
+    std::printf("\n%-12s %6s %6s %12s %10s %10s %10s %9s %8s %8s %8s %8s\n", "boundary", "loop", "iters",
+                "energy", "feat_conf", "feat_max", "feat_area", "corr_ms", "bnd_ms", "def_ms", "stitch_ms",
+                "total_ms");
+    for(const Row& row : rows) {
+      const auto& r = row.r;
+      std::printf("%-12s %6zu %6zu %12.6g %10.4f %10.4f %10.4f %9.1f %8.1f %8.1f %8.1f %8.1f\n", row.name,
+                  r.boundary.vertices.size(), r.boundary.iterations, r.boundary.energy,
+                  r.feature_distortion.mean_conformal, r.feature_distortion.max_conformal,
+                  r.feature_distortion.mean_area, r.timings_ms.correspondence, r.timings_ms.boundary,
+                  r.timings_ms.deformation, r.timings_ms.stitching, r.timings_ms.total());
+    }
+    std::printf("(feat_*: distortion of the feature faces, sigma1/sigma2 and sigma1*sigma2 relative to the fitted scale)\n");
+    bool rendered = true;
+    for(const char* name : {"unoptimized", "optimal"}) {
+      rendered = render_png(dir + "/merged_" + std::string(name) + ".off", dir + "/merged_" + name + ".png", false) && rendered;
+      rendered = render_png(dir + "/distortion_" + std::string(name) + ".ply", dir + "/distortion_" + name + ".png", true) && rendered;
+    }
+    std::printf(rendered ? "pictures: %s/*.png\n"
+                         : "notice: f3d or xvfb-run not available (or failed): no pictures written to %s\n",
+                dir.c_str());
+    std::printf("outputs: %s/merged_{optimal,unoptimized}.off, distortion_*.ply, report_*.json\n", dir.c_str());
+  } catch(const PMM::Invalid_input& e) {
+    std::cerr << "poisson_mesh_merge demo: error: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}
+
+} // namespace pmm_cli
+
+#endif // PMM_CLI_MERGE_H

@@ -1,0 +1,224 @@
+// Copyright (c) 2026 Poisson_mesh_merging contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Author(s): Poisson_mesh_merging founding engineers
+//
+// The whole merge: correspondence -> optimal (or unoptimized) boundary -> deformation ->
+// stitching, as a one-shot function and as a class that keeps the charts between merges.
+
+#ifndef CGAL_POISSON_MESH_MERGING_MERGE_MESHES_H
+#define CGAL_POISSON_MESH_MERGING_MERGE_MESHES_H
+
+#include <CGAL/Poisson_mesh_merging/correspondence.h>
+#include <CGAL/Poisson_mesh_merging/distortion.h>
+#include <CGAL/Poisson_mesh_merging/dual_laplacian_deformation.h>
+#include <CGAL/Poisson_mesh_merging/optimal_boundary.h>
+#include <CGAL/Poisson_mesh_merging/stitch.h>
+
+#include <boost/property_map/property_map.hpp>
+
+#include <chrono>
+#include <unordered_map>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Poisson_mesh_merging {
+
+/// \ingroup PkgPoissonMeshMergingRef
+/// Wall-clock times of the stages of a merge, in milliseconds.
+struct Merge_timings
+{
+  double correspondence = 0., boundary = 0., deformation = 0., stitching = 0., distortion = 0.;
+  double total() const { return correspondence + boundary + deformation + stitching + distortion; }
+};
+
+/// \ingroup PkgPoissonMeshMergingRef
+/// The result of a merge.
+template <typename SourceMesh, typename Kernel>
+struct Merge_result
+{
+  using vertex_descriptor = typename boost::graph_traits<SourceMesh>::vertex_descriptor;
+  using Point_3 = typename Kernel::Point_3;
+
+  /// the merging boundary `∂Ω`, the similarity `T`, the energies (see `Optimal_boundary`); with
+  /// `Boundary_choice::UNOPTIMIZED`, `∂Ω0` and the `T` fitted on it
+  Optimal_boundary<SourceMesh, Kernel> boundary;
+  /// the alignment of the charts that was used
+  Chart_alignment alignment;
+  /// the deformation's iterations and residuals
+  Deformation_result deformation;
+  /// where every target and source vertex went in the output (see `Stitch_result`)
+  Stitch_result stitch;
+  /// the distortion of the pasted region `Ω` and of the feature `Ωf`, relative to the fitted scale
+  Distortion_statistics region_distortion, feature_distortion;
+  /// the deformed position of every vertex of `Ω` (before stitching; the loop vertices are at
+  /// their target points)
+  std::unordered_map<vertex_descriptor, Point_3> deformed_positions;
+  Merge_timings timings_ms;
+};
+
+/// \ingroup PkgPoissonMeshMergingRef
+/// Merges the feature of a source mesh into a target mesh, keeping what does not depend on the
+/// alignment (both canonical LSCM charts and the AABB tree of the target chart) so that a caller
+/// can change the alignment, the boundary choice or the deformer and merge again cheaply.
+///
+/// \tparam SourceMesh, TargetMesh models of `FaceListGraph` (triangle meshes) with internal
+///         vertex points
+template <typename SourceMesh, typename TargetMesh>
+class Mesh_merger
+{
+  using Corr = Correspondence<SourceMesh, TargetMesh>;
+
+public:
+  using Kernel = typename Corr::Source_traits;
+  using Result = Merge_result<SourceMesh, Kernel>;
+  using source_face = typename boost::graph_traits<SourceMesh>::face_descriptor;
+  using target_face = typename boost::graph_traits<TargetMesh>::face_descriptor;
+  using source_vertex = typename boost::graph_traits<SourceMesh>::vertex_descriptor;
+
+  /// builds the charts; throws `Invalid_input` as the constructor of `Correspondence`
+  template <typename FaceRange1, typename FaceRange2, typename FaceRange3>
+  Mesh_merger(const SourceMesh& source, const FaceRange1& roi_faces, const FaceRange2& feature_faces,
+              const TargetMesh& target, const FaceRange3& target_roi_faces)
+    : m_source(source), m_target(target),
+      m_roi(std::begin(roi_faces), std::end(roi_faces)),
+      m_feature(std::begin(feature_faces), std::end(feature_faces)),
+      m_target_roi(std::begin(target_roi_faces), std::end(target_roi_faces)),
+      m_build_start(std::chrono::steady_clock::now()),
+      m_correspondence(source, m_roi, m_feature, target, m_target_roi),
+      m_chart_ms(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() -
+                                                           m_build_start).count())
+  {}
+
+  Mesh_merger(const Mesh_merger&) = delete;
+  Mesh_merger& operator=(const Mesh_merger&) = delete;
+
+  /// the correspondence object (charts, location)
+  const Corr& correspondence() const { return m_correspondence; }
+
+  /// merges into `out` (its content is replaced on success, untouched on failure).
+  ///
+  /// Named parameters: `parameterization_alignment` (default automatic), `boundary`
+  /// (`Boundary_choice::OPTIMAL`), `loop_search` (`Loop_search::EXACT`), `number_of_iterations`
+  /// (of the boundary alternation, 50), `deformation` (`Deformation::DUAL_LAPLACIAN`),
+  /// `visitor` (progress of the boundary alternation).
+  template <typename OutputMesh, typename NamedParameters = parameters::Default_named_parameters>
+  Result merge(OutputMesh& out, const NamedParameters& np = parameters::default_values()) const
+  {
+    using parameters::choose_parameter;
+    using parameters::get_parameter;
+    using clock = std::chrono::steady_clock;
+    auto ms_since = [](clock::time_point t) {
+      return std::chrono::duration<double, std::milli>(clock::now() - t).count();
+    };
+    const Chart_alignment alignment =
+      choose_parameter(get_parameter(np, internal_np::parameterization_alignment), Chart_alignment());
+    const Boundary_choice choice =
+      choose_parameter(get_parameter(np, internal_np::boundary), Boundary_choice::OPTIMAL);
+    const Loop_search mode =
+      choose_parameter(get_parameter(np, internal_np::loop_search), Loop_search::EXACT);
+    const std::size_t iterations =
+      choose_parameter(get_parameter(np, CGAL::internal_np::number_of_iterations), 50);
+    const Deformation deformer =
+      choose_parameter(get_parameter(np, internal_np::deformation), Deformation::DUAL_LAPLACIAN);
+    const auto visitor = choose_parameter(get_parameter(np, CGAL::internal_np::visitor),
+                                          internal::No_progress_visitor());
+
+    Result result;
+    // 1. correspondence of every band vertex
+    clock::time_point t = clock::now();
+    const typename Corr::Result corr = m_correspondence.locate(alignment);
+    result.alignment = corr.alignment;
+    std::unordered_map<source_vertex, typename Corr::Target_point_3> q;
+    std::unordered_map<source_vertex, typename Corr::Target_point_2> chart_point;
+    for(const auto& e : corr.vertices) {
+      q.emplace(e.source_vertex, e.point);
+      chart_point.emplace(e.source_vertex, e.chart_point);
+    }
+    result.timings_ms.correspondence = ms_since(t) + (m_first_merge ? m_chart_ms : 0.);
+    m_first_merge = false;
+
+    // 2. the boundary
+    t = clock::now();
+    result.boundary = compute_optimal_boundary(
+      m_source, m_roi, m_feature, boost::make_assoc_property_map(q),
+      parameters::loop_search(mode, CGAL::parameters::number_of_iterations(
+                                      choice == Boundary_choice::UNOPTIMIZED ? 0 : iterations)
+                                      .visitor(visitor)));
+    result.timings_ms.boundary = ms_since(t);
+    const auto& loop = result.boundary.vertices;
+
+    // 3. deformation of Ω with the loop pinned on its target points, Laplacian scaled by s
+    t = clock::now();
+    std::vector<std::pair<source_vertex, typename Corr::Target_point_3> > constraints;
+    for(source_vertex v : loop) constraints.emplace_back(v, q.at(v));
+    result.deformation = deform_dual_laplacian(
+      m_source, result.boundary.enclosed_faces, constraints,
+      boost::make_assoc_property_map(result.deformed_positions),
+      parameters::scale(result.boundary.transform.scale(), parameters::deformation(deformer)));
+    result.timings_ms.deformation = ms_since(t);
+
+    // 4. stitching along the loop's points in the target chart
+    t = clock::now();
+    std::vector<typename Corr::Target_point_2> loop_chart;
+    for(source_vertex v : loop) loop_chart.push_back(chart_point.at(v));
+    result.stitch = stitch_into_target(m_source, result.boundary.enclosed_faces,
+                                       boost::make_assoc_property_map(result.deformed_positions),
+                                       loop, loop_chart, m_target, m_target_roi,
+                                       boost::make_assoc_property_map(corr.target_chart), out);
+    result.timings_ms.stitching = ms_since(t);
+
+    // 5. distortion of the pasted region and of the feature, relative to the fitted scale
+    t = clock::now();
+    const double s = result.boundary.transform.scale();
+    result.region_distortion =
+      measure_distortion(m_source, result.boundary.enclosed_faces,
+                         boost::make_assoc_property_map(result.deformed_positions), s);
+    result.feature_distortion = measure_distortion(
+      m_source, m_feature, boost::make_assoc_property_map(result.deformed_positions), s);
+    result.timings_ms.distortion = ms_since(t);
+    return result;
+  }
+
+private:
+  const SourceMesh& m_source;
+  const TargetMesh& m_target;
+  std::vector<source_face> m_roi, m_feature;
+  std::vector<target_face> m_target_roi;
+  std::chrono::steady_clock::time_point m_build_start;
+  Corr m_correspondence;
+  double m_chart_ms;
+  mutable bool m_first_merge = true;
+};
+
+/// \ingroup PkgPoissonMeshMergingRef
+/// merges the feature `Ωf` of `source` into `target`: correspondence (`compute_correspondence()`),
+/// optimal boundary (`compute_optimal_boundary()`, or `∂Ω0` with
+/// `boundary = Boundary_choice::UNOPTIMIZED`), deformation of the region inside the boundary
+/// (`deform_dual_laplacian()`) and stitching (`stitch_into_target()`), writing one mesh to `out`.
+///
+/// \param source the source mesh, \param roi_faces `Ω0`, \param feature_faces `Ωf ⊂ Ω0`
+/// \param target the target mesh, \param target_roi_faces `Ω1`
+/// \param out the output mesh (replaced on success, untouched on failure)
+/// \param np named parameters as `Mesh_merger::merge()`
+/// \returns the boundary, energies, deformation, stitching maps, distortion and timings
+/// \throws Invalid_input from any stage; nothing is written to `out` then
+/// \sa `Mesh_merger` to merge again with another alignment without recomputing the charts
+template <typename SourceMesh, typename FaceRange1, typename FaceRange2, typename TargetMesh,
+          typename FaceRange3, typename OutputMesh,
+          typename NamedParameters = parameters::Default_named_parameters>
+typename Mesh_merger<SourceMesh, TargetMesh>::Result
+merge_meshes(const SourceMesh& source, const FaceRange1& roi_faces, const FaceRange2& feature_faces,
+             const TargetMesh& target, const FaceRange3& target_roi_faces, OutputMesh& out,
+             const NamedParameters& np = parameters::default_values())
+{
+  Mesh_merger<SourceMesh, TargetMesh> merger(source, roi_faces, feature_faces, target,
+                                             target_roi_faces);
+  return merger.merge(out, np);
+}
+
+} // namespace Poisson_mesh_merging
+} // namespace CGAL
+
+#endif // CGAL_POISSON_MESH_MERGING_MERGE_MESHES_H

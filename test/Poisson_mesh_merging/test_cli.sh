@@ -1,0 +1,47 @@
+#!/usr/bin/env bash
+# Tests of the command-line program: exit codes and messages on bad input, and the
+# select -> correspondence -> boundary -> merge chain on CGAL's meshes.
+# Usage: test_cli.sh path/to/poisson_mesh_merge CGAL_DATA_DIR
+set -u
+pmm="$1"; data="$2/meshes"
+tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
+passed=0; failed=0
+check() { # check NAME EXPECTED_EXIT EXPECTED_STDERR_PATTERN -- command...
+  local name="$1" want="$2" pattern="$3"; shift 4
+  "$@" > "$tmp/out" 2> "$tmp/err"; local got=$?
+  if [ "$got" -eq "$want" ] && grep -q -E -- "$pattern" "$tmp/err" "$tmp/out"; then
+    passed=$((passed + 1))
+  else
+    failed=$((failed + 1)); echo "FAILED: $name (exit $got, wanted $want; pattern '$pattern')"; sed 's/^/  | /' "$tmp/err" | head -5
+  fi
+}
+src="$data/elephant.off"; tgt="$data/elephant.off"  # the feature pasted elsewhere on the same model
+check "no subcommand" 2 "usage" -- "$pmm"
+check "unknown subcommand" 2 "unknown subcommand" -- "$pmm" frobnicate
+check "missing option" 2 "missing required option --radius" -- "$pmm" select --mesh "$src" --center 97 -o "$tmp/a.txt"
+check "bad number" 2 "needs a number" -- "$pmm" select --mesh "$src" --center 97 --radius abc -o "$tmp/a.txt"
+check "unknown option" 2 "unknown option --colour" -- "$pmm" select --mesh "$src" --center 97 --radius 1 --colour red -o "$tmp/a.txt"
+check "missing mesh" 1 "cannot read mesh" -- "$pmm" select --mesh "$tmp/none.off" --center 0 --radius 1 -o "$tmp/a.txt"
+check "center out of range" 1 "has 2775 vertices" -- "$pmm" select --mesh "$src" --center 99999 --radius 0.1 -o "$tmp/a.txt"
+check "select roi" 0 "topological disk" -- "$pmm" select --mesh "$src" --center 97 --radius 0.15 -o "$tmp/roi.txt"
+check "select feature" 0 "topological disk" -- "$pmm" select --mesh "$src" --center 97 --radius 0.07 -o "$tmp/feature.txt"
+check "select target" 0 "topological disk" -- "$pmm" select --mesh "$tgt" --center 2000 --radius 0.3 -o "$tmp/troi.txt"
+check "bad alignment" 2 "alignment needs" -- "$pmm" correspondence --source "$src" --source-roi "$tmp/roi.txt" --feature "$tmp/feature.txt" --target "$tgt" --target-roi "$tmp/troi.txt" --alignment 1,2 -o "$tmp/C.txt"
+check "feature outside roi" 1 "not in the region of interest" -- "$pmm" correspondence --source "$src" --source-roi "$tmp/feature.txt" --feature "$tmp/roi.txt" --target "$tgt" --target-roi "$tmp/troi.txt" -o "$tmp/C.txt"
+check "correspondence" 0 "" -- "$pmm" correspondence --source "$src" --source-roi "$tmp/roi.txt" --feature "$tmp/feature.txt" --target "$tgt" --target-roi "$tmp/troi.txt" -o "$tmp/C.txt"
+check "boundary" 0 "fixed point|cycle detected|iteration limit" -- "$pmm" boundary --mesh "$src" --source-roi "$tmp/roi.txt" --feature "$tmp/feature.txt" --correspondence "$tmp/C.txt" --report "$tmp/R.json"
+for field in boundary energy transform fitted_on iterations converged energy_history loop_search timings_ms; do
+  check "report field $field" 0 "\"$field\":" -- cat "$tmp/R.json"
+done
+check "boundary paper" 0 "iteration 1" -- "$pmm" boundary --mesh "$src" --source-roi "$tmp/roi.txt" --feature "$tmp/feature.txt" --correspondence "$tmp/C.txt" --report "$tmp/R2.json" --loop-search paper
+head -n 3 "$tmp/C.txt" > "$tmp/C_short.txt"
+check "missing correspondence" 1 "without a corresponding point" -- "$pmm" boundary --mesh "$src" --source-roi "$tmp/roi.txt" --feature "$tmp/feature.txt" --correspondence "$tmp/C_short.txt" --report "$tmp/R3.json"
+echo "12 1 2" > "$tmp/C_bad.txt"
+check "malformed correspondence" 1 "line 1: expected" -- "$pmm" boundary --mesh "$src" --source-roi "$tmp/roi.txt" --feature "$tmp/feature.txt" --correspondence "$tmp/C_bad.txt" --report "$tmp/R3.json"
+check "merge" 0 "written to" -- "$pmm" merge --source "$src" --target "$tgt" --source-roi "$tmp/roi.txt" --feature "$tmp/feature.txt" --target-roi "$tmp/troi.txt" -o "$tmp/out.off" --report "$tmp/M.json" --distortion-ply "$tmp/D.ply"
+for field in source_to_output target_to_output distortion feature_distortion timings_ms; do
+  check "merge report field $field" 0 "\"$field\":" -- cat "$tmp/M.json"
+done
+check "merge bad deformation" 2 "dual-laplacian" -- "$pmm" merge --source "$src" --target "$tgt" --source-roi "$tmp/roi.txt" --feature "$tmp/feature.txt" --target-roi "$tmp/troi.txt" -o "$tmp/out.off" --deformation foo
+echo "$passed passed, $failed failed"
+[ "$failed" -eq 0 ]

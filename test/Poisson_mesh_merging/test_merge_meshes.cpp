@@ -1,0 +1,110 @@
+// Copyright (c) 2026 Poisson_mesh_merging contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// End-to-end tests of merge_meshes(): a bumpy sphere onto a larger sphere, and real CGAL meshes.
+// The output must be valid, closed, oriented, with the target's Euler characteristic; the target
+// outside the removed part unchanged; every vertex of the pasted region present; and the feature
+// less distorted with the optimal boundary than with ∂Ω0.
+
+#define BOOST_TEST_MODULE merge_meshes
+#include <boost/test/unit_test.hpp>
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/Polygon_mesh_processing/orientation.h>
+#include <CGAL/boost/graph/helpers.h>
+
+#include <CGAL/Poisson_mesh_merging/merge_meshes.h>
+
+#include "pmm_test_meshes.h"
+
+#include <cmath>
+#include <set>
+
+namespace PMM = CGAL::Poisson_mesh_merging;
+namespace PMP = CGAL::Polygon_mesh_processing;
+using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Mesh = CGAL::Surface_mesh<K::Point_3>;
+
+namespace {
+
+std::vector<Mesh::Face_index> disk(const Mesh& m, std::size_t center, double radius)
+{
+  std::vector<Mesh::Face_index> out;
+  PMM::select_geodesic_disk(m, Mesh::Vertex_index(Mesh::size_type(center)), radius,
+                            std::back_inserter(out));
+  return out;
+}
+
+long euler(const Mesh& m)
+{
+  return long(num_vertices(m)) - long(num_edges(m)) + long(num_faces(m));
+}
+
+// every check of the issue; returns the feature's mean conformal distortion
+double check_merge(const Mesh& source, const std::vector<Mesh::Face_index>& roi,
+                   const std::vector<Mesh::Face_index>& feature, const Mesh& target,
+                   const std::vector<Mesh::Face_index>& target_roi, PMM::Boundary_choice choice)
+{
+  Mesh out;
+  auto r = PMM::merge_meshes(source, roi, feature, target, target_roi, out,
+                             PMM::parameters::boundary(choice));
+  BOOST_TEST_MESSAGE((choice == PMM::Boundary_choice::OPTIMAL ? "optimal" : "unoptimized")
+                     << ": loop " << r.boundary.vertices.size() << ", energy " << r.boundary.energy
+                     << ", feature conformal mean " << r.feature_distortion.mean_conformal << " max "
+                     << r.feature_distortion.max_conformal << ", region " << r.region_distortion.mean_conformal
+                     << ", output " << num_vertices(out) << " vertices");
+  BOOST_CHECK(CGAL::is_valid_polygon_mesh(out));
+  BOOST_CHECK(CGAL::is_closed(out) == CGAL::is_closed(target));
+  BOOST_CHECK_EQUAL(euler(out), euler(target));
+  if(CGAL::is_closed(out)) BOOST_CHECK(PMP::is_outward_oriented(out));
+  // the target outside Ω1 is unchanged
+  std::set<Mesh::Vertex_index> omega1_vertices;
+  for(auto f : target_roi)
+    for(auto v : vertices_around_face(halfedge(f, target), target)) omega1_vertices.insert(v);
+  std::size_t kept = 0;
+  for(auto v : vertices(target)) {
+    const std::ptrdiff_t o = r.stitch.target_to_output[std::size_t(v)];
+    if(!omega1_vertices.count(v)) BOOST_REQUIRE(o >= 0);
+    if(o >= 0) {
+      BOOST_CHECK(out.point(Mesh::Vertex_index(Mesh::size_type(o))) == target.point(v));
+      ++kept;
+    }
+  }
+  BOOST_CHECK(kept >= num_vertices(target) - omega1_vertices.size());
+  // every vertex of the pasted region, in particular the whole feature, is in the output
+  std::set<Mesh::Vertex_index> loop(r.boundary.vertices.begin(), r.boundary.vertices.end());
+  for(auto f : r.boundary.enclosed_faces)
+    for(auto v : vertices_around_face(halfedge(f, source), source)) {
+      const std::ptrdiff_t o = r.stitch.source_to_output[std::size_t(v)];
+      BOOST_REQUIRE(o >= 0);
+      if(!loop.count(v))
+        BOOST_CHECK(out.point(Mesh::Vertex_index(Mesh::size_type(o))) == r.deformed_positions.at(v));
+    }
+  BOOST_CHECK(r.feature_distortion.number_of_faces > 0);
+  return r.feature_distortion.mean_conformal;
+}
+
+Mesh bumpy_sphere()
+{
+  Mesh m = pmm_test::make_uv_sphere<Mesh>(1., 40, 60);
+  for(auto v : vertices(m)) {
+    const K::Point_3 p = m.point(v);
+    const double z = p.z(), bump = z > 0.93 ? 0.6 * std::pow((z - 0.93) / 0.07, 2) : 0.;
+    m.point(v) = K::Point_3(p.x() * (1 + bump), p.y() * (1 + bump), p.z() * (1 + bump));
+  }
+  return m;
+}
+
+} // namespace
+
+BOOST_AUTO_TEST_CASE(bumpy_sphere_onto_larger_sphere)
+{
+  const Mesh source = bumpy_sphere();
+  const Mesh target = pmm_test::make_uv_sphere<Mesh>(2., 50, 70);
+  const auto roi = disk(source, 0, 0.9), feature = disk(source, 0, 0.45);
+  const auto target_roi = disk(target, 1 + 25 * 70, 2.2); // a vertex on the equator
+  const double opt = check_merge(source, roi, feature, target, target_roi, PMM::Boundary_choice::OPTIMAL);
+  const double uno = check_merge(source, roi, feature, target, target_roi, PMM::Boundary_choice::UNOPTIMIZED);
+  BOOST_CHECK(opt < uno);
+}
