@@ -1,0 +1,369 @@
+// Copyright (c) 2026 Poisson_mesh_merging contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Author(s): Poisson_mesh_merging contributors
+//
+// A chart of a region of a triangle mesh: a Surface_mesh copy of the region (with the maps back
+// to the input), an LSCM parameterization of it with pin retries and a one-to-one check, and the
+// canonical frame of DESIGN.md ("Charts and alignment, exactly"). Used by correspondence.h.
+
+#ifndef CGAL_POISSON_MESH_MERGING_INTERNAL_CHART_H
+#define CGAL_POISSON_MESH_MERGING_INTERNAL_CHART_H
+
+#include <CGAL/Poisson_mesh_merging/Error.h>
+
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/boost/graph/Face_filtered_graph.h>
+#include <CGAL/boost/graph/copy_face_graph.h>
+#include <CGAL/boost/graph/helpers.h>
+#include <CGAL/boost/graph/iterator.h>
+#include <CGAL/Surface_mesh_parameterization/LSCM_parameterizer_3.h>
+#include <CGAL/Surface_mesh_parameterization/Two_vertices_parameterizer_3.h>
+#include <CGAL/Surface_mesh_parameterization/internal/validity.h>
+#include <CGAL/number_utils.h>
+
+#include <array>
+#include <cmath>
+#include <iterator>
+#include <limits>
+#include <string>
+#include <unordered_map>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Poisson_mesh_merging {
+namespace internal {
+
+/// A 2D similarity `x -> s R(angle) x + t` in double precision.
+struct Similarity_2
+{
+  double c = 1., s = 0., tx = 0., ty = 0.; // c = scale*cos, s = scale*sin
+
+  std::array<double, 2> operator()(double x, double y) const
+  {
+    return {{c * x - s * y + tx, s * x + c * y + ty}};
+  }
+};
+
+/// A chart of a region of `InputMesh`: a `Surface_mesh` copy whose vertex `i` / face `j` come from
+/// `to_input_vertex[i]` / `to_input_face[j]` (null for faces added by hole filling), and its
+/// parameterization `uv`, in the canonical frame once `canonicalize()` has run.
+template <typename InputMesh, typename K>
+class Chart
+{
+public:
+  using Point_3 = typename K::Point_3;
+  using Point_2 = typename K::Point_2;
+  using Vector_3 = typename K::Vector_3;
+  using Mesh = CGAL::Surface_mesh<Point_3>;
+  using vertex_descriptor = typename boost::graph_traits<Mesh>::vertex_descriptor;
+  using halfedge_descriptor = typename boost::graph_traits<Mesh>::halfedge_descriptor;
+  using face_descriptor = typename boost::graph_traits<Mesh>::face_descriptor;
+  using input_vertex = typename boost::graph_traits<InputMesh>::vertex_descriptor;
+  using input_halfedge = typename boost::graph_traits<InputMesh>::halfedge_descriptor;
+  using input_face = typename boost::graph_traits<InputMesh>::face_descriptor;
+  using UV_map = typename Mesh::template Property_map<vertex_descriptor, Point_2>;
+
+  Mesh mesh;
+  UV_map uv;
+  std::vector<input_vertex> to_input_vertex; // by chart vertex index
+  std::vector<input_face> to_input_face;     // by chart face index; null for filled faces
+  std::unordered_map<input_halfedge, halfedge_descriptor> from_input_halfedge;
+  std::vector<face_descriptor> filled_faces;
+  double area_3 = 0.;                        // 3D area of the chart mesh (region + filled part)
+  Vector_3 normal = Vector_3(0, 0, 0);       // unit area-weighted normal of the chart mesh
+  std::array<Vector_3, 2> basis;             // e1, e2 of the canonical frame
+  bool mirrored = false;                     // LSCM returned a reflected chart
+  std::size_t lscm_attempts = 0;
+  std::size_t number_of_degenerate_faces = 0; // region faces of nearly zero area in the chart
+
+  /// copies the faces `faces` of `tm` (a `Face_filtered_graph` through `copy_face_graph`)
+  template <typename FaceRange, typename VertexPointMap>
+  void copy_region(const InputMesh& tm, const FaceRange& faces, VertexPointMap vpm, Error_code code,
+                   const std::string& region_name)
+  {
+    CGAL::Face_filtered_graph<InputMesh> ffg(tm, faces);
+    if(!ffg.is_selection_valid())
+      throw Invalid_input(code, region_name + " is not a manifold surface (a vertex is shared by "
+                                "faces that are not edge-connected around it); select a cleaner region");
+    std::vector<std::pair<input_vertex, vertex_descriptor> > v2v;
+    std::vector<std::pair<input_halfedge, halfedge_descriptor> > h2h;
+    std::vector<std::pair<input_face, face_descriptor> > f2f;
+    CGAL::copy_face_graph(ffg, mesh,
+                          CGAL::parameters::vertex_point_map(vpm)
+                            .vertex_to_vertex_output_iterator(std::back_inserter(v2v))
+                            .halfedge_to_halfedge_output_iterator(std::back_inserter(h2h))
+                            .face_to_face_output_iterator(std::back_inserter(f2f)));
+    to_input_vertex.assign(num_vertices(mesh), boost::graph_traits<InputMesh>::null_vertex());
+    for(const auto& p : v2v) to_input_vertex[static_cast<std::size_t>(p.second)] = p.first;
+    to_input_face.assign(num_faces(mesh), boost::graph_traits<InputMesh>::null_face());
+    for(const auto& p : f2f) to_input_face[static_cast<std::size_t>(p.second)] = p.first;
+    from_input_halfedge.reserve(h2h.size());
+    for(const auto& p : h2h) from_input_halfedge.emplace(p.first, p.second);
+    uv = mesh.template add_property_map<vertex_descriptor, Point_2>("v:pmm_uv", Point_2(0, 0)).first;
+  }
+
+  /// records the faces added to the copy by hole filling (they have no input face)
+  void add_filled_faces(const std::vector<face_descriptor>& faces)
+  {
+    to_input_face.resize(num_faces(mesh), boost::graph_traits<InputMesh>::null_face());
+    filled_faces.insert(filled_faces.end(), faces.begin(), faces.end());
+  }
+
+  bool is_filled(face_descriptor f) const
+  {
+    return to_input_face[static_cast<std::size_t>(f)] == boost::graph_traits<InputMesh>::null_face();
+  }
+
+  std::array<vertex_descriptor, 3> face_vertices(face_descriptor f) const
+  {
+    halfedge_descriptor h = halfedge(f, mesh);
+    return {{source(h, mesh), target(h, mesh), target(next(h, mesh), mesh)}};
+  }
+
+  double signed_uv_area(face_descriptor f) const
+  {
+    const auto v = face_vertices(f);
+    const Point_2 &a = get(uv, v[0]), &b = get(uv, v[1]), &c = get(uv, v[2]);
+    return 0.5 * CGAL::to_double((b.x() - a.x()) * (c.y() - a.y()) - (b.y() - a.y()) * (c.x() - a.x()));
+  }
+
+  /// computes `area_3`, `normal` and the plane basis of DESIGN.md: e1 = n x a / |n x a|,
+  /// e2 = n x e1, a the world axis least aligned with n (x before y before z on ties)
+  void compute_frame_basis(const std::string& region_name)
+  {
+    Vector_3 n(0, 0, 0);
+    area_3 = 0.;
+    for(face_descriptor f : faces(mesh)) {
+      const auto v = face_vertices(f);
+      const Vector_3 cr = CGAL::cross_product(mesh.point(v[1]) - mesh.point(v[0]),
+                                              mesh.point(v[2]) - mesh.point(v[0]));
+      n = n + cr / 2;
+      area_3 += 0.5 * std::sqrt(CGAL::to_double(cr.squared_length()));
+    }
+    const double nl = std::sqrt(CGAL::to_double(n.squared_length()));
+    if(!(area_3 > 0.) || !std::isfinite(area_3))
+      throw Invalid_input(Error_code::DEGENERATE_INPUT,
+                          region_name + " has zero 3D area; select faces of positive area");
+    if(!(nl > 1e-12 * area_3))
+      throw Invalid_input(Error_code::DEGENERATE_INPUT,
+                          region_name + " has a zero area-weighted normal (it folds onto itself); "
+                          "select a flatter, disk-like region");
+    normal = n / nl;
+    const double an[3] = {std::abs(CGAL::to_double(normal.x())), std::abs(CGAL::to_double(normal.y())),
+                          std::abs(CGAL::to_double(normal.z()))};
+    int axis = 0;
+    for(int i = 1; i < 3; ++i)
+      if(an[i] < an[axis]) axis = i;
+    const Vector_3 a(axis == 0 ? 1 : 0, axis == 1 ? 1 : 0, axis == 2 ? 1 : 0);
+    Vector_3 e1 = CGAL::cross_product(normal, a);
+    e1 = e1 / std::sqrt(CGAL::to_double(e1.squared_length()));
+    basis[0] = e1;
+    basis[1] = CGAL::cross_product(normal, e1);
+  }
+
+  /// the two pin choices tried after the default: index `k` >= 1 of a list of pin pairs on the
+  /// border cycle `border` (vertices of the chart mesh); returns false when `k` is past the list
+  bool pins(std::size_t k, const std::vector<vertex_descriptor>& border,
+            std::pair<vertex_descriptor, vertex_descriptor>& out) const
+  {
+    if(k == 1) {
+      // the two most distant border vertices (diameter of the border), by hand: O(b^2)
+      double best = -1.;
+      for(std::size_t i = 0; i < border.size(); ++i)
+        for(std::size_t j = i + 1; j < border.size(); ++j) {
+          const double d = CGAL::to_double(CGAL::squared_distance(mesh.point(border[i]), mesh.point(border[j])));
+          if(d > best) { best = d; out = std::make_pair(border[i], border[j]); }
+        }
+      return best > 0.;
+    }
+    // extreme border vertices along directions at angles (k-2) * 45 + 22.5 degrees in the plane basis
+    if(k > 5) return false;
+    const double pi = std::acos(-1.);
+    const double ang = pi / 8. + (k - 2) * pi / 4.;
+    const Vector_3 d = std::cos(ang) * basis[0] + std::sin(ang) * basis[1];
+    double lo = (std::numeric_limits<double>::max)(), hi = -lo;
+    for(vertex_descriptor v : border) {
+      const double x = CGAL::to_double((mesh.point(v) - CGAL::ORIGIN) * d);
+      if(x < lo) { lo = x; out.first = v; }
+      if(x > hi) { hi = x; out.second = v; }
+    }
+    return out.first != out.second;
+  }
+
+  /// classifies the faces of the region (filled faces are not counted: they are only there to
+  /// lower the distortion, and no point is ever located in them) by their uv orientation against
+  /// the chart's total signed area: `flipped` (opposite orientation), `degenerate` (|area| below
+  /// 1e-4 times the mean face area: input slivers, which LSCM maps to nearly zero area with
+  /// either sign), the others are appended to `good` if given.
+  void classify_faces(std::size_t& flipped, std::size_t& degenerate,
+                      std::vector<face_descriptor>* good = nullptr) const
+  {
+    double total = 0.;
+    std::size_t n = 0;
+    for(face_descriptor f : faces(mesh)) {
+      total += signed_uv_area(f);
+      ++n;
+    }
+    const double tol = 1e-4 * std::abs(total) / static_cast<double>(n == 0 ? 1 : n);
+    flipped = degenerate = 0;
+    for(face_descriptor f : faces(mesh)) {
+      if(is_filled(f)) continue;
+      const double a = (total < 0 ? -1. : 1.) * signed_uv_area(f);
+      if(!(std::abs(a) > tol)) ++degenerate;
+      else if(a < 0) ++flipped;
+      else if(good) good->push_back(f);
+    }
+  }
+
+  /// number of region faces whose orientation in the chart is reversed (see `classify_faces()`)
+  std::size_t number_of_flipped_faces() const
+  {
+    std::size_t flipped, degenerate;
+    classify_faces(flipped, degenerate);
+    return flipped;
+  }
+
+  /// LSCM-parameterizes the chart mesh (a topological disk), trying other pins when the result
+  /// is not one-to-one on the region's faces (the filled faces may fold: the minimal-area
+  /// triangulation often has slivers, and they only serve to lower the band's distortion). Throws `PARAMETERIZATION_FAILED` when no pin choice gives a one-to-one map.
+  void parameterize(const std::string& region_name)
+  {
+    namespace SMP = CGAL::Surface_mesh_parameterization;
+    using Border = SMP::Two_vertices_parameterizer_3<Mesh>;
+    using LSCM = SMP::LSCM_parameterizer_3<Mesh, Border>;
+
+    halfedge_descriptor bh = boost::graph_traits<Mesh>::null_halfedge();
+    for(halfedge_descriptor h : halfedges(mesh))
+      if(is_border(h, mesh)) { bh = h; break; }
+    if(bh == boost::graph_traits<Mesh>::null_halfedge())
+      throw Invalid_input(Error_code::REGION_NOT_A_DISK, region_name + " has no border");
+    std::vector<vertex_descriptor> border;
+    for(halfedge_descriptor h : halfedges_around_face(bh, mesh)) border.push_back(target(h, mesh));
+
+    auto vimap = get(CGAL::vertex_index, mesh);
+    auto pinned = mesh.template add_property_map<vertex_descriptor, bool>("v:pmm_pinned", false).first;
+    std::size_t best_flipped = (std::numeric_limits<std::size_t>::max)();
+    SMP::Error_code last_status = SMP::OK;
+    std::vector<std::pair<vertex_descriptor, vertex_descriptor> > tried;
+    lscm_attempts = 0;
+    for(std::size_t k = 0;; ++k) {
+      std::pair<vertex_descriptor, vertex_descriptor> p;
+      Border border_param;
+      if(k > 0) {
+        if(!pins(k, border, p)) {
+          if(k > 5) break;
+          continue;
+        }
+        bool seen = false;
+        for(const auto& q : tried)
+          if((q.first == p.first && q.second == p.second) || (q.first == p.second && q.second == p.first))
+            seen = true;
+        if(seen) continue;
+        tried.push_back(p);
+        border_param = Border(p.first, p.second);
+      }
+      for(vertex_descriptor v : vertices(mesh)) { put(pinned, v, false); put(uv, v, Point_2(0, 0)); }
+      LSCM lscm(border_param);
+      ++lscm_attempts;
+      const SMP::Error_code status = lscm.parameterize(mesh, bh, uv, vimap, pinned);
+      if(status != SMP::OK) { last_status = status; continue; }
+      bool finite = true;
+      for(vertex_descriptor v : vertices(mesh))
+        if(!std::isfinite(CGAL::to_double(get(uv, v).x())) || !std::isfinite(CGAL::to_double(get(uv, v).y())))
+          finite = false;
+      if(!finite) { last_status = SMP::ERROR_CANNOT_SOLVE_LINEAR_SYSTEM; continue; }
+      // one-to-one: no flipped face, and no two non-degenerate region faces overlap (CGAL's
+      // exact check; the near-zero-area images of input slivers are left out of it)
+      std::size_t flipped = 0;
+      std::vector<face_descriptor> good_faces;
+      classify_faces(flipped, number_of_degenerate_faces, &good_faces);
+      if(flipped == 0 && SMP::internal::is_one_to_one_mapping(mesh, good_faces, uv)) {
+        mesh.remove_property_map(pinned);
+        return;
+      }
+      if(flipped < best_flipped) best_flipped = flipped; // solved, but not one-to-one
+    }
+    mesh.remove_property_map(pinned);
+    std::string why;
+    if(best_flipped != (std::numeric_limits<std::size_t>::max)())
+      why = "the LSCM chart is not one-to-one with any of " + std::to_string(lscm_attempts) +
+            " pin choices (at best " + std::to_string(best_flipped) + " flipped face(s)" +
+            (best_flipped == 0 ? ", but overlapping triangles" : "") + ")";
+    else
+      why = std::string("LSCM failed: ") + SMP::get_error_message(last_status);
+    throw Invalid_input(Error_code::PARAMETERIZATION_FAILED,
+                        region_name + ": " + why +
+                          "; choose a smaller or less curved region",
+                        best_flipped == (std::numeric_limits<std::size_t>::max)() ? Invalid_input::no_index
+                                                                                  : best_flipped);
+  }
+
+  /// puts `uv` in the canonical frame: mirrored if reflected, scaled to `area_3`, rotated (2D
+  /// Procrustes, no reflection) onto the vertices projected in the plane basis, origin at the area
+  /// centroid of the filled faces (or of all faces if `origin_on_filled` is false or none is filled)
+  void canonicalize(bool origin_on_filled, const std::string& region_name)
+  {
+    double total = 0.;
+    for(face_descriptor f : faces(mesh)) total += signed_uv_area(f);
+    if(!(std::abs(total) > 0.) || !std::isfinite(total))
+      throw Invalid_input(Error_code::DEGENERATE_INPUT, region_name + ": the chart has zero area");
+    mirrored = total < 0.;
+    const double s = std::sqrt(area_3 / std::abs(total));
+    std::vector<std::array<double, 2> > x(num_vertices(mesh)), q(num_vertices(mesh));
+    std::array<double, 2> xm = {{0., 0.}}, qm = {{0., 0.}};
+    for(vertex_descriptor v : vertices(mesh)) {
+      const std::size_t i = static_cast<std::size_t>(v);
+      const Point_2& p = get(uv, v);
+      x[i] = {{s * CGAL::to_double(p.x()), (mirrored ? -s : s) * CGAL::to_double(p.y())}};
+      const Vector_3 d = mesh.point(v) - CGAL::ORIGIN;
+      q[i] = {{CGAL::to_double(d * basis[0]), CGAL::to_double(d * basis[1])}};
+      for(int c = 0; c < 2; ++c) { xm[c] += x[i][c]; qm[c] += q[i][c]; }
+    }
+    const double nv = static_cast<double>(x.size());
+    for(int c = 0; c < 2; ++c) { xm[c] /= nv; qm[c] /= nv; }
+    // 2D Procrustes (rotation only): angle = atan2(sum x ^ q, sum x . q) on centred coordinates
+    double dot = 0., crs = 0.;
+    for(std::size_t i = 0; i < x.size(); ++i) {
+      const double ax = x[i][0] - xm[0], ay = x[i][1] - xm[1];
+      const double bx = q[i][0] - qm[0], by = q[i][1] - qm[1];
+      dot += ax * bx + ay * by;
+      crs += ax * by - ay * bx;
+    }
+    const double ang = (dot == 0. && crs == 0.) ? 0. : std::atan2(crs, dot);
+    const double co = std::cos(ang), si = std::sin(ang);
+    for(auto& p : x) p = {{co * p[0] - si * p[1], si * p[0] + co * p[1]}};
+    // origin: area centroid (in the chart) of the filled part, or of the whole chart
+    auto centroid = [&](bool only_filled, std::array<double, 2>& c) {
+      double a = 0.;
+      c = {{0., 0.}};
+      for(face_descriptor f : faces(mesh)) {
+        if(only_filled && !is_filled(f)) continue;
+        const auto v = face_vertices(f);
+        const auto &p0 = x[static_cast<std::size_t>(v[0])], &p1 = x[static_cast<std::size_t>(v[1])],
+                   &p2 = x[static_cast<std::size_t>(v[2])];
+        const double fa = 0.5 * ((p1[0] - p0[0]) * (p2[1] - p0[1]) - (p1[1] - p0[1]) * (p2[0] - p0[0]));
+        a += fa;
+        for(int k = 0; k < 2; ++k) c[k] += fa * (p0[k] + p1[k] + p2[k]) / 3.;
+      }
+      if(!(a > 0.)) return false;
+      c[0] /= a; c[1] /= a;
+      return true;
+    };
+    std::array<double, 2> c;
+    if(!(origin_on_filled && !filled_faces.empty() && centroid(true, c)))
+      if(!centroid(false, c))
+        throw Invalid_input(Error_code::DEGENERATE_INPUT, region_name + ": the chart has zero area");
+    for(vertex_descriptor v : vertices(mesh)) {
+      const auto& p = x[static_cast<std::size_t>(v)];
+      put(uv, v, Point_2(p[0] - c[0], p[1] - c[1]));
+    }
+  }
+};
+
+} // namespace internal
+} // namespace Poisson_mesh_merging
+} // namespace CGAL
+
+#endif // CGAL_POISSON_MESH_MERGING_INTERNAL_CHART_H

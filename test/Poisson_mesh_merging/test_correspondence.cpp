@@ -1,0 +1,574 @@
+// Copyright (c) 2026 Poisson_mesh_merging contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Tests of correspondence.h: closed-form answers on coplanar meshes (pure translation for the
+// identity alignment, the requested similarity otherwise), on-surface / inside-Ω1 / no-flip
+// properties on curved regions (sphere caps, CGAL meshes), and the error paths.
+
+#define BOOST_TEST_MODULE correspondence
+#include <boost/test/unit_test.hpp>
+
+#include <CGAL/Poisson_mesh_merging/correspondence.h>
+
+#include "pmm_test_meshes.h"
+
+#include <CGAL/AABB_face_graph_triangle_primitive.h>
+#include <CGAL/AABB_traits.h>
+#include <CGAL/AABB_tree.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polyhedron_3.h>
+#include <CGAL/Simple_cartesian.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/boost/graph/graph_traits_Polyhedron_3.h>
+#include <CGAL/boost/graph/properties_Polyhedron_3.h>
+#include <CGAL/Polygon_mesh_processing/bbox.h>
+
+#include <boost/property_map/property_map.hpp>
+
+#include <cmath>
+#include <map>
+#include <set>
+#include <unordered_set>
+#include <vector>
+
+namespace PMM = CGAL::Poisson_mesh_merging;
+using K = CGAL::Simple_cartesian<double>;
+using Point = K::Point_3;
+using Vector = K::Vector_3;
+using SMesh = CGAL::Surface_mesh<Point>;
+using Poly = CGAL::Polyhedron_3<K>;
+
+namespace CGAL {
+namespace Poisson_mesh_merging {
+std::ostream& operator<<(std::ostream& os, Error_code c) { return os << get_error_message(c); }
+} // namespace Poisson_mesh_merging
+} // namespace CGAL
+
+namespace {
+
+template <typename Mesh>
+using face_t = typename boost::graph_traits<Mesh>::face_descriptor;
+template <typename Mesh>
+using vertex_t = typename boost::graph_traits<Mesh>::vertex_descriptor;
+
+// point access that works for Surface_mesh and Polyhedron_3
+template <typename Mesh>
+Point pt(const Mesh& m, vertex_t<Mesh> v) { return get(CGAL::vertex_point, m, v); }
+
+/// faces of a make_grid mesh (nx cells wide) whose cell (i, j) satisfies pred(i, j)
+template <typename Mesh, typename Pred>
+std::vector<face_t<Mesh> > grid_cells(const Mesh& m, int nx, Pred pred)
+{
+  std::vector<face_t<Mesh> > out;
+  int k = 0;
+  for(face_t<Mesh> f : faces(m)) {
+    const int cell = k / 2;
+    if(pred(cell % nx, cell / nx)) out.push_back(f);
+    ++k;
+  }
+  return out;
+}
+
+template <typename Mesh, typename Pred>
+std::vector<face_t<Mesh> > faces_where(const Mesh& m, Pred pred)
+{
+  std::vector<face_t<Mesh> > out;
+  for(face_t<Mesh> f : faces(m)) {
+    auto h = halfedge(f, m);
+    const Point a = pt(m, source(h, m)), b = pt(m, target(h, m)), c = pt(m, target(next(h, m), m));
+    if(pred(CGAL::centroid(a, b, c))) out.push_back(f);
+  }
+  return out;
+}
+
+
+template <typename Mesh>
+vertex_t<Mesh> source_of(typename boost::graph_traits<Mesh>::halfedge_descriptor h, const Mesh& m) { return source(h, m); }
+template <typename Mesh>
+vertex_t<Mesh> target_of(typename boost::graph_traits<Mesh>::halfedge_descriptor h, const Mesh& m) { return target(h, m); }
+
+template <typename Mesh>
+std::vector<Point> all_points(const Mesh& m)
+{
+  std::vector<Point> out;
+  for(auto v : vertices(m)) out.push_back(pt(m, v));
+  return out;
+}
+
+/// band vertices computed independently: vertices of roi faces that are not feature faces
+template <typename Mesh>
+std::set<vertex_t<Mesh> > band_vertices(const Mesh& m, const std::vector<face_t<Mesh> >& roi,
+                                         const std::vector<face_t<Mesh> >& feature)
+{
+  std::set<face_t<Mesh> > fs(feature.begin(), feature.end());
+  std::set<vertex_t<Mesh> > out;
+  for(auto f : roi)
+    if(!fs.count(f))
+      for(auto h : halfedges_around_face(halfedge(f, m), m)) out.insert(target(h, m));
+  return out;
+}
+
+/// area centroid of a triangle set given by its point triples
+Point area_centroid(const std::vector<std::array<Point, 3> >& tris)
+{
+  double a = 0, x = 0, y = 0, z = 0;
+  for(const auto& t : tris) {
+    const double w = std::sqrt(CGAL::squared_area(t[0], t[1], t[2]));
+    const Point c = CGAL::centroid(t[0], t[1], t[2]);
+    a += w; x += w * c.x(); y += w * c.y(); z += w * c.z();
+  }
+  return Point(x / a, y / a, z / a);
+}
+
+template <typename Mesh>
+std::vector<std::array<Point, 3> > face_points(const Mesh& m, const std::vector<face_t<Mesh> >& fs)
+{
+  std::vector<std::array<Point, 3> > out;
+  for(auto f : fs) {
+    auto h = halfedge(f, m);
+    out.push_back({{pt(m, source(h, m)), pt(m, target(h, m)), pt(m, target(next(h, m), m))}});
+  }
+  return out;
+}
+
+struct Planar_setup_sizes
+{
+  static constexpr int snx = 20, sny = 20;  // source: [0,1]^2
+  static constexpr int tnx = 41, tny = 37;  // target: [0,1.6]x[0,1.5], finer, other jitter
+};
+
+// The planar case: the map must be x -> c1 + (tx e1 + ty e2) + s R (x - c_f) with e1 = (0,1,0),
+// e2 = (-1,0,0) (DESIGN.md's basis for n = +z), c_f the area centroid of the filled hole,
+// c1 that of Ω1: all computed here independently of the implementation.
+template <typename Mesh>
+void check_planar(double tx, double ty, double angle_deg, double scale)
+{
+  using P = Planar_setup_sizes;
+  const Mesh source = pmm_test::make_flat_grid<Mesh>(P::snx, P::sny, 1., 1., 0.3, 1);
+  const Mesh target = pmm_test::make_flat_grid<Mesh>(P::tnx, P::tny, 1.6, 1.5, 0.2, 7);
+  const auto roi = grid_cells(source, P::snx, [](int i, int j) { return std::abs(i - 10) <= 7 && std::abs(j - 9) <= 6; });
+  const auto feature = grid_cells(source, P::snx, [](int i, int j) { return std::abs(i - 10) <= 2 && std::abs(j - 9) <= 3; });
+  const auto troi = grid_cells(target, P::tnx, [](int i, int j) { return i >= 1 && i <= 39 && j >= 1 && j <= 35; });
+
+  std::map<vertex_t<Mesh>, Point> cmap;
+  const auto r = PMM::compute_correspondence(
+    source, roi, feature, target, troi, boost::make_assoc_property_map(cmap),
+    PMM::parameters::parameterization_alignment(PMM::Chart_alignment::fixed(tx, ty, angle_deg, scale)));
+
+  const auto band = band_vertices(source, roi, feature);
+  BOOST_TEST(r.vertices.size() == band.size());
+  BOOST_TEST(cmap.size() == band.size());
+
+  // c_f from the filled triangles; the filled hole must span exactly ∂Ωf (area = feature area)
+  std::vector<std::array<Point, 3> > filled;
+  for(const auto& t : r.filled_triangles) filled.push_back({{pt(source, t[0]), pt(source, t[1]), pt(source, t[2])}});
+  const Point cf = area_centroid(filled);
+  const Point c1 = area_centroid(face_points(target, troi));
+  double filled_area = 0, feature_area = 0;
+  for(const auto& t : filled) filled_area += std::sqrt(CGAL::squared_area(t[0], t[1], t[2]));
+  for(const auto& t : face_points(source, feature)) feature_area += std::sqrt(CGAL::squared_area(t[0], t[1], t[2]));
+  BOOST_TEST(std::abs(filled_area - feature_area) < 1e-12);
+
+  const double pi = std::acos(-1.);
+  const double co = scale * std::cos(angle_deg * pi / 180), si = scale * std::sin(angle_deg * pi / 180);
+  const Vector e1(0, 1, 0), e2(-1, 0, 0);
+  double max_err = 0, max_err_closed = 0;
+  const auto& e0 = r.vertices.front();
+  const Vector t0 = e0.point - pt(source, e0.source_vertex);
+  std::set<vertex_t<Mesh> > seen;
+  for(const auto& e : r.vertices) {
+    BOOST_TEST(band.count(e.source_vertex) == 1);
+    seen.insert(e.source_vertex);
+    BOOST_TEST(cmap.at(e.source_vertex) == e.point);
+    const Vector d = pt(source, e.source_vertex) - cf;
+    const Point expected = c1 + tx * e1 + ty * e2 + Vector(co * d.x() - si * d.y(), si * d.x() + co * d.y(), 0);
+    max_err_closed = (std::max)(max_err_closed, std::sqrt(CGAL::squared_distance(expected, e.point)));
+    if(angle_deg == 0 && scale == 1) {
+      const Vector t = e.point - pt(source, e.source_vertex);
+      max_err = (std::max)(max_err, std::sqrt((t - t0).squared_length()));
+    }
+  }
+  BOOST_TEST(seen.size() == band.size());
+  BOOST_TEST_MESSAGE("planar (" << tx << "," << ty << "," << angle_deg << "," << scale << ") "
+                     << r.vertices.size() << " band vertices: max error vs closed form " << max_err_closed
+                     << ", vs common translation " << max_err);
+  BOOST_TEST(max_err_closed < 1e-6);
+  BOOST_TEST(max_err < 1e-6);
+
+  // pairwise: every vector between two mapped vertices is the source vector rotated by the angle
+  // and scaled by the scale
+  double max_pair = 0;
+  for(std::size_t i = 0; i < r.vertices.size(); i += 7)
+    for(std::size_t j = 0; j < r.vertices.size(); ++j) {
+      const Vector s = pt(source, r.vertices[j].source_vertex) - pt(source, r.vertices[i].source_vertex);
+      const Vector q = r.vertices[j].point - r.vertices[i].point;
+      const Vector expected(co * s.x() - si * s.y(), si * s.x() + co * s.y(), 0);
+      max_pair = (std::max)(max_pair, std::sqrt((q - expected).squared_length()));
+    }
+  BOOST_TEST(max_pair < 1e-6);
+}
+
+} // namespace
+
+BOOST_AUTO_TEST_CASE(planar_identity_is_translation_surface_mesh) { check_planar<SMesh>(0, 0, 0, 1); }
+BOOST_AUTO_TEST_CASE(planar_identity_is_translation_polyhedron) { check_planar<Poly>(0, 0, 0, 1); }
+BOOST_AUTO_TEST_CASE(planar_similarity_surface_mesh) { check_planar<SMesh>(0.1, -0.05, 30, 1.2); }
+BOOST_AUTO_TEST_CASE(planar_similarity_polyhedron) { check_planar<Poly>(0.1, -0.05, 30, 1.2); }
+
+namespace {
+
+// On curved regions: every mapped point on the target surface and in an Ω1 face, barycentric
+// coordinates that reproduce it, no band triangle flipped in the target chart.
+template <typename Mesh>
+void check_curved(const Mesh& src, const std::vector<face_t<Mesh> >& roi,
+                  const std::vector<face_t<Mesh> >& feature, const Mesh& tgt,
+                  const std::vector<face_t<Mesh> >& troi, bool check_3d_orientation)
+{
+  namespace PMP = CGAL::Polygon_mesh_processing;
+  const auto src_before = all_points(src);
+  const auto tgt_before = all_points(tgt);
+  std::map<vertex_t<Mesh>, Point> cmap;
+  const auto r = PMM::compute_correspondence(src, roi, feature, tgt, troi, boost::make_assoc_property_map(cmap));
+  BOOST_TEST((all_points(src) == src_before));
+  BOOST_TEST((all_points(tgt) == tgt_before));
+
+  const auto band = band_vertices(src, roi, feature);
+  BOOST_TEST(r.vertices.size() == band.size());
+
+  using Primitive = CGAL::AABB_face_graph_triangle_primitive<Mesh>;
+  using Tree = CGAL::AABB_tree<CGAL::AABB_traits<K, Primitive> >;
+  Tree tree(faces(tgt).first, faces(tgt).second, tgt);
+  const CGAL::Bbox_3 bb = PMP::bbox(tgt);
+  const double diag = std::sqrt(CGAL::square(bb.xmax() - bb.xmin()) + CGAL::square(bb.ymax() - bb.ymin()) +
+                                CGAL::square(bb.zmax() - bb.zmin()));
+  const std::set<face_t<Mesh> > troi_set(troi.begin(), troi.end());
+  double max_dist = 0, max_bary_err = 0;
+  std::size_t outside_roi = 0, bad_bary = 0;
+  std::map<vertex_t<Mesh>, std::size_t> entry_of;
+  for(std::size_t i = 0; i < r.vertices.size(); ++i) {
+    const auto& e = r.vertices[i];
+    entry_of[e.source_vertex] = i;
+    max_dist = (std::max)(max_dist, std::sqrt(tree.squared_distance(e.point)));
+    if(!troi_set.count(e.target_face)) ++outside_roi;
+    const auto& b = e.barycentric;
+    if(!(std::abs(b[0] + b[1] + b[2] - 1) < 1e-9 && b[0] > -1e-9 && b[1] > -1e-9 && b[2] > -1e-9)) ++bad_bary;
+    auto h = halfedge(e.target_face, tgt);
+    const Point p0 = pt(tgt, source(h, tgt)), p1 = pt(tgt, target(h, tgt)),
+                p2 = pt(tgt, target(next(h, tgt), tgt));
+    const Point q(b[0] * p0.x() + b[1] * p1.x() + b[2] * p2.x(), b[0] * p0.y() + b[1] * p1.y() + b[2] * p2.y(),
+                  b[0] * p0.z() + b[1] * p1.z() + b[2] * p2.z());
+    max_bary_err = (std::max)(max_bary_err, std::sqrt(CGAL::squared_distance(q, e.point)));
+  }
+  BOOST_TEST(max_dist < 1e-9 * diag);
+  BOOST_TEST(max_bary_err < 1e-9 * diag);
+  BOOST_TEST(outside_roi == 0u);
+  BOOST_TEST(bad_bary == 0u);
+
+  // no band triangle flipped: signed area in the source chart vs its image in the target chart;
+  // and (smooth surfaces) the 3D image triangle agrees with the target's orientation
+  std::set<face_t<Mesh> > fs(feature.begin(), feature.end());
+  std::size_t flipped = 0, flipped_3d = 0, nband = 0;
+  for(auto f : roi) {
+    if(fs.count(f)) continue;
+    ++nband;
+    auto h = halfedge(f, src);
+    const vertex_t<Mesh> v[3] = {source(h, src), target(h, src), target(next(h, src), src)};
+    std::array<K::Point_2, 3> a, b;
+    std::array<Point, 3> q;
+    for(int k = 0; k < 3; ++k) {
+      a[k] = r.source_chart.at(v[k]);
+      const auto& e = r.vertices[entry_of.at(v[k])];
+      b[k] = e.chart_point;
+      q[k] = e.point;
+    }
+    const double sa = CGAL::area(a[0], a[1], a[2]), sb = CGAL::area(b[0], b[1], b[2]);
+    if(!(sa > 0 && sb > 0)) ++flipped;
+    if(check_3d_orientation) {
+      // target normal at the image of the first vertex
+      const auto& e = r.vertices[entry_of.at(v[0])];
+      auto th = halfedge(e.target_face, tgt);
+      const Vector tn = CGAL::cross_product(pt(tgt, target(th, tgt)) - pt(tgt, source(th, tgt)),
+                                            pt(tgt, target(next(th, tgt), tgt)) - pt(tgt, source(th, tgt)));
+      if(!(CGAL::cross_product(q[1] - q[0], q[2] - q[0]) * tn > 0)) ++flipped_3d;
+    }
+  }
+  BOOST_TEST_MESSAGE("curved: " << r.vertices.size() << " band vertices, " << nband << " band faces, max distance "
+                     << max_dist << " (diag " << diag << "), flipped " << flipped << ", flipped in 3D " << flipped_3d);
+  BOOST_TEST(flipped == 0u);
+  BOOST_TEST(flipped_3d == 0u);
+}
+
+template <typename Mesh>
+void sphere_caps()
+{
+  const double pi = std::acos(-1.);
+  const Mesh source = pmm_test::make_uv_sphere<Mesh>(1., 24, 32);
+  const Mesh target = pmm_test::make_uv_sphere<Mesh>(1.5, 30, 44, 3., 1., -2.);
+  const auto roi = faces_where(source, [&](const Point& c) { return c.z() > std::cos(50 * pi / 180); });
+  const auto feature = faces_where(source, [&](const Point& c) { return c.z() > std::cos(20 * pi / 180); });
+  const auto troi = faces_where(target, [&](const Point& c) { return c.z() + 2. > 1.5 * std::cos(70 * pi / 180); });
+  check_curved(source, roi, feature, target, troi, true);
+}
+
+/// faces all of whose vertices are within `rings` breadth-first rings of `center`
+template <typename Mesh>
+std::vector<face_t<Mesh> > ring_faces(const Mesh& m, vertex_t<Mesh> center, int rings)
+{
+  std::map<vertex_t<Mesh>, int> depth;
+  std::vector<vertex_t<Mesh> > queue{center};
+  depth[center] = 0;
+  for(std::size_t i = 0; i < queue.size(); ++i) {
+    const int d = depth[queue[i]];
+    if(d == rings) continue;
+    for(auto w : vertices_around_target(halfedge(queue[i], m), m))
+      if(!depth.count(w)) { depth[w] = d + 1; queue.push_back(w); }
+  }
+  std::vector<face_t<Mesh> > out;
+  for(auto f : faces(m)) {
+    bool in = true;
+    for(auto h : halfedges_around_face(halfedge(f, m), m)) in = in && depth.count(target(h, m));
+    if(in) out.push_back(f);
+  }
+  return out;
+}
+
+template <typename Mesh>
+bool is_disk(const Mesh& m, const std::vector<face_t<Mesh> >& fs)
+{
+  PMM::internal::Face_set<Mesh> s(m, fs);
+  return s.number_of_edge_connected_components() == 1 && s.border_cycles().size() == 1 && s.euler_characteristic() == 1;
+}
+
+template <typename Mesh>
+vertex_t<Mesh> nth_vertex(const Mesh& m, std::size_t n)
+{
+  auto it = vertices(m).first;
+  std::advance(it, n);
+  return *it;
+}
+
+template <typename Mesh>
+void cgal_meshes()
+{
+  const Mesh source = pmm_test::read_cgal_mesh<Mesh>("elephant.off");
+  const Mesh target = pmm_test::read_cgal_mesh<Mesh>("bear.off");
+  // the first vertex (in steps of 97) around which the ring regions are disks
+  std::vector<face_t<Mesh> > roi, feature, troi;
+  for(std::size_t i = 0; i < num_vertices(source) && roi.empty(); i += 97) {
+    const auto sv = nth_vertex(source, i);
+    auto r = ring_faces(source, sv, 6), f = ring_faces(source, sv, 2);
+    if(is_disk(source, r) && is_disk(source, f)) { roi = r; feature = f; }
+  }
+  for(std::size_t i = 0; i < num_vertices(target) && troi.empty(); i += 97) {
+    auto t = ring_faces(target, nth_vertex(target, i), 12);
+    if(is_disk(target, t)) troi = t;
+  }
+  BOOST_REQUIRE(!roi.empty());
+  BOOST_REQUIRE(!troi.empty());
+  BOOST_TEST_MESSAGE("elephant region " << roi.size() << " faces, feature " << feature.size() << ", bear region " << troi.size());
+  check_curved(source, roi, feature, target, troi, false);
+}
+
+} // namespace
+
+BOOST_AUTO_TEST_CASE(sphere_caps_surface_mesh) { sphere_caps<SMesh>(); }
+BOOST_AUTO_TEST_CASE(sphere_caps_polyhedron) { sphere_caps<Poly>(); }
+BOOST_AUTO_TEST_CASE(cgal_meshes_surface_mesh) { cgal_meshes<SMesh>(); }
+BOOST_AUTO_TEST_CASE(cgal_meshes_polyhedron) { cgal_meshes<Poly>(); }
+
+BOOST_AUTO_TEST_CASE(epick_planar)
+{
+  // EPICK points through the same code (the CLI uses it)
+  using KE = CGAL::Exact_predicates_inexact_constructions_kernel;
+  using EMesh = CGAL::Surface_mesh<KE::Point_3>;
+  const EMesh source = pmm_test::make_flat_grid<EMesh>(12, 12, 1., 1., 0.2, 3);
+  const EMesh target = pmm_test::make_flat_grid<EMesh>(20, 20, 2., 2., 0.2, 4);
+  const auto roi = grid_cells(source, 12, [](int i, int j) { return std::abs(i - 6) <= 4 && std::abs(j - 6) <= 4; });
+  const auto feature = grid_cells(source, 12, [](int i, int j) { return std::abs(i - 6) <= 1 && std::abs(j - 6) <= 1; });
+  const auto troi = grid_cells(target, 20, [](int, int) { return true; });
+  std::map<vertex_t<EMesh>, KE::Point_3> cmap;
+  const auto r = PMM::compute_correspondence(source, roi, feature, target, troi, boost::make_assoc_property_map(cmap));
+  const auto& e0 = r.vertices.front();
+  const KE::Vector_3 t0 = e0.point - source.point(e0.source_vertex);
+  double err = 0;
+  for(const auto& e : r.vertices)
+    err = (std::max)(err, std::sqrt(CGAL::to_double(((e.point - source.point(e.source_vertex)) - t0).squared_length())));
+  BOOST_TEST(err < 1e-6);
+  BOOST_TEST(r.alignment.automatic == false); // the resolved alignment is reported
+  BOOST_TEST(r.alignment.scale == 1.);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Class form and error paths
+
+namespace {
+
+struct Error_setup
+{
+  SMesh source = pmm_test::make_flat_grid<SMesh>(20, 20, 1., 1., 0.3, 1);
+  SMesh target = pmm_test::make_flat_grid<SMesh>(30, 30, 1.5, 1.5, 0.3, 2);
+  std::vector<face_t<SMesh> > roi =
+    grid_cells(source, 20, [](int i, int j) { return std::abs(i - 10) <= 6 && std::abs(j - 10) <= 6; });
+  std::vector<face_t<SMesh> > feature =
+    grid_cells(source, 20, [](int i, int j) { return std::abs(i - 10) <= 2 && std::abs(j - 10) <= 2; });
+  std::vector<face_t<SMesh> > troi = grid_cells(target, 30, [](int, int) { return true; });
+};
+
+template <typename F>
+PMM::Error_code error_of(F f, std::size_t* index = nullptr, std::string* what = nullptr)
+{
+  try {
+    f();
+  } catch(const PMM::Invalid_input& e) {
+    if(index) *index = e.index();
+    if(what) *what = e.what();
+    return e.code();
+  }
+  BOOST_ERROR("no Invalid_input thrown");
+  return PMM::Error_code::IO_ERROR;
+}
+
+} // namespace
+
+BOOST_AUTO_TEST_CASE(class_relocates_cheaply)
+{
+  Error_setup s;
+  PMM::Correspondence<SMesh, SMesh> c(s.source, s.roi, s.feature, s.target, s.troi);
+  const auto r1 = c.locate(PMM::Chart_alignment::identity());
+  const auto r2 = c.locate(PMM::Chart_alignment::fixed(0.05, 0.02, -15, 0.9));
+  BOOST_TEST(r1.vertices.size() == r2.vertices.size());
+  // the second alignment composed with the first: chart points differ by the similarity
+  const double pi = std::acos(-1.), co = 0.9 * std::cos(-15 * pi / 180), si = 0.9 * std::sin(-15 * pi / 180);
+  double err = 0;
+  for(std::size_t i = 0; i < r1.vertices.size(); ++i) {
+    const auto& p = r1.vertices[i].chart_point; // identity: the source chart point itself
+    BOOST_TEST(r1.vertices[i].source_vertex == r2.vertices[i].source_vertex);
+    const auto& x = s.source.point(r1.vertices[i].source_vertex);
+    (void)x;
+    const double ex = co * p.x() - si * p.y() + 0.05, ey = si * p.x() + co * p.y() + 0.02;
+    err = (std::max)(err, std::hypot(ex - r2.vertices[i].chart_point.x(), ey - r2.vertices[i].chart_point.y()));
+    BOOST_TEST(r1.source_chart.at(r1.vertices[i].source_vertex) == p);
+  }
+  BOOST_TEST(err < 1e-12);
+  // an alignment that fails leaves the object usable
+  BOOST_TEST(error_of([&] { c.locate(PMM::Chart_alignment::fixed(5, 0, 0, 1)); }) ==
+             PMM::Error_code::OUTSIDE_TARGET_REGION);
+  const auto r3 = c.locate(PMM::Chart_alignment::identity());
+  for(std::size_t i = 0; i < r1.vertices.size(); ++i) BOOST_TEST(r3.vertices[i].point == r1.vertices[i].point);
+  BOOST_TEST(error_of([&] { c.locate(PMM::Chart_alignment::fixed(0, 0, 0, 0)); }) == PMM::Error_code::INVALID_PARAMETER);
+  BOOST_TEST(error_of([&] { c.locate(PMM::Chart_alignment::fixed(std::nan(""), 0, 0, 1)); }) ==
+             PMM::Error_code::INVALID_PARAMETER);
+}
+
+BOOST_AUTO_TEST_CASE(outside_target_region)
+{
+  Error_setup s;
+  const auto src_before = all_points(s.source);
+  const auto tgt_before = all_points(s.target);
+  // a large shift along +e1 = +y pushes the band out of Ω1
+  for(const auto& al : {PMM::Chart_alignment::fixed(0.5, 0, 0, 1), PMM::Chart_alignment::fixed(0, 0, 0, 3.),
+                        PMM::Chart_alignment::fixed(0, -0.45, 45, 1)}) {
+    std::map<vertex_t<SMesh>, Point> cmap;
+    std::size_t index = 0;
+    std::string what;
+    BOOST_TEST(error_of([&] {
+                 PMM::compute_correspondence(s.source, s.roi, s.feature, s.target, s.troi,
+                                             boost::make_assoc_property_map(cmap),
+                                             PMM::parameters::parameterization_alignment(al));
+               }, &index, &what) == PMM::Error_code::OUTSIDE_TARGET_REGION);
+    BOOST_TEST(cmap.empty());
+    BOOST_TEST(what.find("enlarge the target region or change the alignment") != std::string::npos);
+    // the index is a band vertex, and it really maps outside Ω1 (closed form for coplanar meshes)
+    BOOST_REQUIRE(index < num_vertices(s.source));
+    const auto band = band_vertices(s.source, s.roi, s.feature);
+    const vertex_t<SMesh> v(static_cast<SMesh::size_type>(index));
+    BOOST_TEST(band.count(v) == 1);
+    // under the identity the same vertex maps inside: locate it and apply the alignment by hand
+    PMM::Correspondence<SMesh, SMesh> c(s.source, s.roi, s.feature, s.target, s.troi);
+    const auto r = c.locate(PMM::Chart_alignment::identity());
+    for(const auto& e : r.vertices)
+      if(e.source_vertex == v) {
+        // target chart = (y, -x) - P(c1) for n = +z: the target point of the aligned chart point
+        const double pi = std::acos(-1.), co = al.scale * std::cos(al.angle_degrees * pi / 180),
+                     si = al.scale * std::sin(al.angle_degrees * pi / 180);
+        const auto& p = e.chart_point;
+        const double u = co * p.x() - si * p.y() + al.tx, w = si * p.x() + co * p.y() + al.ty;
+        // chart (u, w) = (y - c1y, -(x - c1x)) with c1 = (0.75, 0.75) (Ω1 is the whole square)
+        const double x = 0.75 - w, y = 0.75 + u;
+        BOOST_TEST(!(x >= 0 && x <= 1.5 && y >= 0 && y <= 1.5));
+      }
+  }
+  BOOST_TEST((all_points(s.source) == src_before));
+  BOOST_TEST((all_points(s.target) == tgt_before));
+}
+
+BOOST_AUTO_TEST_CASE(target_region_not_a_disk)
+{
+  Error_setup s;
+  const auto tgt_before = all_points(s.target);
+  std::map<vertex_t<SMesh>, Point> cmap;
+  auto run = [&](const std::vector<face_t<SMesh> >& troi) {
+    return error_of([&] {
+      PMM::compute_correspondence(s.source, s.roi, s.feature, s.target, troi, boost::make_assoc_property_map(cmap));
+    });
+  };
+  // an annulus
+  BOOST_TEST(run(grid_cells(s.target, 30, [](int i, int j) { return !(std::abs(i - 15) <= 3 && std::abs(j - 15) <= 3); })) ==
+             PMM::Error_code::REGION_NOT_A_DISK);
+  // two components
+  BOOST_TEST(run(grid_cells(s.target, 30, [](int i, int) { return i < 10 || i > 20; })) == PMM::Error_code::REGION_NOT_A_DISK);
+  // empty, repeated face
+  BOOST_TEST(run({}) == PMM::Error_code::EMPTY_REGION);
+  auto dup = s.troi;
+  dup.push_back(dup.front());
+  BOOST_TEST(run(dup) == PMM::Error_code::INVALID_FACE);
+  BOOST_TEST(cmap.empty());
+  BOOST_TEST((all_points(s.target) == tgt_before));
+}
+
+BOOST_AUTO_TEST_CASE(degenerate_and_bad_band)
+{
+  Error_setup s;
+  std::map<vertex_t<SMesh>, Point> cmap;
+  // a target of zero area (all vertices at one point)
+  const SMesh flat0 = pmm_test::make_flat_grid<SMesh>(5, 5, 0., 0.);
+  const auto troi0 = grid_cells(flat0, 5, [](int, int) { return true; });
+  BOOST_TEST(error_of([&] {
+               PMM::compute_correspondence(s.source, s.roi, s.feature, flat0, troi0, boost::make_assoc_property_map(cmap));
+             }) == PMM::Error_code::DEGENERATE_INPUT);
+  // a band that is not an annulus: the feature reaches the border of Ω0 (any region error)
+  const auto feature_wide =
+    grid_cells(s.source, 20, [](int i, int j) { return std::abs(i - 10) <= 6 && std::abs(j - 10) <= 2; });
+  const PMM::Error_code code = error_of([&] {
+    PMM::compute_correspondence(s.source, s.roi, feature_wide, s.target, s.troi, boost::make_assoc_property_map(cmap));
+  });
+  BOOST_TEST((code == PMM::Error_code::BAND_NOT_ANNULUS || code == PMM::Error_code::FEATURE_TOUCHES_ROI_BORDER));
+  BOOST_TEST(cmap.empty());
+}
+
+BOOST_AUTO_TEST_CASE(nearly_closed_target_is_one_to_one)
+{
+  // Ω1 = a sphere minus its south polar fan: a strongly distorted LSCM chart (the default pins
+  // may give folds; other pins are then tried). Whatever the attempts, the chart that is used
+  // must be one-to-one on Ω1: checked here on the returned target chart, face by face.
+  const SMesh source = pmm_test::make_uv_sphere<SMesh>(1., 24, 32);
+  const SMesh target = pmm_test::make_uv_sphere<SMesh>(1., 20, 20);
+  const auto roi = faces_where(source, [](const Point& c) { return c.z() > 0.6; });
+  const auto feature = faces_where(source, [](const Point& c) { return c.z() > 0.9; });
+  for(double zmin : {-0.5, -0.95}) {
+    const auto troi = faces_where(target, [zmin](const Point& c) { return c.z() > zmin; });
+    PMM::Correspondence<SMesh, SMesh> c(source, roi, feature, target, troi);
+    const auto r = c.locate(PMM::Chart_alignment::identity());
+    std::size_t flipped = 0;
+    for(auto f : troi) {
+      auto h = halfedge(f, target);
+      const double a = CGAL::area(r.target_chart.at(source_of(h, target)), r.target_chart.at(target_of(h, target)),
+                                  r.target_chart.at(target_of(next(h, target), target)));
+      if(!(a > 0)) ++flipped;
+    }
+    BOOST_TEST_MESSAGE("sphere minus z < " << zmin << ": " << troi.size() << " faces, LSCM attempts "
+                       << c.target_chart().lscm_attempts << ", flipped " << flipped);
+    BOOST_TEST(flipped == 0u);
+    BOOST_TEST(r.vertices.size() == band_vertices(source, roi, feature).size());
+  }
+}
