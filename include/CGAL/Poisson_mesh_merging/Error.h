@@ -32,7 +32,8 @@ enum class Error_code
   PARAMETERIZATION_FAILED,   ///< LSCM failed or produced a chart that is not one-to-one
   OUTSIDE_TARGET_REGION,     ///< a band vertex maps outside Ω1 (index: that vertex)
   INVALID_PARAMETER,         ///< an option has an invalid value
-  IO_ERROR                   ///< a file could not be read or written, or is malformed
+  IO_ERROR,                  ///< a file could not be read or written, or is malformed
+  INVALID_LOOP               ///< a loop is not the ordered border cycle of its region, or runs the wrong way (index: a loop position)
 };
 
 /// \ingroup PkgPoissonMeshMergingRef
@@ -54,6 +55,7 @@ inline const char* get_error_message(Error_code code)
   case Error_code::OUTSIDE_TARGET_REGION: return "band vertex maps outside the target region";
   case Error_code::INVALID_PARAMETER: return "invalid parameter";
   case Error_code::IO_ERROR: return "input/output error";
+  case Error_code::INVALID_LOOP: return "invalid loop";
   }
   return "unknown error";
 }

@@ -1,0 +1,693 @@
+// Copyright (c) 2026 Poisson_mesh_merging contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Author(s): Poisson_mesh_merging contributors
+//
+// Last step of the pipeline: the deformed source region, whose border loop lands on points of the
+// target region, replaces the part of the target enclosed by those points.
+
+#ifndef CGAL_POISSON_MESH_MERGING_STITCH_H
+#define CGAL_POISSON_MESH_MERGING_STITCH_H
+
+#include <CGAL/Poisson_mesh_merging/Error.h>
+#include <CGAL/Poisson_mesh_merging/parameters.h>
+#include <CGAL/Poisson_mesh_merging/internal/face_set.h>
+#include <CGAL/Poisson_mesh_merging/internal/stitch_chart_triangulation.h>
+
+#include <CGAL/Named_function_parameters.h>
+#include <CGAL/boost/graph/helpers.h>
+#include <CGAL/boost/graph/iterator.h>
+#include <CGAL/boost/graph/named_params_helper.h>
+#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <string>
+#include <unordered_map>
+#include <unordered_set>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Poisson_mesh_merging {
+
+/// \ingroup PkgPoissonMeshMergingRef
+/// Where every input vertex went in the output of `stitch_into_target()`, and what was done.
+/// Output indices are positions in the iteration order of `vertices(out)`.
+struct Stitch_result
+{
+  /// per target vertex (in the iteration order of `vertices(target)`): its output index, or -1 if
+  /// it was inside the removed part
+  std::vector<std::ptrdiff_t> target_to_output;
+  /// per source vertex (in the iteration order of `vertices(source)`): its output index, or -1 if
+  /// it is not a vertex of the region. A loop vertex maps to its seam vertex.
+  std::vector<std::ptrdiff_t> source_to_output;
+  /// the closed seam, in loop order (output indices), starting at the seam vertex of loop point 0
+  std::vector<std::size_t> seam;
+  std::size_t number_of_seam_vertices = 0;        ///< `seam.size()`
+  std::size_t number_of_removed_target_faces = 0; ///< target faces (or pieces of them) removed
+  std::size_t number_of_split_target_edges = 0;   ///< target edge splits (crossings and loop points on edges)
+  std::size_t number_of_split_target_faces = 0;   ///< target faces split at a loop point inside them
+  std::size_t number_of_split_source_edges = 0;   ///< source border edges that received seam vertices
+  std::size_t number_of_loop_points_on_target_vertices = 0; ///< loop points that are (or snapped to) a target vertex
+  std::size_t number_of_loop_points_on_target_edges = 0;    ///< loop points that are (or snapped to) a point of a target edge
+  std::size_t number_of_vertices_passed_through = 0;        ///< existing vertices that a chart segment goes through
+  std::size_t number_of_snapped_points = 0;       ///< points moved by the snap tolerance (not exactly degenerate)
+  std::size_t number_of_added_centroids = 0;      ///< region faces with two or three split edges, fanned from a new centroid
+  std::size_t number_of_flips = 0;                ///< edge flips inside split target faces (quality; the surface is unchanged)
+  /// the snap tolerance applied: the requested one, or 0 if snapping made the loop touch itself
+  /// and the embedding was redone exactly
+  double snap_tolerance_used = 0;
+};
+
+#ifndef DOXYGEN_RUNNING
+namespace internal {
+
+template <typename P>
+std::array<double, 3> to_double3(const P& p)
+{
+  return {CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())};
+}
+
+inline bool is_finite3(const std::array<double, 3>& p)
+{
+  return std::isfinite(p[0]) && std::isfinite(p[1]) && std::isfinite(p[2]);
+}
+
+} // namespace internal
+#endif
+
+/// \ingroup PkgPoissonMeshMergingRef
+///
+/// stitches a deformed source region into a copy of the target, in place of the part of the target
+/// region `Ω1` enclosed by the region's border, and writes the merged mesh to `out`.
+///
+/// The border loop `v_0 .. v_{n-1}` of the region has landed on target points whose chart
+/// coordinates are `c_0 .. c_{n-1}` (`loop_chart_points`). The polyline `c_0 c_1 .. c_{n-1} c_0` is
+/// embedded exactly in the chart triangulation of `Ω1`: each `c_i` becomes a vertex (a target
+/// vertex if it is one, a split target edge if it lies on one, else a split target face), each
+/// chart segment `c_i c_{i+1}` is traced through the triangulation with exact orientation
+/// predicates and every target edge it crosses is split at the crossing (the 3D point is the
+/// linear interpolation along the target edge; a loop point gets the piecewise-linear image of
+/// its chart point). The target faces on the left of the polyline (the region's side) are removed
+/// by a flood fill bounded by it. The region's faces are then added reusing the seam vertices
+/// (combinatorial zipping, no geometric matching: the seam is shared exactly): a region face
+/// whose border edge `(v_i, v_{i+1})` received the crossing points of segment `i` is
+/// re-triangulated by a fan from its opposite vertex (from a new centroid vertex if two or three
+/// of its edges received points).
+///
+/// Snapping. Every chart vertex `x` has a local length `ℓ(x)`: the shortest chart edge of `Ω1`
+/// incident to it (for a new vertex: the edge or face it was put on). A loop point within
+/// `snap_tolerance × min(ℓ(x), λ)` of a vertex `x` of its face *is* that vertex (`λ`: the shorter
+/// chart loop edge at that point); otherwise one within `snap_tolerance × min(|e|, λ)` of an edge
+/// `e` is put on the edge (the edge is split, not the face); a segment that passes within
+/// `snap_tolerance × min(ℓ(x), |c_i c_{i+1}|)` of a vertex (strictly between its ends) goes
+/// through it. So snapping moves the seam by at most that fraction of the local edge length of
+/// either mesh, and removes the thinnest triangles (measured on jittered grids: with 40 loop
+/// points the smallest seam angle is 0.1° at `1e-3`, 1.5° at `0.1`). A vertex that is already on
+/// the loop is never snapped to (two loop points are never merged; a loop point close to a taken
+/// vertex is inserted where it is). If snapping makes the polyline touch itself (a loop that
+/// comes within the tolerance of itself), the embedding is redone without snapping
+/// (`Stitch_result::snap_tolerance_used` is then 0). With `snap_tolerance = 0` only exact
+/// degeneracies, decided by exact predicates, are handled this way. After the embedding, the new
+/// edges inside each split target face are flipped to increase the smallest angle (Lawson flips;
+/// the pieces of a target face are coplanar, so the surface does not change).
+///
+/// The 3D points of the seam are the target's: a loop vertex `v_i` is placed at the target point
+/// of `c_i` (the target vertex it snapped to, or its interpolation), not at
+/// `get(deformed_positions, v_i)`; every other region vertex keeps its deformed position, and every
+/// kept target vertex its exact coordinates.
+///
+/// The output is closed, oriented and 2-manifold when both inputs are, with Euler characteristic
+/// `χ(target) - 2g` if the region is a disk with `g` handles.
+///
+/// \tparam SourceMesh a model of `FaceListGraph` (triangle faces in the region)
+/// \tparam RegionFaceRange a range of `boost::graph_traits<SourceMesh>::face_descriptor`
+/// \tparam DeformedPointMap a model of `ReadablePropertyMap`, source vertex -> 3D point
+/// \tparam TargetMesh a model of `FaceListGraph` (triangle mesh)
+/// \tparam TargetFaceRange a range of `boost::graph_traits<TargetMesh>::face_descriptor`
+/// \tparam TargetChartMap a model of `ReadablePropertyMap`, target vertex -> 2D point (`x()`, `y()`),
+///         read only at the vertices of `target_region_faces`
+/// \tparam ChartPoint a 2D point type with `x()` and `y()`
+/// \tparam OutputMesh a model of `MutableFaceGraph` with an internal `vertex_point` property
+///
+/// \param source_mesh the source mesh (not modified)
+/// \param region_faces the region `R` of the source to paste: a disk, possibly with handles,
+///        whose single border cycle is `loop_vertices`
+/// \param deformed_positions the new 3D positions of the region's vertices
+/// \param loop_vertices the border cycle of `R`, ordered with `R` on its left (the reverse order
+///        is accepted too: both arrays are then read backwards)
+/// \param loop_chart_points `c_i`: the target chart coordinates where `loop_vertices[i]` lands;
+///        the polyline must be simple and run counterclockwise in the chart
+/// \param target_mesh the target mesh (not modified)
+/// \param target_region_faces `Ω1`, the faces of `target_mesh` that the chart covers
+/// \param target_chart the chart of `Ω1`: one-to-one and orientation preserving
+/// \param out receives the merged mesh (vertices in this order: the kept target vertices in the
+///        target's order, the new seam vertices, the region's other vertices in the source's
+///        order, then centroids); its previous content is replaced on success and left untouched
+///        on failure. Its points are built from three `double`s.
+/// \param np1 an optional sequence of named parameters among the ones listed below
+/// \param np2 an optional sequence of named parameters for `target_mesh` among the ones listed below
+///
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{snap_tolerance}  (in `np1`, `CGAL::Poisson_mesh_merging::parameters`)
+///     \cgalParamDescription{the relative snapping distance described above (0 disables snapping)}
+///     \cgalParamType{double, `>= 0`}
+///     \cgalParamDefault{`0.1`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{vertex_point_map}  (in `np2`)
+///     \cgalParamDescription{the 3D points of the target's vertices}
+///     \cgalParamType{a model of `ReadablePropertyMap` with `Point_3` values}
+///     \cgalParamDefault{`boost::get(CGAL::vertex_point, target_mesh)`}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
+///
+/// \returns where each vertex went and counts of the operations, see `Stitch_result`
+///
+/// \throws Invalid_input with
+///   - `INVALID_PARAMETER`: `loop_vertices` and `loop_chart_points` differ in size, or a negative tolerance;
+///   - `DEGENERATE_INPUT`: fewer than 3 loop points; a non-finite point; two equal loop chart
+///     points; a polyline that touches or crosses itself (decided without snapping); a target that
+///     is not an oriented 2-manifold; a non-manifold result;
+///   - `EMPTY_REGION`, `INVALID_FACE`, `NOT_A_TRIANGLE_MESH`: bad face ranges or meshes;
+///   - `REGION_NOT_A_DISK`: the region does not have exactly one border cycle;
+///   - `INVALID_LOOP`: `loop_vertices` is not that border cycle, or the chart polyline runs clockwise;
+///   - `PARAMETERIZATION_FAILED`: a face of `Ω1` is flipped or flat in the chart;
+///   - `OUTSIDE_TARGET_REGION`: a loop point outside `Ω1`, a segment crossing the border of `Ω1`,
+///     or a removed face that is not in `Ω1`.
+///   Inputs are never modified.
+template <typename SourceMesh, typename RegionFaceRange, typename DeformedPointMap,
+          typename TargetMesh, typename TargetFaceRange, typename TargetChartMap,
+          typename ChartPoint, typename OutputMesh,
+          typename NamedParameters1 = CGAL::parameters::Default_named_parameters,
+          typename NamedParameters2 = CGAL::parameters::Default_named_parameters>
+Stitch_result stitch_into_target(
+  const SourceMesh& source_mesh, const RegionFaceRange& region_faces, DeformedPointMap deformed_positions,
+  const std::vector<typename boost::graph_traits<SourceMesh>::vertex_descriptor>& loop_vertices,
+  const std::vector<ChartPoint>& loop_chart_points,
+  const TargetMesh& target_mesh, const TargetFaceRange& target_region_faces, TargetChartMap target_chart,
+  OutputMesh& out,
+  const NamedParameters1& np1 = CGAL::parameters::default_values(),
+  const NamedParameters2& np2 = CGAL::parameters::default_values())
+{
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
+  using SGT = boost::graph_traits<SourceMesh>;
+  using TGT = boost::graph_traits<TargetMesh>;
+  using s_vertex = typename SGT::vertex_descriptor;
+  using s_face = typename SGT::face_descriptor;
+  using s_halfedge = typename SGT::halfedge_descriptor;
+  using t_vertex = typename TGT::vertex_descriptor;
+  using t_face = typename TGT::face_descriptor;
+  using CT = internal::Stitch_chart_triangulation;
+  using Point_2 = CT::Point_2;
+  using Out_point = typename boost::property_traits<
+    typename boost::property_map<OutputMesh, CGAL::vertex_point_t>::type>::value_type;
+  using Error = Error_code;
+
+  const double tol = choose_parameter(get_parameter(np1, internal_np::snap_tolerance), 0.1);
+  if(!(tol >= 0) || !std::isfinite(tol))
+    throw Invalid_input(Error::INVALID_PARAMETER, "snap_tolerance must be a finite number >= 0");
+  auto tvpm = choose_parameter(get_parameter(np2, CGAL::internal_np::vertex_point),
+                               get_const_property_map(CGAL::vertex_point, target_mesh));
+
+  // ---- loop sizes ----
+  const std::size_t n = loop_vertices.size();
+  if(loop_chart_points.size() != n)
+    throw Invalid_input(Error::INVALID_PARAMETER, "loop_vertices has " + std::to_string(n) +
+                        " entries but loop_chart_points has " + std::to_string(loop_chart_points.size()) +
+                        ": give one chart point per loop vertex");
+  if(n < 3)
+    throw Invalid_input(Error::DEGENERATE_INPUT, "the loop needs at least 3 vertices");
+
+  // ---- source region ----
+  std::unordered_set<s_face> source_faces(faces(source_mesh).begin(), faces(source_mesh).end());
+  internal::Face_set<SourceMesh> region(source_mesh);
+  {
+    std::size_t i = 0;
+    for(s_face f : region_faces) {
+      if(!source_faces.count(f) || !region.insert(f))
+        throw Invalid_input(Error::INVALID_FACE, "region face #" + std::to_string(i) +
+                            " is not a face of the source or is repeated", i);
+      if(!is_triangle(halfedge(f, source_mesh), source_mesh))
+        throw Invalid_input(Error::NOT_A_TRIANGLE_MESH, "region face #" + std::to_string(i) +
+                            " of the source is not a triangle", i);
+      ++i;
+    }
+  }
+  if(region.size() == 0) throw Invalid_input(Error::EMPTY_REGION, "the source region has no face");
+  const std::vector<std::vector<s_halfedge> > cycles = region.border_cycles();
+  if(cycles.size() != 1)
+    throw Invalid_input(Error::REGION_NOT_A_DISK, "the source region has " + std::to_string(cycles.size()) +
+                        " border cycles; it must have exactly one (a disk, possibly with handles)");
+  // the loop, in the orientation with the region on its left
+  std::vector<s_vertex> loop = loop_vertices;
+  std::vector<std::array<double, 2> > cpt(n);
+  bool reversed = false;
+  for(std::size_t i = 0; i < n; ++i) {
+    cpt[i] = {CGAL::to_double(loop_chart_points[i].x()), CGAL::to_double(loop_chart_points[i].y())};
+    if(!std::isfinite(cpt[i][0]) || !std::isfinite(cpt[i][1]))
+      throw Invalid_input(Error::DEGENERATE_INPUT, "loop chart point " + std::to_string(i) + " is not finite", i);
+  }
+  {
+    const std::vector<s_halfedge>& cyc = cycles.front();
+    std::unordered_map<s_vertex, std::size_t> pos;
+    for(std::size_t i = 0; i < n; ++i)
+      if(!pos.emplace(loop[i], i).second)
+        throw Invalid_input(Error::INVALID_LOOP, "loop vertex " + std::to_string(i) + " is repeated", i);
+    if(cyc.size() != n)
+      throw Invalid_input(Error::INVALID_LOOP, "the region's border cycle has " + std::to_string(cyc.size()) +
+                          " vertices but the loop has " + std::to_string(n) +
+                          ": loop_vertices must be the border cycle of region_faces");
+    auto it0 = pos.find(source(cyc[0], source_mesh));
+    if(it0 == pos.end())
+      throw Invalid_input(Error::INVALID_LOOP, "a border vertex of the region is not in loop_vertices: "
+                          "loop_vertices must be the border cycle of region_faces");
+    const std::size_t s0 = it0->second;
+    bool forward = true, backward = true;
+    for(std::size_t k = 0; k < n; ++k) {
+      const s_vertex v = source(cyc[k], source_mesh);
+      if(loop[(s0 + k) % n] != v) forward = false;
+      if(loop[(s0 + n - k) % n] != v) backward = false;
+    }
+    if(!forward && !backward) {
+      std::size_t bad = 0;
+      for(std::size_t k = 0; k < n; ++k)
+        if(loop[(s0 + k) % n] != source(cyc[k], source_mesh)) { bad = (s0 + k) % n; break; }
+      throw Invalid_input(Error::INVALID_LOOP, "loop_vertices is not the ordered border cycle of the "
+                          "region (first mismatch at loop position " + std::to_string(bad) + ")", bad);
+    }
+    if(!forward) {
+      reversed = true;
+      std::reverse(loop.begin(), loop.end());
+      std::reverse(cpt.begin(), cpt.end());
+    }
+  }
+  {
+    std::vector<std::size_t> order(n);
+    for(std::size_t i = 0; i < n; ++i) order[i] = i;
+    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return cpt[a] < cpt[b] || (cpt[a] == cpt[b] && a < b); });
+    for(std::size_t k = 0; k + 1 < n; ++k)
+      if(cpt[order[k]] == cpt[order[k + 1]]) {
+        const std::size_t i = reversed ? n - 1 - order[k] : order[k + 1];
+        const std::size_t j = reversed ? n - 1 - order[k + 1] : order[k];
+        throw Invalid_input(Error::DEGENERATE_INPUT, "loop chart points " + std::to_string(j) + " and " +
+                            std::to_string(i) + " coincide: the seam would be degenerate", i);
+      }
+  }
+  // loop position in the caller's numbering (for error indices)
+  auto user_index = [&](std::size_t i) { return reversed ? n - 1 - i : i; };
+  {
+    double area2 = 0;
+    for(std::size_t i = 0; i < n; ++i) {
+      const auto &a = cpt[i], &b = cpt[(i + 1) % n];
+      area2 += a[0] * b[1] - a[1] * b[0];
+    }
+    if(!(area2 > 0))
+      throw Invalid_input(Error::INVALID_LOOP, "the loop runs clockwise in the target chart (with the "
+                          "region on its left it must run counterclockwise): is the source region "
+                          "oriented like the target, and the chart orientation preserving?");
+  }
+
+  // ---- target copy ----
+  CT ct;
+  std::unordered_map<t_vertex, int> tindex;
+  std::vector<t_vertex> tverts;
+  for(t_vertex v : vertices(target_mesh)) {
+    internal::Stitch_vertex sv;
+    sv.p = internal::to_double3(get(tvpm, v));
+    sv.target_index = static_cast<long>(tverts.size());
+    tindex.emplace(v, ct.add_vertex(sv));
+    tverts.push_back(v);
+  }
+  std::unordered_map<t_face, int> tface_index;
+  std::vector<t_face> tfaces;
+  for(t_face f : faces(target_mesh)) {
+    if(!is_triangle(halfedge(f, target_mesh), target_mesh))
+      throw Invalid_input(Error::NOT_A_TRIANGLE_MESH, "target face #" + std::to_string(tfaces.size()) +
+                          " is not a triangle", tfaces.size());
+    tface_index.emplace(f, static_cast<int>(tfaces.size()));
+    tfaces.push_back(f);
+  }
+  std::vector<char> in_omega(tfaces.size(), 0);
+  {
+    std::size_t i = 0;
+    for(t_face f : target_region_faces) {
+      auto it = tface_index.find(f);
+      if(it == tface_index.end() || in_omega[it->second])
+        throw Invalid_input(Error::INVALID_FACE, "target region face #" + std::to_string(i) +
+                            " is not a face of the target or is repeated", i);
+      in_omega[it->second] = 1;
+      ++i;
+    }
+    if(i == 0) throw Invalid_input(Error::EMPTY_REGION, "the target region Ω1 has no face");
+  }
+  ct.ts.reserve(tfaces.size() + 16 * n);
+  ct.edge_triangle.reserve(3 * tfaces.size() + 48 * n);
+  ct.target_edges.reserve(3 * tfaces.size() / 2 + 16);
+  for(std::size_t fi = 0; fi < tfaces.size(); ++fi) {
+    std::array<int, 3> t;
+    int k = 0;
+    for(auto h : halfedges_around_face(halfedge(tfaces[fi], target_mesh), target_mesh)) t[k++] = tindex[target(h, target_mesh)];
+    if(in_omega[fi])
+      for(int j = 0; j < 3; ++j) {
+        internal::Stitch_vertex& sv = ct.vs[t[j]];
+        if(!sv.has_chart) {
+          const auto c = get(target_chart, tverts[sv.target_index]);
+          const double x = CGAL::to_double(c.x()), y = CGAL::to_double(c.y());
+          if(!std::isfinite(x) || !std::isfinite(y))
+            throw Invalid_input(Error::PARAMETERIZATION_FAILED, "the target chart point of target vertex " +
+                                std::to_string(sv.target_index) + " is not finite", sv.target_index);
+          sv.uv = Point_2(x, y);
+          sv.has_chart = true;
+          sv.radius = std::numeric_limits<double>::infinity();
+        }
+      }
+    for(int j = 0; j < 3; ++j) ct.target_edges.insert(CT::ukey(t[j], t[(j + 1) % 3]));
+    if(ct.add_triangle(t[0], t[1], t[2], in_omega[fi] != 0, static_cast<int>(fi)) < 0)
+      throw Invalid_input(Error::DEGENERATE_INPUT, "the target is not an oriented 2-manifold near face #" +
+                          std::to_string(fi), fi);
+    if(in_omega[fi]) {
+      if(CT::orient(ct.vs[t[0]].uv, ct.vs[t[1]].uv, ct.vs[t[2]].uv) <= 0)
+        throw Invalid_input(Error::PARAMETERIZATION_FAILED, "target face #" + std::to_string(fi) +
+                            " is flipped or flat in the target chart: the chart must be one-to-one and "
+                            "orientation preserving", fi);
+      for(int j = 0; j < 3; ++j) { // snapping radii: shortest incident chart edge
+        const double l = std::sqrt(CGAL::squared_distance(ct.vs[t[j]].uv, ct.vs[t[(j + 1) % 3]].uv));
+        for(int x : {t[j], t[(j + 1) % 3]}) ct.vs[x].radius = (std::min)(ct.vs[x].radius, l);
+      }
+    }
+  }
+  const std::size_t n_target_vertices = ct.vs.size();
+
+  // ---- a bucket grid over the Ω1 faces, for locating the loop points ----
+  double xmin = std::numeric_limits<double>::infinity(), ymin = xmin, xmax = -xmin, ymax = -xmin;
+  std::size_t n_omega = 0;
+  for(std::size_t fi = 0; fi < tfaces.size(); ++fi)
+    if(in_omega[fi]) {
+      ++n_omega;
+      for(int x : ct.ts[fi].v) {
+        xmin = (std::min)(xmin, ct.vs[x].uv.x()); xmax = (std::max)(xmax, ct.vs[x].uv.x());
+        ymin = (std::min)(ymin, ct.vs[x].uv.y()); ymax = (std::max)(ymax, ct.vs[x].uv.y());
+      }
+    }
+  const int G = (std::max)(1, static_cast<int>(std::sqrt(static_cast<double>(n_omega))));
+  const double cw = (xmax - xmin) / G, chh = (ymax - ymin) / G;
+  auto cell = [&](double v, double lo, double w) {
+    if(!(w > 0)) return 0;
+    return (std::max)(0, (std::min)(G - 1, static_cast<int>(std::floor((v - lo) / w))));
+  };
+  std::vector<std::vector<int> > grid(static_cast<std::size_t>(G) * G);
+  for(std::size_t fi = 0; fi < tfaces.size(); ++fi)
+    if(in_omega[fi]) {
+      double a = std::numeric_limits<double>::infinity(), b = a, c = -a, d = -a;
+      for(int x : ct.ts[fi].v) {
+        a = (std::min)(a, ct.vs[x].uv.x()); c = (std::max)(c, ct.vs[x].uv.x());
+        b = (std::min)(b, ct.vs[x].uv.y()); d = (std::max)(d, ct.vs[x].uv.y());
+      }
+      for(int i = cell(a, xmin, cw); i <= cell(c, xmin, cw); ++i)
+        for(int j = cell(b, ymin, chh); j <= cell(d, ymin, chh); ++j)
+          grid[static_cast<std::size_t>(j) * G + i].push_back(static_cast<int>(fi));
+    }
+
+  Stitch_result result;
+  std::vector<int> loop_cv(n); // chart vertex of each loop point
+  std::vector<std::vector<std::pair<int, int> > > chains(n);
+  const CT ct0 = ct; // the unrefined copy, for a retry without snapping
+
+  // Steps 1 and 2 embed the loop; if snapping makes it touch itself (a loop that comes within the
+  // tolerance of itself), they are redone without snapping.
+  auto embed = [&](const double tol_used) {
+  ct.snap_tolerance = tol_used;
+  // ---- 1. insert the loop points ----
+  for(std::size_t i = 0; i < n; ++i) {
+    const Point_2 c(cpt[i][0], cpt[i][1]);
+    // the loop's own local length: snapping moves the point by a fraction of it at most
+    const double loop_len = (std::min)(std::hypot(cpt[(i + 1) % n][0] - c.x(), cpt[(i + 1) % n][1] - c.y()),
+                                       std::hypot(cpt[(i + n - 1) % n][0] - c.x(), cpt[(i + n - 1) % n][1] - c.y()));
+    int found = -1;
+    std::array<int, 3> o = {0, 0, 0};
+    if(c.x() >= xmin && c.x() <= xmax && c.y() >= ymin && c.y() <= ymax)
+      for(int fi : grid[static_cast<std::size_t>(cell(c.y(), ymin, chh)) * G + cell(c.x(), xmin, cw)]) {
+        ct.for_each_piece(fi, [&](int t) {
+          if(found >= 0) return;
+          const auto& v = ct.ts[t].v;
+          std::array<int, 3> ot;
+          bool inside = true;
+          for(int j = 0; j < 3 && inside; ++j) {
+            ot[j] = CT::orient(ct.vs[v[j]].uv, ct.vs[v[(j + 1) % 3]].uv, c);
+            inside = ot[j] >= 0;
+          }
+          if(inside) { found = t; o = ot; }
+        });
+        if(found >= 0) break;
+      }
+    if(found < 0)
+      throw Invalid_input(Error::OUTSIDE_TARGET_REGION, "loop chart point " + std::to_string(user_index(i)) +
+                          " is outside the chart of the target region Ω1", user_index(i));
+    const std::array<int, 3> v = ct.ts[found].v;
+    int at_vertex = -1, on_edge = -1; // on_edge j: edge v[j] v[j+1]
+    bool snapped = false;
+    for(int j = 0; j < 3; ++j)
+      if(o[j] == 0 && o[(j + 2) % 3] == 0) at_vertex = v[j];
+    if(at_vertex < 0) {
+      double best = std::numeric_limits<double>::infinity();
+      for(int j = 0; j < 3; ++j) {
+        const double d = std::sqrt(CGAL::squared_distance(ct.vs[v[j]].uv, c));
+        // a vertex that is already a loop point is not snapped to (the seam would be degenerate):
+        // the point is then located exactly, close to it
+        if(d < tol_used * (std::min)(ct.vs[v[j]].radius, loop_len) && d < best && !ct.vs[v[j]].reserved) { best = d; at_vertex = v[j]; snapped = true; }
+      }
+    }
+    double edge_param = 0;
+    if(at_vertex < 0) {
+      for(int j = 0; j < 3; ++j)
+        if(o[j] == 0) on_edge = j;
+      double best = std::numeric_limits<double>::infinity();
+      for(int j = 0; j < 3; ++j) {
+        const Point_2 &a = ct.vs[v[j]].uv, &b = ct.vs[v[(j + 1) % 3]].uv;
+        const double l2 = CGAL::squared_distance(a, b);
+        const double t = ((c.x() - a.x()) * (b.x() - a.x()) + (c.y() - a.y()) * (b.y() - a.y())) / l2;
+        if(on_edge == j) { edge_param = (std::max)(0., (std::min)(1., t)); break; }
+        if(on_edge >= 0) continue;
+        const double d = std::abs(CT::cross(a, b, c)) / std::sqrt(l2);
+        if(t > 0 && t < 1 && d < tol_used * (std::min)(std::sqrt(l2), loop_len) && d < best) {
+          best = d; on_edge = j; edge_param = t; snapped = true;
+        }
+      }
+    }
+    int cv;
+    if(at_vertex >= 0) {
+      cv = at_vertex;
+      ++result.number_of_loop_points_on_target_vertices;
+    } else if(on_edge >= 0) {
+      const int a = v[on_edge], b = v[(on_edge + 1) % 3];
+      internal::Stitch_vertex x = ct.interpolate(a, b, edge_param);
+      if(!snapped) x.uv = c; // exactly on the edge: keep the exact chart point
+      cv = ct.add_vertex(x);
+      ct.split_edge(a, b, cv);
+      ++result.number_of_loop_points_on_target_edges;
+    } else {
+      internal::Stitch_vertex x;
+      x.uv = c;
+      x.has_chart = true;
+      // barycentric coordinates in the (sub)triangle: the piecewise-linear image of c
+      const double A = CT::cross(ct.vs[v[0]].uv, ct.vs[v[1]].uv, ct.vs[v[2]].uv);
+      const double b0 = CT::cross(c, ct.vs[v[1]].uv, ct.vs[v[2]].uv) / A;
+      const double b1 = CT::cross(ct.vs[v[0]].uv, c, ct.vs[v[2]].uv) / A;
+      const double b2 = 1 - b0 - b1;
+      double lmin = std::numeric_limits<double>::infinity();
+      for(int j = 0; j < 3; ++j) {
+        x.p[j] = b0 * ct.vs[v[0]].p[j] + b1 * ct.vs[v[1]].p[j] + b2 * ct.vs[v[2]].p[j];
+        lmin = (std::min)(lmin, std::sqrt(CGAL::squared_distance(ct.vs[v[j]].uv, ct.vs[v[(j + 1) % 3]].uv)));
+      }
+      x.radius = lmin;
+      cv = ct.add_vertex(x);
+      ct.split_face(found, cv);
+    }
+    if(snapped) ++result.number_of_snapped_points;
+    if(ct.vs[cv].reserved)
+      throw Invalid_input(Error::DEGENERATE_INPUT, "loop chart point " + std::to_string(user_index(i)) +
+                          " coincides with an earlier loop point: the seam would be degenerate",
+                          user_index(i));
+    ct.vs[cv].reserved = true;
+    loop_cv[i] = cv;
+  }
+
+  // ---- 2. trace the segments ----
+  ct.vs[loop_cv[0]].on_chain = true;
+  for(std::size_t i = 0; i < n; ++i) ct.trace(loop_cv[i], loop_cv[(i + 1) % n], user_index(i), chains[i]);
+  }; // embed
+
+  result.snap_tolerance_used = tol;
+  try {
+    embed(tol);
+  } catch(const Invalid_input& e) {
+    if(!(tol > 0) || e.code() != Error::DEGENERATE_INPUT) throw;
+    ct = ct0;
+    result = Stitch_result();
+    for(auto& ch : chains) ch.clear();
+    result.snap_tolerance_used = 0;
+    embed(0.);
+  }
+
+  // ---- 3. better triangles inside the split target faces (same surface) ----
+  result.number_of_flips = ct.improve_by_flips(100 * ct.ts.size() + 1000);
+
+  // ---- 4. remove the faces on the left of the chain ----
+  std::vector<char> removed(ct.ts.size(), 0);
+  {
+    std::vector<int> stack;
+    for(const auto& ch : chains)
+      for(const auto& e : ch) {
+        const int t = ct.triangle_of(e.first, e.second);
+        if(t < 0 || !ct.ts[t].in_region)
+          throw Invalid_input(Error::OUTSIDE_TARGET_REGION, "the loop runs along the border of the target "
+                              "region Ω1 with Ω1 on its right: the part to remove is not inside Ω1");
+        if(!removed[t]) { removed[t] = 1; stack.push_back(t); }
+      }
+    while(!stack.empty()) {
+      const int t = stack.back();
+      stack.pop_back();
+      for(int j = 0; j < 3; ++j) {
+        const int a = ct.ts[t].v[j], b = ct.ts[t].v[(j + 1) % 3];
+        if(ct.chain_edges.count(CT::ukey(a, b))) continue;
+        const int g = ct.triangle_of(b, a);
+        if(g < 0 || removed[g]) continue;
+        if(!ct.ts[g].in_region)
+          throw Invalid_input(Error::OUTSIDE_TARGET_REGION, "the part of the target enclosed by the loop "
+                              "is not inside the target region Ω1 (target face #" +
+                              std::to_string(ct.ts[g].origin) + " would be removed): enlarge Ω1",
+                              static_cast<std::size_t>(ct.ts[g].origin));
+        removed[g] = 1;
+        stack.push_back(g);
+      }
+    }
+    for(const auto& ch : chains)
+      for(const auto& e : ch) {
+        const int t = ct.triangle_of(e.second, e.first);
+        if(t >= 0 && removed[t])
+          throw Invalid_input(Error::DEGENERATE_INPUT, "the embedded loop does not separate the target "
+                              "region Ω1 (both sides of a seam edge would be removed)");
+      }
+  }
+
+  // ---- 5. output vertices ----
+  std::vector<Out_point> points;
+  std::vector<std::ptrdiff_t> cv_out(ct.vs.size(), -1);
+  auto make_point = [](const std::array<double, 3>& p) { return Out_point(p[0], p[1], p[2]); };
+  std::vector<char> in_kept(ct.vs.size(), 0), in_removed(ct.vs.size(), 0);
+  for(std::size_t t = 0; t < ct.ts.size(); ++t)
+    if(ct.ts[t].alive)
+      for(int x : ct.ts[t].v) (removed[t] ? in_removed : in_kept)[x] = 1;
+  for(std::size_t x = 0; x < ct.vs.size(); ++x) // a vertex is removed iff only removed faces use it
+    if(in_kept[x] || ct.vs[x].on_chain || (x < n_target_vertices && !in_removed[x])) {
+      cv_out[x] = static_cast<std::ptrdiff_t>(points.size());
+      points.push_back(make_point(ct.vs[x].p));
+    }
+  result.target_to_output.assign(cv_out.begin(), cv_out.begin() + n_target_vertices);
+
+  std::unordered_map<s_vertex, std::size_t> loop_pos;
+  for(std::size_t i = 0; i < n; ++i) loop_pos.emplace(loop[i], i);
+  std::unordered_map<s_vertex, std::size_t> s_out;
+  for(std::size_t i = 0; i < n; ++i) s_out[loop[i]] = static_cast<std::size_t>(cv_out[loop_cv[i]]);
+  for(s_vertex v : region.vertices()) {
+    if(loop_pos.count(v)) continue;
+    const std::array<double, 3> p = internal::to_double3(get(deformed_positions, v));
+    if(!internal::is_finite3(p))
+      throw Invalid_input(Error::DEGENERATE_INPUT, "the deformed position of a region vertex is not finite");
+    s_out[v] = points.size();
+    points.push_back(make_point(p));
+  }
+  {
+    std::size_t i = 0;
+    for(s_vertex v : vertices(source_mesh)) {
+      auto it = s_out.find(v);
+      result.source_to_output.push_back(it == s_out.end() ? -1 : static_cast<std::ptrdiff_t>(it->second));
+      ++i;
+    }
+  }
+
+  // ---- 6. output faces ----
+  std::vector<std::array<std::size_t, 3> > polygons;
+  for(std::size_t t = 0; t < ct.ts.size(); ++t) {
+    if(!ct.ts[t].alive) continue;
+    if(removed[t]) { ++result.number_of_removed_target_faces; continue; }
+    const auto& v = ct.ts[t].v;
+    polygons.push_back({static_cast<std::size_t>(cv_out[v[0]]), static_cast<std::size_t>(cv_out[v[1]]),
+                        static_cast<std::size_t>(cv_out[v[2]])});
+  }
+  auto inner = [&](std::size_t i) { // output indices of the seam vertices strictly inside segment i
+    std::vector<std::size_t> r;
+    const auto& ch = chains[i];
+    for(std::size_t k = 0; k + 1 < ch.size(); ++k) r.push_back(static_cast<std::size_t>(cv_out[ch[k].second]));
+    return r;
+  };
+  for(std::size_t i = 0; i < n; ++i) {
+    result.seam.push_back(static_cast<std::size_t>(cv_out[loop_cv[i]]));
+    for(std::size_t x : inner(i)) result.seam.push_back(x);
+    if(chains[i].size() > 1) ++result.number_of_split_source_edges;
+  }
+  result.number_of_seam_vertices = result.seam.size();
+  for(s_face f : region.faces()) {
+    std::array<s_halfedge, 3> hs;
+    int k = 0;
+    for(s_halfedge h : halfedges_around_face(halfedge(f, source_mesh), source_mesh)) hs[k++] = h;
+    std::array<std::vector<std::size_t>, 3> side_points; // corner j, then the points of edge j
+    int n_split = 0, split_edge = -1;
+    for(int j = 0; j < 3; ++j) {
+      const s_halfedge h = hs[j];
+      if(region.contains(face(opposite(h, source_mesh), source_mesh))) continue;
+      const std::size_t i = loop_pos.at(source(h, source_mesh));
+      side_points[j] = inner(i);
+      if(!side_points[j].empty()) { ++n_split; split_edge = j; }
+    }
+    std::array<std::size_t, 3> c;
+    for(int j = 0; j < 3; ++j) c[j] = s_out.at(source(hs[j], source_mesh));
+    if(n_split == 0) {
+      polygons.push_back(c);
+    } else if(n_split == 1) { // fan from the corner opposite to the split edge
+      const int j = split_edge;
+      std::vector<std::size_t> chain_pts;
+      chain_pts.push_back(c[j]);
+      for(std::size_t x : side_points[j]) chain_pts.push_back(x);
+      chain_pts.push_back(c[(j + 1) % 3]);
+      const std::size_t apex = c[(j + 2) % 3];
+      for(std::size_t m = 0; m + 1 < chain_pts.size(); ++m) polygons.push_back({apex, chain_pts[m], chain_pts[m + 1]});
+    } else { // fan from a new vertex at the centroid
+      std::vector<std::size_t> ring;
+      std::array<double, 3> g = {0, 0, 0};
+      for(int j = 0; j < 3; ++j) {
+        ring.push_back(c[j]);
+        for(std::size_t x : side_points[j]) ring.push_back(x);
+        const Out_point& q = points[c[j]];
+        g[0] += CGAL::to_double(q.x()) / 3.; g[1] += CGAL::to_double(q.y()) / 3.; g[2] += CGAL::to_double(q.z()) / 3.;
+      }
+      const std::size_t gi = points.size();
+      points.push_back(make_point(g));
+      ++result.number_of_added_centroids;
+      for(std::size_t m = 0; m < ring.size(); ++m) polygons.push_back({gi, ring[m], ring[(m + 1) % ring.size()]});
+    }
+  }
+
+  result.number_of_split_target_edges = ct.number_of_split_edges;
+  result.number_of_split_target_faces = ct.number_of_split_faces;
+  result.number_of_vertices_passed_through = ct.number_of_vertices_passed_through;
+  result.number_of_snapped_points += ct.number_of_tolerance_snaps;
+
+  // ---- 7. build the output ----
+  if(!Polygon_mesh_processing::is_polygon_soup_a_polygon_mesh(polygons))
+    throw Invalid_input(Error::DEGENERATE_INPUT, "the merged faces do not form a 2-manifold oriented mesh "
+                        "(are the source region and the target consistently oriented and manifold?)");
+  OutputMesh local;
+  Polygon_mesh_processing::polygon_soup_to_polygon_mesh(points, polygons, local);
+  out = std::move(local);
+  return result;
+}
+
+} // namespace Poisson_mesh_merging
+} // namespace CGAL
+
+#endif // CGAL_POISSON_MESH_MERGING_STITCH_H

@@ -1,0 +1,1057 @@
+// Copyright (c) 2026 Poisson_mesh_merging contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Tests of stitch_into_target(): flat closed-form cases (exact areas), a closed sphere, snapping
+// of degenerate loops, a region with a handle, and every documented error.
+
+#define BOOST_TEST_MODULE test_stitch
+#include <boost/test/unit_test.hpp>
+
+#include <CGAL/Poisson_mesh_merging/stitch.h>
+
+#include "pmm_test_meshes.h"
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polygon_mesh_processing/measure.h>
+#include <CGAL/Polygon_mesh_processing/orientation.h>
+#include <CGAL/Polyhedron_3.h>
+#include <CGAL/Simple_cartesian.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/boost/graph/helpers.h>
+#include <CGAL/property_map.h>
+#include <boost/property_map/function_property_map.hpp>
+
+#include <cmath>
+#include <iostream>
+#include <map>
+#include <random>
+#include <set>
+
+namespace PMM = CGAL::Poisson_mesh_merging;
+namespace PMP = CGAL::Polygon_mesh_processing;
+using K = CGAL::Simple_cartesian<double>;
+using EK = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Point_3 = K::Point_3;
+using Point_2 = K::Point_2;
+using SM = CGAL::Surface_mesh<Point_3>;
+using PH = CGAL::Polyhedron_3<K>;
+using SM_EPICK = CGAL::Surface_mesh<EK::Point_3>;
+
+namespace {
+
+const double pi = std::acos(-1.);
+
+template <typename Mesh>
+std::vector<typename boost::graph_traits<Mesh>::vertex_descriptor> vertex_list(const Mesh& m)
+{
+  return std::vector<typename boost::graph_traits<Mesh>::vertex_descriptor>(vertices(m).begin(), vertices(m).end());
+}
+
+template <typename Mesh>
+long euler(const Mesh& m)
+{
+  return static_cast<long>(num_vertices(m)) - static_cast<long>(num_edges(m)) + static_cast<long>(num_faces(m));
+}
+
+template <typename P>
+std::array<double, 3> d3(const P& p)
+{
+  return {CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())};
+}
+
+/// a disk from a closed border polygon (ccw seen from +z), star-shaped around `c`:
+/// rings k/R of the way from c, lifted by lift(k/R); the border ring is exactly `border`
+template <typename Mesh>
+Mesh make_disk(const std::vector<Point_3>& border, const Point_3& c, int R, double lift_height)
+{
+  using P = typename boost::property_traits<typename boost::property_map<Mesh, CGAL::vertex_point_t>::type>::value_type;
+  const int N = static_cast<int>(border.size());
+  std::vector<P> pts;
+  pts.emplace_back(c.x(), c.y(), c.z() + lift_height);
+  for(int k = 1; k <= R; ++k)
+    for(int j = 0; j < N; ++j) {
+      const double s = double(k) / R;
+      if(k == R) { pts.emplace_back(border[j].x(), border[j].y(), border[j].z()); continue; }
+      const double lift = lift_height * (1 - s * s);
+      pts.emplace_back(c.x() + s * (border[j].x() - c.x()), c.y() + s * (border[j].y() - c.y()),
+                       c.z() + s * (border[j].z() - c.z()) + lift);
+    }
+  auto id = [N](int k, int j) { return k == 0 ? 0 : 1 + (k - 1) * N + ((j % N) + N) % N; };
+  std::vector<std::array<int, 3> > tris;
+  for(int j = 0; j < N; ++j) tris.push_back({0, id(1, j), id(1, j + 1)});
+  for(int k = 1; k < R; ++k)
+    for(int j = 0; j < N; ++j) {
+      tris.push_back({id(k, j), id(k + 1, j), id(k + 1, j + 1)});
+      tris.push_back({id(k, j), id(k + 1, j + 1), id(k, j + 1)});
+    }
+  Mesh m;
+  pmm_test::build_mesh(pts, tris, m);
+  return m;
+}
+
+/// the border ring of make_disk, in order
+template <typename Mesh>
+std::vector<typename boost::graph_traits<Mesh>::vertex_descriptor> disk_border(const Mesh& m, int N, int R)
+{
+  auto vl = vertex_list(m);
+  std::vector<typename boost::graph_traits<Mesh>::vertex_descriptor> b;
+  for(int j = 0; j < N; ++j) b.push_back(vl[1 + (R - 1) * N + j]);
+  return b;
+}
+
+template <typename Mesh>
+std::vector<typename boost::graph_traits<Mesh>::face_descriptor> all_faces(const Mesh& m)
+{
+  return std::vector<typename boost::graph_traits<Mesh>::face_descriptor>(faces(m).begin(), faces(m).end());
+}
+
+template <typename Mesh, typename Pred>
+std::vector<typename boost::graph_traits<Mesh>::face_descriptor> faces_where(const Mesh& m, Pred pred)
+{
+  std::vector<typename boost::graph_traits<Mesh>::face_descriptor> out;
+  for(auto f : faces(m)) {
+    double x = 0, y = 0, z = 0;
+    for(auto h : halfedges_around_face(halfedge(f, m), m)) {
+      auto p = get(CGAL::vertex_point, m, target(h, m));
+      x += CGAL::to_double(p.x()) / 3; y += CGAL::to_double(p.y()) / 3; z += CGAL::to_double(p.z()) / 3;
+    }
+    if(pred(x, y, z)) out.push_back(f);
+  }
+  return out;
+}
+
+/// chart (x, y) of a target
+template <typename Mesh>
+auto xy_chart(const Mesh& m)
+{
+  auto vpm = get(CGAL::vertex_point, m);
+  return boost::make_function_property_map<typename boost::graph_traits<Mesh>::vertex_descriptor>(
+    [vpm](typename boost::graph_traits<Mesh>::vertex_descriptor v) {
+      auto p = get(vpm, v);
+      return Point_2(CGAL::to_double(p.x()), CGAL::to_double(p.y()));
+    });
+}
+
+double tri_area(const std::array<double, 3>& a, const std::array<double, 3>& b, const std::array<double, 3>& c)
+{
+  const double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]}, v[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
+  const double w[3] = {u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]};
+  return 0.5 * std::sqrt(w[0] * w[0] + w[1] * w[1] + w[2] * w[2]);
+}
+double min_angle_deg(const std::array<double, 3>& a, const std::array<double, 3>& b, const std::array<double, 3>& c)
+{
+  auto ang = [](const std::array<double, 3>& p, const std::array<double, 3>& q, const std::array<double, 3>& r) {
+    double u[3], v[3], uu = 0, vv = 0, uv = 0;
+    for(int i = 0; i < 3; ++i) { u[i] = q[i] - p[i]; v[i] = r[i] - p[i]; uu += u[i] * u[i]; vv += v[i] * v[i]; uv += u[i] * v[i]; }
+    return std::acos((std::max)(-1., (std::min)(1., uv / std::sqrt(uu * vv)))) * 180 / pi;
+  };
+  return (std::min)({ang(a, b, c), ang(b, c, a), ang(c, a, b)});
+}
+
+struct Quality { double min_area = 1e300, min_angle = 1e300; };
+
+/// quality of all faces, or only of the faces with a vertex in `only` (output indices)
+template <typename Mesh>
+Quality quality(const Mesh& m, const std::set<std::size_t>* only = nullptr)
+{
+  auto vl = vertex_list(m);
+  std::map<typename boost::graph_traits<Mesh>::vertex_descriptor, std::size_t> idx;
+  for(std::size_t i = 0; i < vl.size(); ++i) idx[vl[i]] = i;
+  Quality q;
+  for(auto f : faces(m)) {
+    std::vector<std::array<double, 3> > p;
+    bool touch = only == nullptr;
+    for(auto h : halfedges_around_face(halfedge(f, m), m)) {
+      p.push_back(d3(get(CGAL::vertex_point, m, target(h, m))));
+      if(only && only->count(idx[target(h, m)])) touch = true;
+    }
+    if(!touch) continue;
+    q.min_area = (std::min)(q.min_area, tri_area(p[0], p[1], p[2]));
+    q.min_angle = (std::min)(q.min_angle, min_angle_deg(p[0], p[1], p[2]));
+  }
+  return q;
+}
+
+double polygon_area(const std::vector<Point_2>& c)
+{
+  double a = 0;
+  for(std::size_t i = 0; i < c.size(); ++i) {
+    const Point_2 &p = c[i], &q = c[(i + 1) % c.size()];
+    a += p.x() * q.y() - p.y() * q.x();
+  }
+  return a / 2;
+}
+
+bool inside_polygon(const std::vector<Point_2>& c, double x, double y)
+{
+  bool in = false;
+  for(std::size_t i = 0, j = c.size() - 1; i < c.size(); j = i++)
+    if(((c[i].y() > y) != (c[j].y() > y)) &&
+       (x < (c[j].x() - c[i].x()) * (y - c[i].y()) / (c[j].y() - c[i].y()) + c[i].x()))
+      in = !in;
+  return in;
+}
+double distance_to_polygon(const std::vector<Point_2>& c, double x, double y)
+{
+  double d = 1e300;
+  for(std::size_t i = 0; i < c.size(); ++i) {
+    const Point_2 &a = c[i], &b = c[(i + 1) % c.size()];
+    const double dx = b.x() - a.x(), dy = b.y() - a.y();
+    double t = ((x - a.x()) * dx + (y - a.y()) * dy) / (dx * dx + dy * dy);
+    t = (std::max)(0., (std::min)(1., t));
+    d = (std::min)(d, std::hypot(x - a.x() - t * dx, y - a.y() - t * dy));
+  }
+  return d;
+}
+
+/// checks the seam: closed chain of output edges, each an interior edge (two faces), distinct vertices
+template <typename Mesh>
+void check_seam(const Mesh& out, const PMM::Stitch_result& r)
+{
+  auto vl = vertex_list(out);
+  BOOST_TEST(r.seam.size() == r.number_of_seam_vertices);
+  BOOST_TEST(std::set<std::size_t>(r.seam.begin(), r.seam.end()).size() == r.seam.size());
+  std::size_t bad = 0;
+  for(std::size_t i = 0; i < r.seam.size(); ++i) {
+    auto e = halfedge(vl[r.seam[i]], vl[r.seam[(i + 1) % r.seam.size()]], out);
+    if(!e.second || is_border_edge(e.first, out)) ++bad;
+  }
+  BOOST_TEST(bad == 0u);
+}
+
+/// what the flat test needs to know
+struct Flat_case
+{
+  std::vector<Point_2> chart;
+  double r;
+};
+
+struct Seam_quality
+{
+  double target_side = 1e300, region_side = 1e300, target_area = 1e300, region_area = 1e300;
+  std::size_t faces = 0, below_1deg = 0, below_5deg = 0;
+};
+
+/// min angle (degrees) and area of the output faces touching the seam, separately for the faces that
+/// come from the target (all vertices from the target copy) and from the region
+template <typename Mesh>
+Seam_quality seam_quality(const Mesh& out, const PMM::Stitch_result& r)
+{
+  auto vl = vertex_list(out);
+  std::map<typename boost::graph_traits<Mesh>::vertex_descriptor, std::size_t> idx;
+  for(std::size_t i = 0; i < vl.size(); ++i) idx[vl[i]] = i;
+  std::set<std::size_t> seam(r.seam.begin(), r.seam.end()), from_target(r.seam.begin(), r.seam.end());
+  for(auto x : r.target_to_output) if(x >= 0) from_target.insert(static_cast<std::size_t>(x));
+  Seam_quality q;
+  for(auto f : faces(out)) {
+    std::vector<std::array<double, 3> > p;
+    bool touch = false, target_side = true;
+    for(auto h : halfedges_around_face(halfedge(f, out), out)) {
+      const std::size_t i = idx[target(h, out)];
+      p.push_back(d3(get(CGAL::vertex_point, out, target(h, out))));
+      touch = touch || seam.count(i);
+      target_side = target_side && from_target.count(i);
+    }
+    if(!touch) continue;
+    const double a = min_angle_deg(p[0], p[1], p[2]), ar = tri_area(p[0], p[1], p[2]);
+    ++q.faces;
+    if(a < 1) ++q.below_1deg;
+    if(a < 5) ++q.below_5deg;
+    if(target_side) { q.target_side = (std::min)(q.target_side, a); q.target_area = (std::min)(q.target_area, ar); }
+    else { q.region_side = (std::min)(q.region_side, a); q.region_area = (std::min)(q.region_area, ar); }
+  }
+  return q;
+}
+
+template <typename Mesh, typename OutMesh = Mesh>
+Seam_quality run_flat(double tolerance, int nloop, unsigned seed, bool check_exact_area)
+{
+  Mesh target = pmm_test::make_flat_grid<Mesh>(24, 24, 1., 1., 0.2, seed); // jitter 0.2: no flipped triangle
+  const double cx = 0.5, cy = 0.5, r = 0.27;
+  auto omega = faces_where(target, [&](double x, double y, double) { return std::hypot(x - cx, y - cy) < 0.42; });
+  std::vector<Point_3> border;
+  std::vector<Point_2> chart;
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-0.3, 0.3);
+  for(int j = 0; j < nloop; ++j) {
+    const double a = 2 * pi * (j + u(rng)) / nloop;
+    border.emplace_back(cx + r * std::cos(a), cy + r * std::sin(a), 0.);
+    chart.emplace_back(border.back().x(), border.back().y());
+  }
+  const int R = 6;
+  Mesh disk = make_disk<Mesh>(border, Point_3(cx, cy, 0), R, 0.2);
+  auto loop = disk_border(disk, nloop, R);
+  const double target_area = PMP::area(target), disk_area = PMP::area(disk);
+  const long target_euler = euler(target);
+  const Quality q_in_t = quality(target), q_in_d = quality(disk);
+
+  OutMesh out;
+  PMM::Stitch_result res;
+  if(tolerance < 0) { // the default
+    res = PMM::stitch_into_target(disk, all_faces(disk), get(CGAL::vertex_point, disk), loop, chart, target, omega,
+                                  xy_chart(target), out);
+    tolerance = 0.1;
+    BOOST_TEST(res.snap_tolerance_used == tolerance);
+  } else
+    res = PMM::stitch_into_target(disk, all_faces(disk), get(CGAL::vertex_point, disk), loop, chart, target, omega,
+                                  xy_chart(target), out, PMM::parameters::snap_tolerance(tolerance));
+
+  BOOST_TEST(CGAL::is_valid_polygon_mesh(out));
+  BOOST_TEST(CGAL::is_triangle_mesh(out));
+  BOOST_TEST(euler(out) == target_euler);
+  check_seam(out, res);
+  BOOST_TEST(res.number_of_removed_target_faces > 0u);
+  BOOST_TEST(res.number_of_split_target_edges > 0u);
+
+  // target vertices: exact coordinates outside, removed inside
+  auto tl = vertex_list(target), ol = vertex_list(out);
+  BOOST_TEST(res.target_to_output.size() == tl.size());
+  std::size_t wrong_outside = 0, wrong_inside = 0, checked_in = 0;
+  for(std::size_t i = 0; i < tl.size(); ++i) {
+    auto p = get(CGAL::vertex_point, target, tl[i]);
+    const double d = distance_to_polygon(chart, p.x(), p.y());
+    if(d < 1e-9 + 0.1 * tolerance) continue; // within snapping reach of the loop (edges are < 0.1)
+    if(inside_polygon(chart, p.x(), p.y())) {
+      ++checked_in;
+      if(res.target_to_output[i] != -1) ++wrong_inside;
+    } else {
+      if(res.target_to_output[i] < 0) { ++wrong_outside; continue; }
+      if(d3(get(CGAL::vertex_point, out, ol[res.target_to_output[i]])) != d3(p)) ++wrong_outside;
+    }
+  }
+  BOOST_TEST(checked_in > 10u);
+  BOOST_TEST(wrong_inside == 0u);
+  BOOST_TEST(wrong_outside == 0u);
+  // region vertices: interior ones with their exact deformed coordinates, border ones on the loop point
+  auto dl = vertex_list(disk);
+  std::set<typename boost::graph_traits<Mesh>::vertex_descriptor> loopset(loop.begin(), loop.end());
+  std::size_t wrong_region = 0;
+  double max_loop_move = 0;
+  for(std::size_t i = 0; i < dl.size(); ++i) {
+    if(res.source_to_output[i] < 0) { ++wrong_region; continue; }
+    auto po = d3(get(CGAL::vertex_point, out, ol[res.source_to_output[i]]));
+    auto pi_ = d3(get(CGAL::vertex_point, disk, dl[i]));
+    if(loopset.count(dl[i]))
+      max_loop_move = (std::max)(max_loop_move, std::hypot(po[0] - pi_[0], po[1] - pi_[1], po[2] - pi_[2]));
+    else if(po != pi_) ++wrong_region;
+  }
+  BOOST_TEST(wrong_region == 0u);
+  BOOST_TEST(max_loop_move <= (tolerance == 0 ? 1e-12 : tolerance * 0.1));
+  // area: target - inside of the loop + region
+  const double expected = target_area - polygon_area(chart) + disk_area;
+  const double got = PMP::area(out);
+  if(check_exact_area) BOOST_TEST(std::abs(got - expected) <= 1e-9 * expected);
+  else BOOST_TEST(std::abs(got - expected) <= (1e-9 + 0.2 * tolerance) * expected); // seam moved by <= tol * 0.06
+  // quality at the seam
+  std::set<std::size_t> seam(res.seam.begin(), res.seam.end());
+  const Quality qs = quality(out, &seam), qa = quality(out);
+  std::cout << "flat (tol " << tolerance << ", " << nloop << " loop points): V=" << num_vertices(out)
+            << " F=" << num_faces(out) << " seam=" << res.number_of_seam_vertices
+            << " removed=" << res.number_of_removed_target_faces << " split edges=" << res.number_of_split_target_edges
+            << " split faces=" << res.number_of_split_target_faces << " snapped=" << res.number_of_snapped_points
+            << " | area rel err " << std::abs(got - expected) / expected
+            << " | min area in: target " << q_in_t.min_area << " region " << q_in_d.min_area
+            << " seam " << qs.min_area << " | min angle in: target " << q_in_t.min_angle << " region "
+            << q_in_d.min_angle << " seam " << qs.min_angle << " all " << qa.min_angle << std::endl;
+  BOOST_TEST(qs.min_area > 0);
+  if(tolerance > 0) {
+    // a seam triangle cannot be thinner than the snapping tolerance allows
+    double h = 1e300; // shortest target edge or loop edge
+    for(std::size_t i = 0; i < chart.size(); ++i)
+      h = (std::min)(h, std::sqrt(CGAL::squared_distance(chart[i], chart[(i + 1) % chart.size()])));
+    for(auto e : edges(target))
+      h = (std::min)(h, std::sqrt(CGAL::squared_distance(get(CGAL::vertex_point, target, source(e, target)),
+                                                         get(CGAL::vertex_point, target, CGAL::target(e, target)))));
+    BOOST_TEST(qs.min_area >= 0.5 * tolerance * tolerance * h * h);
+  }
+  return seam_quality(out, res);
+}
+
+} // namespace
+
+BOOST_AUTO_TEST_CASE(flat_surface_mesh_exact_area)
+{
+  for(unsigned seed : {1u, 2u, 3u}) run_flat<SM>(0., 40, seed, true);
+}
+BOOST_AUTO_TEST_CASE(flat_surface_mesh_with_snapping)
+{
+  for(unsigned seed : {1u, 4u}) run_flat<SM>(-1, 40, seed, false); // default tolerance
+  run_flat<SM>(-1, 200, 5u, false); // loop finer than the target
+  run_flat<SM>(-1, 7, 6u, false);   // loop much coarser than the target
+  for(unsigned seed : {1u, 4u}) run_flat<SM>(1e-3, 40, seed, false);
+}
+BOOST_AUTO_TEST_CASE(tolerance_sweep)
+{
+  // the smallest angle at the seam against the snap tolerance (10 random loops each), for the record
+  for(int nloop : {12, 40, 150})
+  for(double tol : {0., 1e-3, 1e-2, 0.05, 0.1, 0.2}) {
+    Seam_quality w;
+    for(unsigned seed = 20; seed < 30; ++seed) {
+      const Seam_quality q = run_flat<SM>(tol, nloop, seed, tol == 0);
+      w.target_side = (std::min)(w.target_side, q.target_side);
+      w.region_side = (std::min)(w.region_side, q.region_side);
+      w.faces += q.faces; w.below_1deg += q.below_1deg; w.below_5deg += q.below_5deg;
+    }
+    std::cout << "SWEEP loop points " << nloop << " tol " << tol << ": min seam angle, target side " << w.target_side << " deg, region side "
+              << w.region_side << " deg; seam faces " << w.faces << ", below 1 deg " << w.below_1deg
+              << ", below 5 deg " << w.below_5deg << std::endl;
+  }
+}
+
+BOOST_AUTO_TEST_CASE(flat_polyhedron)
+{
+  run_flat<PH>(0., 40, 7u, true);
+  run_flat<PH>(-1, 30, 8u, false);
+}
+BOOST_AUTO_TEST_CASE(flat_epick_output)
+{
+  run_flat<SM, SM_EPICK>(0., 40, 9u, true);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Closed target: a UV sphere, Ω1 = the northern cap, chart = orthographic projection on z = 0.
+
+template <typename Mesh>
+void run_sphere(int nloop)
+{
+  Mesh target = pmm_test::make_uv_sphere<Mesh>(1., 18, 28);
+  auto omega = faces_where(target, [](double, double, double z) { return z > 0.35; });
+  const double z0 = 0.8, rho = 0.6;
+  std::vector<Point_3> border;
+  std::vector<Point_2> chart;
+  for(int j = 0; j < nloop; ++j) {
+    const double a = 2 * pi * (j + 0.37) / nloop;
+    border.emplace_back(rho * std::cos(a), rho * std::sin(a), z0);
+    chart.emplace_back(border.back().x(), border.back().y());
+  }
+  Mesh cap = make_disk<Mesh>(border, Point_3(0, 0, 1.3), 5, 0.1);
+  auto loop = disk_border(cap, nloop, 5);
+  Mesh out;
+  auto res = PMM::stitch_into_target(cap, all_faces(cap), get(CGAL::vertex_point, cap), loop, chart, target,
+                                     omega, xy_chart(target), out);
+  BOOST_TEST(CGAL::is_valid_polygon_mesh(out));
+  BOOST_TEST(CGAL::is_closed(out));
+  BOOST_TEST(euler(out) == 2);
+  BOOST_TEST(PMP::is_outward_oriented(out));
+  check_seam(out, res);
+  // every target vertex below the loop's plane is kept with its exact coordinates
+  auto tl = vertex_list(target), ol = vertex_list(out);
+  std::size_t wrong = 0, removed = 0;
+  for(std::size_t i = 0; i < tl.size(); ++i) {
+    auto p = get(CGAL::vertex_point, target, tl[i]);
+    if(std::hypot(p.x(), p.y()) > rho + 1e-3 || p.z() < 0) {
+      if(res.target_to_output[i] < 0 || d3(get(CGAL::vertex_point, out, ol[res.target_to_output[i]])) != d3(p)) ++wrong;
+    } else if(std::hypot(p.x(), p.y()) < rho - 0.05 && p.z() > 0 && res.target_to_output[i] >= 0) ++wrong;
+    if(res.target_to_output[i] < 0) ++removed;
+  }
+  BOOST_TEST(wrong == 0u);
+  BOOST_TEST(removed > 0u);
+  std::set<std::size_t> seam(res.seam.begin(), res.seam.end());
+  const Quality qs = quality(out, &seam);
+  std::cout << "sphere (" << nloop << " loop points): V=" << num_vertices(out) << " F=" << num_faces(out)
+            << " seam=" << res.number_of_seam_vertices << " removed faces=" << res.number_of_removed_target_faces
+            << " target min angle " << quality(target).min_angle << " cap min angle " << quality(cap).min_angle
+            << " seam min angle " << qs.min_angle << " seam min area " << qs.min_area << std::endl;
+  BOOST_TEST(qs.min_area > 0);
+}
+
+BOOST_AUTO_TEST_CASE(closed_sphere)
+{
+  run_sphere<SM>(36);
+  run_sphere<SM>(11);
+  run_sphere<PH>(36);
+}
+
+BOOST_AUTO_TEST_CASE(region_face_with_two_split_border_edges)
+{
+  // a coarse disk (8 border points) with an ear triangle (b1, b0, e) outside the chord b0 b1:
+  // the ear has two border edges, both crossed by the target grid, so it is fanned from a centroid
+  SM target = pmm_test::make_flat_grid<SM>(20, 20, 1., 1., 0.2, 3u);
+  const int N = 8;
+  std::vector<Point_3> border;
+  for(int j = 0; j < N; ++j)
+    border.emplace_back(0.5 + 0.3 * std::cos(2 * pi * (j + 0.1) / N), 0.5 + 0.3 * std::sin(2 * pi * (j + 0.1) / N), 0.);
+  SM disk0 = make_disk<SM>(border, Point_3(0.5, 0.5, 0), 2, 0.1);
+  std::vector<Point_3> pts;
+  for(auto v : vertices(disk0)) pts.push_back(disk0.point(v));
+  std::vector<std::array<int, 3> > tris;
+  for(auto f : faces(disk0)) {
+    std::array<int, 3> t;
+    int k = 0;
+    for(auto h : halfedges_around_face(halfedge(f, disk0), disk0)) t[k++] = static_cast<int>(CGAL::target(h, disk0));
+    tris.push_back(t);
+  }
+  const int b0 = 1 + N, b1 = 2 + N; // the border ring of make_disk with R = 2
+  const double a = 2 * pi * 0.6 / N;
+  pts.emplace_back(0.5 + 0.42 * std::cos(a), 0.5 + 0.42 * std::sin(a), 0.);
+  const int e = static_cast<int>(pts.size()) - 1;
+  tris.push_back({b1, b0, e});
+  SM disk;
+  pmm_test::build_mesh(pts, tris, disk);
+  auto vl = vertex_list(disk);
+  std::vector<SM::Vertex_index> loop = {vl[b0], vl[e]};
+  for(int j = 1; j < N; ++j) loop.push_back(vl[1 + N + j]);
+  std::vector<Point_2> chart;
+  for(auto v : loop) chart.emplace_back(disk.point(v).x(), disk.point(v).y());
+  SM out;
+  auto res = PMM::stitch_into_target(disk, all_faces(disk), get(CGAL::vertex_point, disk), loop, chart, target,
+                                     all_faces(target), xy_chart(target), out, PMM::parameters::snap_tolerance(0.));
+  BOOST_TEST(CGAL::is_valid_polygon_mesh(out));
+  BOOST_TEST(euler(out) == 1);
+  check_seam(out, res);
+  BOOST_TEST(res.number_of_added_centroids == 1u);
+  // vertex count: kept target vertices + new seam vertices + region interior vertices + centroid
+  std::set<std::ptrdiff_t> kept;
+  for(auto x : res.target_to_output) if(x >= 0) kept.insert(x);
+  std::size_t new_seam = 0;
+  for(auto x : res.seam) if(!kept.count(static_cast<std::ptrdiff_t>(x))) ++new_seam;
+  BOOST_TEST(num_vertices(out) == kept.size() + new_seam + (num_vertices(disk) - loop.size()) + 1u);
+  const double expected = PMP::area(target) - polygon_area(chart) + PMP::area(disk);
+  BOOST_TEST(std::abs(PMP::area(out) - expected) <= 1e-12 * expected);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Real CGAL meshes as targets: Ω1 = a few rings of faces around a vertex, chart = projection on
+// the plane of the region's area-weighted normal (checked to be orientation preserving), region =
+// a dome whose border lies on a circle of that chart.
+
+template <typename Mesh>
+void run_real(const std::string& name, std::size_t seed_vertex, int rings)
+{
+  using vd = typename boost::graph_traits<Mesh>::vertex_descriptor;
+  using fd = typename boost::graph_traits<Mesh>::face_descriptor;
+  Mesh tm = pmm_test::read_cgal_mesh<Mesh>(name);
+  auto tl = vertex_list(tm);
+  const vd v0 = tl[seed_vertex % tl.size()];
+  // faces within `rings` rings of v0 (fewer if the projection is not orientation preserving)
+  std::set<vd> vin;
+  std::set<fd> fin;
+  std::vector<fd> omega;
+  std::array<double, 3> n, e1, e2;
+  const std::array<double, 3> c = d3(get(CGAL::vertex_point, tm, v0));
+  auto P = [&](vd v) { return d3(get(CGAL::vertex_point, tm, v)); };
+  auto chart_of = [&](const std::array<double, 3>& p) {
+    const double q[3] = {p[0] - c[0], p[1] - c[1], p[2] - c[2]};
+    return Point_2(q[0] * e1[0] + q[1] * e1[1] + q[2] * e1[2], q[0] * e2[0] + q[1] * e2[1] + q[2] * e2[2]);
+  };
+  auto chart = boost::make_function_property_map<vd>([&](vd v) { return chart_of(P(v)); });
+  bool ok = false;
+  for(; rings >= 2 && !ok; --rings) {
+  vin = {v0};
+  fin.clear();
+  for(int r = 0; r < rings; ++r) {
+    std::set<vd> next = vin;
+    for(vd v : vin)
+      for(fd f : faces_around_target(halfedge(v, tm), tm)) {
+        if(f == boost::graph_traits<Mesh>::null_face()) continue;
+        fin.insert(f);
+        for(vd w : vertices_around_face(halfedge(f, tm), tm)) next.insert(w);
+      }
+    vin = next;
+  }
+  omega.assign(fin.begin(), fin.end());
+  n = {0, 0, 0};
+  for(fd f : omega) {
+    auto h = halfedge(f, tm);
+    auto a = P(source(h, tm)), b = P(target(h, tm)), d = P(target(next(h, tm), tm));
+    const double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]}, w[3] = {d[0] - a[0], d[1] - a[1], d[2] - a[2]};
+    n[0] += u[1] * w[2] - u[2] * w[1]; n[1] += u[2] * w[0] - u[0] * w[2]; n[2] += u[0] * w[1] - u[1] * w[0];
+  }
+  const double nn = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+  for(double& x : n) x /= nn;
+  e1 = std::abs(n[0]) < 0.9 ? std::array<double, 3>{1, 0, 0} : std::array<double, 3>{0, 1, 0};
+  const double dt = e1[0] * n[0] + e1[1] * n[1] + e1[2] * n[2];
+  for(int i = 0; i < 3; ++i) e1[i] -= dt * n[i];
+  const double l1 = std::sqrt(e1[0] * e1[0] + e1[1] * e1[1] + e1[2] * e1[2]);
+  for(double& x : e1) x /= l1;
+  e2 = {n[1] * e1[2] - n[2] * e1[1], n[2] * e1[0] - n[0] * e1[2], n[0] * e1[1] - n[1] * e1[0]};
+  ok = true;
+  for(fd f : omega) { // the projection must be orientation preserving on Ω1
+    auto h = halfedge(f, tm);
+    if(CGAL::orientation(get(chart, source(h, tm)), get(chart, target(h, tm)), get(chart, target(next(h, tm), tm))) !=
+       CGAL::LEFT_TURN)
+      ok = false;
+  }
+  }
+  BOOST_REQUIRE(ok);
+  // loop radius: half the chart distance from v0 to the border of Ω1
+  CGAL::Poisson_mesh_merging::internal::Face_set<Mesh> fs(tm, omega);
+  double rb = 1e300;
+  for(const auto& cyc : fs.border_cycles())
+    for(auto h : cyc) rb = (std::min)(rb, std::sqrt(CGAL::squared_distance(Point_2(0, 0), get(chart, source(h, tm)))));
+  const int N = 30;
+  std::vector<Point_2> lc;
+  std::vector<Point_3> border;
+  for(int j = 0; j < N; ++j) {
+    const double a = 2 * pi * (j + 0.123) / N, x = 0.5 * rb * std::cos(a), y = 0.5 * rb * std::sin(a);
+    lc.emplace_back(x, y);
+    border.emplace_back(c[0] + x * e1[0] + y * e2[0], c[1] + x * e1[1] + y * e2[1], c[2] + x * e1[2] + y * e2[2]);
+  }
+  const double hgt = 0.3 * rb;
+  Mesh dome = make_disk<Mesh>(border, Point_3(c[0] + hgt * n[0], c[1] + hgt * n[1], c[2] + hgt * n[2]), 5, 0.);
+  auto loop = disk_border(dome, N, 5);
+  Mesh out;
+  auto res = PMM::stitch_into_target(dome, all_faces(dome), get(CGAL::vertex_point, dome), loop, lc, tm, omega,
+                                     chart, out);
+  BOOST_TEST(CGAL::is_valid_polygon_mesh(out));
+  BOOST_TEST(CGAL::is_closed(out) == CGAL::is_closed(tm));
+  BOOST_TEST(euler(out) == euler(tm));
+  if(CGAL::is_closed(tm)) BOOST_TEST(PMP::is_outward_oriented(out) == PMP::is_outward_oriented(tm));
+  check_seam(out, res);
+  std::size_t wrong = 0;
+  auto ol = vertex_list(out);
+  for(std::size_t i = 0; i < tl.size(); ++i)
+    if(!vin.count(tl[i]) && (res.target_to_output[i] < 0 || d3(get(CGAL::vertex_point, out, ol[res.target_to_output[i]])) != P(tl[i])))
+      ++wrong;
+  BOOST_TEST(wrong == 0u);
+  std::set<std::size_t> seam(res.seam.begin(), res.seam.end());
+  const Seam_quality q = seam_quality(out, res);
+  std::cout << name << ": target V=" << num_vertices(tm) << " chi=" << euler(tm) << ", Ω1 " << omega.size()
+            << " faces, removed " << res.number_of_removed_target_faces << ", seam " << res.number_of_seam_vertices
+            << ", snapped " << res.number_of_snapped_points << ", flips " << res.number_of_flips
+            << " | min seam angle target side " << q.target_side << " region side " << q.region_side
+            << " (target min angle " << quality(tm).min_angle << ", dome " << quality(dome).min_angle << ")"
+            << std::endl;
+}
+
+BOOST_AUTO_TEST_CASE(real_meshes)
+{
+  run_real<SM>("elephant.off", 100, 5);
+  run_real<PH>("elephant.off", 1000, 5);
+  run_real<SM>("cow.off", 10, 4);
+  run_real<PH>("bull.off", 3000, 5);
+  run_real<SM>("bunny00.off", 500, 6);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Snapping on a regular grid (cell 0.1): loop points exactly on vertices, exactly on edges, and
+// within 1e-9 of them; segments along grid edges and through grid vertices.
+
+namespace {
+
+std::vector<Point_2> snap_loop(int kind, double eps, unsigned seed)
+{
+  // the square [0.3, 0.7]^2 walked counterclockwise with points every 0.05 (grid values at
+  // multiples of 0.1 are computed as the grid does: i / 10.)
+  std::vector<Point_2> c;
+  auto g = [](int i) { return 1. * i / 10; };
+  auto mid = [g](int i) { return (g(i) + g(i + 1)) / 2; };
+  if(kind == 0) { // exactly on grid vertices: the square's corners and edge vertices
+    for(int i = 3; i < 7; ++i) c.emplace_back(g(i), g(3));
+    for(int j = 3; j < 7; ++j) c.emplace_back(g(7), g(j));
+    for(int i = 7; i > 3; --i) c.emplace_back(g(i), g(7));
+    for(int j = 7; j > 3; --j) c.emplace_back(g(3), g(j));
+  } else if(kind == 1) { // exactly on grid edges (their midpoints), segments through vertices
+    for(int i = 3; i < 7; ++i) c.emplace_back(mid(i), g(3));
+    for(int j = 3; j < 7; ++j) c.emplace_back(g(7), mid(j));
+    for(int i = 6; i >= 3; --i) c.emplace_back(mid(i), g(7));
+    for(int j = 6; j >= 3; --j) c.emplace_back(g(3), mid(j));
+  } else { // a diagonal diamond through grid vertices and diagonal midpoints
+    c = {Point_2(g(5), g(2)), Point_2(g(6), g(3)), Point_2(g(7), g(4)), Point_2(g(8), g(5)),
+         Point_2(g(7), g(6)), Point_2(g(6), g(7)), Point_2(g(5), g(8)), Point_2(g(4), g(7)),
+         Point_2(g(3), g(6)), Point_2(g(2), g(5)), Point_2(g(3), g(4)), Point_2(g(4), g(3))};
+  }
+  if(eps > 0) {
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> u(-1, 1);
+    for(Point_2& p : c) p = Point_2(p.x() + eps * u(rng), p.y() + eps * u(rng));
+  }
+  return c;
+}
+
+template <typename Mesh>
+Quality run_snap(int kind, double eps, double tolerance, PMM::Stitch_result* res_out = nullptr)
+{
+  Mesh target = pmm_test::make_flat_grid<Mesh>(10, 10, 1., 1.);
+  auto omega = faces_where(target, [](double x, double y, double) { return std::abs(x - 0.5) < 0.4 && std::abs(y - 0.5) < 0.4; });
+  std::vector<Point_2> chart = snap_loop(kind, eps, 3u);
+  std::vector<Point_3> border;
+  for(const Point_2& p : chart) border.emplace_back(p.x(), p.y(), 0.);
+  Mesh disk = make_disk<Mesh>(border, Point_3(0.5, 0.5, 0), 4, 0.1);
+  auto loop = disk_border(disk, static_cast<int>(border.size()), 4);
+  Mesh out;
+  auto res = PMM::stitch_into_target(disk, all_faces(disk), get(CGAL::vertex_point, disk), loop, chart, target,
+                                     omega, xy_chart(target), out, PMM::parameters::snap_tolerance(tolerance));
+  BOOST_TEST(CGAL::is_valid_polygon_mesh(out));
+  BOOST_TEST(euler(out) == 1);
+  check_seam(out, res);
+  const double expected = PMP::area(target) - polygon_area(chart) + PMP::area(disk);
+  BOOST_TEST(std::abs(PMP::area(out) - expected) <= 1e-6);
+  const Quality q = quality(out), qt = quality(target), qd = quality(disk);
+  std::cout << "snap kind " << kind << " eps " << eps << " tol " << tolerance << ": on vertices "
+            << res.number_of_loop_points_on_target_vertices << ", on edges " << res.number_of_loop_points_on_target_edges
+            << ", passed through " << res.number_of_vertices_passed_through << ", snapped " << res.number_of_snapped_points
+            << ", split faces " << res.number_of_split_target_faces << " | min area out " << q.min_area << " (inputs "
+            << (std::min)(qt.min_area, qd.min_area) << "), min angle out " << q.min_angle << " (inputs "
+            << (std::min)(qt.min_angle, qd.min_angle) << ")" << std::endl;
+  if(res_out) *res_out = res;
+  return q;
+}
+
+} // namespace
+
+BOOST_AUTO_TEST_CASE(snapping)
+{
+  for(int kind : {0, 1, 2}) {
+    const double input_min_area = 0.5 * 0.01 / 16; // grid triangles 0.005, disk triangles larger than this
+    for(double eps : {0., 1e-9}) {
+      PMM::Stitch_result r;
+      const Quality q = run_snap<SM>(kind, eps, 0.1, &r);
+      BOOST_TEST(q.min_area >= 0.1 * input_min_area);
+      BOOST_TEST(r.number_of_split_target_faces == 0u); // every point is on a vertex or an edge
+      if(kind == 0) BOOST_TEST(r.number_of_loop_points_on_target_vertices == 16u);
+      if(kind == 1) BOOST_TEST(r.number_of_loop_points_on_target_edges == 16u);
+      if(kind == 1) BOOST_TEST(r.number_of_vertices_passed_through >= 12u); // 12 grid vertices on the square
+      if(kind == 0) BOOST_TEST(r.number_of_split_target_edges == 0u); // the square runs along grid edges
+    }
+    run_snap<PH>(kind, 1e-9, 0.1);
+    run_snap<SM>(kind, 1e-9, 1e-3);
+  }
+  // without snapping the perturbed loops do produce slivers: the test above can fail
+  const Quality q0 = run_snap<SM>(1, 1e-9, 0.);
+  BOOST_TEST(q0.min_area < 1e-8);
+}
+
+BOOST_AUTO_TEST_CASE(two_loop_points_on_one_vertex)
+{
+  SM target = pmm_test::make_flat_grid<SM>(10, 10, 1., 1.);
+  auto omega = all_faces(target);
+  auto tl = vertex_list(target);
+  for(int variant = 0; variant < 3; ++variant) {
+    // a loop with two consecutive points within 1e-9 of grid vertex (0.6, 0.3) (variant 0: the
+    // second one on the edge to (0.7, 0.3), variant 1: near the diagonal, variant 2: both equal)
+    std::vector<Point_2> chart = snap_loop(0, 0., 1u);
+    const Point_2 g = chart[3];
+    chart[3] = Point_2(g.x() - 1e-9, g.y());
+    chart.insert(chart.begin() + 4, variant == 0 ? Point_2(g.x() + 1e-9, g.y())
+                                    : variant == 1 ? Point_2(g.x() + 2e-9, g.y() + 1e-9) : chart[3]);
+    std::vector<Point_3> border;
+    for(const Point_2& p : chart) border.emplace_back(p.x(), p.y(), 0.);
+    SM disk = make_disk<SM>(border, Point_3(0.5, 0.5, 0), 3, 0.1);
+    auto loop = disk_border(disk, static_cast<int>(border.size()), 3);
+    SM out;
+    if(variant == 2) {
+      try {
+        PMM::stitch_into_target(disk, all_faces(disk), get(CGAL::vertex_point, disk), loop, chart, target, omega,
+                                xy_chart(target), out);
+        BOOST_ERROR("no exception");
+      } catch(const PMM::Invalid_input& e) {
+        BOOST_TEST((e.code() == PMM::Error_code::DEGENERATE_INPUT));
+        BOOST_TEST(e.index() == 4u);
+        std::cout << "expected: " << e.what() << std::endl;
+      }
+      BOOST_TEST(num_vertices(out) == 0u);
+      continue;
+    }
+    // default tolerance: the snapping radius is also bounded by 0.1 x the loop's own edge length
+    // (~1e-9 here), so neither point moves onto the vertex; with snap_tolerance 0.9 the first one
+    // snaps to it and the second one is not snapped to it (the vertex is taken): it is put where
+    // it is, on the edge or in the face. Either way a valid output whose only thin triangles are
+    // the ones the input's 1e-9 loop edge implies.
+    for(double tol : {-1., 0.9}) {
+      auto res = tol < 0 ? PMM::stitch_into_target(disk, all_faces(disk), get(CGAL::vertex_point, disk), loop, chart,
+                                                   target, omega, xy_chart(target), out)
+                         : PMM::stitch_into_target(disk, all_faces(disk), get(CGAL::vertex_point, disk), loop, chart,
+                                                   target, omega, xy_chart(target), out,
+                                                   PMM::parameters::snap_tolerance(tol));
+      BOOST_TEST(CGAL::is_valid_polygon_mesh(out));
+      BOOST_TEST(euler(out) == 1);
+      check_seam(out, res);
+      const bool snaps = tol > 0;
+      BOOST_TEST(res.number_of_loop_points_on_target_vertices == (snaps ? 16u : 15u));
+      // variant 0: both on edges without snapping (exactly on y = 0.3); variant 1: point 4 in a face
+      const std::size_t on_edges = variant == 0 ? (snaps ? 1u : 2u) : (snaps ? 1u : 1u);
+      BOOST_TEST(res.number_of_loop_points_on_target_edges == on_edges);
+      BOOST_TEST(res.number_of_split_target_faces == (variant == 1 && !snaps ? 1u : 0u));
+      const auto vo = vertex_list(out);
+      const auto loopd = disk_border(disk, static_cast<int>(border.size()), 3);
+      const std::size_t grid_vertex = 3 * 11 + 6; // (0.6, 0.3)
+      BOOST_TEST(res.target_to_output[grid_vertex] >= 0);
+      BOOST_TEST((d3(get(CGAL::vertex_point, out, vo[res.target_to_output[grid_vertex]])) ==
+                  d3(get(CGAL::vertex_point, target, tl[grid_vertex]))));
+      const auto o3 = res.source_to_output[static_cast<std::size_t>(loopd[3])];
+      const auto o4 = res.source_to_output[static_cast<std::size_t>(loopd[4])];
+      BOOST_TEST(o3 != o4);
+      BOOST_TEST((o3 == res.target_to_output[grid_vertex]) == snaps);
+      BOOST_TEST(o4 != res.target_to_output[grid_vertex]);
+      const auto p4 = d3(get(CGAL::vertex_point, out, vo[o4]));
+      BOOST_TEST(std::hypot(p4[0] - chart[4].x(), p4[1] - chart[4].y()) < 2e-9);
+      BOOST_TEST(std::hypot(p4[0] - g.x(), p4[1] - g.y()) > 0.5e-9);
+      const Quality q = quality(out), qd = quality(disk);
+      std::cout << "two points near one vertex (variant " << variant << ", tol " << tol << "): min area out "
+                << q.min_area << " (region input " << qd.min_area << ")" << std::endl;
+      BOOST_TEST(q.min_area > 0);
+    }
+  }
+  (void)tl;
+}
+
+BOOST_AUTO_TEST_CASE(snapping_conflict_retried_exactly)
+{
+  // a thin strip y in [0.48, 0.49] under grid vertex (0.5, 0.5): with snap_tolerance 0.3 (radius
+  // 0.03) the bottom segment snaps through (0.5, 0.5) and then crosses the top segment; the
+  // embedding is redone without snapping
+  SM target = pmm_test::make_flat_grid<SM>(10, 10, 1., 1.);
+  std::vector<Point_2> chart = {Point_2(0.33, 0.48), Point_2(0.67, 0.48), Point_2(0.67, 0.49), Point_2(0.33, 0.49)};
+  std::vector<Point_3> border;
+  for(const Point_2& p : chart) border.emplace_back(p.x(), p.y(), 0.);
+  SM disk = make_disk<SM>(border, Point_3(0.5, 0.485, 0), 2, 0.01);
+  auto loop = disk_border(disk, 4, 2);
+  for(double tol : {0.3, 1e-3}) {
+    SM out;
+    auto res = PMM::stitch_into_target(disk, all_faces(disk), get(CGAL::vertex_point, disk), loop, chart, target,
+                                       all_faces(target), xy_chart(target), out, PMM::parameters::snap_tolerance(tol));
+    BOOST_TEST(CGAL::is_valid_polygon_mesh(out));
+    BOOST_TEST(euler(out) == 1);
+    check_seam(out, res);
+    BOOST_TEST(res.snap_tolerance_used == (tol == 0.3 ? 0. : tol));
+    const double expected = PMP::area(target) - polygon_area(chart) + PMP::area(disk);
+    BOOST_TEST(std::abs(PMP::area(out) - expected) <= 1e-12);
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
+// A region with a handle: a disk with two interior triangles removed and joined by a tube.
+
+BOOST_AUTO_TEST_CASE(region_with_handle)
+{
+  for(int pass = 0; pass < 2; ++pass) {
+    SM target = pass == 0 ? pmm_test::make_flat_grid<SM>(20, 20, 1., 1., 0.2) : pmm_test::make_uv_sphere<SM>(1., 16, 24);
+    auto omega = pass == 0 ? all_faces(target) : faces_where(target, [](double, double, double z) { return z > 0.3; });
+    const int N = 24, R = 6;
+    std::vector<Point_3> border;
+    std::vector<Point_2> chart;
+    const double cx = pass == 0 ? 0.5 : 0, cy = cx, rr = pass == 0 ? 0.3 : 0.6;
+    for(int j = 0; j < N; ++j) {
+      const double a = 2 * pi * j / N;
+      border.emplace_back(cx + rr * std::cos(a), cy + rr * std::sin(a), pass == 0 ? 0. : 0.8);
+      chart.emplace_back(border.back().x(), border.back().y());
+    }
+    // the disk as a soup, then two faces replaced by a tube
+    SM disk0 = make_disk<SM>(border, Point_3(cx, cy, pass == 0 ? 0 : 1.2), R, 0.2);
+    std::vector<Point_3> pts;
+    for(auto v : vertices(disk0)) pts.push_back(disk0.point(v));
+    std::vector<std::array<int, 3> > tris;
+    for(auto f : faces(disk0)) {
+      std::array<int, 3> t;
+      int k = 0;
+      for(auto h : halfedges_around_face(halfedge(f, disk0), disk0)) t[k++] = static_cast<int>(CGAL::target(h, disk0));
+      tris.push_back(t);
+    }
+    // two faces between rings 2 and 3, on opposite sides
+    const std::size_t fa = N + 2 * N * 1 + 2 * 2, fb = N + 2 * N * 1 + 2 * (2 + N / 2);
+    const std::array<int, 3> A = tris[fa], B = tris[fb];
+    std::vector<std::array<int, 3> > tris2;
+    for(std::size_t i = 0; i < tris.size(); ++i)
+      if(i != fa && i != fb) tris2.push_back(tris[i]);
+    for(int i = 0; i < 3; ++i) { // quad (a_i, a_{i+1}, b_{c-i}, b_{c-i+1}), c = 0
+      const int a0 = A[i], a1 = A[(i + 1) % 3], b0 = B[((0 - i) % 3 + 3) % 3], b1 = B[((1 - i) % 3 + 3) % 3];
+      tris2.push_back({a0, a1, b0});
+      tris2.push_back({a0, b0, b1});
+    }
+    SM disk;
+    pmm_test::build_mesh(pts, tris2, disk);
+    BOOST_TEST(euler(disk) == -1); // a disk with one handle: 1 - 2g
+    auto loop = disk_border(disk, N, R);
+    SM out;
+    const long et = euler(target);
+    auto res = PMM::stitch_into_target(disk, all_faces(disk), get(CGAL::vertex_point, disk), loop, chart, target,
+                                       omega, xy_chart(target), out);
+    BOOST_TEST(CGAL::is_valid_polygon_mesh(out));
+    BOOST_TEST(euler(out) == et - 2);
+    if(pass == 1) BOOST_TEST(CGAL::is_closed(out));
+    check_seam(out, res);
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Errors
+
+namespace {
+
+struct Error_setup
+{
+  SM target, disk;
+  std::vector<SM::Face_index> omega;
+  std::vector<Point_2> chart;
+  std::vector<SM::Vertex_index> loop;
+  Error_setup(double r = 0.3, int N = 20)
+  {
+    target = pmm_test::make_flat_grid<SM>(20, 20, 1., 1., 0.2);
+    omega = faces_where(target, [](double x, double y, double) { return std::hypot(x - 0.5, y - 0.5) < 0.4; });
+    std::vector<Point_3> border;
+    for(int j = 0; j < N; ++j) {
+      const double a = 2 * pi * j / N;
+      border.emplace_back(0.5 + r * std::cos(a), 0.5 + r * std::sin(a), 0.);
+      chart.emplace_back(border.back().x(), border.back().y());
+    }
+    disk = make_disk<SM>(border, Point_3(0.5, 0.5, 0), 4, 0.1);
+    loop = disk_border(disk, N, 4);
+  }
+};
+
+std::vector<std::array<double, 3> > snapshot(const SM& m)
+{
+  std::vector<std::array<double, 3> > s;
+  for(auto v : vertices(m)) s.push_back(d3(m.point(v)));
+  s.push_back({double(num_faces(m)), double(num_edges(m)), 0.});
+  return s;
+}
+
+template <typename F>
+void expect_error(F f, PMM::Error_code code, const Error_setup& s)
+{
+  const auto ts = snapshot(s.target), ds = snapshot(s.disk);
+  SM out = pmm_test::make_flat_grid<SM>(1, 1, 1., 1.);
+  const auto os = snapshot(out);
+  try {
+    f(out);
+    BOOST_ERROR("no exception");
+  } catch(const PMM::Invalid_input& e) {
+    BOOST_TEST((e.code() == code), "got " << e.what());
+    std::cout << "expected: " << e.what() << std::endl;
+  }
+  BOOST_TEST((snapshot(s.target) == ts));
+  BOOST_TEST((snapshot(s.disk) == ds));
+  BOOST_TEST((snapshot(out) == os));
+}
+
+} // namespace
+
+BOOST_AUTO_TEST_CASE(errors)
+{
+  using E = PMM::Error_code;
+  {
+    Error_setup s(0.45); // loop points outside Ω1
+    expect_error([&](SM& out) {
+      PMM::stitch_into_target(s.disk, all_faces(s.disk), get(CGAL::vertex_point, s.disk), s.loop, s.chart, s.target,
+                              s.omega, xy_chart(s.target), out);
+    }, E::OUTSIDE_TARGET_REGION, s);
+  }
+  {
+    // Ω1 with a notch: loop points inside Ω1, a chart segment crosses the notch
+    Error_setup s(0.35, 4);
+    for(Point_2& p : s.chart) { // rotate by 45°
+      const double x = p.x() - 0.5, y = p.y() - 0.5, c = std::cos(pi / 4), d = std::sin(pi / 4);
+      p = Point_2(0.5 + c * x - d * y, 0.5 + d * x + c * y);
+    }
+    s.omega = faces_where(s.target, [](double x, double y, double) {
+      const double r = std::hypot(x - 0.5, y - 0.5), a = std::atan2(y - 0.5, x - 0.5);
+      return r < 0.45 && !(std::abs(a) < 0.3 && r > 0.15);
+    });
+    expect_error([&](SM& out) {
+      PMM::stitch_into_target(s.disk, all_faces(s.disk), get(CGAL::vertex_point, s.disk), s.loop, s.chart, s.target,
+                              s.omega, xy_chart(s.target), out);
+    }, E::OUTSIDE_TARGET_REGION, s);
+  }
+  {
+    Error_setup s;
+    auto bad = s.loop;
+    bad[3] = *vertices(s.disk).begin(); // the centre: not a border vertex
+    expect_error([&](SM& out) {
+      PMM::stitch_into_target(s.disk, all_faces(s.disk), get(CGAL::vertex_point, s.disk), bad, s.chart, s.target,
+                              s.omega, xy_chart(s.target), out);
+    }, E::INVALID_LOOP, s);
+    auto swapped = s.loop;
+    std::swap(swapped[2], swapped[5]); // right vertices, wrong order
+    expect_error([&](SM& out) {
+      PMM::stitch_into_target(s.disk, all_faces(s.disk), get(CGAL::vertex_point, s.disk), swapped, s.chart, s.target,
+                              s.omega, xy_chart(s.target), out);
+    }, E::INVALID_LOOP, s);
+    auto shorter = s.loop;
+    shorter.pop_back();
+    auto chart_short = s.chart;
+    chart_short.pop_back();
+    expect_error([&](SM& out) {
+      PMM::stitch_into_target(s.disk, all_faces(s.disk), get(CGAL::vertex_point, s.disk), shorter, chart_short,
+                              s.target, s.omega, xy_chart(s.target), out);
+    }, E::INVALID_LOOP, s);
+    // mismatched sizes
+    expect_error([&](SM& out) {
+      PMM::stitch_into_target(s.disk, all_faces(s.disk), get(CGAL::vertex_point, s.disk), s.loop, chart_short,
+                              s.target, s.omega, xy_chart(s.target), out);
+    }, E::INVALID_PARAMETER, s);
+    // chart loop clockwise while the region is on the left of loop_vertices
+    auto cw = s.chart;
+    std::reverse(cw.begin(), cw.end());
+    expect_error([&](SM& out) {
+      PMM::stitch_into_target(s.disk, all_faces(s.disk), get(CGAL::vertex_point, s.disk), s.loop, cw, s.target,
+                              s.omega, xy_chart(s.target), out);
+    }, E::INVALID_LOOP, s);
+    // negative tolerance
+    expect_error([&](SM& out) {
+      PMM::stitch_into_target(s.disk, all_faces(s.disk), get(CGAL::vertex_point, s.disk), s.loop, s.chart, s.target,
+                              s.omega, xy_chart(s.target), out, PMM::parameters::snap_tolerance(-1.));
+    }, E::INVALID_PARAMETER, s);
+    // region with two border cycles (an annulus: the disk without its centre fan)
+    std::vector<SM::Face_index> annulus;
+    std::size_t k = 0;
+    for(auto f : faces(s.disk))
+      if(k++ >= s.loop.size()) annulus.push_back(f);
+    expect_error([&](SM& out) {
+      PMM::stitch_into_target(s.disk, annulus, get(CGAL::vertex_point, s.disk), s.loop, s.chart, s.target,
+                              s.omega, xy_chart(s.target), out);
+    }, E::REGION_NOT_A_DISK, s);
+    // empty target region, repeated face
+    expect_error([&](SM& out) {
+      PMM::stitch_into_target(s.disk, all_faces(s.disk), get(CGAL::vertex_point, s.disk), s.loop, s.chart, s.target,
+                              std::vector<SM::Face_index>(), xy_chart(s.target), out);
+    }, E::EMPTY_REGION, s);
+    auto rep = s.omega;
+    rep.push_back(rep.front());
+    expect_error([&](SM& out) {
+      PMM::stitch_into_target(s.disk, all_faces(s.disk), get(CGAL::vertex_point, s.disk), s.loop, s.chart, s.target,
+                              rep, xy_chart(s.target), out);
+    }, E::INVALID_FACE, s);
+    // a flipped chart: (y, x) reverses the orientation of every face
+    auto flipped = boost::make_function_property_map<SM::Vertex_index>([&](SM::Vertex_index v) {
+      return Point_2(s.target.point(v).y(), s.target.point(v).x());
+    });
+    expect_error([&](SM& out) {
+      PMM::stitch_into_target(s.disk, all_faces(s.disk), get(CGAL::vertex_point, s.disk), s.loop, s.chart, s.target,
+                              s.omega, flipped, out);
+    }, E::PARAMETERIZATION_FAILED, s);
+    // self-intersecting chart loop (a segment crosses another one)
+    auto crossing = s.chart;
+    std::swap(crossing[4], crossing[5]);
+    expect_error([&](SM& out) {
+      PMM::stitch_into_target(s.disk, all_faces(s.disk), get(CGAL::vertex_point, s.disk), s.loop, crossing, s.target,
+                              s.omega, xy_chart(s.target), out);
+    }, E::DEGENERATE_INPUT, s);
+    // too few points
+    expect_error([&](SM& out) {
+      PMM::stitch_into_target(s.disk, all_faces(s.disk), get(CGAL::vertex_point, s.disk),
+                              std::vector<SM::Vertex_index>(s.loop.begin(), s.loop.begin() + 2),
+                              std::vector<Point_2>(s.chart.begin(), s.chart.begin() + 2), s.target, s.omega,
+                              xy_chart(s.target), out);
+    }, E::DEGENERATE_INPUT, s);
+  }
+}
+
+BOOST_AUTO_TEST_CASE(reversed_and_rotated_loop)
+{
+  Error_setup s;
+  SM out1, out2, out3;
+  auto r1 = PMM::stitch_into_target(s.disk, all_faces(s.disk), get(CGAL::vertex_point, s.disk), s.loop, s.chart,
+                                    s.target, s.omega, xy_chart(s.target), out1);
+  auto loop2 = s.loop;
+  auto chart2 = s.chart;
+  std::reverse(loop2.begin(), loop2.end());
+  std::reverse(chart2.begin(), chart2.end());
+  auto r2 = PMM::stitch_into_target(s.disk, all_faces(s.disk), get(CGAL::vertex_point, s.disk), loop2, chart2,
+                                    s.target, s.omega, xy_chart(s.target), out2);
+  auto loop3 = s.loop;
+  auto chart3 = s.chart;
+  std::rotate(loop3.begin(), loop3.begin() + 7, loop3.end());
+  std::rotate(chart3.begin(), chart3.begin() + 7, chart3.end());
+  auto r3 = PMM::stitch_into_target(s.disk, all_faces(s.disk), get(CGAL::vertex_point, s.disk), loop3, chart3,
+                                    s.target, s.omega, xy_chart(s.target), out3);
+  for(const SM* o : {&out2, &out3}) {
+    BOOST_TEST(num_faces(*o) == num_faces(out1));
+    BOOST_TEST(num_vertices(*o) == num_vertices(out1));
+    BOOST_TEST(std::abs(PMP::area(*o) - PMP::area(out1)) < 1e-12);
+  }
+  BOOST_TEST((r2.target_to_output == r1.target_to_output) );
+  BOOST_TEST(r3.number_of_seam_vertices == r1.number_of_seam_vertices);
+  BOOST_TEST(CGAL::is_valid_polygon_mesh(out2));
+}
