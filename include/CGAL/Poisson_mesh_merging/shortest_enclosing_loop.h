@@ -172,6 +172,31 @@ class Annulus_loop_searcher
   using halfedge_descriptor = typename GT::halfedge_descriptor;
   using edge_descriptor = typename GT::edge_descriptor;
   using face_descriptor = typename GT::face_descriptor;
+  using Vertex_index_map = decltype(CGAL::get_initialized_vertex_index_map(std::declval<const TriangleMesh&>()));
+  using Face_index_map = decltype(CGAL::get_initialized_face_index_map(std::declval<const TriangleMesh&>()));
+
+  // Local ids of vertices and faces through the mesh's index maps: a vector per kind, -1 outside
+  // the band (hash maps would cost several hundred bytes per band vertex). Edges get their id
+  // from the first band face that has them, and are found again through their faces.
+  template <typename IndexMap, typename Key>
+  static int local_id(const std::vector<int>& ids, const IndexMap& map, const Key& k)
+  {
+    const std::size_t i = static_cast<std::size_t>(get(map, k));
+    return i < ids.size() ? ids[i] : -1;
+  }
+  template <typename IndexMap, typename Key>
+  static int insert_id(std::vector<int>& ids, const IndexMap& map, const Key& k, int next)
+  {
+    const std::size_t i = static_cast<std::size_t>(get(map, k));
+    if(i >= ids.size()) ids.resize(std::max<std::size_t>(2 * ids.size(), i + 1), -1);
+    if(ids[i] < 0) ids[i] = next;
+    return ids[i];
+  }
+  int vertex_id(vertex_descriptor v) const { return local_id(m_vertex_ids, m_vim, v); }
+  int face_id(face_descriptor f) const
+  {
+    return f == GT::null_face() ? -1 : local_id(m_face_ids, m_fim, f);
+  }
 
 public:
   using Loop = Enclosing_loop<TriangleMesh>;
@@ -181,7 +206,8 @@ public:
   template <typename FaceRange>
   Annulus_loop_searcher(const TriangleMesh& tm, const FaceRange& band_faces,
                         halfedge_descriptor inner_border)
-    : m_tm(tm)
+    : m_tm(tm), m_vim(CGAL::get_initialized_vertex_index_map(tm)),
+      m_fim(CGAL::get_initialized_face_index_map(tm))
   {
     Face_set<TriangleMesh> band(tm);
     for(face_descriptor f : band_faces)
@@ -190,31 +216,37 @@ public:
     if(band.size() == 0) throw Invalid_input(Error_code::EMPTY_REGION, "the band has no face");
 
     // local numbering of faces, corners, vertices and edges
-    std::unordered_map<vertex_descriptor, int> vid;
-    std::unordered_map<edge_descriptor, int> eid;
     m_faces = band.faces();
-    for(std::size_t f = 0; f < m_faces.size(); ++f) m_face_id.emplace(m_faces[f], int(f));
+    for(std::size_t f = 0; f < m_faces.size(); ++f) insert_id(m_face_ids, m_fim, m_faces[f], int(f));
     m_corner_vertex.reserve(3 * m_faces.size());
     for(face_descriptor f : m_faces) {
       halfedge_descriptor h = halfedge(f, tm);
       if(next(next(next(h, tm), tm), tm) != h)
         throw Invalid_input(Error_code::NOT_A_TRIANGLE_MESH, "a band face is not a triangle");
       for(int j = 0; j < 3; ++j, h = next(h, tm)) {
-        auto iv = vid.emplace(source(h, tm), int(m_vertices.size()));
-        if(iv.second) m_vertices.push_back(source(h, tm));
-        m_corner_vertex.push_back(iv.first->second);
-        auto ie = eid.emplace(edge(h, tm), int(m_edges.size()));
-        if(ie.second) m_edges.push_back(edge(h, tm));
-        m_corner_edge.push_back(ie.first->second);
+        const int v = insert_id(m_vertex_ids, m_vim, source(h, tm), int(m_vertices.size()));
+        if(v == int(m_vertices.size())) m_vertices.push_back(source(h, tm));
+        m_corner_vertex.push_back(v);
+        m_corner_edge.push_back(-1); // set below, once every face has its id
       }
     }
-    m_vertex_id = std::move(vid);
-    m_edge_id = std::move(eid);
+    for(std::size_t f = 0; f < m_faces.size(); ++f) {
+      halfedge_descriptor h = halfedge(m_faces[f], tm);
+      for(int j = 0; j < 3; ++j, h = next(h, tm)) {
+        const int g = face_id(face(opposite(h, tm), tm));
+        if(g >= 0 && g < int(f)) { // the edge got its id from the face across
+          m_corner_edge[3 * f + j] = m_corner_edge[corner_of(g, opposite(h, tm))];
+        } else {
+          m_corner_edge[3 * f + j] = int(m_edges.size());
+          m_edges.push_back(edge(h, tm));
+        }
+      }
+    }
     m_edge_corners.assign(m_edges.size(), {-1, -1, -1, -1});
     for(std::size_t f = 0; f < m_faces.size(); ++f) {
       halfedge_descriptor h = halfedge(m_faces[f], tm);
       for(int j = 0; j < 3; ++j, h = next(h, tm)) {
-        const int e = m_edge_id.at(edge(h, tm));
+        const int e = m_corner_edge[3 * f + j];
         const int a = int(3 * f + j), b = int(3 * f + (j + 1) % 3); // corners of source, target
         const bool ref = (h == halfedge(m_edges[e], tm));
         auto& c = m_edge_corners[e];
@@ -243,7 +275,7 @@ public:
     m_side.assign(m_vertices.size(), 0);
     for(int c = 0; c < 2; ++c)
       for(halfedge_descriptor h : cycles[c]) {
-        int& s = m_side[m_vertex_id.at(source(h, tm))];
+        int& s = m_side[vertex_id(source(h, tm))];
         const int mark = (c == inner) ? 2 : 1;
         if(s != 0) // a vertex twice on the borders: the band is pinched there
           throw Invalid_input(Error_code::BAND_NOT_ANNULUS,
@@ -256,7 +288,7 @@ public:
     primal.reserve(m_edges.size());
     for(std::size_t e = 0; e < m_edges.size(); ++e) {
       halfedge_descriptor h = halfedge(m_edges[e], tm);
-      primal.push_back({m_vertex_id.at(source(h, tm)), m_vertex_id.at(target(h, tm)), int(e)});
+      primal.push_back({vertex_id(source(h, tm)), vertex_id(target(h, tm)), int(e)});
     }
     m_primal_edges = std::move(primal);
   }
@@ -266,8 +298,22 @@ public:
   std::size_t number_of_edges() const { return m_edges.size(); }
   int edge_id(edge_descriptor e) const
   {
-    auto it = m_edge_id.find(e);
-    return it == m_edge_id.end() ? -1 : it->second;
+    halfedge_descriptor h = halfedge(e, m_tm);
+    int f = face_id(face(h, m_tm));
+    if(f < 0) {
+      h = opposite(h, m_tm);
+      f = face_id(face(h, m_tm));
+    }
+    return f < 0 ? -1 : m_corner_edge[corner_of(f, h)];
+  }
+
+  // the corner of band face `f` whose halfedge is `h`
+  int corner_of(int f, halfedge_descriptor h) const
+  {
+    halfedge_descriptor fh = halfedge(m_faces[f], m_tm);
+    for(int j = 0; j < 3; ++j, fh = next(fh, m_tm))
+      if(fh == h) return 3 * f + j;
+    return -1;
   }
 
   // The cheapest simple separating loop for `weights` (one per edge of edges()). The cut is a
@@ -317,7 +363,7 @@ public:
     if(m_best_index < 0) return loop;
     make_simple_loop(m_paths[m_best_index], N, loop);
     loop.cost = 0.;
-    for(halfedge_descriptor h : loop.halfedges) loop.cost += weights[m_edge_id.at(edge(h, m_tm))];
+    for(halfedge_descriptor h : loop.halfedges) loop.cost += weights[edge_id(edge(h, m_tm))];
     return loop;
   }
 
@@ -378,8 +424,8 @@ private:
     halfedge_descriptor h = start;
     do {
       const face_descriptor f = face(h, m_tm);
-      const auto it = (f == GT::null_face()) ? m_face_id.end() : m_face_id.find(f);
-      if(it == m_face_id.end()) {
+      const int fid = face_id(f);
+      if(fid < 0) {
         if(on_border && !outside) right = !right;
         outside = true;
       } else {
@@ -388,7 +434,7 @@ private:
         if(right) {
           halfedge_descriptor fh = halfedge(f, m_tm);
           for(int j = 0; j < 3; ++j, fh = next(fh, m_tm))
-            if(source(fh, m_tm) == c) corner_node[3 * it->second + j] = right_node;
+            if(source(fh, m_tm) == c) corner_node[3 * fid + j] = right_node;
         }
       }
       h = opposite(prev(h, m_tm), m_tm);
@@ -570,11 +616,11 @@ private:
 
   const TriangleMesh& m_tm;
   std::vector<face_descriptor> m_faces;
-  std::unordered_map<face_descriptor, int> m_face_id;
+  Vertex_index_map m_vim;
+  Face_index_map m_fim;
+  std::vector<int> m_face_ids, m_vertex_ids; // mesh index -> local id, or -1
   std::vector<vertex_descriptor> m_vertices;
-  std::unordered_map<vertex_descriptor, int> m_vertex_id;
   std::vector<edge_descriptor> m_edges;
-  std::unordered_map<edge_descriptor, int> m_edge_id;
   std::vector<int> m_corner_vertex;                  // local vertex of each face corner
   std::vector<std::array<int, 4> > m_edge_corners;   // see the constructor
   std::vector<std::array<int, 3> > m_primal_edges;
