@@ -14,6 +14,11 @@
 #include <CGAL/Poisson_mesh_merging/Error.h>
 #include <CGAL/Poisson_mesh_merging/parameters.h>
 #include <CGAL/Poisson_mesh_merging/internal/dual_laplacian_solver.h>
+#include <CGAL/Poisson_mesh_merging/similarity_transform.h>
+
+#include <CGAL/Simple_cartesian.h>
+
+#include <functional>
 
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/Surface_mesh_deformation.h>
@@ -70,6 +75,23 @@ template <typename Point>
 Eigen::Vector3d dl_to_eigen(const Point& p)
 {
   return Eigen::Vector3d(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
+}
+
+// the border's best similarity at scale s (fit_similarity_transformation()), on Eigen vectors
+inline std::function<Eigen::Vector3d(const Eigen::Vector3d&)>
+dl_border_similarity(const std::vector<Eigen::Vector3d>& src, const std::vector<Eigen::Vector3d>& tgt, double s)
+{
+  using K = CGAL::Simple_cartesian<double>;
+  std::vector<K::Point_3> p, q;
+  for(const Eigen::Vector3d& a : src) p.emplace_back(a.x(), a.y(), a.z());
+  for(const Eigen::Vector3d& b : tgt) q.emplace_back(b.x(), b.y(), b.z());
+  const Similarity_transformation_3<K> T =
+    p.empty() ? Similarity_transformation_3<K>()
+                                            : fit_similarity_transformation(p, q, parameters::scale(s));
+  return [T](const Eigen::Vector3d& a) {
+    const K::Point_3 y = T(K::Point_3(a.x(), a.y(), a.z()));
+    return Eigen::Vector3d(y.x(), y.y(), y.z());
+  };
 }
 
 inline double dl_bbox_diagonal(const std::vector<Eigen::Vector3d>& x)
@@ -305,9 +327,8 @@ Deformation_result deform_dual_laplacian(const TriangleMesh& tm,
   const auto t0 = std::chrono::steady_clock::now();
 
   if(method == Deformation::DUAL_LAPLACIAN) {
-    // ---- initial guess: best similarity of the border
-    const internal::Dual_laplacian_similarity T =
-      internal::dual_laplacian_fit_similarity(border_src, border_tgt);
+    // ---- initial guess: the border's best rotation and translation at scale s
+    const auto T = internal::dl_border_similarity(border_src, border_tgt, s);
     for(std::size_t i = 0; i < nv; ++i)
       if(!is_border[i]) x[i] = T(rest[i]);
     const double diag = internal::dl_bbox_diagonal(x);
@@ -329,8 +350,7 @@ Deformation_result deform_dual_laplacian(const TriangleMesh& tm,
     // ---- SR-ARAP on a copy of the region, after the similarity (scale s) of the border
     using Copy = CGAL::Surface_mesh<Point_3>;
     using copy_vertex = typename boost::graph_traits<Copy>::vertex_descriptor;
-    const internal::Dual_laplacian_similarity T =
-      internal::dual_laplacian_fit_similarity(border_src, border_tgt, s);
+    const auto T = internal::dl_border_similarity(border_src, border_tgt, s);
     CGAL::Face_filtered_graph<TriangleMesh> ffg(tm, faces, np);
     Copy copy;
     std::vector<std::pair<vertex_descriptor, copy_vertex> > v2v;

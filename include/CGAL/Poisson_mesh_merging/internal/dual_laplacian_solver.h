@@ -30,56 +30,6 @@ namespace CGAL {
 namespace Poisson_mesh_merging {
 namespace internal {
 
-// TODO(unify with similarity_transform.h): a private copy of the similarity fit so that this
-// header does not depend on the one being written at the same time.
-/// `q ~ scale * rotation * p + translation`, fitted in the least-squares sense (Umeyama's closed
-/// form of Horn's absolute orientation; the rotation is proper, the scale is the least-squares one).
-struct Dual_laplacian_similarity
-{
-  Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();
-  double scale = 1.;
-  Eigen::Vector3d translation = Eigen::Vector3d::Zero();
-
-  Eigen::Vector3d operator()(const Eigen::Vector3d& p) const
-  {
-    return scale * (rotation * p) + translation;
-  }
-};
-
-/// fits the similarity from `src` to `tgt` (same size). If `fixed_scale > 0`, the scale is that
-/// value and only the rotation and the translation are fitted. Degenerate inputs (fewer than
-/// one point, all points equal) give the identity rotation and scale 1 (or `fixed_scale`).
-inline Dual_laplacian_similarity
-dual_laplacian_fit_similarity(const std::vector<Eigen::Vector3d>& src,
-                              const std::vector<Eigen::Vector3d>& tgt,
-                              double fixed_scale = -1.)
-{
-  Dual_laplacian_similarity T;
-  const std::size_t n = src.size();
-  if(n == 0) return T;
-  Eigen::Vector3d cs = Eigen::Vector3d::Zero(), ct = Eigen::Vector3d::Zero();
-  for(std::size_t i = 0; i < n; ++i) { cs += src[i]; ct += tgt[i]; }
-  cs /= double(n); ct /= double(n);
-  Eigen::Matrix3d H = Eigen::Matrix3d::Zero();
-  double var_s = 0.;
-  for(std::size_t i = 0; i < n; ++i) {
-    const Eigen::Vector3d a = src[i] - cs, b = tgt[i] - ct;
-    H += b * a.transpose();
-    var_s += a.squaredNorm();
-  }
-  if(var_s > 0.) {
-    Eigen::JacobiSVD<Eigen::Matrix3d> svd(H, Eigen::ComputeFullU | Eigen::ComputeFullV);
-    Eigen::Matrix3d S = Eigen::Matrix3d::Identity();
-    if((svd.matrixU() * svd.matrixV().transpose()).determinant() < 0.) S(2, 2) = -1.;
-    T.rotation = svd.matrixU() * S * svd.matrixV().transpose();
-    const double trace = (svd.singularValues().asDiagonal() * S).trace();
-    T.scale = trace > 0. ? trace / var_s : 1.;
-  }
-  if(fixed_scale > 0.) T.scale = fixed_scale;
-  T.translation = ct - T.scale * (T.rotation * cs);
-  return T;
-}
-
 /// the proper rotation closest to `C` (polar decomposition through an SVD)
 inline Eigen::Matrix3d dual_laplacian_closest_rotation(const Eigen::Matrix3d& C)
 {
