@@ -42,4 +42,7 @@ target_compile_definitions(Poisson_mesh_merging INTERFACE
 enable_testing()
 add_subdirectory(examples/Poisson_mesh_merging)
 add_subdirectory(test/Poisson_mesh_merging)
-add_subdirectory(benchmark/Poisson_mesh_merging)
+option(PMM_BUILD_BENCHMARKS "Build the benchmark executables" ON)
+if(PMM_BUILD_BENCHMARKS)
+  add_subdirectory(benchmark/Poisson_mesh_merging)
+endif()

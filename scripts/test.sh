@@ -3,5 +3,5 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
-bash scripts/build.sh
+bash scripts/build.sh -DPMM_BUILD_BENCHMARKS=OFF   # the benchmarks are not tests: build them by hand
 ctest --test-dir build --output-on-failure -j "$(nproc)"
