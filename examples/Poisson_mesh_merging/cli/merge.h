@@ -92,9 +92,11 @@ inline Merger::Result merge_and_write(const Merger& merger, const Mesh& source, 
                                   r.boundary.transform.scale(), boost::make_assoc_property_map(per_face));
     std::unordered_map<Mesh::Face_index, double> conformal;
     for(const auto& kv : per_face) conformal[kv.first] = kv.second.conformal;
+    // red at sigma1/sigma2 = 1.5 in every heat map, so that two of them compare side by side
     PMM::write_distortion_ply(ply_file, source, r.boundary.enclosed_faces,
                               boost::make_assoc_property_map(r.deformed_positions),
-                              boost::make_assoc_property_map(conformal));
+                              boost::make_assoc_property_map(conformal),
+                              PMM::parameters::heat_map_maximum(1.5));
   }
   if(!report_file.empty()) {
     std::ofstream rep(report_file);
@@ -103,7 +105,8 @@ inline Merger::Result merge_and_write(const Merger& merger, const Mesh& source, 
         << (o.boundary == PMM::Boundary_choice::OPTIMAL ? "optimal" : "unoptimized") << "\",\n"
         << "  \"alignment\": [" << json_number(r.alignment.tx) << ", " << json_number(r.alignment.ty)
         << ", " << json_number(r.alignment.angle_degrees) << ", " << json_number(r.alignment.scale) << "],\n"
-        << "  \"timings_ms\": {\"correspondence\": " << json_number(r.timings_ms.correspondence)
+        << "  \"timings_ms\": {\"charts\": " << json_number(r.timings_ms.charts)
+        << ", \"correspondence\": " << json_number(r.timings_ms.correspondence)
         << ", \"boundary\": " << json_number(r.timings_ms.boundary)
         << ", \"deformation\": " << json_number(r.timings_ms.deformation)
         << ", \"stitching\": " << json_number(r.timings_ms.stitching)
@@ -166,13 +169,17 @@ inline int run_merge(const Arguments& args)
   return 0;
 }
 
-/// renders a mesh to PNG with f3d under xvfb, if both are installed; returns false otherwise
-inline bool render_png(const std::string& mesh_file, const std::string& png_file, bool scalar_colors)
+/// renders a mesh to PNG with f3d under xvfb, if both are installed; returns false otherwise (never
+/// throws). `camera`: f3d camera options (the demo case aims them at its pasted feature; the
+/// merged meshes and the heat maps, written at the deformed positions, share the view).
+/// `scalar_colors` shows the PLY's vertex colours as they are (`-s -y`).
+inline bool render_png(const std::string& mesh_file, const std::string& png_file, bool scalar_colors,
+                       const std::string& camera)
 {
   if(std::system("command -v f3d >/dev/null 2>&1 && command -v xvfb-run >/dev/null 2>&1") != 0) return false;
   const std::string cmd = "xvfb-run -a f3d '" + mesh_file + "' --output '" + png_file +
-                          "' --resolution 900,700 --up +Z -q" + (scalar_colors ? " -s" : "") +
-                          " >/dev/null 2>&1";
+                          "' --resolution 900,700 -q " + camera +
+                          (scalar_colors ? " -s -y" : "") + " >/dev/null 2>&1";
   return std::system(cmd.c_str()) == 0;
 }
 
@@ -185,12 +192,21 @@ struct Demo_case
   const char* target;
   std::size_t target_center;
   double target_radius;              // fraction of the target's bounding-box diagonal
+  const char* camera;                // f3d camera options for the pictures
 };
 
-/// the default demo case (chosen by looking at the results: see doc/Poisson_mesh_merging)
+/// the default demo case (chosen by looking at the results: see doc/Poisson_mesh_merging): the
+/// horn at +x of mannequin-devil.off (tip: vertex 11829; feature: 0.1 of the diagonal, about 5.8
+/// units; Omega0: 0.2, about 11.6 units, so the band is wide) onto the top of sphere966.off
+/// (radius 10, same scale; vertex 848 at (0, 0, 10); Omega1: 0.45 of the diagonal, about 15.6
+/// units, nearly a hemisphere, enough for the band's chart). With the unoptimized boundary the
+/// whole Omega0 (part of the devil's forehead) is bent onto the sphere and the horn's faces are
+/// distorted (mean sigma1/sigma2 about 1.09); the optimal boundary hugs the horn's base (about 1.01).
+/// (Feature 0.07 with Omega0 0.15 makes the LSCM chart of the band fold: PARAMETERIZATION_FAILED.)
 inline Demo_case default_demo_case()
 {
-  return Demo_case{"elephant.off", 97, 0.07, 0.15, "bunny00.off", 0, 0.3};
+  return Demo_case{"mannequin-devil.off", 11829, 0.1, 0.2, "sphere966.off", 848, 0.45,
+                   "--camera-focal-point 0,0,10.5 --camera-position 32,6,20 --camera-view-up 0,0,1"};
 }
 
 inline double bbox_diagonal(const Mesh& m)
@@ -244,22 +260,24 @@ inline int run_demo(const Arguments& args)
     sel.faces = PMM::IO::face_indices(target, target_roi);
     PMM::IO::write_selection_file(dir + "/target_roi.selection.txt", sel);
 
-    std::printf("\n%-12s %6s %6s %12s %10s %10s %10s %9s %8s %8s %8s %8s\n", "boundary", "loop", "iters",
-                "energy", "feat_conf", "feat_max", "feat_area", "corr_ms", "bnd_ms", "def_ms", "stitch_ms",
-                "total_ms");
+    std::printf("\n%-12s %6s %6s %12s %10s %10s %10s %9s %8s %8s %8s %9s %8s\n", "boundary", "loop", "iters",
+                "energy", "feat_conf", "feat_max", "feat_area", "charts_ms", "loc_ms", "bnd_ms", "def_ms",
+                "stitch_ms", "total_ms");
     for(const Row& row : rows) {
       const auto& r = row.r;
-      std::printf("%-12s %6zu %6zu %12.6g %10.4f %10.4f %10.4f %9.1f %8.1f %8.1f %8.1f %8.1f\n", row.name,
+      std::printf("%-12s %6zu %6zu %12.6g %10.4f %10.4f %10.4f %9.1f %8.1f %8.1f %8.1f %9.1f %8.1f\n", row.name,
                   r.boundary.vertices.size(), r.boundary.iterations, r.boundary.energy,
                   r.feature_distortion.mean_conformal, r.feature_distortion.max_conformal,
-                  r.feature_distortion.mean_area, r.timings_ms.correspondence, r.timings_ms.boundary,
-                  r.timings_ms.deformation, r.timings_ms.stitching, r.timings_ms.total());
+                  r.feature_distortion.mean_area, r.timings_ms.charts, r.timings_ms.correspondence,
+                  r.timings_ms.boundary, r.timings_ms.deformation, r.timings_ms.stitching,
+                  r.timings_ms.total());
     }
-    std::printf("(feat_*: distortion of the feature faces, sigma1/sigma2 and sigma1*sigma2 relative to the fitted scale)\n");
+    std::printf("(feat_*: distortion of the feature faces, sigma1/sigma2 and sigma1*sigma2 relative to the fitted scale;\n"
+                " charts_ms: the two LSCM charts, computed once for both merges)\n");
     bool rendered = true;
     for(const char* name : {"unoptimized", "optimal"}) {
-      rendered = render_png(dir + "/merged_" + std::string(name) + ".off", dir + "/merged_" + name + ".png", false) && rendered;
-      rendered = render_png(dir + "/distortion_" + std::string(name) + ".ply", dir + "/distortion_" + name + ".png", true) && rendered;
+      rendered = render_png(dir + "/merged_" + std::string(name) + ".off", dir + "/merged_" + name + ".png", false, c.camera) && rendered;
+      rendered = render_png(dir + "/distortion_" + std::string(name) + ".ply", dir + "/distortion_" + name + ".png", true, c.camera) && rendered;
     }
     std::printf(rendered ? "pictures: %s/*.png\n"
                          : "notice: f3d or xvfb-run not available (or failed): no pictures written to %s\n",

@@ -12,6 +12,7 @@
 #define CGAL_POISSON_MESH_MERGING_DISTORTION_H
 
 #include <CGAL/Poisson_mesh_merging/Error.h>
+#include <CGAL/Poisson_mesh_merging/internal/face_set.h>
 #include <CGAL/Poisson_mesh_merging/parameters.h>
 
 #include <CGAL/IO/Color.h>
@@ -152,36 +153,6 @@ Dist_vec dist_point(const Point& p)
   return {CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())};
 }
 
-template <typename TriangleMesh, typename FaceRange, typename NamedParameters>
-std::vector<typename boost::graph_traits<TriangleMesh>::face_descriptor>
-dist_checked_faces(const TriangleMesh& tm, const FaceRange& region, const NamedParameters& np)
-{
-  using face_descriptor = typename boost::graph_traits<TriangleMesh>::face_descriptor;
-  const auto fim = CGAL::get_initialized_face_index_map(tm, np);
-  std::size_t face_index_bound = 0; // indices need not be contiguous (e.g. Surface_mesh with garbage)
-  for(face_descriptor f : faces(tm))
-    face_index_bound = (std::max)(face_index_bound, std::size_t(get(fim, f)) + 1);
-  std::unordered_set<face_descriptor> seen;
-  std::vector<face_descriptor> faces;
-  for(face_descriptor f : region) {
-    if(f == boost::graph_traits<TriangleMesh>::null_face())
-      throw Invalid_input(Error_code::INVALID_FACE, "the region contains a null face");
-    const std::size_t id = std::size_t(get(fim, f));
-    if(id >= face_index_bound)
-      throw Invalid_input(Error_code::INVALID_FACE, "a region face is not a face of the mesh", id);
-    if(!seen.insert(f).second)
-      throw Invalid_input(Error_code::INVALID_FACE, "face " + std::to_string(id) +
-                          " appears twice in the region", id);
-    if(degree(f, tm) != 3)
-      throw Invalid_input(Error_code::NOT_A_TRIANGLE_MESH, "region face " + std::to_string(id) +
-                          " is not a triangle", id);
-    faces.push_back(f);
-  }
-  if(faces.empty())
-    throw Invalid_input(Error_code::EMPTY_REGION, "the region whose distortion is measured has no face");
-  return faces;
-}
-
 } // namespace internal
 
 /// \ingroup PkgPoissonMeshMergingRef
@@ -243,7 +214,7 @@ Distortion_statistics measure_face_distortions(const TriangleMesh& tm,
 
   if(!std::isfinite(scale) || scale <= 0.)
     throw Invalid_input(Error_code::INVALID_PARAMETER, "the scale must be finite and positive");
-  const std::vector<face_descriptor> faces = internal::dist_checked_faces(tm, region_faces, np);
+  const std::vector<face_descriptor> faces = internal::checked_region_faces(tm, region_faces, np, "the region whose distortion is measured");
   const auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
                                     get_const_property_map(CGAL::vertex_point, tm));
   const auto vim = CGAL::get_initialized_vertex_index_map(tm, np);
@@ -312,8 +283,9 @@ Distortion_statistics measure_distortion(const TriangleMesh& tm,
 /// writes the faces `region_faces` of `tm`, at the positions `point_map`, to the PLY file
 /// `filename`, with a per-vertex colour heat map of `face_value_map` (typically the `conformal`
 /// field of `Face_distortion`): the value of a vertex is the mean of the values of its incident
-/// faces of the region; blue is 1 (no distortion), red the largest vertex value, through cyan,
-/// green and yellow. Values below 1 are blue; infinite values are red.
+/// faces of the region; blue is 1 (no distortion), red the largest vertex value (or
+/// `heat_map_maximum`), through cyan, green and yellow. Values below 1 are blue; values above the
+/// maximum, and infinite values, are red.
 /// The region is copied into a `Surface_mesh` (`Face_filtered_graph` + `copy_face_graph`) and
 /// written with `CGAL::IO::write_polygon_mesh(..., parameters::vertex_color_map(...))`.
 ///
@@ -324,6 +296,10 @@ Distortion_statistics measure_distortion(const TriangleMesh& tm,
 ///   \cgalParamNBegin{use_binary_mode}
 ///     \cgalParamDescription{binary (`true`) or ASCII PLY}
 ///     \cgalParamDefault{`true`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{Poisson_mesh_merging::parameters::heat_map_maximum}
+///     \cgalParamDescription{the value shown in red (> 1), to compare several heat maps}
+///     \cgalParamDefault{the largest vertex value}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{face_index_map, vertex_index_map}
 ///     \cgalParamDescription{index maps of `tm`}
@@ -350,7 +326,7 @@ void write_distortion_ply(const std::string& filename,
   using Out_mesh = CGAL::Surface_mesh<Out_point>;
   using out_vertex = typename boost::graph_traits<Out_mesh>::vertex_descriptor;
 
-  const std::vector<face_descriptor> faces = internal::dist_checked_faces(tm, region_faces, np);
+  const std::vector<face_descriptor> faces = internal::checked_region_faces(tm, region_faces, np, "the region whose distortion is measured");
   const bool binary = choose_parameter(get_parameter(np, CGAL::internal_np::use_binary_mode), true);
 
   // per-vertex value: mean over incident region faces
@@ -368,6 +344,10 @@ void write_distortion_ply(const std::string& filename,
     const double m = a.second.first / double(a.second.second);
     if(std::isfinite(m)) worst = (std::max)(worst, m);
   }
+  // a common scale, so that two heat maps can be compared side by side
+  const double given_maximum =
+    choose_parameter(get_parameter(np, internal_np::heat_map_maximum), -1.);
+  if(given_maximum > 1.) worst = given_maximum;
 
   // the region, at point_map
   std::unordered_map<vertex_descriptor, Out_point> pts;

@@ -14,6 +14,7 @@
 #include <CGAL/Poisson_mesh_merging/Error.h>
 #include <CGAL/Poisson_mesh_merging/parameters.h>
 #include <CGAL/Poisson_mesh_merging/internal/dual_laplacian_solver.h>
+#include <CGAL/Poisson_mesh_merging/internal/face_set.h>
 #include <CGAL/Poisson_mesh_merging/similarity_transform.h>
 
 #include <CGAL/Simple_cartesian.h>
@@ -220,7 +221,6 @@ Deformation_result deform_dual_laplacian(const TriangleMesh& tm,
   const VPM vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
                                    get_const_property_map(CGAL::vertex_point, tm));
   const auto vim = CGAL::get_initialized_vertex_index_map(tm, np);
-  const auto fim = CGAL::get_initialized_face_index_map(tm, np);
 
   // ---- options
   const unsigned int max_iterations =
@@ -238,27 +238,9 @@ Deformation_result deform_dual_laplacian(const TriangleMesh& tm,
     throw Invalid_input(Error_code::INVALID_PARAMETER, "scale must be finite and positive");
 
   // ---- region: faces, vertices, border
-  std::size_t face_index_bound = 0; // indices need not be contiguous (e.g. Surface_mesh with garbage)
-  for(face_descriptor f : faces(tm))
-    face_index_bound = (std::max)(face_index_bound, std::size_t(get(fim, f)) + 1);
-  std::unordered_set<face_descriptor> face_set;
-  std::vector<face_descriptor> faces;
-  for(face_descriptor f : region_faces) {
-    if(f == boost::graph_traits<TriangleMesh>::null_face())
-      throw Invalid_input(Error_code::INVALID_FACE, "the region contains a null face");
-    if(std::size_t(get(fim, f)) >= face_index_bound)
-      throw Invalid_input(Error_code::INVALID_FACE, "a region face is not a face of the mesh",
-                          std::size_t(get(fim, f)));
-    if(!face_set.insert(f).second)
-      throw Invalid_input(Error_code::INVALID_FACE, "face " + std::to_string(get(fim, f)) +
-                          " appears twice in the region", std::size_t(get(fim, f)));
-    if(degree(f, tm) != 3)
-      throw Invalid_input(Error_code::NOT_A_TRIANGLE_MESH, "region face " +
-                          std::to_string(get(fim, f)) + " is not a triangle", std::size_t(get(fim, f)));
-    faces.push_back(f);
-  }
-  if(faces.empty())
-    throw Invalid_input(Error_code::EMPTY_REGION, "the region to deform has no face");
+  const std::vector<face_descriptor> faces =
+    internal::checked_region_faces(tm, region_faces, np, "the region to deform");
+  const std::unordered_set<face_descriptor> face_set(faces.begin(), faces.end());
 
   std::unordered_map<vertex_descriptor, std::size_t> local; // vertex -> local index
   std::vector<vertex_descriptor> vertices;

@@ -26,11 +26,17 @@ namespace CGAL {
 namespace Poisson_mesh_merging {
 
 /// \ingroup PkgPoissonMeshMergingRef
-/// Wall-clock times of the stages of a merge, in milliseconds.
+/// Wall-clock times of the stages of a merge, in milliseconds. `charts` is the one-time cost of
+/// the two LSCM charts (done when the `Mesh_merger` is built, shared by all its merges);
+/// `correspondence` the location of the band vertices for this merge's alignment.
 struct Merge_timings
 {
-  double correspondence = 0., boundary = 0., deformation = 0., stitching = 0., distortion = 0.;
-  double total() const { return correspondence + boundary + deformation + stitching + distortion; }
+  double charts = 0., correspondence = 0., boundary = 0., deformation = 0., stitching = 0.,
+         distortion = 0.;
+  double total() const
+  {
+    return charts + correspondence + boundary + deformation + stitching + distortion;
+  }
 };
 
 /// \ingroup PkgPoissonMeshMergingRef
@@ -136,8 +142,8 @@ public:
       q.emplace(e.source_vertex, e.point);
       chart_point.emplace(e.source_vertex, e.chart_point);
     }
-    result.timings_ms.correspondence = ms_since(t) + (m_first_merge ? m_chart_ms : 0.);
-    m_first_merge = false;
+    result.timings_ms.charts = m_chart_ms;
+    result.timings_ms.correspondence = ms_since(t);
 
     // 2. the boundary
     t = clock::now();
@@ -189,7 +195,6 @@ private:
   std::chrono::steady_clock::time_point m_build_start;
   Corr m_correspondence;
   double m_chart_ms;
-  mutable bool m_first_merge = true;
 };
 
 /// \ingroup PkgPoissonMeshMergingRef

@@ -72,6 +72,7 @@ enum deformation_t { deformation };
 enum boundary_t { boundary };
 enum scale_t { scale };
 enum snap_tolerance_t { snap_tolerance };
+enum heat_map_maximum_t { heat_map_maximum };
 enum convergence_threshold_t { convergence_threshold };
 } // namespace internal_np
 
@@ -110,6 +111,8 @@ CGAL_PMM_ADD_NAMED_PARAMETER(boundary)
 CGAL_PMM_ADD_NAMED_PARAMETER(scale)
 /// `snap_tolerance(double)`: relative snapping distance of `stitch_into_target()` (default 0.1)
 CGAL_PMM_ADD_NAMED_PARAMETER(snap_tolerance)
+/// `heat_map_maximum(double)`: the value shown in red by `write_distortion_ply()`
+CGAL_PMM_ADD_NAMED_PARAMETER(heat_map_maximum)
 /// `convergence_threshold(double)`: an iteration stops when its step is at most this fraction of the region's size
 CGAL_PMM_ADD_NAMED_PARAMETER(convergence_threshold)
 

@@ -10,11 +10,16 @@
 #ifndef CGAL_POISSON_MESH_MERGING_INTERNAL_FACE_SET_H
 #define CGAL_POISSON_MESH_MERGING_INTERNAL_FACE_SET_H
 
+#include <CGAL/Poisson_mesh_merging/Error.h>
+
 #include <CGAL/boost/graph/helpers.h>
+#include <CGAL/boost/graph/named_params_helper.h>
 #include <CGAL/boost/graph/iterator.h>
 #include <CGAL/boost/graph/properties.h>
 #include <CGAL/Dynamic_property_map.h>
 
+#include <algorithm>
+#include <string>
 #include <unordered_map>
 #include <unordered_set>
 #include <vector>
@@ -152,6 +157,38 @@ private:
   std::unordered_set<face_descriptor> m_faces;
   std::vector<face_descriptor> m_face_list;
 };
+
+/// the faces of `region` in order, checked: each a face of `tm` (through the face index map of
+/// `np`), a triangle, listed once, and at least one; `what` names the region in the messages.
+/// \throws Invalid_input with `INVALID_FACE`, `NOT_A_TRIANGLE_MESH` or `EMPTY_REGION`
+template <typename TriangleMesh, typename FaceRange, typename NamedParameters>
+std::vector<typename boost::graph_traits<TriangleMesh>::face_descriptor>
+checked_region_faces(const TriangleMesh& tm, const FaceRange& region, const NamedParameters& np,
+                     const std::string& what)
+{
+  using face_descriptor = typename boost::graph_traits<TriangleMesh>::face_descriptor;
+  const auto fim = CGAL::get_initialized_face_index_map(tm, np);
+  std::size_t face_index_bound = 0; // indices need not be contiguous (e.g. Surface_mesh with garbage)
+  for(face_descriptor f : faces(tm))
+    face_index_bound = (std::max)(face_index_bound, std::size_t(get(fim, f)) + 1);
+  std::unordered_set<face_descriptor> seen;
+  std::vector<face_descriptor> out;
+  for(face_descriptor f : region) {
+    if(f == boost::graph_traits<TriangleMesh>::null_face())
+      throw Invalid_input(Error_code::INVALID_FACE, what + " contains a null face");
+    const std::size_t id = std::size_t(get(fim, f));
+    if(id >= face_index_bound)
+      throw Invalid_input(Error_code::INVALID_FACE, "a face of " + what + " is not a face of the mesh", id);
+    if(!seen.insert(f).second)
+      throw Invalid_input(Error_code::INVALID_FACE, "face " + std::to_string(id) + " appears twice in " + what, id);
+    if(degree(f, tm) != 3)
+      throw Invalid_input(Error_code::NOT_A_TRIANGLE_MESH, "face " + std::to_string(id) + " of " + what +
+                          " is not a triangle", id);
+    out.push_back(f);
+  }
+  if(out.empty()) throw Invalid_input(Error_code::EMPTY_REGION, what + " has no face");
+  return out;
+}
 
 } // namespace internal
 } // namespace Poisson_mesh_merging
