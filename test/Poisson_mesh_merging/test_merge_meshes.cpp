@@ -28,6 +28,14 @@ using Mesh = CGAL::Surface_mesh<K::Point_3>;
 
 namespace {
 
+double diagonal(const Mesh& m)
+{
+  CGAL::Bbox_3 b;
+  for(auto v : vertices(m)) b += m.point(v).bbox();
+  return std::sqrt(CGAL::square(b.xmax() - b.xmin()) + CGAL::square(b.ymax() - b.ymin()) +
+                   CGAL::square(b.zmax() - b.zmin()));
+}
+
 std::vector<Mesh::Face_index> disk(const Mesh& m, std::size_t center, double radius)
 {
   std::vector<Mesh::Face_index> out;
@@ -108,3 +116,22 @@ BOOST_AUTO_TEST_CASE(bumpy_sphere_onto_larger_sphere)
   const double uno = check_merge(source, roi, feature, target, target_roi, PMM::Boundary_choice::UNOPTIMIZED);
   BOOST_CHECK(opt < uno);
 }
+
+// Real pairs of CGAL meshes (radii as fractions of the bounding-box diagonals).
+void real_pair(const char* source_name, std::size_t sc, double rf, double r0, const char* target_name,
+               std::size_t tc, double r1)
+{
+  BOOST_TEST_MESSAGE(source_name << " onto " << target_name);
+  const Mesh source = pmm_test::read_cgal_mesh<Mesh>(source_name);
+  const Mesh target = pmm_test::read_cgal_mesh<Mesh>(target_name);
+  const double ds = diagonal(source), dt = diagonal(target);
+  const auto roi = disk(source, sc, r0 * ds), feature = disk(source, sc, rf * ds);
+  const auto target_roi = disk(target, tc, r1 * dt);
+  const double opt = check_merge(source, roi, feature, target, target_roi, PMM::Boundary_choice::OPTIMAL);
+  const double uno = check_merge(source, roi, feature, target, target_roi, PMM::Boundary_choice::UNOPTIMIZED);
+  BOOST_CHECK(opt < uno);
+}
+
+BOOST_AUTO_TEST_CASE(devil_horn_onto_sphere966) { real_pair("mannequin-devil.off", 11829, 0.1, 0.2, "sphere966.off", 848, 0.45); }
+BOOST_AUTO_TEST_CASE(devil_other_horn_onto_sphere966) { real_pair("mannequin-devil.off", 12457, 0.1, 0.18, "sphere966.off", 848, 0.45); }
+BOOST_AUTO_TEST_CASE(lion_nose_onto_bear) { real_pair("lion-head.off", 6353, 0.08, 0.16, "bear.off", 59, 0.25); }
