@@ -3,8 +3,8 @@
 //
 // Benchmark of the loop search: on annuli of about 1K, 10K, 100K and 1M vertices, the time of one
 // exact search, one paper search and (the baseline) one full Dijkstra over the band, their
-// ratios, the peak memory of the process and the memory of the search per band vertex (the
-// growth of the peak from before the band's extraction to after the first exact search). Also one whole compute_optimal_boundary() run per size.
+// ratios, the peak memory of the process, and per band vertex the memory of the band's extraction
+// and validation (growth of the peak) and of the searcher with its first exact search. Also one whole compute_optimal_boundary() run per size.
 //
 // Usage: bench_shortest_enclosing_loop [max_vertices (default 1100000)]
 
@@ -82,8 +82,8 @@ K::Point_3 bend(const K::Point_3& p)
 int main(int argc, char** argv)
 {
   const double max_vertices = argc > 1 ? std::atof(argv[1]) : 1.1e6;
-  std::printf("%9s %7s %10s %10s %10s %8s %8s %11s %8s %9s %8s\n", "band_vtx", "cut", "dijkstra_s",
-              "exact_s", "paper_s", "exact/dj", "paper/dj", "boundary_s", "iters", "peak_MB", "srch_B/v");
+  std::printf("%9s %7s %10s %10s %10s %8s %8s %11s %8s %9s %8s %8s\n", "band_vtx", "cut", "dijkstra_s",
+              "exact_s", "paper_s", "exact/dj", "paper/dj", "boundary_s", "iters", "peak_MB", "band_B/v", "srch_B/v");
   for(int rings : {16, 50, 160, 500}) {
     const int sectors = 4 * rings;
     if(double(rings + 1) * sectors > max_vertices) break;
@@ -102,6 +102,7 @@ int main(int argc, char** argv)
     const double rss0 = peak_rss_mb();
 
     PMM::Band<Mesh> b = PMM::extract_band(m, roi, feature);
+    const double rss_band = peak_rss_mb(); // the validated band
     PMM::internal::Annulus_loop_searcher<Mesh> searcher(m, b.faces, b.inner_border.front());
     // the weights of the first iteration: T fitted on ∂Ω0
     std::vector<K::Point_3> P, Q;
@@ -143,9 +144,10 @@ int main(int argc, char** argv)
     auto r = PMM::compute_optimal_boundary(m, roi, feature, q);
     const double t_boundary = now() - t0;
     const double nb = double(searcher.vertices().size());
-    std::printf("%9.0f %7zu %10.4f %10.4f %10.4f %8.1f %8.1f %11.3f %8zu %9.1f %8.0f\n", nb,
+    std::printf("%9.0f %7zu %10.4f %10.4f %10.4f %8.1f %8.1f %11.3f %8zu %9.1f %8.0f %8.0f\n", nb,
                 exact.cut.size(), t_dj, t_exact, t_paper, t_exact / t_dj, t_paper / t_dj, t_boundary,
-                r.iterations, peak_rss_mb(), (rss_search - rss0) * 1024 * 1024 / nb);
+                r.iterations, peak_rss_mb(), (rss_band - rss0) * 1024 * 1024 / nb,
+                (rss_search - rss_band) * 1024 * 1024 / nb);
     if(paper.cost < exact.cost - 1e-9 * (1 + exact.cost)) {
       std::printf("ERROR: paper search below the exact one (%g < %g)\n", paper.cost, exact.cost);
       return 1;

@@ -458,17 +458,15 @@ private:
     return Arc{m_corner_node[c], m_corner_node[n], e, m_edge_corners[e][0] == c};
   }
 
-  // Solves the cut vertices first..last in the region made of `faces` and bounded by the paths
-  // of cut vertices `low` (on the outer side, -1: none) and `high` (inner side, -1: none).
-  void solve(int first, int last, std::vector<int> faces, int low, int high)
+  // The shortest path (into m_paths[mid]) from the right to the left copy of cut vertex `mid` in
+  // the region made of `faces` (marked in m_in_region) and the bounding paths `low`, `high`. A
+  // function of its own so that the region's graph is freed before the recursion goes deeper.
+  void find_path(int mid, const std::vector<int>& faces, int low, int high)
   {
-    if(first > last) return;
     const int N = int(m_vertices.size());
-    const int mid = (first + last) / 2;
     // the region's graph: its faces' edges (each once) and its bounding paths
     std::vector<Arc> arcs;
     arcs.reserve(3 * faces.size() / 2 + 16);
-    for(int f : faces) m_in_region[f] = 1;
     for(int f : faces)
       for(int j = 0; j < 3; ++j) {
         const int g = m_neighbor[3 * f + j];
@@ -508,6 +506,17 @@ private:
       }
     }
     for(int v : nodes) m_local[v] = -1;
+  }
+
+  // Solves the cut vertices first..last in the region made of `faces` and bounded by the paths
+  // of cut vertices `low` (on the outer side, -1: none) and `high` (inner side, -1: none).
+  void solve(int first, int last, std::vector<int> faces, int low, int high)
+  {
+    if(first > last) return;
+    const int mid = (first + last) / 2;
+    for(int f : faces) m_in_region[f] = 1;
+    find_path(mid, faces, low, high);
+    const std::vector<Arc>& path = m_paths[mid];
 
     // split the region by the path: the left side holds the inner border (cut vertices after
     // mid), the right side the outer border (cut vertices before mid)
