@@ -2,7 +2,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
 // Stage timings of merge_meshes() on a bumpy sphere pasted onto a larger sphere, for regions of
-// increasing size (about 10K and 100K vertices in Ω0 by default), optimal and unoptimized.
+// increasing size (about 3K, 27K and 100K vertices in Ω0), optimal and unoptimized.
 // Usage: bench_merge_meshes [max_roi_vertices (default 150000)]
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -27,7 +27,7 @@ int main(int argc, char** argv)
   std::printf("%8s %9s %9s %-12s %8s %9s %9s %9s %9s %9s %9s %10s\n", "roi_vtx", "band_vtx", "loop",
               "boundary", "charts_s", "locate_s", "bound_s", "deform_s", "stitch_s", "total_s",
               "def_iter", "feat_conf");
-  for(int n : {100, 320}) {
+  for(int n : {100, 320, 560}) {
     const int n_lat = n, n_lon = (3 * n) / 2;
     // Ω0 (geodesic radius 1) covers about (1 - cos 1) / 2 = 23% of the sphere
     if(0.23 * n_lat * n_lon > max_roi) break;

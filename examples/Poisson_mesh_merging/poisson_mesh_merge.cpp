@@ -2,7 +2,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
 // The command-line program `poisson_mesh_merge`: one subcommand per pipeline step (see
-// doc/Poisson_mesh_merging and DESIGN.md). Exit codes: 0 success, 1 bad input, 2 bad usage.
+// doc/Poisson_mesh_merging and DESIGN.md). Exit codes: 0 success, 1 bad input, 2 bad usage,
+// 3 an internal error (a failure that is not the input's: please report it).
 
 #include "cli/common.h"
 #include "cli/boundary.h"

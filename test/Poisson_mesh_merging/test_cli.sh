@@ -20,6 +20,7 @@ check "no subcommand" 2 "usage" -- "$pmm"
 check "unknown subcommand" 2 "unknown subcommand" -- "$pmm" frobnicate
 check "missing option" 2 "missing required option --radius" -- "$pmm" select --mesh "$src" --center 97 -o "$tmp/a.txt"
 check "bad number" 2 "needs a number" -- "$pmm" select --mesh "$src" --center 97 --radius abc -o "$tmp/a.txt"
+check "integer overflow" 2 "needs an integer" -- "$pmm" boundary --mesh "$src" --source-roi a --feature b --correspondence c --report d --max-iterations 99999999999999999999999
 check "unknown option" 2 "unknown option --colour" -- "$pmm" select --mesh "$src" --center 97 --radius 1 --colour red -o "$tmp/a.txt"
 check "missing mesh" 1 "cannot read mesh" -- "$pmm" select --mesh "$tmp/none.off" --center 0 --radius 1 -o "$tmp/a.txt"
 check "center out of range" 1 "has 2775 vertices" -- "$pmm" select --mesh "$src" --center 99999 --radius 0.1 -o "$tmp/a.txt"
@@ -35,7 +36,7 @@ for field in boundary energy transform fitted_on iterations converged energy_his
 done
 check "boundary paper" 0 "iteration 1" -- "$pmm" boundary --mesh "$src" --source-roi "$tmp/roi.txt" --feature "$tmp/feature.txt" --correspondence "$tmp/C.txt" --report "$tmp/R2.json" --loop-search paper
 head -n 3 "$tmp/C.txt" > "$tmp/C_short.txt"
-check "missing correspondence" 1 "without a corresponding point" -- "$pmm" boundary --mesh "$src" --source-roi "$tmp/roi.txt" --feature "$tmp/feature.txt" --correspondence "$tmp/C_short.txt" --report "$tmp/R3.json"
+check "missing correspondence" 1 "has no line in" -- "$pmm" boundary --mesh "$src" --source-roi "$tmp/roi.txt" --feature "$tmp/feature.txt" --correspondence "$tmp/C_short.txt" --report "$tmp/R3.json"
 echo "12 1 2" > "$tmp/C_bad.txt"
 check "malformed correspondence" 1 "line 1: expected" -- "$pmm" boundary --mesh "$src" --source-roi "$tmp/roi.txt" --feature "$tmp/feature.txt" --correspondence "$tmp/C_bad.txt" --report "$tmp/R3.json"
 check "merge" 0 "written to" -- "$pmm" merge --source "$src" --target "$tgt" --source-roi "$tmp/roi.txt" --feature "$tmp/feature.txt" --target-roi "$tmp/troi.txt" -o "$tmp/out.off" --report "$tmp/M.json" --distortion-ply "$tmp/D.ply"

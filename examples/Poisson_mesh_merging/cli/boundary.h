@@ -153,7 +153,11 @@ inline int run_boundary(const Arguments& args)
                                                                           : "iteration limit reached")
               << ", " << ms_boundary << " ms; report written to " << report_file << "\n";
   } catch(const PMM::Invalid_input& e) {
-    std::cerr << "poisson_mesh_merge boundary: error: " << e.what() << "\n";
+    if(e.code() == PMM::Error_code::MISSING_CORRESPONDENCE)
+      std::cerr << "poisson_mesh_merge boundary: error: band vertex " << e.index() << " has no line in '"
+                << corr_file << "' (every band vertex needs one: 'vertex_index x y z')\n";
+    else
+      std::cerr << "poisson_mesh_merge boundary: error: " << e.what() << "\n";
     return 1;
   }
   return 0;

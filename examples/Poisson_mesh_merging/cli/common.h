@@ -15,6 +15,8 @@
 
 #include <CGAL/Poisson_mesh_merging/Error.h>
 
+#include <cerrno>
+#include <cmath>
 #include <cstdlib>
 #include <iostream>
 #include <map>
@@ -71,8 +73,9 @@ public:
     if(!has(key)) return fallback;
     const std::string s = get(key);
     char* end = nullptr;
+    errno = 0;
     long v = std::strtol(s.c_str(), &end, 10);
-    if(s.empty() || *end != '\0' || v < min_value)
+    if(s.empty() || *end != '\0' || errno == ERANGE || v < min_value)
       throw Usage_error("option " + key + " needs an integer >= " + std::to_string(min_value) +
                         ", not '" + s + "'");
     return v;

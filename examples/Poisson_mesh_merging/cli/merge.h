@@ -83,8 +83,6 @@ inline Merger::Result merge_and_write(const Merger& merger, const Mesh& source, 
              PMM::parameters::deformation(o.deformation,
                PMM::parameters::parameterization_alignment(o.alignment,
                  CGAL::parameters::number_of_iterations(o.max_iterations).visitor(Progress_printer()))))));
-  if(!CGAL::IO::write_polygon_mesh(out_file, out, CGAL::parameters::stream_precision(17)))
-    throw PMM::Invalid_input(PMM::Error_code::IO_ERROR, "cannot write mesh '" + out_file + "'");
   if(!ply_file.empty()) {
     std::unordered_map<Mesh::Face_index, PMM::Face_distortion> per_face;
     PMM::measure_face_distortions(source, r.boundary.enclosed_faces,
@@ -120,6 +118,9 @@ inline Merger::Result merge_and_write(const Merger& merger, const Mesh& source, 
     rep.close();
     if(!rep) throw PMM::Invalid_input(PMM::Error_code::IO_ERROR, "cannot write report '" + report_file + "'");
   }
+  // the mesh last: a failure above leaves no merged mesh behind
+  if(!CGAL::IO::write_polygon_mesh(out_file, out, CGAL::parameters::stream_precision(17)))
+    throw PMM::Invalid_input(PMM::Error_code::IO_ERROR, "cannot write mesh '" + out_file + "'");
   return r;
 }
 

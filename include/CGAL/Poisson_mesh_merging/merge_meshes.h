@@ -124,7 +124,7 @@ public:
       choose_parameter(get_parameter(np, internal_np::boundary), Boundary_choice::OPTIMAL);
     const Loop_search mode =
       choose_parameter(get_parameter(np, internal_np::loop_search), Loop_search::EXACT);
-    const std::size_t iterations =
+    const long long iterations =
       choose_parameter(get_parameter(np, CGAL::internal_np::number_of_iterations), 50);
     const Deformation deformer =
       choose_parameter(get_parameter(np, internal_np::deformation), Deformation::DUAL_LAPLACIAN);
@@ -165,7 +165,17 @@ public:
       parameters::scale(result.boundary.transform.scale(), parameters::deformation(deformer)));
     result.timings_ms.deformation = ms_since(t);
 
-    // 4. stitching along the loop's points in the target chart
+    // 4. distortion of the pasted region and of the feature, relative to the fitted scale
+    // (before stitching, the only step that writes `out`, so that `out` is untouched on failure)
+    t = clock::now();
+    const double s = result.boundary.transform.scale();
+    result.region_distortion =
+      measure_distortion(m_source, result.boundary.enclosed_faces,
+                         boost::make_assoc_property_map(result.deformed_positions), s);
+    result.feature_distortion = measure_distortion(
+      m_source, m_feature, boost::make_assoc_property_map(result.deformed_positions), s);
+    result.timings_ms.distortion = ms_since(t);
+    // 5. stitching along the loop's points in the target chart
     t = clock::now();
     std::vector<typename Corr::Target_point_2> loop_chart;
     for(source_vertex v : loop) loop_chart.push_back(chart_point.at(v));
@@ -175,15 +185,6 @@ public:
                                        boost::make_assoc_property_map(corr.target_chart), out);
     result.timings_ms.stitching = ms_since(t);
 
-    // 5. distortion of the pasted region and of the feature, relative to the fitted scale
-    t = clock::now();
-    const double s = result.boundary.transform.scale();
-    result.region_distortion =
-      measure_distortion(m_source, result.boundary.enclosed_faces,
-                         boost::make_assoc_property_map(result.deformed_positions), s);
-    result.feature_distortion = measure_distortion(
-      m_source, m_feature, boost::make_assoc_property_map(result.deformed_positions), s);
-    result.timings_ms.distortion = ms_since(t);
     return result;
   }
 

@@ -53,7 +53,9 @@ struct Optimal_boundary
   std::vector<face_descriptor> enclosed_faces;
   /// the similarity the loop was searched with, `q ≈ s R p + t`
   Similarity_transformation_3<Kernel> transform;
-  /// the loop `transform` was fitted on (equal to `vertices` at a fixed point)
+  /// the loop `transform` was fitted on: equal to `vertices` when the reported pair is the fixed
+  /// point itself, the previous loop when an earlier pair had a lower energy (the Horn fit does
+  /// not minimise `E`, so the fixed-point pair is not always the best one seen)
   std::vector<vertex_descriptor> fitted_on;
   /// `E(boundary, transform) = Σ ‖s R e − e*‖ · |e|` over the loop's edges
   double energy = (std::numeric_limits<double>::infinity)();
@@ -61,7 +63,8 @@ struct Optimal_boundary
   std::vector<double> energy_history;
   /// the number of loop searches done
   std::size_t iterations = 0;
-  /// `true` if the alternation reached a fixed point (the loop found equals the loop fitted on)
+  /// `true` if the alternation reached a fixed point (the loop found equals the loop fitted on);
+  /// the reported pair is still the one of lowest energy seen, see `fitted_on`
   bool converged = false;
   /// `true` if the alternation came back to an earlier loop that was not a fixed point (a cycle)
   bool cycle_detected = false;
@@ -166,8 +169,11 @@ compute_optimal_boundary(const TriangleMesh& tm, const FaceRange1& roi_faces,
 
   const auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
                                     get_const_property_map(CGAL::vertex_point, tm));
-  const std::size_t max_iterations =
+  const long long requested_iterations =
     choose_parameter(get_parameter(np, CGAL::internal_np::number_of_iterations), 50);
+  if(requested_iterations < 0)
+    throw Invalid_input(Error_code::INVALID_PARAMETER, "number_of_iterations must be >= 0");
+  const std::size_t max_iterations = static_cast<std::size_t>(requested_iterations);
   const Loop_search mode =
     choose_parameter(get_parameter(np, internal_np::loop_search), Loop_search::EXACT);
   const auto visitor = choose_parameter(get_parameter(np, CGAL::internal_np::visitor),

@@ -4,12 +4,12 @@
 // Author(s): Poisson_mesh_merging founding engineers
 //
 // The cheapest simple cycle of an annulus that separates its two borders, for non-negative edge
-// weights. The search opens the annulus along a cut path and runs one bounded Dijkstra per cut
-// vertex (the paper, §4.2). With the cut taken as a shortest path under the loop weights
-// themselves, some optimal loop crosses the cut once (Itai and Shiloach 1979, Reif 1983), so the
-// search is globally optimal. Written by hand: no library offers the cut-open search, and
-// Boost.Graph's Dijkstra cannot be stopped at a bound or reused on a sub-range without
-// re-initialising all vertices.
+// weights. The search opens the annulus along a cut path and joins the two copies of every cut
+// vertex by a shortest path (the paper, §4.2), by divide and conquer on the cut (Reif 1983). With
+// the cut taken as a shortest path under the loop weights themselves, some optimal loop crosses
+// the cut once (Itai and Shiloach 1979), so the search is globally optimal. Written by hand: no
+// library offers the cut-open search, and Boost.Graph's Dijkstra cannot stop at its target or be
+// rerun on a sub-region without re-initialising every vertex.
 
 #ifndef CGAL_POISSON_MESH_MERGING_SHORTEST_ENCLOSING_LOOP_H
 #define CGAL_POISSON_MESH_MERGING_SHORTEST_ENCLOSING_LOOP_H
@@ -670,7 +670,9 @@ std::vector<double> edge_lengths(const TriangleMesh& tm, VertexPointMap vpm, con
 /// annulus, for non-negative edge weights.
 ///
 /// The band is opened along a cut from one border to the other and, for every cut vertex, a
-/// bounded Dijkstra search joins the vertex's two copies. With `Loop_search::EXACT` the cut is a
+/// shortest path joins the vertex's two copies (divide and conquer on the cut: the paths of two
+/// cut vertices can be taken non-crossing, so each half of the cut is searched on its side of
+/// the middle one's path). With `Loop_search::EXACT` the cut is a
 /// shortest path under `weight_map` itself; then some optimal loop crosses the cut once
 /// (Itai and Shiloach 1979), so the result is a globally cheapest separating cycle. With
 /// `Loop_search::PAPER` the cut is a shortest path by Euclidean edge length, as in the paper;
