@@ -6,7 +6,7 @@
 // ratios, the peak memory of the process, and per band vertex the memory of the band's extraction
 // and validation (growth of the peak) and of the searcher with its first exact search. Also one whole compute_optimal_boundary() run per size.
 //
-// Usage: bench_shortest_enclosing_loop [max_vertices (default 1100000)]
+// Usage: bench_shortest_enclosing_loop [max_vertices (default 1600000)]
 
 #include <CGAL/Simple_cartesian.h>
 #include <CGAL/Surface_mesh.h>
@@ -81,10 +81,10 @@ K::Point_3 bend(const K::Point_3& p)
 
 int main(int argc, char** argv)
 {
-  const double max_vertices = argc > 1 ? std::atof(argv[1]) : 1.1e6;
+  const double max_vertices = argc > 1 ? std::atof(argv[1]) : 1.6e6;
   std::printf("%9s %7s %10s %10s %10s %8s %8s %11s %8s %9s %8s %8s\n", "band_vtx", "cut", "dijkstra_s",
               "exact_s", "paper_s", "exact/dj", "paper/dj", "boundary_s", "iters", "peak_MB", "band_B/v", "srch_B/v");
-  for(int rings : {16, 50, 160, 500}) {
+  for(int rings : {16, 50, 160, 612}) {
     const int sectors = 4 * rings;
     if(double(rings + 1) * sectors > max_vertices) break;
     Mesh m = make_disk(rings, sectors);
