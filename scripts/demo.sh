@@ -3,6 +3,6 @@
 # meshes, optimal against unoptimized boundary (outputs in ./pmm_demo, table on stdout).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-bash scripts/setup.sh
+PMM_WITH_RENDERER=1 bash scripts/setup.sh
 PMM_TARGET=poisson_mesh_merge bash scripts/build.sh
 ./build/examples/Poisson_mesh_merging/poisson_mesh_merge demo -o pmm_demo "$@"
