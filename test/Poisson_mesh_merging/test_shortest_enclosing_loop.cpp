@@ -151,6 +151,15 @@ void compare_on_polar_annuli()
                                                 PMM::parameters::loop_search(PMM::Loop_search::PAPER));
       const double e = check_loop(band, exact, w), p = check_loop(band, paper, w);
       const double cut = band.min_cut(w);
+      // the result does not depend on the order of the band's faces
+      auto reversed = all_faces(m);
+      std::reverse(reversed.begin(), reversed.end());
+      auto again = PMM::shortest_enclosing_loop(m, reversed, inner, w);
+      std::set<edge_t<Mesh> > e1, e2;
+      for(auto h : exact.halfedges) e1.insert(edge(h, m));
+      for(auto h : again.halfedges) e2.insert(edge(h, m));
+      BOOST_CHECK(e1 == e2);
+      BOOST_CHECK_EQUAL(exact.cost, again.cost);
       BOOST_TEST_CONTEXT("rings " << c.rings << " sectors " << c.sectors << " seed " << seed) {
         BOOST_CHECK_SMALL(e - cut, 1e-9);
         BOOST_CHECK(p >= e - 1e-12);

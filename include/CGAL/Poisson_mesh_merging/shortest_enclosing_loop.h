@@ -216,7 +216,12 @@ public:
     if(band.size() == 0) throw Invalid_input(Error_code::EMPTY_REGION, "the band has no face");
 
     // local numbering of faces, corners, vertices and edges
+    // faces in mesh index order, so that ties (in the cut, in the heap) and the loop found do not
+    // depend on the order of `band_faces`
     m_faces = band.faces();
+    std::sort(m_faces.begin(), m_faces.end(), [this](face_descriptor a, face_descriptor b) {
+      return get(m_fim, a) < get(m_fim, b);
+    });
     for(std::size_t f = 0; f < m_faces.size(); ++f) insert_id(m_face_ids, m_fim, m_faces[f], int(f));
     m_corner_vertex.reserve(3 * m_faces.size());
     for(face_descriptor f : m_faces) {
