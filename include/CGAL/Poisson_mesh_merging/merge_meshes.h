@@ -175,6 +175,7 @@ public:
     result.feature_distortion = measure_distortion(
       m_source, m_feature, boost::make_assoc_property_map(result.deformed_positions), s);
     result.timings_ms.distortion = ms_since(t);
+
     // 5. stitching along the loop's points in the target chart
     t = clock::now();
     std::vector<typename Corr::Target_point_2> loop_chart;
@@ -184,7 +185,6 @@ public:
                                        loop, loop_chart, m_target, m_target_roi,
                                        boost::make_assoc_property_map(corr.target_chart), out);
     result.timings_ms.stitching = ms_since(t);
-
     return result;
   }
 
