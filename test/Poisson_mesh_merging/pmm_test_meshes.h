@@ -51,6 +51,19 @@ void build_mesh(const std::vector<Point>& pts, const std::vector<std::array<int,
   }
 }
 
+/// appends the points and index triples of a `Surface_mesh` (its vertex indices) to a soup
+template <typename Mesh, typename Point>
+void mesh_to_soup(const Mesh& m, std::vector<Point>& pts, std::vector<std::array<int, 3> >& tris)
+{
+  for(auto v : vertices(m)) pts.push_back(get(CGAL::vertex_point, m, v));
+  for(auto f : faces(m)) {
+    std::array<int, 3> t;
+    int k = 0;
+    for(auto h : CGAL::halfedges_around_face(halfedge(f, m), m)) t[k++] = static_cast<int>(target(h, m));
+    tris.push_back(t);
+  }
+}
+
 /// a planar (nx+1)x(ny+1) grid in [0,sx]x[0,sy], z = height(x,y), diagonals alternating;
 /// `jitter` moves interior vertices in the plane by up to jitter * cell size (seeded)
 template <typename Mesh, typename HeightFunction>

@@ -473,14 +473,8 @@ BOOST_AUTO_TEST_CASE(region_face_with_two_split_border_edges)
     border.emplace_back(0.5 + 0.3 * std::cos(2 * pi * (j + 0.1) / N), 0.5 + 0.3 * std::sin(2 * pi * (j + 0.1) / N), 0.);
   SM disk0 = make_disk<SM>(border, Point_3(0.5, 0.5, 0), 2, 0.1);
   std::vector<Point_3> pts;
-  for(auto v : vertices(disk0)) pts.push_back(disk0.point(v));
   std::vector<std::array<int, 3> > tris;
-  for(auto f : faces(disk0)) {
-    std::array<int, 3> t;
-    int k = 0;
-    for(auto h : halfedges_around_face(halfedge(f, disk0), disk0)) t[k++] = static_cast<int>(CGAL::target(h, disk0));
-    tris.push_back(t);
-  }
+  pmm_test::mesh_to_soup(disk0, pts, tris);
   const int b0 = 1 + N, b1 = 2 + N; // the border ring of make_disk with R = 2
   const double a = 2 * pi * 0.6 / N;
   pts.emplace_back(0.5 + 0.42 * std::cos(a), 0.5 + 0.42 * std::sin(a), 0.);
@@ -830,14 +824,8 @@ BOOST_AUTO_TEST_CASE(region_with_handle)
     // the disk as a soup, then two faces replaced by a tube
     SM disk0 = make_disk<SM>(border, Point_3(cx, cy, pass == 0 ? 0 : 1.2), R, 0.2);
     std::vector<Point_3> pts;
-    for(auto v : vertices(disk0)) pts.push_back(disk0.point(v));
     std::vector<std::array<int, 3> > tris;
-    for(auto f : faces(disk0)) {
-      std::array<int, 3> t;
-      int k = 0;
-      for(auto h : halfedges_around_face(halfedge(f, disk0), disk0)) t[k++] = static_cast<int>(CGAL::target(h, disk0));
-      tris.push_back(t);
-    }
+    pmm_test::mesh_to_soup(disk0, pts, tris);
     // two faces between rings 2 and 3, on opposite sides
     const std::size_t fa = N + 2 * N * 1 + 2 * 2, fb = N + 2 * N * 1 + 2 * (2 + N / 2);
     const std::array<int, 3> A = tris[fa], B = tris[fb];

@@ -22,6 +22,7 @@
 #include <string>
 #include <unordered_map>
 #include <unordered_set>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
@@ -74,23 +75,13 @@ public:
   /// the distinct vertices of the faces, in first-seen order
   std::vector<vertex_descriptor> vertices() const
   {
-    std::vector<vertex_descriptor> out;
-    std::unordered_set<vertex_descriptor> seen;
-    for(face_descriptor f : m_face_list)
-      for(halfedge_descriptor h : halfedges_around_face(halfedge(f, m_tm), m_tm))
-        if(seen.insert(target(h, m_tm)).second) out.push_back(target(h, m_tm));
-    return out;
+    return distinct([this](halfedge_descriptor h) { return target(h, m_tm); });
   }
 
   /// the distinct edges of the faces, in first-seen order
   std::vector<edge_descriptor> edges() const
   {
-    std::vector<edge_descriptor> out;
-    std::unordered_set<edge_descriptor> seen;
-    for(face_descriptor f : m_face_list)
-      for(halfedge_descriptor h : halfedges_around_face(halfedge(f, m_tm), m_tm))
-        if(seen.insert(edge(h, m_tm)).second) out.push_back(edge(h, m_tm));
-    return out;
+    return distinct([this](halfedge_descriptor h) { return edge(h, m_tm); });
   }
 
   /// the border halfedge of the set that follows `h` (a border halfedge) around the set,
@@ -153,6 +144,19 @@ public:
   }
 
 private:
+  // the distinct values of `key` over the halfedges of the faces, in first-seen order
+  template <typename Key>
+  auto distinct(Key key) const -> std::vector<decltype(key(std::declval<halfedge_descriptor>()))>
+  {
+    using T = decltype(key(std::declval<halfedge_descriptor>()));
+    std::vector<T> out;
+    std::unordered_set<T> seen;
+    for(face_descriptor f : m_face_list)
+      for(halfedge_descriptor h : halfedges_around_face(halfedge(f, m_tm), m_tm))
+        if(seen.insert(key(h)).second) out.push_back(key(h));
+    return out;
+  }
+
   const TriangleMesh& m_tm;
   std::unordered_set<face_descriptor> m_faces;
   std::vector<face_descriptor> m_face_list;
