@@ -572,3 +572,33 @@ BOOST_AUTO_TEST_CASE(nearly_closed_target_is_one_to_one)
     BOOST_TEST(r.vertices.size() == band_vertices(source, roi, feature).size());
   }
 }
+
+// The automatic alignment is the identity when the source chart fits in Ω1, and shrinks the
+// source to 0.95 of the largest fitting scale when it does not: a target 0.3 times as large.
+BOOST_AUTO_TEST_CASE(automatic_alignment_shrinks_to_fit)
+{
+  Error_setup s;
+  {
+    PMM::Correspondence<SMesh, SMesh> c(s.source, s.roi, s.feature, s.target, s.troi);
+    BOOST_TEST(c.automatic_alignment().scale == 1.);
+    BOOST_TEST(c.locate(PMM::Chart_alignment()).alignment.scale == 1.);
+  }
+  SMesh small = s.target;
+  for(auto v : vertices(small)) small.point(v) = Point(0.3 * small.point(v).x(), 0.3 * small.point(v).y(), 0.);
+  PMM::Correspondence<SMesh, SMesh> c(s.source, s.roi, s.feature, small, s.troi);
+  BOOST_TEST(error_of([&] { c.locate(PMM::Chart_alignment::identity()); }) == PMM::Error_code::OUTSIDE_TARGET_REGION);
+  const auto r = c.locate(PMM::Chart_alignment());
+  BOOST_TEST_MESSAGE("automatic scale " << r.alignment.scale);
+  BOOST_TEST(r.alignment.scale > 0.5);
+  BOOST_TEST(r.alignment.scale < 0.95);
+  BOOST_TEST(r.vertices.size() == band_vertices(s.source, s.roi, s.feature).size());
+  for(const auto& e : r.vertices) { // inside the small square [0, 0.45]^2
+    BOOST_TEST(e.point.x() >= -1e-12);
+    BOOST_TEST(e.point.x() <= 0.45 + 1e-12);
+    BOOST_TEST(e.point.y() >= -1e-12);
+    BOOST_TEST(e.point.y() <= 0.45 + 1e-12);
+  }
+  // nearly the largest: 10% more than the fitting scale does not fit
+  BOOST_TEST(error_of([&] { c.locate(PMM::Chart_alignment::fixed(0, 0, 0, 1.1 * r.alignment.scale / 0.95)); }) ==
+             PMM::Error_code::OUTSIDE_TARGET_REGION);
+}

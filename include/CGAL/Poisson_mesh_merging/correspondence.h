@@ -77,6 +77,10 @@ struct Correspondence_result
   std::unordered_map<Target_vertex, TargetPoint_2> target_chart;
   /// the triangles of the minimal-area filling of ∂Ωf, as source vertex triples
   std::vector<std::array<Source_vertex, 3> > filled_triangles;
+  /// the parameterization each chart was made with: `"LSCM"`, or the fallback taken when no LSCM
+  /// chart was one-to-one (`"LSCM with MVC post-processing"`, `"mean value coordinates"`,
+  /// `"Tutte barycentric mapping"`, in that order of preference)
+  std::string source_parameterization, target_parameterization;
 };
 
 /// \ingroup PkgPoissonMeshMergingRef
@@ -162,16 +166,21 @@ public:
   Correspondence(const Correspondence&) = delete;
   Correspondence& operator=(const Correspondence&) = delete;
 
-  /// returns the alignment used for `alignment`: itself if not automatic, else the automatic
-  /// choice (for now the identity `0, 0, 0, 1`; a search over the charts will come here).
+  /// returns the alignment used for `alignment`: itself if not automatic, else
+  /// `automatic_alignment()`.
   Chart_alignment resolve_alignment(const Chart_alignment& alignment) const
   {
     if(!alignment.automatic) return alignment;
     return automatic_alignment();
   }
 
-  /// returns the automatic alignment of the two canonical charts (for now the identity).
-  Chart_alignment automatic_alignment() const { return Chart_alignment::fixed(0., 0., 0., 1.); }
+  /// returns the automatic alignment of the two canonical charts: the identity (the charts are in
+  /// the regions' own 3D units, centred on the feature and on Ω1) if the source chart lies inside
+  /// the target chart; otherwise the source chart shrunk about the feature's centre to 0.95 of
+  /// the largest scale at which its border `∂Ω0` lies inside the target chart (bisection). The
+  /// border decides: the source chart is one-to-one, so the band lies inside its border's image.
+  /// The rotation is the canonical frames' (no search).
+  Chart_alignment automatic_alignment() const { return Chart_alignment::fixed(0., 0., 0., m_automatic_scale); }
 
   /// locates every band vertex in the target chart under `alignment` and evaluates its 3D point
   /// on the target.
@@ -196,6 +205,8 @@ public:
     Result r;
     r.alignment = al;
     r.source_chart = m_source_chart_map;
+    r.source_parameterization = m_src.method;
+    r.target_parameterization = m_tgt.method;
     r.target_chart = m_target_chart_map;
     r.filled_triangles = m_filled_triangles;
     r.vertices.reserve(num_vertices(m_src.mesh));
@@ -207,8 +218,7 @@ public:
       const std::array<double, 2> x = sim(CGAL::to_double(p.x()), CGAL::to_double(p.y()));
       const typename Target_traits::Point_3 q(x[0], x[1], 0);
       const auto loc = PMP::locate_with_AABB_tree(q, m_tree, cm, uv3_params);
-      const auto located = PMP::construct_point(loc, cm, uv3_params);
-      const double d = std::sqrt(CGAL::to_double(CGAL::squared_distance(q, located)));
+      const double d = distance_to_target_chart(q, loc);
       if(!(d <= m_inside_tolerance))
         throw Invalid_input(Error_code::OUTSIDE_TARGET_REGION,
                             "source vertex " + std::to_string(source_index(sv)) +
@@ -237,6 +247,41 @@ public:
       r.vertices.push_back(e);
     }
     return r;
+  }
+
+  // the scale of automatic_alignment(), see there
+  double largest_fitting_scale() const
+  {
+    auto fits = [&](double scale) {
+      for(auto h : halfedges(m_src.mesh)) {
+        if(!is_border(h, m_src.mesh)) continue;
+        const auto& p = get(m_src.uv, target(h, m_src.mesh));
+        const typename Target_traits::Point_3 q(scale * CGAL::to_double(p.x()), scale * CGAL::to_double(p.y()), 0);
+        if(!inside_target_chart(q)) return false;
+      }
+      return true;
+    };
+    if(fits(1.)) return 1.;
+    double lo = 0., hi = 1.;
+    for(int i = 0; i < 30; ++i) {
+      const double mid = 0.5 * (lo + hi);
+      (fits(mid) ? lo : hi) = mid;
+    }
+    return lo > 0. ? 0.95 * lo : 1.; // nothing fits (the feature's centre is outside): locate() reports it
+  }
+
+  /// the distance in the chart plane from `q` to its location `loc` in the target chart
+  template <typename Location>
+  double distance_to_target_chart(const typename Target_traits::Point_3& q, const Location& loc) const
+  {
+    const auto located = Polygon_mesh_processing::construct_point(loc, m_tgt.mesh, CGAL::parameters::vertex_point_map(m_uv3));
+    return std::sqrt(CGAL::to_double(CGAL::squared_distance(q, located)));
+  }
+  bool inside_target_chart(const typename Target_traits::Point_3& q) const
+  {
+    const auto loc = Polygon_mesh_processing::locate_with_AABB_tree(q, m_tree, m_tgt.mesh,
+                                                                    CGAL::parameters::vertex_point_map(m_uv3));
+    return distance_to_target_chart(q, loc) <= m_inside_tolerance;
   }
 
   /// the canonical source chart (band ∪ filled hole) and its maps back to the source
@@ -299,13 +344,13 @@ private:
     m_timings.copy_and_fill = seconds(t0, t1);
 
     m_src.compute_frame_basis("the source band with its filled hole");
-    m_src.parameterize("the source band with its filled hole");
+    m_src.parameterize("the source band with its filled hole", false);
     auto t2 = clock::now();
     m_timings.source_lscm = seconds(t1, t2);
 
     m_tgt.copy_region(m_target, troi, m_vpm2, Error_code::REGION_NOT_A_DISK, "the target region");
     m_tgt.compute_frame_basis("the target region");
-    m_tgt.parameterize("the target region");
+    m_tgt.parameterize("the target region", true);
     auto t3 = clock::now();
     m_timings.target_lscm = seconds(t2, t3);
 
@@ -328,6 +373,7 @@ private:
     Polygon_mesh_processing::build_AABB_tree(m_tgt.mesh, m_tree, CGAL::parameters::vertex_point_map(m_uv3));
     m_inside_tolerance = 1e-9 * std::sqrt(m_tgt.area_3);
     m_timings.aabb = seconds(t4, clock::now());
+    m_automatic_scale = largest_fitting_scale();
   }
 
   template <typename FaceRange>
@@ -378,6 +424,7 @@ private:
   UV3_map m_uv3;
   AABB_tree m_tree;
   double m_inside_tolerance = 0.;
+  double m_automatic_scale = 1.; // see automatic_alignment()
   Timings m_timings;
 };
 

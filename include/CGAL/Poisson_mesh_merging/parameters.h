@@ -52,10 +52,12 @@ enum class Deformation
 struct Chart_alignment
 {
   double tx = 0., ty = 0., angle_degrees = 0., scale = 1.;
-  /// `true` for the automatic alignment (for now the identity; see the user manual)
+  /// `true` for the automatic alignment (`Correspondence::automatic_alignment()`: the identity,
+  /// or the source shrunk to fit in Ω1)
   bool automatic = true;
 
-  static Chart_alignment identity() { return Chart_alignment(); }
+  /// the identity `0, 0, 0, 1` (not automatic)
+  static Chart_alignment identity() { return fixed(0., 0., 0., 1.); }
   static Chart_alignment fixed(double tx, double ty, double angle_degrees, double scale)
   {
     Chart_alignment a;
@@ -74,6 +76,7 @@ enum scale_t { scale };
 enum snap_tolerance_t { snap_tolerance };
 enum heat_map_maximum_t { heat_map_maximum };
 enum convergence_threshold_t { convergence_threshold };
+enum feature_margin_t { feature_margin };
 } // namespace internal_np
 
 namespace parameters {
@@ -115,6 +118,8 @@ CGAL_PMM_ADD_NAMED_PARAMETER(snap_tolerance)
 CGAL_PMM_ADD_NAMED_PARAMETER(heat_map_maximum)
 /// `convergence_threshold(double)`: an iteration stops when its step is at most this fraction of the region's size
 CGAL_PMM_ADD_NAMED_PARAMETER(convergence_threshold)
+/// `feature_margin(double)`: how far from the feature the optimal loop must stay, as a fraction of the band's width
+CGAL_PMM_ADD_NAMED_PARAMETER(feature_margin)
 
 #undef CGAL_PMM_ADD_NAMED_PARAMETER
 

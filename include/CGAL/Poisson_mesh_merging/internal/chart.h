@@ -17,7 +17,11 @@
 #include <CGAL/boost/graph/copy_face_graph.h>
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/iterator.h>
+#include <CGAL/Surface_mesh_parameterization/Barycentric_mapping_parameterizer_3.h>
+#include <CGAL/Surface_mesh_parameterization/Circular_border_parameterizer_3.h>
 #include <CGAL/Surface_mesh_parameterization/LSCM_parameterizer_3.h>
+#include <CGAL/Surface_mesh_parameterization/MVC_post_processor_3.h>
+#include <CGAL/Surface_mesh_parameterization/Mean_value_coordinates_parameterizer_3.h>
 #include <CGAL/Surface_mesh_parameterization/Two_vertices_parameterizer_3.h>
 #include <CGAL/Surface_mesh_parameterization/internal/validity.h>
 #include <CGAL/number_utils.h>
@@ -76,6 +80,7 @@ public:
   std::array<Vector_3, 2> basis;             // e1, e2 of the canonical frame
   bool mirrored = false;                     // LSCM returned a reflected chart
   std::size_t lscm_attempts = 0;
+  std::string method;                        // the parameterization taken, see `parameterize()`
   std::size_t number_of_degenerate_faces = 0; // region faces of nearly zero area in the chart
 
   /// copies the faces `faces` of `tm` (a `Face_filtered_graph` through `copy_face_graph`)
@@ -225,14 +230,22 @@ public:
     return flipped;
   }
 
-  /// LSCM-parameterizes the chart mesh (a topological disk), trying other pins when the result
-  /// is not one-to-one on the region's faces (the filled faces may fold: the minimal-area
-  /// triangulation often has slivers, and they only serve to lower the band's distortion). Throws `PARAMETERIZATION_FAILED` when no pin choice gives a one-to-one map.
-  void parameterize(const std::string& region_name)
+  /// parameterizes the chart mesh (a topological disk) one-to-one on the region's faces (the
+  /// filled faces may fold: the minimal-area triangulation often has slivers, and they only serve
+  /// to lower the band's distortion). First LSCM, as the paper does, with other pins when the
+  /// result is not one-to-one; then, as CGAL offers them for exactly this, the LSCM chart with its
+  /// interior redone by `MVC_post_processor_3` (one-to-one whenever the LSCM border is simple),
+  /// mean value coordinates and finally Tutte's barycentric map with the border on a circle (both
+  /// one-to-one by construction, further from conformal). `method` tells which one was taken.
+  /// With `strict`, every face must also be positively oriented (exactly), flat images of input
+  /// slivers included: the stitching traces segments through the target chart.
+  /// Throws `PARAMETERIZATION_FAILED` when none gives a one-to-one map.
+  void parameterize(const std::string& region_name, bool strict)
   {
     namespace SMP = CGAL::Surface_mesh_parameterization;
-    using Border = SMP::Two_vertices_parameterizer_3<Mesh>;
-    using LSCM = SMP::LSCM_parameterizer_3<Mesh, Border>;
+    using Two_pins = SMP::Two_vertices_parameterizer_3<Mesh>;
+    using LSCM = SMP::LSCM_parameterizer_3<Mesh, Two_pins>;
+    using Circle = SMP::Circular_border_arc_length_parameterizer_3<Mesh>;
 
     halfedge_descriptor bh = boost::graph_traits<Mesh>::null_halfedge();
     for(halfedge_descriptor h : halfedges(mesh))
@@ -246,11 +259,45 @@ public:
     auto pinned = mesh.template add_property_map<vertex_descriptor, bool>("v:pmm_pinned", false).first;
     std::size_t best_flipped = (std::numeric_limits<std::size_t>::max)();
     SMP::Error_code last_status = SMP::OK;
+    auto reset = [&]() {
+      for(vertex_descriptor v : vertices(mesh)) { put(pinned, v, false); put(uv, v, Point_2(0, 0)); }
+    };
+    // true if the solve succeeded and `uv` is one-to-one: no flipped face, and no two
+    // non-degenerate region faces overlap (CGAL's exact check; the near-zero-area images of
+    // input slivers are left out of it)
+    auto accept = [&](SMP::Error_code status) {
+      if(status != SMP::OK) { last_status = status; return false; }
+      for(vertex_descriptor v : vertices(mesh))
+        if(!std::isfinite(CGAL::to_double(get(uv, v).x())) || !std::isfinite(CGAL::to_double(get(uv, v).y()))) {
+          last_status = SMP::ERROR_CANNOT_SOLVE_LINEAR_SYSTEM;
+          return false;
+        }
+      std::size_t flipped = 0;
+      std::vector<face_descriptor> good_faces;
+      classify_faces(flipped, number_of_degenerate_faces, &good_faces);
+      double total = 0.;
+      for(face_descriptor f : faces(mesh)) total += signed_uv_area(f);
+      if(flipped == 0 && strict)
+        for(face_descriptor f : faces(mesh)) {
+          const auto v = face_vertices(f);
+          if(!is_filled(f) && CGAL::orientation(get(uv, v[0]), get(uv, v[1]), get(uv, v[2])) !=
+                                (total < 0. ? CGAL::NEGATIVE : CGAL::POSITIVE))
+            ++flipped;
+        }
+      if(flipped == 0 && SMP::internal::is_one_to_one_mapping(mesh, good_faces, uv)) return true;
+      if(flipped < best_flipped) best_flipped = flipped; // solved, but not one-to-one
+      return false;
+    };
+    auto done = [&](const char* name) {
+      method = name;
+      mesh.remove_property_map(pinned);
+    };
+
     std::vector<std::pair<vertex_descriptor, vertex_descriptor> > tried;
     lscm_attempts = 0;
     for(std::size_t k = 0;; ++k) {
       std::pair<vertex_descriptor, vertex_descriptor> p;
-      Border border_param;
+      Two_pins border_param;
       if(k > 0) {
         if(!pins(k, border, p)) {
           if(k > 5) break;
@@ -262,40 +309,33 @@ public:
             seen = true;
         if(seen) continue;
         tried.push_back(p);
-        border_param = Border(p.first, p.second);
+        border_param = Two_pins(p.first, p.second);
       }
-      for(vertex_descriptor v : vertices(mesh)) { put(pinned, v, false); put(uv, v, Point_2(0, 0)); }
-      LSCM lscm(border_param);
+      reset();
       ++lscm_attempts;
-      const SMP::Error_code status = lscm.parameterize(mesh, bh, uv, vimap, pinned);
-      if(status != SMP::OK) { last_status = status; continue; }
-      bool finite = true;
-      for(vertex_descriptor v : vertices(mesh))
-        if(!std::isfinite(CGAL::to_double(get(uv, v).x())) || !std::isfinite(CGAL::to_double(get(uv, v).y())))
-          finite = false;
-      if(!finite) { last_status = SMP::ERROR_CANNOT_SOLVE_LINEAR_SYSTEM; continue; }
-      // one-to-one: no flipped face, and no two non-degenerate region faces overlap (CGAL's
-      // exact check; the near-zero-area images of input slivers are left out of it)
-      std::size_t flipped = 0;
-      std::vector<face_descriptor> good_faces;
-      classify_faces(flipped, number_of_degenerate_faces, &good_faces);
-      if(flipped == 0 && SMP::internal::is_one_to_one_mapping(mesh, good_faces, uv)) {
-        mesh.remove_property_map(pinned);
-        return;
-      }
-      if(flipped < best_flipped) best_flipped = flipped; // solved, but not one-to-one
+      if(accept(LSCM(border_param).parameterize(mesh, bh, uv, vimap, pinned))) return done("LSCM");
     }
+    reset();
+    if(LSCM().parameterize(mesh, bh, uv, vimap, pinned) == SMP::OK &&
+       accept(SMP::MVC_post_processor_3<Mesh>().parameterize(mesh, bh, uv, vimap)))
+      return done("LSCM with MVC post-processing");
+    reset();
+    if(accept(SMP::Mean_value_coordinates_parameterizer_3<Mesh, Circle>().parameterize(mesh, bh, uv, vimap, pinned)))
+      return done("mean value coordinates");
+    reset();
+    if(accept(SMP::Barycentric_mapping_parameterizer_3<Mesh, Circle>().parameterize(mesh, bh, uv, vimap, pinned)))
+      return done("Tutte barycentric mapping");
     mesh.remove_property_map(pinned);
     std::string why;
     if(best_flipped != (std::numeric_limits<std::size_t>::max)())
-      why = "the LSCM chart is not one-to-one with any of " + std::to_string(lscm_attempts) +
-            " pin choices (at best " + std::to_string(best_flipped) + " flipped face(s)" +
+      why = "no parameterization is one-to-one (LSCM with " + std::to_string(lscm_attempts) +
+            " pin choices, MVC post-processing, mean value coordinates, Tutte; at best " +
+            std::to_string(best_flipped) + " flipped face(s)" +
             (best_flipped == 0 ? ", but overlapping triangles" : "") + ")";
     else
-      why = std::string("LSCM failed: ") + SMP::get_error_message(last_status);
+      why = std::string("the parameterization failed: ") + SMP::get_error_message(last_status);
     throw Invalid_input(Error_code::PARAMETERIZATION_FAILED,
-                        region_name + ": " + why +
-                          "; choose a smaller or less curved region",
+                        region_name + ": " + why + "; choose a smaller or less curved region",
                         best_flipped == (std::numeric_limits<std::size_t>::max)() ? Invalid_input::no_index
                                                                                   : best_flipped);
   }
