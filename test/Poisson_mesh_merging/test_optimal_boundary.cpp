@@ -232,3 +232,68 @@ BOOST_AUTO_TEST_CASE(bad_inputs_are_reported_and_inputs_untouched)
   BOOST_CHECK_EQUAL(num_vertices(m), num_vertices(copy));
   for(auto v : vertices(m)) BOOST_CHECK(m.point(v) == copy.point(v));
 }
+
+// feature_margin: the correspondence is a similarity near the feature and bends further out, so
+// the cheapest loop hugs ∂Ωf; with a margin m every loop vertex must be at relative position
+// t = d_f / (d_f + d_0) >= m across the band, or next to a band vertex that is (the loop runs
+// along the border of the faces whose three vertices are below m). The distances are recomputed
+// here by an independent Dijkstra over the band's edges.
+BOOST_AUTO_TEST_CASE(feature_margin_keeps_the_loop_off_the_feature)
+{
+  Surface_mesh m = pmm_test::make_uv_sphere<Surface_mesh>(1., 32, 40);
+  auto [roi, feature] = Regions::around(m, 0, 0.35, 1.2);
+  const K::Point_3 pole = m.point(*vertices(m).begin());
+  auto qmap = map_vertices(m, [&](const K::Point_3& p) {
+    const double d2 = CGAL::squared_distance(p, pole);
+    return K::Point_3(p.x() + 0.3 * d2 * d2, p.y() - 0.2 * d2 * p.x(), p.z());
+  });
+  boost::associative_property_map<std::map<vertex_t<Surface_mesh>, K::Point_3> > q(qmap);
+  const auto band = PMM::extract_band(m, roi, feature);
+  std::set<vertex_t<Surface_mesh> > in_band(band.vertices.begin(), band.vertices.end());
+  auto distances = [&](const std::vector<Surface_mesh::Halfedge_index>& from) {
+    std::map<vertex_t<Surface_mesh>, double> d;
+    std::set<std::pair<double, vertex_t<Surface_mesh> > > queue;
+    for(auto h : from) { d[source(h, m)] = 0; queue.insert({0., source(h, m)}); }
+    std::set<Surface_mesh::Face_index> bf(band.faces.begin(), band.faces.end());
+    while(!queue.empty()) {
+      auto [dv, v] = *queue.begin();
+      queue.erase(queue.begin());
+      for(auto h : CGAL::halfedges_around_source(v, m)) {
+        if(!bf.count(face(h, m)) && !bf.count(face(opposite(h, m), m))) continue;
+        const auto w = target(h, m);
+        const double dw = dv + std::sqrt(CGAL::squared_distance(m.point(v), m.point(w)));
+        if(!d.count(w) || dw < d[w]) {
+          if(d.count(w)) queue.erase({d[w], w});
+          d[w] = dw;
+          queue.insert({dw, w});
+        }
+      }
+    }
+    return d;
+  };
+  auto df = distances(band.inner_border), d0 = distances(band.outer_border);
+  auto t = [&](vertex_t<Surface_mesh> v) { return df.at(v) / (df.at(v) + d0.at(v)); };
+  auto off_the_margin = [&](const std::vector<vertex_t<Surface_mesh> >& loop, double margin) {
+    for(auto v : loop) {
+      bool ok = t(v) >= margin;
+      for(auto w : CGAL::vertices_around_target(v, m)) ok = ok || (in_band.count(w) && t(w) >= margin);
+      if(!ok) return false;
+    }
+    return true;
+  };
+  const auto r0 = PMM::compute_optimal_boundary(m, roi, feature, q);
+  check_result(m, roi, feature, q, r0);
+  BOOST_CHECK(!off_the_margin(r0.vertices, 0.5)); // without a margin the loop hugs the feature
+  for(double margin : {0.25, 0.5, 0.75}) {
+    const auto r = PMM::compute_optimal_boundary(m, roi, feature, q, PMM::parameters::feature_margin(margin));
+    BOOST_TEST_MESSAGE("margin " << margin << ": loop of " << r.vertices.size() << " vertices, energy " << r.energy);
+    BOOST_CHECK(off_the_margin(r.vertices, margin));
+    BOOST_CHECK(r.energy >= r0.energy * (1 - 1e-12)); // the optimum over fewer loops
+    std::set<face_t<Surface_mesh> > enclosed(r.enclosed_faces.begin(), r.enclosed_faces.end());
+    for(auto f : feature) BOOST_CHECK(enclosed.count(f));
+  }
+  for(double bad : {-0.1, 1.0, std::nan("")})
+    BOOST_CHECK_EXCEPTION(PMM::compute_optimal_boundary(m, roi, feature, q, PMM::parameters::feature_margin(bad)),
+                          PMM::Invalid_input,
+                          [](const PMM::Invalid_input& e) { return e.code() == PMM::Error_code::INVALID_PARAMETER; });
+}

@@ -25,8 +25,10 @@ inline const char* boundary_usage()
 {
   return "poisson_mesh_merge boundary --mesh S --source-roi SEL --feature SEL --correspondence C.txt\n"
          "                            --report R.json [--loop-search exact|paper] [--max-iterations N]\n"
+         "                            [--feature-margin M]\n"
          "  the optimal merging boundary of the band SEL(roi) minus SEL(feature) of mesh S, for the\n"
-         "  corresponding points of C.txt (one band vertex a line: 'vertex_index x y z')";
+         "  corresponding points of C.txt (one band vertex a line: 'vertex_index x y z'); with M > 0\n"
+         "  the loop keeps to the part of the band at relative position >= M from the feature (default 0)";
 }
 
 inline CGAL::Poisson_mesh_merging::Loop_search parse_loop_search(const Arguments& args)
@@ -119,12 +121,13 @@ inline int run_boundary(const Arguments& args)
 {
   namespace PMM = CGAL::Poisson_mesh_merging;
   args.check_known({"--mesh", "--source-roi", "--feature", "--correspondence", "--report",
-                    "--loop-search", "--max-iterations"});
+                    "--loop-search", "--max-iterations", "--feature-margin"});
   const std::string mesh_file = args.get("--mesh"), roi_file = args.get("--source-roi"),
                     feature_file = args.get("--feature"), corr_file = args.get("--correspondence"),
                     report_file = args.get("--report");
   const PMM::Loop_search mode = parse_loop_search(args);
   const long max_iterations = args.get_integer("--max-iterations", 50, 0);
+  const double margin = args.get_margin(0.);
   try {
     const auto t0 = std::chrono::steady_clock::now();
     Mesh mesh = read_mesh(mesh_file); // not modified, but holds the correspondence property
@@ -135,8 +138,8 @@ inline int run_boundary(const Arguments& args)
     const auto t1 = std::chrono::steady_clock::now();
     const auto r = PMM::compute_optimal_boundary(
       mesh, roi, feature, q,
-      PMM::parameters::loop_search(mode, CGAL::parameters::number_of_iterations(std::size_t(max_iterations))
-                                           .visitor(Progress_printer())));
+      PMM::parameters::loop_search(mode, PMM::parameters::feature_margin(margin,
+        CGAL::parameters::number_of_iterations(std::size_t(max_iterations)).visitor(Progress_printer()))));
     const auto t2 = std::chrono::steady_clock::now();
     const double ms_read = std::chrono::duration<double, std::milli>(t1 - t0).count();
     const double ms_boundary = std::chrono::duration<double, std::milli>(t2 - t1).count();

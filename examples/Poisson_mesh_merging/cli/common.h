@@ -92,6 +92,15 @@ public:
     return v;
   }
 
+  /// `--feature-margin`: a number in [0, 1)
+  double get_margin(double fallback) const
+  {
+    const double m = get_double("--feature-margin", fallback);
+    if(!(m >= 0. && m < 1.))
+      throw Usage_error("option --feature-margin needs a number in [0, 1), not '" + get("--feature-margin") + "'");
+    return m;
+  }
+
   /// throws if an option outside `known` was given
   void check_known(const std::set<std::string>& known) const
   {

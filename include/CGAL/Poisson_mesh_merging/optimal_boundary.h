@@ -23,7 +23,10 @@
 #include <algorithm>
 #include <cstddef>
 #include <limits>
+#include <functional>
 #include <map>
+#include <queue>
+#include <unordered_map>
 #include <unordered_set>
 #include <vector>
 
@@ -90,6 +93,104 @@ std::vector<int> loop_key(const Annulus_loop_searcher<TriangleMesh>& searcher,
   return key;
 }
 
+
+// Shortest-path distances along the edges of `band` from `sources` (Dijkstra, by hand: the
+// band's vertices are a subset of the mesh's, so a local index replaces a vertex index map).
+template <typename TriangleMesh, typename PointOf>
+std::vector<double> band_distances(
+  const TriangleMesh& tm, const Band<TriangleMesh>& band,
+  const std::unordered_map<typename boost::graph_traits<TriangleMesh>::vertex_descriptor, std::size_t>& id,
+  const std::vector<typename boost::graph_traits<TriangleMesh>::halfedge_descriptor>& sources,
+  const PointOf& point)
+{
+  const Face_set<TriangleMesh> band_set(tm, band.faces);
+  std::vector<std::vector<std::pair<std::size_t, double> > > adjacent(id.size());
+  for(auto e : band_set.edges()) {
+    const auto h = halfedge(e, tm);
+    const std::size_t a = id.at(source(h, tm)), b = id.at(target(h, tm));
+    const double l = std::sqrt(CGAL::to_double(CGAL::squared_distance(point(source(h, tm)), point(target(h, tm)))));
+    adjacent[a].emplace_back(b, l);
+    adjacent[b].emplace_back(a, l);
+  }
+  std::vector<double> d(id.size(), (std::numeric_limits<double>::infinity)());
+  using Entry = std::pair<double, std::size_t>;
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry> > queue;
+  for(auto h : sources) {
+    const std::size_t a = id.at(source(h, tm));
+    d[a] = 0.;
+    queue.emplace(0., a);
+  }
+  while(!queue.empty()) {
+    const Entry top = queue.top();
+    queue.pop();
+    if(top.first > d[top.second]) continue;
+    for(const auto& [b, l] : adjacent[top.second])
+      if(top.first + l < d[b]) { d[b] = top.first + l; queue.emplace(d[b], b); }
+  }
+  return d;
+}
+
+// The band the loop is searched in when it must stay off the feature: the band faces whose
+// vertices' relative position t = d_f / (d_f + d_0) across the band is below `margin`
+// (d_f, d_0: distances along band edges to ∂Ωf and to ∂Ω0) join the feature, with what they
+// enclose. Halves the margin while that would pinch the band (a narrow band), down to none.
+template <typename TriangleMesh, typename FaceRange1, typename FaceRange2, typename PointOf,
+          typename NamedParameters>
+Band<TriangleMesh> band_with_margin(const TriangleMesh& tm, const FaceRange1& roi_faces,
+                                    const FaceRange2& feature_faces, const Band<TriangleMesh>& band,
+                                    double margin, const PointOf& point, const NamedParameters& np)
+{
+  using GT = boost::graph_traits<TriangleMesh>;
+  using face_descriptor = typename GT::face_descriptor;
+  if(!(margin > 0.)) return band;
+  std::unordered_map<typename GT::vertex_descriptor, std::size_t> id;
+  for(auto v : band.vertices) id.emplace(v, id.size());
+  const std::vector<double> d_f = band_distances(tm, band, id, band.inner_border, point);
+  const std::vector<double> d_0 = band_distances(tm, band, id, band.outer_border, point);
+  const Face_set<TriangleMesh> roi(tm, roi_faces);
+  for(; margin > 1e-3; margin /= 2) {
+    // a face whose three vertices are all near: where the band is only a face wide, the
+    // loop may still pass next to the feature
+    auto near_feature = [&](face_descriptor f) {
+      for(auto v : vertices_around_face(halfedge(f, tm), tm)) {
+        const std::size_t i = id.at(v);
+        if(!(d_f[i] < margin * (d_f[i] + d_0[i]))) return false;
+      }
+      return true;
+    };
+    // the near faces connected to the feature, then everything they enclose (the faces of Ω0
+    // not reached from ∂Ω0 without entering them)
+    Face_set<TriangleMesh> grown(tm, feature_faces);
+    std::vector<face_descriptor> stack(grown.faces().begin(), grown.faces().end());
+    while(!stack.empty()) {
+      const face_descriptor f = stack.back();
+      stack.pop_back();
+      for(auto h : halfedges_around_face(halfedge(f, tm), tm)) {
+        const face_descriptor g = face(opposite(h, tm), tm);
+        if(roi.contains(g) && !grown.contains(g) && near_feature(g) && grown.insert(g)) stack.push_back(g);
+      }
+    }
+    Face_set<TriangleMesh> outside(tm);
+    for(auto h : band.outer_border)
+      if(!grown.contains(face(h, tm)) && outside.insert(face(h, tm))) stack.push_back(face(h, tm));
+    while(!stack.empty()) {
+      const face_descriptor f = stack.back();
+      stack.pop_back();
+      for(auto h : halfedges_around_face(halfedge(f, tm), tm)) {
+        const face_descriptor g = face(opposite(h, tm), tm);
+        if(roi.contains(g) && !grown.contains(g) && outside.insert(g)) stack.push_back(g);
+      }
+    }
+    std::vector<face_descriptor> inside;
+    for(face_descriptor f : roi.faces())
+      if(!outside.contains(f)) inside.push_back(f);
+    try {
+      return extract_band(tm, roi_faces, inside, np);
+    } catch(const Invalid_input&) { // pinched or not an annulus any more: a smaller margin
+    }
+  }
+  return band;
+}
 } // namespace internal
 
 /// \ingroup PkgPoissonMeshMergingRef
@@ -133,6 +234,14 @@ std::vector<int> loop_key(const Annulus_loop_searcher<TriangleMesh>& searcher,
 ///       `Loop_search::PAPER` (the paper's search, not always the cheapest)}
 ///     \cgalParamDefault{`Loop_search::EXACT`}
 ///   \cgalParamNEnd
+///   \cgalParamNBegin{feature_margin}
+///     \cgalParamDescription{a number `m` in `[0, 1)`: the loop keeps to the band faces that have a
+///       vertex at relative position `d_f / (d_f + d_0) >= m` across the band (`d_f`, `d_0`: distances
+///       along band edges to `∂Ωf` and `∂Ω0`); the other band faces join the feature for the search.
+///       The margin is halved while it would pinch the band. The loop is then the exact optimum
+///       among the loops of that smaller band.}
+///     \cgalParamDefault{0 (the whole band)}
+///   \cgalParamNEnd
 ///   \cgalParamNBegin{visitor}
 ///     \cgalParamDescription{called as `visitor(iteration, energy)` after each search}
 ///     \cgalParamDefault{no call}
@@ -143,7 +252,8 @@ std::vector<int> loop_key(const Annulus_loop_searcher<TriangleMesh>& searcher,
 /// \cgalNamedParamsEnd
 ///
 /// \throws Invalid_input as `extract_band()` and `check_correspondence()` do, for bad regions
-///         or a missing corresponding point; `DEGENERATE_INPUT` if a loop has zero length.
+///         or a missing corresponding point; `DEGENERATE_INPUT` if a loop has zero length;
+///         `INVALID_PARAMETER` for a negative `number_of_iterations` or a `feature_margin` outside `[0, 1)`.
 template <typename TriangleMesh, typename FaceRange1, typename FaceRange2,
           typename CorrespondenceMap,
           typename NamedParameters = parameters::Default_named_parameters>
@@ -179,14 +289,19 @@ compute_optimal_boundary(const TriangleMesh& tm, const FaceRange1& roi_faces,
   const auto visitor = choose_parameter(get_parameter(np, CGAL::internal_np::visitor),
                                         internal::No_progress_visitor());
 
-  const Band<TriangleMesh> band = extract_band(tm, roi_faces, feature_faces, np);
-  check_correspondence(tm, band, correspondence, np);
-  internal::Annulus_loop_searcher<TriangleMesh> searcher(tm, band.faces, band.inner_border.front());
+  const double margin = choose_parameter(get_parameter(np, internal_np::feature_margin), 0.);
+  if(!(margin >= 0. && margin < 1.))
+    throw Invalid_input(Error_code::INVALID_PARAMETER, "feature_margin must be in [0, 1)");
 
   auto point = [&](vertex_descriptor v) -> Point_3 {
     const auto& p = get(vpm, v);
     return Point_3(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
   };
+  const Band<TriangleMesh> full_band = extract_band(tm, roi_faces, feature_faces, np);
+  check_correspondence(tm, full_band, correspondence, np);
+  const Band<TriangleMesh> band =
+    internal::band_with_margin(tm, roi_faces, feature_faces, full_band, margin, point, np);
+  internal::Annulus_loop_searcher<TriangleMesh> searcher(tm, band.faces, band.inner_border.front());
   auto corresponding = [&](vertex_descriptor v) -> Point_3 {
     const auto& q = get(correspondence, v);
     return Point_3(CGAL::to_double(q.x()), CGAL::to_double(q.y()), CGAL::to_double(q.z()));
