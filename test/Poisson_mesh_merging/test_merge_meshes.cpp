@@ -20,6 +20,7 @@
 
 #include <cmath>
 #include <set>
+#include <string>
 
 namespace PMM = CGAL::Poisson_mesh_merging;
 namespace PMP = CGAL::Polygon_mesh_processing;
@@ -27,6 +28,8 @@ using K = CGAL::Exact_predicates_inexact_constructions_kernel;
 using Mesh = CGAL::Surface_mesh<K::Point_3>;
 
 namespace {
+
+using Merger = PMM::Mesh_merger<Mesh, Mesh>;
 
 double diagonal(const Mesh& m)
 {
@@ -52,7 +55,8 @@ long euler(const Mesh& m)
 // every check of the issue; returns the feature's mean conformal distortion
 double check_merge(const Mesh& source, const std::vector<Mesh::Face_index>& roi,
                    const std::vector<Mesh::Face_index>& feature, const Mesh& target,
-                   const std::vector<Mesh::Face_index>& target_roi, PMM::Boundary_choice choice)
+                   const std::vector<Mesh::Face_index>& target_roi, PMM::Boundary_choice choice,
+                   std::string* parameterizations = nullptr)
 {
   Mesh out;
   auto r = PMM::merge_meshes(source, roi, feature, target, target_roi, out,
@@ -90,6 +94,26 @@ double check_merge(const Mesh& source, const std::vector<Mesh::Face_index>& roi,
         BOOST_CHECK(out.point(Mesh::Vertex_index(Mesh::size_type(o))) == r.deformed_positions.at(v));
     }
   BOOST_CHECK(r.feature_distortion.number_of_faces > 0);
+  // the automatic feature margin: the paper's optimum (margin 0) is among the candidates, and the
+  // boundary kept is the candidate whose feature is the least distorted
+  if(choice == PMM::Boundary_choice::OPTIMAL) {
+    BOOST_REQUIRE(!r.margin_candidates.empty());
+    BOOST_CHECK(r.margin_candidates.front().feature_margin == 0.);
+    double best = r.margin_candidates.front().feature_mean_conformal;
+    for(const auto& c : r.margin_candidates) {
+      best = (std::min)(best, c.feature_mean_conformal);
+      if(c.feature_margin == r.feature_margin) {
+        BOOST_CHECK(c.energy == r.boundary.energy);
+        BOOST_CHECK(c.loop_size == r.boundary.vertices.size());
+      }
+    }
+    BOOST_CHECK(r.feature_distortion.mean_conformal <= best + Merger::margin_preference);
+    for(const auto& c : r.margin_candidates) // no smaller margin was as good
+      if(c.feature_margin < r.feature_margin) BOOST_CHECK(c.feature_mean_conformal > r.feature_distortion.mean_conformal);
+  } else {
+    BOOST_CHECK(r.margin_candidates.size() == 1u);
+  }
+  if(parameterizations) *parameterizations = r.source_parameterization + " | " + r.target_parameterization;
   return r.feature_distortion.mean_conformal;
 }
 
@@ -135,3 +159,20 @@ void real_pair(const char* source_name, std::size_t sc, double rf, double r0, co
 BOOST_AUTO_TEST_CASE(devil_horn_onto_sphere966) { real_pair("mannequin-devil.off", 11829, 0.1, 0.2, "sphere966.off", 848, 0.45); }
 BOOST_AUTO_TEST_CASE(devil_other_horn_onto_sphere966) { real_pair("mannequin-devil.off", 12457, 0.1, 0.18, "sphere966.off", 848, 0.45); }
 BOOST_AUTO_TEST_CASE(lion_nose_onto_bear) { real_pair("lion-head.off", 6353, 0.08, 0.16, "bear.off", 59, 0.25); }
+
+// Steep, strongly curved regions (cow onto camel, radii in mesh units): LSCM folds the source
+// chart (80 flipped faces with the default pins), the fallback parameterization is taken, and the
+// merge is valid and still lowers the feature's distortion.
+BOOST_AUTO_TEST_CASE(steep_regions_use_a_parameterization_fallback)
+{
+  const Mesh source = pmm_test::read_cgal_mesh<Mesh>("cow.off");
+  const Mesh target = pmm_test::read_cgal_mesh<Mesh>("camel.off");
+  const auto roi = disk(source, 2002, 0.15), feature = disk(source, 2002, 0.06);
+  const auto target_roi = disk(target, 8386, 0.21);
+  std::string used;
+  const double opt = check_merge(source, roi, feature, target, target_roi, PMM::Boundary_choice::OPTIMAL, &used);
+  const double uno = check_merge(source, roi, feature, target, target_roi, PMM::Boundary_choice::UNOPTIMIZED);
+  BOOST_TEST_MESSAGE("parameterizations: " << used);
+  BOOST_CHECK(used.compare(0, 7, "LSCM | ") != 0); // the source chart is not plain LSCM
+  BOOST_CHECK(opt < uno);
+}

@@ -17,7 +17,9 @@
 
 #include <boost/property_map/property_map.hpp>
 
+#include <algorithm>
 #include <chrono>
+#include <string>
 #include <unordered_map>
 #include <utility>
 #include <vector>
@@ -52,6 +54,19 @@ struct Merge_result
   Optimal_boundary<SourceMesh, Kernel> boundary;
   /// the alignment of the charts that was used
   Chart_alignment alignment;
+  /// one boundary tried by the automatic `feature_margin`
+  struct Margin_candidate
+  {
+    double feature_margin;           ///< the margin
+    double energy;                   ///< the energy of its optimal boundary
+    std::size_t loop_size;           ///< the number of vertices of that boundary
+    double feature_mean_conformal;   ///< the feature's mean `σ1/σ2` after the deformation
+  };
+  /// the margin of the boundary kept, and every margin tried (with a loop not tried before)
+  double feature_margin = 0.;
+  std::vector<Margin_candidate> margin_candidates;
+  /// the parameterizations of the two charts (see `Correspondence_result`)
+  std::string source_parameterization, target_parameterization;
   /// the deformation's iterations and residuals
   Deformation_result deformation;
   /// where every target and source vertex went in the output (see `Stitch_result`)
@@ -100,6 +115,13 @@ public:
   Mesh_merger(const Mesh_merger&) = delete;
   Mesh_merger& operator=(const Mesh_merger&) = delete;
 
+  /// the margins tried by `feature_margin = -1` (automatic): the paper's optimum (0) and loops
+  /// kept further and further from the feature
+  static std::vector<double> automatic_feature_margins() { return {0., 0.25, 0.5, 0.75, 0.9}; }
+  /// how much a larger margin must lower the feature's mean `σ1/σ2` to be preferred (the smaller
+  /// margin's loop is closer to the paper's optimum)
+  static constexpr double margin_preference = 1e-3;
+
   /// the correspondence object (charts, location)
   const Corr& correspondence() const { return m_correspondence; }
 
@@ -107,7 +129,12 @@ public:
   ///
   /// Named parameters: `parameterization_alignment` (default automatic), `boundary`
   /// (`Boundary_choice::OPTIMAL`), `loop_search` (`Loop_search::EXACT`), `number_of_iterations`
-  /// (of the boundary alternation, 50), `deformation` (`Deformation::DUAL_LAPLACIAN`),
+  /// (of the boundary alternation, 50), `feature_margin` (see `compute_optimal_boundary()`; by
+  /// default, or when negative, automatic: the boundary is computed for each margin of
+  /// `automatic_feature_margins()`, each is deformed, and the one whose feature is the least
+  /// distorted, mean `σ1/σ2`, is stitched, a larger margin only if it is better by more than
+  /// `margin_preference`; `Merge_result::margin_candidates` lists them),
+  /// `deformation` (`Deformation::DUAL_LAPLACIAN`),
   /// `visitor` (progress of the boundary alternation).
   template <typename OutputMesh, typename NamedParameters = parameters::Default_named_parameters>
   Result merge(OutputMesh& out, const NamedParameters& np = parameters::default_values()) const
@@ -130,12 +157,17 @@ public:
       choose_parameter(get_parameter(np, internal_np::deformation), Deformation::DUAL_LAPLACIAN);
     const auto visitor = choose_parameter(get_parameter(np, CGAL::internal_np::visitor),
                                           internal::No_progress_visitor());
+    const double margin = choose_parameter(get_parameter(np, internal_np::feature_margin), -1.);
+    if(!(margin < 1.)) // NaN or >= 1; negative means automatic
+      throw Invalid_input(Error_code::INVALID_PARAMETER, "feature_margin must be below 1 (negative: automatic)");
 
     Result result;
     // 1. correspondence of every band vertex
     clock::time_point t = clock::now();
     const typename Corr::Result corr = m_correspondence.locate(alignment);
     result.alignment = corr.alignment;
+    result.source_parameterization = corr.source_parameterization;
+    result.target_parameterization = corr.target_parameterization;
     std::unordered_map<source_vertex, typename Corr::Target_point_3> q;
     std::unordered_map<source_vertex, typename Corr::Target_point_2> chart_point;
     for(const auto& e : corr.vertices) {
@@ -145,36 +177,61 @@ public:
     result.timings_ms.charts = m_chart_ms;
     result.timings_ms.correspondence = ms_since(t);
 
-    // 2. the boundary
-    t = clock::now();
-    result.boundary = compute_optimal_boundary(
-      m_source, m_roi, m_feature, boost::make_assoc_property_map(q),
-      parameters::loop_search(mode, CGAL::parameters::number_of_iterations(
-                                      choice == Boundary_choice::UNOPTIMIZED ? 0 : iterations)
-                                      .visitor(visitor)));
-    result.timings_ms.boundary = ms_since(t);
+    // 2.-4. for each candidate margin: the boundary, the deformation of Ω with the loop pinned
+    // on its target points (Laplacian scaled by s), the distortion of the pasted region and of
+    // the feature relative to s; the candidate whose feature is the least distorted is kept
+    // (all before stitching, the only step that writes `out`, so that `out` is untouched on failure)
+    std::vector<double> margins(1, margin);
+    if(choice == Boundary_choice::UNOPTIMIZED) margins.assign(1, 0.);
+    else if(margin < 0.) margins = automatic_feature_margins();
+    bool have_best = false;
+    std::vector<std::vector<source_vertex> > loops_tried;
+    for(double m : margins) {
+      Result candidate;
+      t = clock::now();
+      candidate.boundary = compute_optimal_boundary(
+        m_source, m_roi, m_feature, boost::make_assoc_property_map(q),
+        parameters::loop_search(mode, parameters::feature_margin(m,
+          CGAL::parameters::number_of_iterations(choice == Boundary_choice::UNOPTIMIZED ? 0 : iterations)
+            .visitor(visitor))));
+      result.timings_ms.boundary += ms_since(t);
+      const auto& loop = candidate.boundary.vertices;
+      if(std::find(loops_tried.begin(), loops_tried.end(), loop) != loops_tried.end()) continue;
+      loops_tried.push_back(loop);
+
+      t = clock::now();
+      std::vector<std::pair<source_vertex, typename Corr::Target_point_3> > constraints;
+      for(source_vertex v : loop) constraints.emplace_back(v, q.at(v));
+      candidate.deformation = deform_dual_laplacian(
+        m_source, candidate.boundary.enclosed_faces, constraints,
+        boost::make_assoc_property_map(candidate.deformed_positions),
+        parameters::scale(candidate.boundary.transform.scale(), parameters::deformation(deformer)));
+      result.timings_ms.deformation += ms_since(t);
+
+      t = clock::now();
+      const double s = candidate.boundary.transform.scale();
+      candidate.region_distortion =
+        measure_distortion(m_source, candidate.boundary.enclosed_faces,
+                           boost::make_assoc_property_map(candidate.deformed_positions), s);
+      candidate.feature_distortion = measure_distortion(
+        m_source, m_feature, boost::make_assoc_property_map(candidate.deformed_positions), s);
+      result.timings_ms.distortion += ms_since(t);
+
+      result.margin_candidates.push_back({m, candidate.boundary.energy, loop.size(),
+                                          candidate.feature_distortion.mean_conformal});
+      // a larger margin must lower the feature's mean σ1/σ2 by more than `margin_preference`
+      if(!have_best ||
+         candidate.feature_distortion.mean_conformal < result.feature_distortion.mean_conformal - margin_preference) {
+        have_best = true;
+        result.feature_margin = m;
+        result.boundary = std::move(candidate.boundary);
+        result.deformation = candidate.deformation;
+        result.deformed_positions = std::move(candidate.deformed_positions);
+        result.region_distortion = candidate.region_distortion;
+        result.feature_distortion = candidate.feature_distortion;
+      }
+    }
     const auto& loop = result.boundary.vertices;
-
-    // 3. deformation of Ω with the loop pinned on its target points, Laplacian scaled by s
-    t = clock::now();
-    std::vector<std::pair<source_vertex, typename Corr::Target_point_3> > constraints;
-    for(source_vertex v : loop) constraints.emplace_back(v, q.at(v));
-    result.deformation = deform_dual_laplacian(
-      m_source, result.boundary.enclosed_faces, constraints,
-      boost::make_assoc_property_map(result.deformed_positions),
-      parameters::scale(result.boundary.transform.scale(), parameters::deformation(deformer)));
-    result.timings_ms.deformation = ms_since(t);
-
-    // 4. distortion of the pasted region and of the feature, relative to the fitted scale
-    // (before stitching, the only step that writes `out`, so that `out` is untouched on failure)
-    t = clock::now();
-    const double s = result.boundary.transform.scale();
-    result.region_distortion =
-      measure_distortion(m_source, result.boundary.enclosed_faces,
-                         boost::make_assoc_property_map(result.deformed_positions), s);
-    result.feature_distortion = measure_distortion(
-      m_source, m_feature, boost::make_assoc_property_map(result.deformed_positions), s);
-    result.timings_ms.distortion = ms_since(t);
 
     // 5. stitching along the loop's points in the target chart
     t = clock::now();
