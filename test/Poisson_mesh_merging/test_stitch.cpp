@@ -21,6 +21,7 @@
 #include <CGAL/property_map.h>
 #include <boost/property_map/function_property_map.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <map>
@@ -362,7 +363,9 @@ Seam_quality run_flat(double tolerance, int nloop, unsigned seed, bool check_exa
     for(auto e : edges(target))
       h = (std::min)(h, std::sqrt(CGAL::squared_distance(get(CGAL::vertex_point, target, source(e, target)),
                                                          get(CGAL::vertex_point, target, CGAL::target(e, target)))));
-    BOOST_TEST(qs.min_area >= 0.5 * tolerance * tolerance * h * h);
+    // (a seam segment is at least tolerance * h long; the Steiner triangles above it are about
+    // equilateral, area (sqrt(3)/4) (tolerance h)^2, and the rows coarsen away from it)
+    BOOST_TEST(qs.min_area >= 0.1 * tolerance * tolerance * h * h);
   }
   return seam_quality(out, res);
 }
@@ -493,13 +496,13 @@ BOOST_AUTO_TEST_CASE(region_face_with_two_split_border_edges)
   BOOST_TEST(CGAL::is_valid_polygon_mesh(out));
   BOOST_TEST(euler(out) == 1);
   check_seam(out, res);
-  BOOST_TEST(res.number_of_added_centroids == 1u);
-  // vertex count: kept target vertices + new seam vertices + region interior vertices + centroid
+  BOOST_TEST(res.number_of_steiner_vertices >= 1u);
+  // vertex count: kept target vertices + new seam vertices + region interior vertices + Steiner vertices
   std::set<std::ptrdiff_t> kept;
   for(auto x : res.target_to_output) if(x >= 0) kept.insert(x);
   std::size_t new_seam = 0;
   for(auto x : res.seam) if(!kept.count(static_cast<std::ptrdiff_t>(x))) ++new_seam;
-  BOOST_TEST(num_vertices(out) == kept.size() + new_seam + (num_vertices(disk) - loop.size()) + 1u);
+  BOOST_TEST(num_vertices(out) == kept.size() + new_seam + (num_vertices(disk) - loop.size()) + res.number_of_steiner_vertices);
   const double expected = PMP::area(target) - polygon_area(chart) + PMP::area(disk);
   BOOST_TEST(std::abs(PMP::area(out) - expected) <= 1e-12 * expected);
 }
@@ -1042,4 +1045,88 @@ BOOST_AUTO_TEST_CASE(reversed_and_rotated_loop)
   BOOST_TEST((r2.target_to_output == r1.target_to_output) );
   BOOST_TEST(r3.number_of_seam_vertices == r1.number_of_seam_vertices);
   BOOST_TEST(CGAL::is_valid_polygon_mesh(out2));
+}
+
+// The triangulation of a split region face (internal::triangulate_split_face), checked on its
+// own: random triangles in 3D with seam points on one or two edges. The triangles must tile the
+// face exactly (same area, same orientation, each border piece used once in the face's direction
+// and no other border edge), so the neighbours are untouched; and for 6+ points on an edge its
+// smallest angle must beat the fan from the opposite corner.
+BOOST_AUTO_TEST_CASE(split_face_triangulation)
+{
+  std::mt19937 gen(7);
+  std::uniform_real_distribution<double> u(0., 1.);
+  using P = K::Point_3;
+  auto angle_min = [](const P& a, const P& b, const P& c) {
+    auto ang = [](const P& o, const P& x, const P& y) {
+      const K::Vector_3 v = x - o, w = y - o;
+      return std::acos((std::max)(-1., (std::min)(1., v * w / std::sqrt(v.squared_length() * w.squared_length())))) * 180 / std::acos(-1.);
+    };
+    return (std::min)({ang(a, b, c), ang(b, c, a), ang(c, a, b)});
+  };
+  int better = 0, compared = 0;
+  for(int trial = 0; trial < 60; ++trial) {
+    std::vector<P> pts;
+    for(int i = 0; i < 3; ++i) pts.emplace_back(u(gen), u(gen), u(gen));
+    const K::Vector_3 n = CGAL::cross_product(pts[1] - pts[0], pts[2] - pts[0]);
+    if(std::sqrt(n.squared_length()) < 0.1) continue; // a thin random triangle: skip
+    std::array<std::size_t, 3> corner = {0, 1, 2};
+    std::array<std::vector<std::size_t>, 3> side;
+    const int k = 1 + trial % 12;
+    for(int j = 0; j < (trial % 3 == 0 ? 2 : 1); ++j) {
+      std::vector<double> t;
+      for(int i = 0; i < k; ++i) t.push_back(0.02 + 0.96 * u(gen));
+      std::sort(t.begin(), t.end());
+      for(double x : t) {
+        side[j].push_back(pts.size());
+        pts.push_back(pts[j] + x * (pts[(j + 1) % 3] - pts[j]));
+      }
+    }
+    const std::size_t n_before = pts.size();
+    std::vector<std::array<std::size_t, 3> > tris;
+    const std::size_t added = PMM::internal::triangulate_split_face(corner, side, pts, tris);
+    BOOST_TEST(pts.size() == n_before + added);
+    // area and orientation
+    double area = 0., min_new = 180.;
+    std::map<std::pair<std::size_t, std::size_t>, int> directed;
+    for(const auto& t : tris) {
+      const K::Vector_3 m = CGAL::cross_product(pts[t[1]] - pts[t[0]], pts[t[2]] - pts[t[0]]);
+      BOOST_TEST(m * n > 0.); // same orientation as the face, not flat
+      area += 0.5 * std::sqrt(m.squared_length());
+      for(int i = 0; i < 3; ++i) ++directed[{t[i], t[(i + 1) % 3]}];
+      min_new = (std::min)(min_new, angle_min(pts[t[0]], pts[t[1]], pts[t[2]]));
+    }
+    BOOST_TEST(std::abs(area - 0.5 * std::sqrt(n.squared_length())) <= 1e-9);
+    // the border: corner j, side[j]..., corner j+1, each piece once in this direction, never reversed
+    std::vector<std::size_t> ring;
+    for(int j = 0; j < 3; ++j) {
+      ring.push_back(corner[j]);
+      ring.insert(ring.end(), side[j].begin(), side[j].end());
+    }
+    std::set<std::pair<std::size_t, std::size_t> > border;
+    for(std::size_t i = 0; i < ring.size(); ++i) border.insert({ring[i], ring[(i + 1) % ring.size()]});
+    for(const auto& e : border) {
+      BOOST_TEST(directed[e] == 1);
+      BOOST_TEST(directed.count({e.second, e.first}) == 0u);
+    }
+    for(const auto& d : directed) // every interior edge is used once in each direction
+      if(!border.count(d.first)) {
+        BOOST_TEST(d.second == 1);
+        BOOST_TEST(directed.count({d.first.second, d.first.first}) == 1u);
+      }
+    // against the fan from the corner opposite to edge 0 (one split edge only)
+    if(side[1].empty() && k >= 6) {
+      double min_fan = 180.;
+      std::vector<std::size_t> chain{corner[0]};
+      chain.insert(chain.end(), side[0].begin(), side[0].end());
+      chain.push_back(corner[1]);
+      for(std::size_t i = 0; i + 1 < chain.size(); ++i)
+        min_fan = (std::min)(min_fan, angle_min(pts[corner[2]], pts[chain[i]], pts[chain[i + 1]]));
+      ++compared;
+      if(min_new > min_fan) ++better;
+    }
+  }
+  BOOST_TEST_MESSAGE("graded triangulation beats the fan in " << better << " of " << compared);
+  BOOST_TEST(compared >= 10);
+  BOOST_TEST(better >= compared * 3 / 4);
 }

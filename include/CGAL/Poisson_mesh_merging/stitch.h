@@ -13,6 +13,7 @@
 #include <CGAL/Poisson_mesh_merging/parameters.h>
 #include <CGAL/Poisson_mesh_merging/internal/face_set.h>
 #include <CGAL/Poisson_mesh_merging/internal/stitch_chart_triangulation.h>
+#include <CGAL/Poisson_mesh_merging/internal/stitch_split_face.h>
 
 #include <CGAL/Named_function_parameters.h>
 #include <CGAL/boost/graph/helpers.h>
@@ -55,7 +56,7 @@ struct Stitch_result
   std::size_t number_of_loop_points_on_target_edges = 0;    ///< loop points that are (or snapped to) a point of a target edge
   std::size_t number_of_vertices_passed_through = 0;        ///< existing vertices that a chart segment goes through
   std::size_t number_of_snapped_points = 0;       ///< points moved by the snap tolerance (not exactly degenerate)
-  std::size_t number_of_added_centroids = 0;      ///< region faces with two or three split edges, fanned from a new centroid
+  std::size_t number_of_steiner_vertices = 0;     ///< vertices added inside split region faces (graded rows, see `stitch_into_target()`)
   std::size_t number_of_flips = 0;                ///< edge flips inside split target faces (quality; the surface is unchanged)
   /// the snap tolerance applied: the requested one, or 0 if snapping made the loop touch itself
   /// and the embedding was redone exactly
@@ -95,8 +96,11 @@ inline bool is_finite3(const std::array<double, 3>& p)
 /// by a flood fill bounded by it. The region's faces are then added reusing the seam vertices
 /// (combinatorial zipping, no geometric matching: the seam is shared exactly): a region face
 /// whose border edge `(v_i, v_{i+1})` received the crossing points of segment `i` is
-/// re-triangulated by a fan from its opposite vertex (from a new centroid vertex if two or three
-/// of its edges received points).
+/// re-triangulated in its plane: graded rows of Steiner vertices above the split edge (one per
+/// seam segment in the first row, at the apex of the equilateral triangle on it, then one per two
+/// neighbours, so a long source edge that meets many target edges does not become a fan of
+/// needles) and CGAL's constrained Delaunay triangulation of the face with its corners and seam
+/// points. The face's corners and other edges are kept, so its neighbours are untouched.
 ///
 /// Snapping. Every chart vertex `x` has a local length `ℓ(x)`: the shortest chart edge of `Ω1`
 /// incident to it (for a new vertex: the edge or face it was put on). A loop point within
@@ -635,41 +639,19 @@ Stitch_result stitch_into_target(
     std::array<s_halfedge, 3> hs;
     int k = 0;
     for(s_halfedge h : halfedges_around_face(halfedge(f, source_mesh), source_mesh)) hs[k++] = h;
-    std::array<std::vector<std::size_t>, 3> side_points; // corner j, then the points of edge j
-    int n_split = 0, split_edge = -1;
+    std::array<std::vector<std::size_t>, 3> side_points; // the seam points inside edge j
+    int n_split = 0;
     for(int j = 0; j < 3; ++j) {
       const s_halfedge h = hs[j];
       if(region.contains(face(opposite(h, source_mesh), source_mesh))) continue;
       const std::size_t i = loop_pos.at(source(h, source_mesh));
       side_points[j] = inner(i);
-      if(!side_points[j].empty()) { ++n_split; split_edge = j; }
+      if(!side_points[j].empty()) ++n_split;
     }
     std::array<std::size_t, 3> c;
     for(int j = 0; j < 3; ++j) c[j] = s_out.at(source(hs[j], source_mesh));
-    if(n_split == 0) {
-      polygons.push_back(c);
-    } else if(n_split == 1) { // fan from the corner opposite to the split edge
-      const int j = split_edge;
-      std::vector<std::size_t> chain_pts;
-      chain_pts.push_back(c[j]);
-      for(std::size_t x : side_points[j]) chain_pts.push_back(x);
-      chain_pts.push_back(c[(j + 1) % 3]);
-      const std::size_t apex = c[(j + 2) % 3];
-      for(std::size_t m = 0; m + 1 < chain_pts.size(); ++m) polygons.push_back({apex, chain_pts[m], chain_pts[m + 1]});
-    } else { // fan from a new vertex at the centroid
-      std::vector<std::size_t> ring;
-      std::array<double, 3> g = {0, 0, 0};
-      for(int j = 0; j < 3; ++j) {
-        ring.push_back(c[j]);
-        for(std::size_t x : side_points[j]) ring.push_back(x);
-        const Out_point& q = points[c[j]];
-        g[0] += CGAL::to_double(q.x()) / 3.; g[1] += CGAL::to_double(q.y()) / 3.; g[2] += CGAL::to_double(q.z()) / 3.;
-      }
-      const std::size_t gi = points.size();
-      points.push_back(make_point(g));
-      ++result.number_of_added_centroids;
-      for(std::size_t m = 0; m < ring.size(); ++m) polygons.push_back({gi, ring[m], ring[(m + 1) % ring.size()]});
-    }
+    if(n_split == 0) polygons.push_back(c);
+    else result.number_of_steiner_vertices += internal::triangulate_split_face(c, side_points, points, polygons);
   }
 
   result.number_of_split_target_edges = ct.number_of_split_edges;
