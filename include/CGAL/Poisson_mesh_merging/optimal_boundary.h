@@ -94,6 +94,23 @@ std::vector<int> loop_key(const Annulus_loop_searcher<TriangleMesh>& searcher,
 }
 
 
+// grows `set` from the faces of `stack` (already in it) across every halfedge `h` of a face of
+// the set whose opposite face `g` satisfies `may_enter(h, g)`
+template <typename TriangleMesh, typename MayEnter>
+void flood_fill(const TriangleMesh& tm, Face_set<TriangleMesh>& set,
+                std::vector<typename boost::graph_traits<TriangleMesh>::face_descriptor> stack,
+                const MayEnter& may_enter)
+{
+  while(!stack.empty()) {
+    const auto f = stack.back();
+    stack.pop_back();
+    for(auto h : halfedges_around_face(halfedge(f, tm), tm)) {
+      const auto g = face(opposite(h, tm), tm);
+      if(may_enter(h, g) && set.insert(g)) stack.push_back(g);
+    }
+  }
+}
+
 // Shortest-path distances along the edges of `band` from `sources` (Dijkstra, by hand: the
 // band's vertices are a subset of the mesh's, so a local index replaces a vertex index map).
 template <typename TriangleMesh, typename PointOf>
@@ -161,26 +178,14 @@ Band<TriangleMesh> band_with_margin(const TriangleMesh& tm, const FaceRange1& ro
     // the near faces connected to the feature, then everything they enclose (the faces of Ω0
     // not reached from ∂Ω0 without entering them)
     Face_set<TriangleMesh> grown(tm, feature_faces);
-    std::vector<face_descriptor> stack(grown.faces().begin(), grown.faces().end());
-    while(!stack.empty()) {
-      const face_descriptor f = stack.back();
-      stack.pop_back();
-      for(auto h : halfedges_around_face(halfedge(f, tm), tm)) {
-        const face_descriptor g = face(opposite(h, tm), tm);
-        if(roi.contains(g) && !grown.contains(g) && near_feature(g) && grown.insert(g)) stack.push_back(g);
-      }
-    }
+    flood_fill(tm, grown, grown.faces(), [&](auto, face_descriptor g) {
+      return roi.contains(g) && !grown.contains(g) && near_feature(g);
+    });
     Face_set<TriangleMesh> outside(tm);
+    std::vector<face_descriptor> start;
     for(auto h : band.outer_border)
-      if(!grown.contains(face(h, tm)) && outside.insert(face(h, tm))) stack.push_back(face(h, tm));
-    while(!stack.empty()) {
-      const face_descriptor f = stack.back();
-      stack.pop_back();
-      for(auto h : halfedges_around_face(halfedge(f, tm), tm)) {
-        const face_descriptor g = face(opposite(h, tm), tm);
-        if(roi.contains(g) && !grown.contains(g) && outside.insert(g)) stack.push_back(g);
-      }
-    }
+      if(!grown.contains(face(h, tm)) && outside.insert(face(h, tm))) start.push_back(face(h, tm));
+    flood_fill(tm, outside, start, [&](auto, face_descriptor g) { return roi.contains(g) && !grown.contains(g); });
     std::vector<face_descriptor> inside;
     for(face_descriptor f : roi.faces())
       if(!outside.contains(f)) inside.push_back(f);
@@ -389,15 +394,9 @@ compute_optimal_boundary(const TriangleMesh& tm, const FaceRange1& roi_faces,
   internal::Face_set<TriangleMesh> roi(tm, roi_faces), enclosed(tm, feature_faces);
   std::unordered_set<typename GT::edge_descriptor> wall;
   for(halfedge_descriptor h : result.halfedges) wall.insert(edge(h, tm));
-  std::vector<face_descriptor> stack(enclosed.faces().begin(), enclosed.faces().end());
-  while(!stack.empty()) {
-    const face_descriptor f = stack.back();
-    stack.pop_back();
-    for(halfedge_descriptor h : halfedges_around_face(halfedge(f, tm), tm)) {
-      const face_descriptor g = face(opposite(h, tm), tm);
-      if(!wall.count(edge(h, tm)) && roi.contains(g) && enclosed.insert(g)) stack.push_back(g);
-    }
-  }
+  internal::flood_fill(tm, enclosed, enclosed.faces(), [&](halfedge_descriptor h, face_descriptor g) {
+    return !wall.count(edge(h, tm)) && roi.contains(g);
+  });
   result.enclosed_faces = enclosed.faces();
   return result;
 }
