@@ -188,36 +188,43 @@ public:
     std::vector<std::vector<source_vertex> > loops_tried;
     for(double m : margins) {
       Result candidate;
-      t = clock::now();
-      candidate.boundary = compute_optimal_boundary(
-        m_source, m_roi, m_feature, boost::make_assoc_property_map(q),
-        parameters::loop_search(mode, parameters::feature_margin(m,
-          CGAL::parameters::number_of_iterations(choice == Boundary_choice::UNOPTIMIZED ? 0 : iterations)
-            .visitor(visitor))));
-      result.timings_ms.boundary += ms_since(t);
-      const auto& loop = candidate.boundary.vertices;
-      if(std::find(loops_tried.begin(), loops_tried.end(), loop) != loops_tried.end()) continue;
-      loops_tried.push_back(loop);
+      try {
+        t = clock::now();
+        candidate.boundary = compute_optimal_boundary(
+          m_source, m_roi, m_feature, boost::make_assoc_property_map(q),
+          parameters::loop_search(mode, parameters::feature_margin(m,
+            CGAL::parameters::number_of_iterations(choice == Boundary_choice::UNOPTIMIZED ? 0 : iterations)
+              .visitor(visitor))));
+        result.timings_ms.boundary += ms_since(t);
+        const auto& loop = candidate.boundary.vertices;
+        if(std::find(loops_tried.begin(), loops_tried.end(), loop) != loops_tried.end()) continue;
+        loops_tried.push_back(loop);
 
-      t = clock::now();
-      std::vector<std::pair<source_vertex, typename Corr::Target_point_3> > constraints;
-      for(source_vertex v : loop) constraints.emplace_back(v, q.at(v));
-      candidate.deformation = deform_dual_laplacian(
-        m_source, candidate.boundary.enclosed_faces, constraints,
-        boost::make_assoc_property_map(candidate.deformed_positions),
-        parameters::scale(candidate.boundary.transform.scale(), parameters::deformation(deformer)));
-      result.timings_ms.deformation += ms_since(t);
+        t = clock::now();
+        std::vector<std::pair<source_vertex, typename Corr::Target_point_3> > constraints;
+        for(source_vertex v : loop) constraints.emplace_back(v, q.at(v));
+        candidate.deformation = deform_dual_laplacian(
+          m_source, candidate.boundary.enclosed_faces, constraints,
+          boost::make_assoc_property_map(candidate.deformed_positions),
+          parameters::scale(candidate.boundary.transform.scale(), parameters::deformation(deformer)));
+        result.timings_ms.deformation += ms_since(t);
 
-      t = clock::now();
-      const double s = candidate.boundary.transform.scale();
-      candidate.region_distortion =
-        measure_distortion(m_source, candidate.boundary.enclosed_faces,
-                           boost::make_assoc_property_map(candidate.deformed_positions), s);
-      candidate.feature_distortion = measure_distortion(
-        m_source, m_feature, boost::make_assoc_property_map(candidate.deformed_positions), s);
-      result.timings_ms.distortion += ms_since(t);
+        t = clock::now();
+        const double s = candidate.boundary.transform.scale();
+        candidate.region_distortion =
+          measure_distortion(m_source, candidate.boundary.enclosed_faces,
+                             boost::make_assoc_property_map(candidate.deformed_positions), s);
+        candidate.feature_distortion = measure_distortion(
+          m_source, m_feature, boost::make_assoc_property_map(candidate.deformed_positions), s);
+        result.timings_ms.distortion += ms_since(t);
+      } catch(const Invalid_input&) {
+        // a candidate of the automatic margin that fails (e.g. its region cannot be deformed) is
+        // skipped; the first one, margin 0, is the plain optimal boundary and must succeed
+        if(m == margins.front()) throw;
+        continue;
+      }
 
-      result.margin_candidates.push_back({m, candidate.boundary.energy, loop.size(),
+      result.margin_candidates.push_back({m, candidate.boundary.energy, candidate.boundary.vertices.size(),
                                           candidate.feature_distortion.mean_conformal});
       // a larger margin must lower the feature's mean σ1/σ2 by more than `margin_preference`
       if(!have_best ||
