@@ -196,6 +196,7 @@ Band<TriangleMesh> band_with_margin(const TriangleMesh& tm, const FaceRange1& ro
   }
   return band;
 }
+
 } // namespace internal
 
 /// \ingroup PkgPoissonMeshMergingRef
