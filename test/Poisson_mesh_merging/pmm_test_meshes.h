@@ -10,6 +10,7 @@
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/Euler_operations.h>
 
+#include <array>
 #include <cmath>
 #include <random>
 #include <stdexcept>
@@ -17,6 +18,20 @@
 #include <vector>
 
 namespace pmm_test {
+
+template <typename Mesh>
+using vertex_t = typename boost::graph_traits<Mesh>::vertex_descriptor;
+template <typename Mesh>
+using halfedge_t = typename boost::graph_traits<Mesh>::halfedge_descriptor;
+template <typename Mesh>
+using face_t = typename boost::graph_traits<Mesh>::face_descriptor;
+
+/// all the faces of `m`, as a vector
+template <typename Mesh>
+std::vector<face_t<Mesh> > all_faces(const Mesh& m)
+{
+  return std::vector<face_t<Mesh> >(faces(m).begin(), faces(m).end());
+}
 
 /// path of a mesh of CGAL's data set, e.g. `cgal_mesh_path("elephant.off")`
 inline std::string cgal_mesh_path(const std::string& name)
@@ -107,6 +122,19 @@ Mesh make_flat_grid(int nx, int ny, double sx, double sy, double jitter = 0., un
   return make_grid<Mesh>(nx, ny, sx, sy, [](double, double) { return 0.; }, jitter, seed);
 }
 
+/// the triangles of a UV sphere between its latitude rings 1 .. n_lat-1 (vertex `id(ring, j)`,
+/// `j` taken modulo n_lon) and the fan of its south pole `south`
+template <typename Id>
+void add_uv_sphere_bands(int n_lat, int n_lon, int south, const Id& id, std::vector<std::array<int, 3> >& tris)
+{
+  for(int i = 1; i + 1 < n_lat; ++i)
+    for(int j = 0; j < n_lon; ++j) {
+      tris.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1)});
+      tris.push_back({id(i, j), id(i + 1, j + 1), id(i, j + 1)});
+    }
+  for(int j = 0; j < n_lon; ++j) tris.push_back({south, id(n_lat - 1, j + 1), id(n_lat - 1, j)});
+}
+
 /// a closed UV sphere of radius r centred at c (n_lat >= 2 bands, n_lon >= 3 sectors)
 template <typename Mesh>
 Mesh make_uv_sphere(double r, int n_lat, int n_lon, double cx = 0, double cy = 0, double cz = 0)
@@ -129,12 +157,7 @@ Mesh make_uv_sphere(double r, int n_lat, int n_lon, double cx = 0, double cy = 0
   auto id = [n_lon](int ring, int j) { return 1 + (ring - 1) * n_lon + (j % n_lon); };
   std::vector<std::array<int, 3> > tris;
   for(int j = 0; j < n_lon; ++j) tris.push_back({0, id(1, j), id(1, j + 1)});
-  for(int i = 1; i + 1 < n_lat; ++i)
-    for(int j = 0; j < n_lon; ++j) {
-      tris.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1)});
-      tris.push_back({id(i, j), id(i + 1, j + 1), id(i, j + 1)});
-    }
-  for(int j = 0; j < n_lon; ++j) tris.push_back({south, id(n_lat - 1, j + 1), id(n_lat - 1, j)});
+  add_uv_sphere_bands(n_lat, n_lon, south, id, tris);
   Mesh m;
   build_mesh(pts, tris, m);
   return m;
@@ -164,12 +187,7 @@ Mesh make_open_wavy_sphere(double r, int n_lat, int n_lon, double wave = 0.1)
   pts.emplace_back(0., 0., -r);
   auto id = [n_lon](int ring, int j) { return (ring - 1) * n_lon + (j % n_lon); };
   std::vector<std::array<int, 3> > tris;
-  for(int i = 1; i + 1 < n_lat; ++i)
-    for(int j = 0; j < n_lon; ++j) {
-      tris.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1)});
-      tris.push_back({id(i, j), id(i + 1, j + 1), id(i, j + 1)});
-    }
-  for(int j = 0; j < n_lon; ++j) tris.push_back({south, id(n_lat - 1, j + 1), id(n_lat - 1, j)});
+  add_uv_sphere_bands(n_lat, n_lon, south, id, tris);
   Mesh m;
   build_mesh(pts, tris, m);
   return m;

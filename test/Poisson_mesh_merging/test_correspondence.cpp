@@ -46,10 +46,8 @@ std::ostream& operator<<(std::ostream& os, Error_code c) { return os << get_erro
 
 namespace {
 
-template <typename Mesh>
-using face_t = typename boost::graph_traits<Mesh>::face_descriptor;
-template <typename Mesh>
-using vertex_t = typename boost::graph_traits<Mesh>::vertex_descriptor;
+using pmm_test::face_t;
+using pmm_test::vertex_t;
 
 // point access that works for Surface_mesh and Polyhedron_3
 template <typename Mesh>

@@ -37,19 +37,12 @@ using Poly = CGAL::Polyhedron_3<K>;
 
 namespace {
 
-template <typename Mesh>
-using vertex_t = typename boost::graph_traits<Mesh>::vertex_descriptor;
-template <typename Mesh>
-using face_t = typename boost::graph_traits<Mesh>::face_descriptor;
+using pmm_test::vertex_t;
+using pmm_test::face_t;
+using pmm_test::all_faces;
 
 template <typename Mesh, typename V>
 Point pt(const Mesh& m, V v) { return get(CGAL::vertex_point, m, v); }
-
-template <typename Mesh>
-std::vector<face_t<Mesh> > all_faces(const Mesh& m)
-{
-  return std::vector<face_t<Mesh> >(faces(m).begin(), faces(m).end());
-}
 
 /// deformed positions: f applied to every vertex
 template <typename Mesh, typename F>

@@ -55,16 +55,9 @@ struct Similarity
   Point operator()(const Point& p) const { Eigen::Vector3d q = (*this)(E(p)); return Point(q.x(), q.y(), q.z()); }
 };
 
-template <typename Mesh>
-using vertex_t = typename boost::graph_traits<Mesh>::vertex_descriptor;
-template <typename Mesh>
-using face_t = typename boost::graph_traits<Mesh>::face_descriptor;
-
-template <typename Mesh>
-std::vector<face_t<Mesh> > all_faces(const Mesh& m)
-{
-  return std::vector<face_t<Mesh> >(faces(m).begin(), faces(m).end());
-}
+using pmm_test::vertex_t;
+using pmm_test::face_t;
+using pmm_test::all_faces;
 
 /// border vertices of a face set (independent of the header: by counting edge uses)
 template <typename Mesh>

@@ -132,10 +132,8 @@ point_t<Mesh> point_of(const Mesh& m, V v)
   return get(CGAL::vertex_point, m, v);
 }
 
-template <typename Mesh>
-using halfedge_t = typename boost::graph_traits<Mesh>::halfedge_descriptor;
-template <typename Mesh>
-using face_t = typename boost::graph_traits<Mesh>::face_descriptor;
+using pmm_test::halfedge_t;
+using pmm_test::face_t;
 
 template <typename Mesh>
 std::vector<halfedge_t<Mesh> > border_cycles(const Mesh& m)

@@ -30,10 +30,8 @@ using Polyhedron = CGAL::Polyhedron_3<K>;
 
 namespace {
 
-template <typename Mesh>
-using vertex_t = typename boost::graph_traits<Mesh>::vertex_descriptor;
-template <typename Mesh>
-using face_t = typename boost::graph_traits<Mesh>::face_descriptor;
+using pmm_test::vertex_t;
+using pmm_test::face_t;
 
 template <typename Mesh, typename F>
 std::map<vertex_t<Mesh>, K::Point_3> map_vertices(const Mesh& m, F f)

@@ -42,10 +42,8 @@ using Mesh_types = boost::mpl::list<SM, PH>;
 
 namespace {
 
-template <typename Mesh>
-using face_t = typename boost::graph_traits<Mesh>::face_descriptor;
-template <typename Mesh>
-using vertex_t = typename boost::graph_traits<Mesh>::vertex_descriptor;
+using pmm_test::face_t;
+using pmm_test::vertex_t;
 
 /// all faces whose centroid satisfies pred
 template <typename Mesh, typename Pred>

@@ -117,11 +117,7 @@ double check_loop(const pmm_test::Band_view<Mesh>& band, const PMM::Enclosing_lo
   return cost;
 }
 
-template <typename Mesh>
-std::vector<typename boost::graph_traits<Mesh>::face_descriptor> all_faces(const Mesh& m)
-{
-  return {faces(m).begin(), faces(m).end()};
-}
+using pmm_test::all_faces;
 
 template <typename Mesh>
 Weights<Mesh> random_weights(const Mesh& m, unsigned seed, double zero_probability)

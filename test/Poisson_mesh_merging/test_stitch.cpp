@@ -100,11 +100,7 @@ std::vector<typename boost::graph_traits<Mesh>::vertex_descriptor> disk_border(c
   return b;
 }
 
-template <typename Mesh>
-std::vector<typename boost::graph_traits<Mesh>::face_descriptor> all_faces(const Mesh& m)
-{
-  return std::vector<typename boost::graph_traits<Mesh>::face_descriptor>(faces(m).begin(), faces(m).end());
-}
+using pmm_test::all_faces;
 
 template <typename Mesh, typename Pred>
 std::vector<typename boost::graph_traits<Mesh>::face_descriptor> faces_where(const Mesh& m, Pred pred)
