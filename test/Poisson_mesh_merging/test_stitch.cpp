@@ -1,8 +1,9 @@
 // Copyright (c) 2026 Poisson_mesh_merging contributors.
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
-// Tests of stitch_into_target(): flat closed-form cases (exact areas), a closed sphere, snapping
-// of degenerate loops, a region with a handle, and every documented error.
+// Tests of stitch_into_target(), with both seam triangulations (remeshed strip, exact embedding):
+// flat closed-form cases (exact areas), a closed sphere, real meshes, degenerate loops (on target
+// vertices and edges; snapping), a region with a handle, and every documented error.
 
 #define BOOST_TEST_MODULE test_stitch
 #include <boost/test/unit_test.hpp>
@@ -37,6 +38,8 @@ using Point_2 = K::Point_2;
 using SM = CGAL::Surface_mesh<Point_3>;
 using PH = CGAL::Polyhedron_3<K>;
 using SM_EPICK = CGAL::Surface_mesh<EK::Point_3>;
+using Seam = PMM::Seam_triangulation;
+constexpr Seam REMESHED = Seam::REMESHED, EMBEDDED = Seam::EMBEDDED;
 
 namespace {
 
@@ -237,8 +240,12 @@ Seam_quality seam_quality(const Mesh& out, const PMM::Stitch_result& r)
   auto vl = vertex_list(out);
   std::map<typename boost::graph_traits<Mesh>::vertex_descriptor, std::size_t> idx;
   for(std::size_t i = 0; i < vl.size(); ++i) idx[vl[i]] = i;
-  std::set<std::size_t> seam(r.seam.begin(), r.seam.end()), from_target(r.seam.begin(), r.seam.end());
-  for(auto x : r.target_to_output) if(x >= 0) from_target.insert(static_cast<std::size_t>(x));
+  // output order: the target copy (kept vertices, seam, points of the remeshed strip), then the
+  // region's other vertices, then the Steiner vertices of split region faces
+  std::set<std::size_t> seam(r.seam.begin(), r.seam.end());
+  std::size_t first_region = vl.size();
+  for(auto x : r.source_to_output)
+    if(x >= 0 && !seam.count(static_cast<std::size_t>(x))) first_region = (std::min)(first_region, static_cast<std::size_t>(x));
   Seam_quality q;
   for(auto f : faces(out)) {
     std::vector<std::array<double, 3> > p;
@@ -247,7 +254,7 @@ Seam_quality seam_quality(const Mesh& out, const PMM::Stitch_result& r)
       const std::size_t i = idx[target(h, out)];
       p.push_back(d3(get(CGAL::vertex_point, out, target(h, out))));
       touch = touch || seam.count(i);
-      target_side = target_side && from_target.count(i);
+      target_side = target_side && i < first_region;
     }
     if(!touch) continue;
     const double a = min_angle_deg(p[0], p[1], p[2]), ar = tri_area(p[0], p[1], p[2]);
@@ -261,7 +268,7 @@ Seam_quality seam_quality(const Mesh& out, const PMM::Stitch_result& r)
 }
 
 template <typename Mesh, typename OutMesh = Mesh>
-Seam_quality run_flat(double tolerance, int nloop, unsigned seed, bool check_exact_area)
+Seam_quality run_flat(double tolerance, int nloop, unsigned seed, bool check_exact_area, Seam mode = REMESHED)
 {
   Mesh target = pmm_test::make_flat_grid<Mesh>(24, 24, 1., 1., 0.2, seed); // jitter 0.2: no flipped triangle
   const double cx = 0.5, cy = 0.5, r = 0.27;
@@ -284,21 +291,32 @@ Seam_quality run_flat(double tolerance, int nloop, unsigned seed, bool check_exa
 
   OutMesh out;
   PMM::Stitch_result res;
+  const bool remeshed = mode == REMESHED;
   if(tolerance < 0) { // the default
-    res = PMM::stitch_into_target(disk, all_faces(disk), get(CGAL::vertex_point, disk), loop, chart, target, omega,
-                                  xy_chart(target), out);
+    res = remeshed ? PMM::stitch_into_target(disk, all_faces(disk), get(CGAL::vertex_point, disk), loop, chart, target,
+                                             omega, xy_chart(target), out)
+                   : PMM::stitch_into_target(disk, all_faces(disk), get(CGAL::vertex_point, disk), loop, chart, target,
+                                             omega, xy_chart(target), out, PMM::parameters::seam_triangulation(mode));
     tolerance = 0.1;
-    BOOST_TEST(res.snap_tolerance_used == tolerance);
+    BOOST_TEST(res.snap_tolerance_used == (remeshed ? 0. : tolerance));
   } else
     res = PMM::stitch_into_target(disk, all_faces(disk), get(CGAL::vertex_point, disk), loop, chart, target, omega,
-                                  xy_chart(target), out, PMM::parameters::snap_tolerance(tolerance));
+                                  xy_chart(target), out,
+                                  PMM::parameters::seam_triangulation(mode, PMM::parameters::snap_tolerance(tolerance)));
+  double longest_edge = 0;
+  for(auto e : edges(target))
+    longest_edge = (std::max)(longest_edge, std::sqrt(CGAL::squared_distance(get(CGAL::vertex_point, target, source(e, target)),
+                                                                           get(CGAL::vertex_point, target, CGAL::target(e, target)))));
+  // how close to the loop a target vertex may be removed: the snapping radius (embedded), half
+  // its shortest edge (remeshed)
+  const double reach = 1e-9 + (remeshed ? 0.5 * longest_edge : 0.1 * tolerance);
 
   BOOST_TEST(CGAL::is_valid_polygon_mesh(out));
   BOOST_TEST(CGAL::is_triangle_mesh(out));
   BOOST_TEST(euler(out) == target_euler);
   check_seam(out, res);
   BOOST_TEST(res.number_of_removed_target_faces > 0u);
-  BOOST_TEST(res.number_of_split_target_edges > 0u);
+  if(!remeshed) BOOST_TEST(res.number_of_split_target_edges > 0u);
 
   // target vertices: exact coordinates outside, removed inside
   auto tl = vertex_list(target), ol = vertex_list(out);
@@ -307,7 +325,7 @@ Seam_quality run_flat(double tolerance, int nloop, unsigned seed, bool check_exa
   for(std::size_t i = 0; i < tl.size(); ++i) {
     auto p = get(CGAL::vertex_point, target, tl[i]);
     const double d = distance_to_polygon(chart, p.x(), p.y());
-    if(d < 1e-9 + 0.1 * tolerance) continue; // within snapping reach of the loop (edges are < 0.1)
+    if(d < reach) continue;
     if(inside_polygon(chart, p.x(), p.y())) {
       ++checked_in;
       if(res.target_to_output[i] != -1) ++wrong_inside;
@@ -333,16 +351,16 @@ Seam_quality run_flat(double tolerance, int nloop, unsigned seed, bool check_exa
     else if(po != pi_) ++wrong_region;
   }
   BOOST_TEST(wrong_region == 0u);
-  BOOST_TEST(max_loop_move <= (tolerance == 0 ? 1e-12 : tolerance * 0.1));
+  BOOST_TEST(max_loop_move <= (tolerance == 0 || remeshed ? 1e-12 : tolerance * 0.1));
   // area: target - inside of the loop + region
   const double expected = target_area - polygon_area(chart) + disk_area;
   const double got = PMP::area(out);
-  if(check_exact_area) BOOST_TEST(std::abs(got - expected) <= 1e-9 * expected);
+  if(check_exact_area || remeshed) BOOST_TEST(std::abs(got - expected) <= 1e-9 * expected);
   else BOOST_TEST(std::abs(got - expected) <= (1e-9 + 0.2 * tolerance) * expected); // seam moved by <= tol * 0.06
   // quality at the seam
   std::set<std::size_t> seam(res.seam.begin(), res.seam.end());
   const Quality qs = quality(out, &seam), qa = quality(out);
-  std::cout << "flat (tol " << tolerance << ", " << nloop << " loop points): V=" << num_vertices(out)
+  std::cout << "flat " << (remeshed ? "remeshed" : "embedded") << " (tol " << tolerance << ", " << nloop << " loop points): V=" << num_vertices(out)
             << " F=" << num_faces(out) << " seam=" << res.number_of_seam_vertices
             << " removed=" << res.number_of_removed_target_faces << " split edges=" << res.number_of_split_target_edges
             << " split faces=" << res.number_of_split_target_faces << " snapped=" << res.number_of_snapped_points
@@ -351,7 +369,12 @@ Seam_quality run_flat(double tolerance, int nloop, unsigned seed, bool check_exa
             << " seam " << qs.min_area << " | min angle in: target " << q_in_t.min_angle << " region "
             << q_in_d.min_angle << " seam " << qs.min_angle << " all " << qa.min_angle << std::endl;
   BOOST_TEST(qs.min_area > 0);
-  if(tolerance > 0) {
+  const Seam_quality sq = seam_quality(out, res);
+  if(remeshed) {
+    // the strip is Delaunay refined to 20.7 degrees except at sharp input corners; the loop's
+    // corners here are above 90 degrees on the strip's side, the target's angles above 15
+    BOOST_TEST(sq.target_side >= (std::min)(20.7, q_in_t.min_angle) - 1e-6);
+  } else if(tolerance > 0) {
     // a seam triangle cannot be thinner than the snapping tolerance allows
     double h = 1e300; // shortest target edge or loop edge
     for(std::size_t i = 0; i < chart.size(); ++i)
@@ -363,35 +386,46 @@ Seam_quality run_flat(double tolerance, int nloop, unsigned seed, bool check_exa
     // equilateral, area (sqrt(3)/4) (tolerance h)^2, and the rows coarsen away from it)
     BOOST_TEST(qs.min_area >= 0.1 * tolerance * tolerance * h * h);
   }
-  return seam_quality(out, res);
+  return sq;
 }
 
 } // namespace
 
 BOOST_AUTO_TEST_CASE(flat_surface_mesh_exact_area)
 {
-  for(unsigned seed : {1u, 2u, 3u}) run_flat<SM>(0., 40, seed, true);
+  for(unsigned seed : {1u, 2u, 3u}) {
+    run_flat<SM>(0., 40, seed, true, EMBEDDED);
+    run_flat<SM>(0., 40, seed, true, REMESHED);
+  }
+}
+BOOST_AUTO_TEST_CASE(flat_surface_mesh_remeshed)
+{
+  for(unsigned seed : {1u, 4u}) run_flat<SM>(-1, 40, seed, false);
+  run_flat<SM>(-1, 200, 5u, false); // loop finer than the target
+  run_flat<SM>(-1, 7, 6u, false);   // loop much coarser than the target
 }
 BOOST_AUTO_TEST_CASE(flat_surface_mesh_with_snapping)
 {
-  for(unsigned seed : {1u, 4u}) run_flat<SM>(-1, 40, seed, false); // default tolerance
-  run_flat<SM>(-1, 200, 5u, false); // loop finer than the target
-  run_flat<SM>(-1, 7, 6u, false);   // loop much coarser than the target
-  for(unsigned seed : {1u, 4u}) run_flat<SM>(1e-3, 40, seed, false);
+  for(unsigned seed : {1u, 4u}) run_flat<SM>(-1, 40, seed, false, EMBEDDED); // default tolerance
+  run_flat<SM>(-1, 200, 5u, false, EMBEDDED); // loop finer than the target
+  run_flat<SM>(-1, 7, 6u, false, EMBEDDED);   // loop much coarser than the target
+  for(unsigned seed : {1u, 4u}) run_flat<SM>(1e-3, 40, seed, false, EMBEDDED);
 }
 BOOST_AUTO_TEST_CASE(tolerance_sweep)
 {
-  // the smallest angle at the seam against the snap tolerance (10 random loops each), for the record
+  // the smallest angle at the seam against the snap tolerance of the embedding, and with the
+  // remeshed strip (tolerance -1 below) (10 random loops each), for the record
   for(int nloop : {12, 40, 150})
-  for(double tol : {0., 1e-3, 1e-2, 0.05, 0.1, 0.2}) {
+  for(double tol : {-1., 0., 1e-3, 1e-2, 0.05, 0.1, 0.2}) {
     Seam_quality w;
     for(unsigned seed = 20; seed < 30; ++seed) {
-      const Seam_quality q = run_flat<SM>(tol, nloop, seed, tol == 0);
+      const Seam_quality q = tol < 0 ? run_flat<SM>(0., nloop, seed, true, REMESHED)
+                                     : run_flat<SM>(tol, nloop, seed, tol == 0, EMBEDDED);
       w.target_side = (std::min)(w.target_side, q.target_side);
       w.region_side = (std::min)(w.region_side, q.region_side);
       w.faces += q.faces; w.below_1deg += q.below_1deg; w.below_5deg += q.below_5deg;
     }
-    std::cout << "SWEEP loop points " << nloop << " tol " << tol << ": min seam angle, target side " << w.target_side << " deg, region side "
+    std::cout << "SWEEP loop points " << nloop << (tol < 0 ? std::string(" remeshed") : " embedded tol " + std::to_string(tol)) << ": min seam angle, target side " << w.target_side << " deg, region side "
               << w.region_side << " deg; seam faces " << w.faces << ", below 1 deg " << w.below_1deg
               << ", below 5 deg " << w.below_5deg << std::endl;
   }
@@ -399,19 +433,20 @@ BOOST_AUTO_TEST_CASE(tolerance_sweep)
 
 BOOST_AUTO_TEST_CASE(flat_polyhedron)
 {
-  run_flat<PH>(0., 40, 7u, true);
+  run_flat<PH>(0., 40, 7u, true, EMBEDDED);
   run_flat<PH>(-1, 30, 8u, false);
 }
 BOOST_AUTO_TEST_CASE(flat_epick_output)
 {
   run_flat<SM, SM_EPICK>(0., 40, 9u, true);
+  run_flat<SM, SM_EPICK>(0., 40, 9u, true, EMBEDDED);
 }
 
 // ---------------------------------------------------------------------------------------------
 // Closed target: a UV sphere, Ω1 = the northern cap, chart = orthographic projection on z = 0.
 
 template <typename Mesh>
-void run_sphere(int nloop)
+void run_sphere(int nloop, Seam mode = REMESHED)
 {
   Mesh target = pmm_test::make_uv_sphere<Mesh>(1., 18, 28);
   auto omega = faces_where(target, [](double, double, double z) { return z > 0.35; });
@@ -427,7 +462,7 @@ void run_sphere(int nloop)
   auto loop = disk_border(cap, nloop, 5);
   Mesh out;
   auto res = PMM::stitch_into_target(cap, all_faces(cap), get(CGAL::vertex_point, cap), loop, chart, target,
-                                     omega, xy_chart(target), out);
+                                     omega, xy_chart(target), out, PMM::parameters::seam_triangulation(mode));
   BOOST_TEST(CGAL::is_valid_polygon_mesh(out));
   BOOST_TEST(CGAL::is_closed(out));
   BOOST_TEST(euler(out) == 2);
@@ -438,7 +473,8 @@ void run_sphere(int nloop)
   std::size_t wrong = 0, removed = 0;
   for(std::size_t i = 0; i < tl.size(); ++i) {
     auto p = get(CGAL::vertex_point, target, tl[i]);
-    if(std::hypot(p.x(), p.y()) > rho + 1e-3 || p.z() < 0) {
+    // (remeshed: vertices within half an edge of the loop are replaced; the edges are < 0.25)
+    if(std::hypot(p.x(), p.y()) > rho + (mode == REMESHED ? 0.125 : 1e-3) || p.z() < 0) {
       if(res.target_to_output[i] < 0 || d3(get(CGAL::vertex_point, out, ol[res.target_to_output[i]])) != d3(p)) ++wrong;
     } else if(std::hypot(p.x(), p.y()) < rho - 0.05 && p.z() > 0 && res.target_to_output[i] >= 0) ++wrong;
     if(res.target_to_output[i] < 0) ++removed;
@@ -459,6 +495,8 @@ BOOST_AUTO_TEST_CASE(closed_sphere)
   run_sphere<SM>(36);
   run_sphere<SM>(11);
   run_sphere<PH>(36);
+  run_sphere<SM>(36, EMBEDDED);
+  run_sphere<SM>(11, EMBEDDED);
 }
 
 BOOST_AUTO_TEST_CASE(region_face_with_two_split_border_edges)
@@ -486,21 +524,27 @@ BOOST_AUTO_TEST_CASE(region_face_with_two_split_border_edges)
   for(int j = 1; j < N; ++j) loop.push_back(vl[1 + N + j]);
   std::vector<Point_2> chart;
   for(auto v : loop) chart.emplace_back(disk.point(v).x(), disk.point(v).y());
-  SM out;
-  auto res = PMM::stitch_into_target(disk, all_faces(disk), get(CGAL::vertex_point, disk), loop, chart, target,
-                                     all_faces(target), xy_chart(target), out, PMM::parameters::snap_tolerance(0.));
-  BOOST_TEST(CGAL::is_valid_polygon_mesh(out));
-  BOOST_TEST(euler(out) == 1);
-  check_seam(out, res);
-  BOOST_TEST(res.number_of_steiner_vertices >= 1u);
-  // vertex count: kept target vertices + new seam vertices + region interior vertices + Steiner vertices
-  std::set<std::ptrdiff_t> kept;
-  for(auto x : res.target_to_output) if(x >= 0) kept.insert(x);
-  std::size_t new_seam = 0;
-  for(auto x : res.seam) if(!kept.count(static_cast<std::ptrdiff_t>(x))) ++new_seam;
-  BOOST_TEST(num_vertices(out) == kept.size() + new_seam + (num_vertices(disk) - loop.size()) + res.number_of_steiner_vertices);
-  const double expected = PMP::area(target) - polygon_area(chart) + PMP::area(disk);
-  BOOST_TEST(std::abs(PMP::area(out) - expected) <= 1e-12 * expected);
+  for(Seam mode : {EMBEDDED, REMESHED}) {
+    SM out;
+    auto res = PMM::stitch_into_target(disk, all_faces(disk), get(CGAL::vertex_point, disk), loop, chart, target,
+                                       all_faces(target), xy_chart(target), out,
+                                       PMM::parameters::seam_triangulation(mode, PMM::parameters::snap_tolerance(0.)));
+    BOOST_TEST(CGAL::is_valid_polygon_mesh(out));
+    BOOST_TEST(euler(out) == 1);
+    check_seam(out, res);
+    BOOST_TEST(res.number_of_steiner_vertices >= 1u);
+    // vertex count: kept target vertices + new seam vertices + region interior vertices + Steiner
+    // vertices (+ remeshed: the points put on kept target edges)
+    std::set<std::ptrdiff_t> kept;
+    for(auto x : res.target_to_output) if(x >= 0) kept.insert(x);
+    std::size_t new_seam = 0;
+    for(auto x : res.seam) if(!kept.count(static_cast<std::ptrdiff_t>(x))) ++new_seam;
+    BOOST_TEST(num_vertices(out) == kept.size() + new_seam + (num_vertices(disk) - loop.size()) +
+                                    res.number_of_steiner_vertices +
+                                    (mode == REMESHED ? res.number_of_split_target_edges : 0u));
+    const double expected = PMP::area(target) - polygon_area(chart) + PMP::area(disk);
+    BOOST_TEST(std::abs(PMP::area(out) - expected) <= 1e-12 * expected);
+  }
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -509,7 +553,7 @@ BOOST_AUTO_TEST_CASE(region_face_with_two_split_border_edges)
 // a dome whose border lies on a circle of that chart.
 
 template <typename Mesh>
-void run_real(const std::string& name, std::size_t seed_vertex, int rings)
+void run_real(const std::string& name, std::size_t seed_vertex, int rings, Seam mode = REMESHED)
 {
   using vd = typename boost::graph_traits<Mesh>::vertex_descriptor;
   using fd = typename boost::graph_traits<Mesh>::face_descriptor;
@@ -585,7 +629,7 @@ void run_real(const std::string& name, std::size_t seed_vertex, int rings)
   auto loop = disk_border(dome, N, 5);
   Mesh out;
   auto res = PMM::stitch_into_target(dome, all_faces(dome), get(CGAL::vertex_point, dome), loop, lc, tm, omega,
-                                     chart, out);
+                                     chart, out, PMM::parameters::seam_triangulation(mode));
   BOOST_TEST(CGAL::is_valid_polygon_mesh(out));
   BOOST_TEST(CGAL::is_closed(out) == CGAL::is_closed(tm));
   BOOST_TEST(euler(out) == euler(tm));
@@ -599,7 +643,7 @@ void run_real(const std::string& name, std::size_t seed_vertex, int rings)
   BOOST_TEST(wrong == 0u);
   std::set<std::size_t> seam(res.seam.begin(), res.seam.end());
   const Seam_quality q = seam_quality(out, res);
-  std::cout << name << ": target V=" << num_vertices(tm) << " chi=" << euler(tm) << ", Ω1 " << omega.size()
+  std::cout << name << (mode == REMESHED ? " remeshed" : " embedded") << ": target V=" << num_vertices(tm) << " chi=" << euler(tm) << ", Ω1 " << omega.size()
             << " faces, removed " << res.number_of_removed_target_faces << ", seam " << res.number_of_seam_vertices
             << ", snapped " << res.number_of_snapped_points << ", flips " << res.number_of_flips
             << " | min seam angle target side " << q.target_side << " region side " << q.region_side
@@ -614,6 +658,8 @@ BOOST_AUTO_TEST_CASE(real_meshes)
   run_real<SM>("cow.off", 10, 4);
   run_real<PH>("bull.off", 3000, 5);
   run_real<SM>("bunny00.off", 500, 6);
+  run_real<SM>("elephant.off", 100, 5, EMBEDDED);
+  run_real<SM>("bunny00.off", 500, 6, EMBEDDED);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -653,7 +699,7 @@ std::vector<Point_2> snap_loop(int kind, double eps, unsigned seed)
 }
 
 template <typename Mesh>
-Quality run_snap(int kind, double eps, double tolerance, PMM::Stitch_result* res_out = nullptr)
+Quality run_snap(int kind, double eps, double tolerance, PMM::Stitch_result* res_out = nullptr, Seam mode = EMBEDDED)
 {
   Mesh target = pmm_test::make_flat_grid<Mesh>(10, 10, 1., 1.);
   auto omega = faces_where(target, [](double x, double y, double) { return std::abs(x - 0.5) < 0.4 && std::abs(y - 0.5) < 0.4; });
@@ -664,19 +710,22 @@ Quality run_snap(int kind, double eps, double tolerance, PMM::Stitch_result* res
   auto loop = disk_border(disk, static_cast<int>(border.size()), 4);
   Mesh out;
   auto res = PMM::stitch_into_target(disk, all_faces(disk), get(CGAL::vertex_point, disk), loop, chart, target,
-                                     omega, xy_chart(target), out, PMM::parameters::snap_tolerance(tolerance));
+                                     omega, xy_chart(target), out,
+                                     PMM::parameters::seam_triangulation(mode, PMM::parameters::snap_tolerance(tolerance)));
   BOOST_TEST(CGAL::is_valid_polygon_mesh(out));
   BOOST_TEST(euler(out) == 1);
   check_seam(out, res);
   const double expected = PMP::area(target) - polygon_area(chart) + PMP::area(disk);
   BOOST_TEST(std::abs(PMP::area(out) - expected) <= 1e-6);
   const Quality q = quality(out), qt = quality(target), qd = quality(disk);
-  std::cout << "snap kind " << kind << " eps " << eps << " tol " << tolerance << ": on vertices "
+  std::cout << (mode == REMESHED ? "remeshed" : "embedded") << " snap kind " << kind << " eps " << eps << " tol " << tolerance << ": on vertices "
             << res.number_of_loop_points_on_target_vertices << ", on edges " << res.number_of_loop_points_on_target_edges
             << ", passed through " << res.number_of_vertices_passed_through << ", snapped " << res.number_of_snapped_points
             << ", split faces " << res.number_of_split_target_faces << " | min area out " << q.min_area << " (inputs "
             << (std::min)(qt.min_area, qd.min_area) << "), min angle out " << q.min_angle << " (inputs "
             << (std::min)(qt.min_angle, qd.min_angle) << ")" << std::endl;
+  if(mode == REMESHED) // the strip is refined to 20.7 degrees; the other faces are the inputs'
+    BOOST_TEST(q.min_angle >= (std::min)({20., qt.min_angle, qd.min_angle}) - 1e-9);
   if(res_out) *res_out = res;
   return q;
 }
@@ -703,6 +752,15 @@ BOOST_AUTO_TEST_CASE(snapping)
   // without snapping the perturbed loops do produce slivers: the test above can fail
   const Quality q0 = run_snap<SM>(1, 1e-9, 0.);
   BOOST_TEST(q0.min_area < 1e-8);
+  // the remeshed strip: loop points on (or 1e-9 from) target vertices and edges, segments along
+  // and through them, with no snapping at all: the target vertices there are replaced
+  for(int kind : {0, 1, 2})
+    for(double eps : {0., 1e-9}) {
+      PMM::Stitch_result r;
+      const Quality q = run_snap<SM>(kind, eps, 0.1, &r, REMESHED);
+      BOOST_TEST(q.min_area >= 0.1 * 0.5 * 0.01 / 16);
+      BOOST_TEST(r.number_of_removed_target_vertices_near_seam > 0u);
+    }
 }
 
 BOOST_AUTO_TEST_CASE(two_loop_points_on_one_vertex)
@@ -726,7 +784,7 @@ BOOST_AUTO_TEST_CASE(two_loop_points_on_one_vertex)
     if(variant == 2) {
       try {
         PMM::stitch_into_target(disk, all_faces(disk), get(CGAL::vertex_point, disk), loop, chart, target, omega,
-                                xy_chart(target), out);
+                                xy_chart(target), out, PMM::parameters::seam_triangulation(EMBEDDED));
         BOOST_ERROR("no exception");
       } catch(const PMM::Invalid_input& e) {
         BOOST_TEST((e.code() == PMM::Error_code::DEGENERATE_INPUT));
@@ -741,12 +799,27 @@ BOOST_AUTO_TEST_CASE(two_loop_points_on_one_vertex)
     // snaps to it and the second one is not snapped to it (the vertex is taken): it is put where
     // it is, on the edge or in the face. Either way a valid output whose only thin triangles are
     // the ones the input's 1e-9 loop edge implies.
+    {
+      // remeshed: the vertex is replaced, the two points stay where they are
+      auto res = PMM::stitch_into_target(disk, all_faces(disk), get(CGAL::vertex_point, disk), loop, chart,
+                                         target, omega, xy_chart(target), out);
+      BOOST_TEST(CGAL::is_valid_polygon_mesh(out));
+      BOOST_TEST(euler(out) == 1);
+      check_seam(out, res);
+      BOOST_TEST(res.target_to_output[3 * 11 + 6] == -1);
+      const auto vo = vertex_list(out);
+      const auto loopd = disk_border(disk, static_cast<int>(border.size()), 3);
+      for(std::size_t k : {3u, 4u}) {
+        const auto p = d3(get(CGAL::vertex_point, out, vo[res.source_to_output[static_cast<std::size_t>(loopd[k])]]));
+        BOOST_TEST(std::hypot(p[0] - chart[k].x(), p[1] - chart[k].y()) < 1e-15);
+      }
+      BOOST_TEST(quality(out).min_area > 0);
+    }
     for(double tol : {-1., 0.9}) {
-      auto res = tol < 0 ? PMM::stitch_into_target(disk, all_faces(disk), get(CGAL::vertex_point, disk), loop, chart,
-                                                   target, omega, xy_chart(target), out)
-                         : PMM::stitch_into_target(disk, all_faces(disk), get(CGAL::vertex_point, disk), loop, chart,
-                                                   target, omega, xy_chart(target), out,
-                                                   PMM::parameters::snap_tolerance(tol));
+      auto res = PMM::stitch_into_target(disk, all_faces(disk), get(CGAL::vertex_point, disk), loop, chart,
+                                         target, omega, xy_chart(target), out,
+                                         PMM::parameters::seam_triangulation(
+                                           EMBEDDED, PMM::parameters::snap_tolerance(tol < 0 ? 0.1 : tol)));
       BOOST_TEST(CGAL::is_valid_polygon_mesh(out));
       BOOST_TEST(euler(out) == 1);
       check_seam(out, res);
@@ -793,7 +866,8 @@ BOOST_AUTO_TEST_CASE(snapping_conflict_retried_exactly)
   for(double tol : {0.3, 1e-3}) {
     SM out;
     auto res = PMM::stitch_into_target(disk, all_faces(disk), get(CGAL::vertex_point, disk), loop, chart, target,
-                                       all_faces(target), xy_chart(target), out, PMM::parameters::snap_tolerance(tol));
+                                       all_faces(target), xy_chart(target), out,
+                                       PMM::parameters::seam_triangulation(EMBEDDED, PMM::parameters::snap_tolerance(tol)));
     BOOST_TEST(CGAL::is_valid_polygon_mesh(out));
     BOOST_TEST(euler(out) == 1);
     check_seam(out, res);

@@ -33,11 +33,12 @@ inline const char* merge_usage()
          "                            -o OUT [--report R.json] [--boundary optimal|unoptimized]\n"
          "                            [--loop-search exact|paper] [--max-iterations N] [--feature-margin auto|M]\n"
          "                            [--alignment auto|TX,TY,ANGLE_DEG,SCALE] [--deformation dual-laplacian|arap]\n"
-         "                            [--distortion-ply D.ply]\n"
+         "                            [--seam remeshed|embedded] [--distortion-ply D.ply]\n"
          "  pastes the feature SEL(feature) of S, cut along the optimal boundary inside SEL(roi), onto\n"
          "  the region SEL(target-roi) of T, and writes the merged mesh OUT; with M in [0, 1) the optimal\n"
          "  loop keeps to the band faces at relative position >= M from the feature; auto (default)\n"
-         "  tries M = 0, 0.25, 0.5, 0.75, 0.9 and keeps the one whose feature is the least distorted";
+         "  tries M = 0, 0.25, 0.5, 0.75, 0.9 and keeps the one whose feature is the least distorted;\n"
+         "  --seam embedded splits the target faces along the loop instead of remeshing the strip";
 }
 
 inline const char* demo_usage()
@@ -56,6 +57,7 @@ struct Merge_options
   double feature_margin = -1.; // automatic
   CGAL::Poisson_mesh_merging::Chart_alignment alignment;
   CGAL::Poisson_mesh_merging::Deformation deformation = CGAL::Poisson_mesh_merging::Deformation::DUAL_LAPLACIAN;
+  CGAL::Poisson_mesh_merging::Seam_triangulation seam = CGAL::Poisson_mesh_merging::Seam_triangulation::REMESHED;
 };
 
 using Merger = CGAL::Poisson_mesh_merging::Mesh_merger<Mesh, Mesh>;
@@ -98,7 +100,8 @@ inline Merger::Result merge_and_write(const Merger& merger, const Mesh& source, 
              PMM::parameters::deformation(o.deformation,
                PMM::parameters::parameterization_alignment(o.alignment,
                  PMM::parameters::feature_margin(o.feature_margin,
-                  CGAL::parameters::number_of_iterations(o.max_iterations).visitor(Progress_printer())))))));
+                   PMM::parameters::seam_triangulation(o.seam,
+                    CGAL::parameters::number_of_iterations(o.max_iterations).visitor(Progress_printer()))))))));
   if(!ply_file.empty()) {
     std::unordered_map<Mesh::Face_index, PMM::Face_distortion> per_face;
     PMM::measure_face_distortions(source, r.boundary.enclosed_faces,
@@ -122,6 +125,11 @@ inline Merger::Result merge_and_write(const Merger& merger, const Mesh& source, 
         << "  \"parameterization\": {\"source\": \"" << r.source_parameterization << "\", \"target\": \""
         << r.target_parameterization << "\"},\n"
         << "  \"feature_margin\": " << json_number(r.feature_margin) << ",\n"
+        << "  \"seam\": {\"triangulation\": \""
+        << (o.seam == PMM::Seam_triangulation::REMESHED ? "remeshed" : "embedded")
+        << "\", \"vertices\": " << r.stitch.number_of_seam_vertices
+        << ", \"steiner_vertices\": " << r.stitch.number_of_steiner_vertices
+        << ", \"removed_target_faces\": " << r.stitch.number_of_removed_target_faces << "},\n"
         << "  \"margin_candidates\": [" << margin_candidates_json(r) << "],\n"
         << "  \"timings_ms\": {\"charts\": " << json_number(r.timings_ms.charts)
         << ", \"correspondence\": " << json_number(r.timings_ms.correspondence)
@@ -159,6 +167,9 @@ inline Merge_options parse_merge_options(const Arguments& args)
   if(d == "arap") o.deformation = PMM::Deformation::ARAP;
   else if(d != "dual-laplacian")
     throw Usage_error("option --deformation needs 'dual-laplacian' or 'arap', not '" + d + "'");
+  const std::string seam = args.get("--seam", "remeshed");
+  if(seam == "embedded") o.seam = PMM::Seam_triangulation::EMBEDDED;
+  else if(seam != "remeshed") throw Usage_error("option --seam needs 'remeshed' or 'embedded', not '" + seam + "'");
   return o;
 }
 
@@ -167,7 +178,7 @@ inline int run_merge(const Arguments& args)
   namespace PMM = CGAL::Poisson_mesh_merging;
   args.check_known({"--source", "--target", "--source-roi", "--feature", "--target-roi", "-o", "--report",
                     "--boundary", "--loop-search", "--max-iterations", "--feature-margin", "--alignment", "--deformation",
-                    "--distortion-ply"});
+                    "--seam", "--distortion-ply"});
   const Merge_options o = parse_merge_options(args);
   const std::string out_file = args.get("-o");
   try {

@@ -135,6 +135,8 @@ public:
   /// distorted, mean `σ1/σ2`, is stitched, a larger margin only if it is better by more than
   /// `margin_preference`; `Merge_result::margin_candidates` lists them),
   /// `deformation` (`Deformation::DUAL_LAPLACIAN`),
+  /// `seam_triangulation` (`Seam_triangulation::REMESHED`) and `snap_tolerance` (0.1, for
+  /// `Seam_triangulation::EMBEDDED`), passed to `stitch_into_target()`,
   /// `visitor` (progress of the boundary alternation).
   template <typename OutputMesh, typename NamedParameters = parameters::Default_named_parameters>
   Result merge(OutputMesh& out, const NamedParameters& np = parameters::default_values()) const
@@ -157,6 +159,9 @@ public:
       choose_parameter(get_parameter(np, internal_np::deformation), Deformation::DUAL_LAPLACIAN);
     const auto visitor = choose_parameter(get_parameter(np, CGAL::internal_np::visitor),
                                           internal::No_progress_visitor());
+    const Seam_triangulation seam =
+      choose_parameter(get_parameter(np, internal_np::seam_triangulation), Seam_triangulation::REMESHED);
+    const double snap_tolerance = choose_parameter(get_parameter(np, internal_np::snap_tolerance), 0.1);
     const double margin = choose_parameter(get_parameter(np, internal_np::feature_margin), -1.);
     if(!(margin < 1.)) // NaN or >= 1; negative means automatic
       throw Invalid_input(Error_code::INVALID_PARAMETER, "feature_margin must be below 1 (negative: automatic)");
@@ -247,7 +252,8 @@ public:
     result.stitch = stitch_into_target(m_source, result.boundary.enclosed_faces,
                                        boost::make_assoc_property_map(result.deformed_positions),
                                        loop, loop_chart, m_target, m_target_roi,
-                                       boost::make_assoc_property_map(corr.target_chart), out);
+                                       boost::make_assoc_property_map(corr.target_chart), out,
+                                       parameters::seam_triangulation(seam, parameters::snap_tolerance(snap_tolerance)));
     result.timings_ms.stitching = ms_since(t);
     return result;
   }

@@ -47,6 +47,20 @@ enum class Deformation
 };
 
 /// \ingroup PkgPoissonMeshMergingRef
+/// How `stitch_into_target()` triangulates the target side of the seam (named parameter
+/// `seam_triangulation`).
+enum class Seam_triangulation
+{
+  /// the target faces the loop crosses, and the target vertices closer to it than half their
+  /// shortest edge, are replaced by a quality (Delaunay refined, 20.7 degree) triangulation of the
+  /// strip between the loop and the kept faces; the seam has no vertex on target edges (default)
+  REMESHED,
+  /// the loop is embedded exactly in the target: every target edge it crosses is split, the
+  /// pieces are coplanar with their target faces (needles where it crosses at shallow angles)
+  EMBEDDED
+};
+
+/// \ingroup PkgPoissonMeshMergingRef
 /// A 2D similarity from source chart coordinates to target chart coordinates:
 /// `x -> scale * R(angle_degrees) * x + (tx, ty)` (named parameter `parameterization_alignment`).
 struct Chart_alignment
@@ -77,6 +91,7 @@ enum snap_tolerance_t { snap_tolerance };
 enum heat_map_maximum_t { heat_map_maximum };
 enum convergence_threshold_t { convergence_threshold };
 enum feature_margin_t { feature_margin };
+enum seam_triangulation_t { seam_triangulation };
 } // namespace internal_np
 
 namespace parameters {
@@ -120,6 +135,8 @@ CGAL_PMM_ADD_NAMED_PARAMETER(heat_map_maximum)
 CGAL_PMM_ADD_NAMED_PARAMETER(convergence_threshold)
 /// `feature_margin(double)`: how far from the feature the optimal loop must stay, as a fraction of the band's width
 CGAL_PMM_ADD_NAMED_PARAMETER(feature_margin)
+/// `seam_triangulation(Seam_triangulation)`: how `stitch_into_target()` meshes the target side of the seam
+CGAL_PMM_ADD_NAMED_PARAMETER(seam_triangulation)
 
 #undef CGAL_PMM_ADD_NAMED_PARAMETER
 

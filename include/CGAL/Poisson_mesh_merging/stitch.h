@@ -13,6 +13,7 @@
 #include <CGAL/Poisson_mesh_merging/parameters.h>
 #include <CGAL/Poisson_mesh_merging/internal/face_set.h>
 #include <CGAL/Poisson_mesh_merging/internal/stitch_chart_triangulation.h>
+#include <CGAL/Poisson_mesh_merging/internal/stitch_remesh.h>
 #include <CGAL/Poisson_mesh_merging/internal/stitch_split_face.h>
 
 #include <CGAL/Named_function_parameters.h>
@@ -49,17 +50,26 @@ struct Stitch_result
   std::vector<std::size_t> seam;
   std::size_t number_of_seam_vertices = 0;        ///< `seam.size()`
   std::size_t number_of_removed_target_faces = 0; ///< target faces (or pieces of them) removed
-  std::size_t number_of_split_target_edges = 0;   ///< target edge splits (crossings and loop points on edges)
-  std::size_t number_of_split_target_faces = 0;   ///< target faces split at a loop point inside them
+  std::size_t number_of_split_target_edges = 0;   ///< target edge splits (embedded: crossings and loop points on edges; remeshed: points on kept edges)
   std::size_t number_of_split_source_edges = 0;   ///< source border edges that received seam vertices
+  std::size_t number_of_steiner_vertices = 0;     ///< vertices added inside split region faces (graded rows) and, remeshed, inside the strip
+  /// \name With `Seam_triangulation::REMESHED`
+  /// @{
+  std::size_t number_of_removed_target_vertices_near_seam = 0; ///< target vertices outside the loop removed for being too close to it
+  std::size_t number_of_points_on_loop_segments = 0;  ///< points put on loop segments by the refinement (seam vertices)
+  bool remeshed_strip_quality_reached = true;     ///< `false` if the refinement hit its step cap (the output is still valid)
+  /// @}
+  /// \name With `Seam_triangulation::EMBEDDED`
+  /// @{
+  std::size_t number_of_split_target_faces = 0;   ///< target faces split at a loop point inside them
   std::size_t number_of_loop_points_on_target_vertices = 0; ///< loop points that are (or snapped to) a target vertex
   std::size_t number_of_loop_points_on_target_edges = 0;    ///< loop points that are (or snapped to) a point of a target edge
   std::size_t number_of_vertices_passed_through = 0;        ///< existing vertices that a chart segment goes through
   std::size_t number_of_snapped_points = 0;       ///< points moved by the snap tolerance (not exactly degenerate)
-  std::size_t number_of_steiner_vertices = 0;     ///< vertices added inside split region faces (graded rows, see `stitch_into_target()`)
   std::size_t number_of_flips = 0;                ///< edge flips inside split target faces (quality; the surface is unchanged)
+  /// @}
   /// the snap tolerance applied: the requested one, or 0 if snapping made the loop touch itself
-  /// and the embedding was redone exactly
+  /// and the embedding was redone exactly (0 when remeshed)
   double snap_tolerance_used = 0;
 };
 
@@ -86,23 +96,48 @@ inline bool is_finite3(const std::array<double, 3>& p)
 /// region `Ω1` enclosed by the region's border, and writes the merged mesh to `out`.
 ///
 /// The border loop `v_0 .. v_{n-1}` of the region has landed on target points whose chart
-/// coordinates are `c_0 .. c_{n-1}` (`loop_chart_points`). The polyline `c_0 c_1 .. c_{n-1} c_0` is
-/// embedded exactly in the chart triangulation of `Ω1`: each `c_i` becomes a vertex (a target
+/// coordinates are `c_0 .. c_{n-1}` (`loop_chart_points`); the target side of the seam is made in
+/// one of two ways (named parameter `seam_triangulation`).
+///
+/// <b>Remeshed strip (`Seam_triangulation::REMESHED`, the default).</b> The target faces whose
+/// chart triangle meets the polygon `c_0 .. c_{n-1}` or its inside are removed, and so are the
+/// faces around every target vertex closer to the polygon than half its shortest chart edge
+/// (such a vertex would force a sliver; vertices on the border of `Ω1` are never removed this
+/// way). The strip between the polygon and the kept faces is triangulated afresh in the chart:
+/// CGAL's constrained Delaunay triangulation of the loop points and the kept border, refined by
+/// `CGAL::Delaunay_mesher_2` to angles of at least 20.7 degrees in the chart (Ruppert's
+/// algorithm; no size bound, so the triangles grade from the loop's spacing to the target's, and
+/// only sharp corners of the loop or of the kept border can keep a smaller angle). A point that
+/// the refinement puts on a loop segment becomes a seam vertex on the straight 3D segment between
+/// the two loop points; one put on a kept target edge splits that edge and the kept face behind it
+/// (on the target edge: the kept face keeps its plane); the others get the piecewise-linear image of
+/// their chart point. Loop points are never moved: `v_i` is placed exactly at the target point of
+/// `c_i`, and no target vertex is shared with the seam. The strip's triangles are chords of the
+/// target near the seam (their vertices are on the target surface). Measured on jittered grids
+/// (test_stitch's sweep, 10 random loops each): no seam triangle below 20.7 degrees on the target
+/// side, where the exact embedding below leaves 0.01 to 3.5 degrees.
+///
+/// <b>Exact embedding (`Seam_triangulation::EMBEDDED`).</b> The polyline `c_0 c_1 .. c_{n-1} c_0`
+/// is embedded exactly in the chart triangulation of `Ω1`: each `c_i` becomes a vertex (a target
 /// vertex if it is one, a split target edge if it lies on one, else a split target face), each
 /// chart segment `c_i c_{i+1}` is traced through the triangulation with exact orientation
 /// predicates and every target edge it crosses is split at the crossing (the 3D point is the
 /// linear interpolation along the target edge; a loop point gets the piecewise-linear image of
 /// its chart point). The target faces on the left of the polyline (the region's side) are removed
-/// by a flood fill bounded by it. The region's faces are then added reusing the seam vertices
-/// (combinatorial zipping, no geometric matching: the seam is shared exactly): a region face
-/// whose border edge `(v_i, v_{i+1})` received the crossing points of segment `i` is
-/// re-triangulated in its plane: graded rows of Steiner vertices above the split edge (one per
-/// seam segment in the first row, at the apex of the equilateral triangle on it, then one per two
-/// neighbours, so a long source edge that meets many target edges does not become a fan of
-/// needles) and CGAL's constrained Delaunay triangulation of the face with its corners and seam
-/// points. The face's corners and other edges are kept, so its neighbours are untouched.
+/// by a flood fill bounded by it. Every seam point is then on the target surface and every piece
+/// in the plane of its target face, but a segment that crosses a target edge at a shallow angle
+/// makes that angle on both sides.
 ///
-/// Snapping. Every chart vertex `x` has a local length `ℓ(x)`: the shortest chart edge of `Ω1`
+/// Both ways, the region's faces are then added reusing the seam vertices (combinatorial zipping,
+/// no geometric matching: the seam is shared exactly): a region face whose border edge
+/// `(v_i, v_{i+1})` received seam points inside it is re-triangulated in its plane: graded rows of
+/// Steiner vertices above the split edge (one per seam segment in the first row, at the apex of the
+/// equilateral triangle on it, then one per two neighbours, so a long source edge that meets many
+/// target edges does not become a fan of needles) and CGAL's constrained Delaunay triangulation of
+/// the face with its corners and seam points. The face's corners and other edges are kept, so its
+/// neighbours are untouched.
+///
+/// Snapping (exact embedding only). Every chart vertex `x` has a local length `ℓ(x)`: the shortest chart edge of `Ω1`
 /// incident to it (for a new vertex: the edge or face it was put on). A loop point within
 /// `snap_tolerance × min(ℓ(x), λ)` of a vertex `x` of its face *is* that vertex (`λ`: the shorter
 /// chart loop edge at that point); otherwise one within `snap_tolerance × min(|e|, λ)` of an edge
@@ -120,7 +155,7 @@ inline bool is_finite3(const std::array<double, 3>& p)
 /// the pieces of a target face are coplanar, so the surface does not change).
 ///
 /// The 3D points of the seam are the target's: a loop vertex `v_i` is placed at the target point
-/// of `c_i` (the target vertex it snapped to, or its interpolation), not at
+/// of `c_i` (embedded: the target vertex it snapped to, or its interpolation), not at
 /// `get(deformed_positions, v_i)`; every other region vertex keeps its deformed position, and every
 /// kept target vertex its exact coordinates.
 ///
@@ -149,15 +184,21 @@ inline bool is_finite3(const std::array<double, 3>& p)
 /// \param target_region_faces `Ω1`, the faces of `target_mesh` that the chart covers
 /// \param target_chart the chart of `Ω1`: one-to-one and orientation preserving
 /// \param out receives the merged mesh (vertices in this order: the kept target vertices in the
-///        target's order, the new seam vertices, the region's other vertices in the source's
-///        order, then centroids); its previous content is replaced on success and left untouched
+///        target's order, the new seam vertices (and, remeshed, the strip's other new vertices),
+///        the region's other vertices in the source's order, then the Steiner vertices of split
+///        region faces); its previous content is replaced on success and left untouched
 ///        on failure. Its points are built from three `double`s.
 /// \param np1 an optional sequence of named parameters among the ones listed below
 /// \param np2 an optional sequence of named parameters for `target_mesh` among the ones listed below
 ///
 /// \cgalNamedParamsBegin
+///   \cgalParamNBegin{seam_triangulation}  (in `np1`, `CGAL::Poisson_mesh_merging::parameters`)
+///     \cgalParamDescription{how the target side of the seam is made, see above}
+///     \cgalParamType{`CGAL::Poisson_mesh_merging::Seam_triangulation`}
+///     \cgalParamDefault{`Seam_triangulation::REMESHED`}
+///   \cgalParamNEnd
 ///   \cgalParamNBegin{snap_tolerance}  (in `np1`, `CGAL::Poisson_mesh_merging::parameters`)
-///     \cgalParamDescription{the relative snapping distance described above (0 disables snapping)}
+///     \cgalParamDescription{the relative snapping distance of the exact embedding described above (0 disables snapping)}
 ///     \cgalParamType{double, `>= 0`}
 ///     \cgalParamDefault{`0.1`}
 ///   \cgalParamNEnd
@@ -211,6 +252,9 @@ Stitch_result stitch_into_target(
     typename boost::property_map<OutputMesh, CGAL::vertex_point_t>::type>::value_type;
   using Error = Error_code;
 
+  // REMESHED: target vertices closer to the loop than this fraction of their shortest chart edge
+  // are removed (the strip's refinement would otherwise follow them down to tiny triangles)
+  constexpr double remesh_clearance = 0.5;
   const double tol = choose_parameter(get_parameter(np1, internal_np::snap_tolerance), 0.1);
   if(!(tol >= 0) || !std::isfinite(tol))
     throw Invalid_input(Error::INVALID_PARAMETER, "snap_tolerance must be a finite number >= 0");
@@ -386,55 +430,42 @@ Stitch_result stitch_into_target(
   }
   const std::size_t n_target_vertices = ct.vs.size();
 
-  // ---- a bucket grid over the Ω1 faces, for locating the loop points ----
-  double xmin = std::numeric_limits<double>::infinity(), ymin = xmin, xmax = -xmin, ymax = -xmin;
-  std::size_t n_omega = 0;
-  for(std::size_t fi = 0; fi < tfaces.size(); ++fi)
-    if(in_omega[fi]) {
-      ++n_omega;
-      for(int x : ct.ts[fi].v) {
-        xmin = (std::min)(xmin, ct.vs[x].uv.x()); xmax = (std::max)(xmax, ct.vs[x].uv.x());
-        ymin = (std::min)(ymin, ct.vs[x].uv.y()); ymax = (std::max)(ymax, ct.vs[x].uv.y());
-      }
-    }
-  const int G = (std::max)(1, static_cast<int>(std::sqrt(static_cast<double>(n_omega))));
-  const double cw = (xmax - xmin) / G, chh = (ymax - ymin) / G;
-  auto cell = [&](double v, double lo, double w) {
-    if(!(w > 0)) return 0;
-    return (std::max)(0, (std::min)(G - 1, static_cast<int>(std::floor((v - lo) / w))));
-  };
-  std::vector<std::vector<int> > grid(static_cast<std::size_t>(G) * G);
-  for(std::size_t fi = 0; fi < tfaces.size(); ++fi)
-    if(in_omega[fi]) {
-      double a = std::numeric_limits<double>::infinity(), b = a, c = -a, d = -a;
-      for(int x : ct.ts[fi].v) {
-        a = (std::min)(a, ct.vs[x].uv.x()); c = (std::max)(c, ct.vs[x].uv.x());
-        b = (std::min)(b, ct.vs[x].uv.y()); d = (std::max)(d, ct.vs[x].uv.y());
-      }
-      for(int i = cell(a, xmin, cw); i <= cell(c, xmin, cw); ++i)
-        for(int j = cell(b, ymin, chh); j <= cell(d, ymin, chh); ++j)
-          grid[static_cast<std::size_t>(j) * G + i].push_back(static_cast<int>(fi));
-    }
+  const internal::Chart_face_grid grid(ct, tfaces.size()); // for locating the loop points
 
   Stitch_result result;
   std::vector<int> loop_cv(n); // chart vertex of each loop point
   std::vector<std::vector<std::pair<int, int> > > chains(n);
-  const CT ct0 = ct; // the unrefined copy, for a retry without snapping
+  std::vector<char> removed;        // per triangle of ct: on the region's side of the embedded loop
+  std::vector<char> removed_vertex; // per target vertex: replaced by the remeshed strip
+  const Seam_triangulation seam_mode =
+    choose_parameter(get_parameter(np1, internal_np::seam_triangulation), Seam_triangulation::REMESHED);
+  if(seam_mode == Seam_triangulation::REMESHED) {
+    const internal::Remesh_counts rc = internal::remesh_seam_strip(
+      ct, tfaces.size(), n_target_vertices, grid, cpt, remesh_clearance, user_index, loop_cv, chains, removed_vertex);
+    result.number_of_removed_target_faces = rc.removed_faces;
+    result.number_of_removed_target_vertices_near_seam = rc.removed_vertices_near_loop;
+    result.number_of_steiner_vertices = rc.steiner_vertices;
+    result.number_of_split_target_edges = rc.kept_edge_splits;
+    result.number_of_points_on_loop_segments = rc.loop_splits;
+    result.remeshed_strip_quality_reached = rc.quality_reached;
+    result.snap_tolerance_used = 0;
+    removed.assign(ct.ts.size(), 0);
+  } else {
+    const CT ct0 = ct; // the unrefined copy, for a retry without snapping
 
-  // Steps 1 and 2 embed the loop; if snapping makes it touch itself (a loop that comes within the
-  // tolerance of itself), they are redone without snapping.
-  auto embed = [&](const double tol_used) {
-  ct.snap_tolerance = tol_used;
-  // ---- 1. insert the loop points ----
-  for(std::size_t i = 0; i < n; ++i) {
-    const Point_2 c(cpt[i][0], cpt[i][1]);
-    // the loop's own local length: snapping moves the point by a fraction of it at most
-    const double loop_len = (std::min)(std::hypot(cpt[(i + 1) % n][0] - c.x(), cpt[(i + 1) % n][1] - c.y()),
-                                       std::hypot(cpt[(i + n - 1) % n][0] - c.x(), cpt[(i + n - 1) % n][1] - c.y()));
-    int found = -1;
-    std::array<int, 3> o = {0, 0, 0};
-    if(c.x() >= xmin && c.x() <= xmax && c.y() >= ymin && c.y() <= ymax)
-      for(int fi : grid[static_cast<std::size_t>(cell(c.y(), ymin, chh)) * G + cell(c.x(), xmin, cw)]) {
+    // Steps 1 and 2 embed the loop; if snapping makes it touch itself (a loop that comes within the
+    // tolerance of itself), they are redone without snapping.
+    auto embed = [&](const double tol_used) {
+    ct.snap_tolerance = tol_used;
+    // ---- 1. insert the loop points ----
+    for(std::size_t i = 0; i < n; ++i) {
+      const Point_2 c(cpt[i][0], cpt[i][1]);
+      // the loop's own local length: snapping moves the point by a fraction of it at most
+      const double loop_len = (std::min)(std::hypot(cpt[(i + 1) % n][0] - c.x(), cpt[(i + 1) % n][1] - c.y()),
+                                         std::hypot(cpt[(i + n - 1) % n][0] - c.x(), cpt[(i + n - 1) % n][1] - c.y()));
+      int found = -1;
+      std::array<int, 3> o = {0, 0, 0};
+      grid.for_each_in_box(c.x(), c.y(), c.x(), c.y(), [&](int fi) {
         ct.for_each_piece(fi, [&](int t) {
           if(found >= 0) return;
           const auto& v = ct.ts[t].v;
@@ -446,136 +477,136 @@ Stitch_result stitch_into_target(
           }
           if(inside) { found = t; o = ot; }
         });
-        if(found >= 0) break;
-      }
-    if(found < 0)
-      throw Invalid_input(Error::OUTSIDE_TARGET_REGION, "loop chart point " + std::to_string(user_index(i)) +
-                          " is outside the chart of the target region Ω1", user_index(i));
-    const std::array<int, 3> v = ct.ts[found].v;
-    int at_vertex = -1, on_edge = -1; // on_edge j: edge v[j] v[j+1]
-    bool snapped = false;
-    for(int j = 0; j < 3; ++j)
-      if(o[j] == 0 && o[(j + 2) % 3] == 0) at_vertex = v[j];
-    if(at_vertex < 0) {
-      double best = std::numeric_limits<double>::infinity();
-      for(int j = 0; j < 3; ++j) {
-        const double d = std::sqrt(CGAL::squared_distance(ct.vs[v[j]].uv, c));
-        // a vertex that is already a loop point is not snapped to (the seam would be degenerate):
-        // the point is then located exactly, close to it
-        if(d < tol_used * (std::min)(ct.vs[v[j]].radius, loop_len) && d < best && !ct.vs[v[j]].reserved) { best = d; at_vertex = v[j]; snapped = true; }
-      }
-    }
-    double edge_param = 0;
-    if(at_vertex < 0) {
+      });
+      if(found < 0)
+        throw Invalid_input(Error::OUTSIDE_TARGET_REGION, "loop chart point " + std::to_string(user_index(i)) +
+                            " is outside the chart of the target region Ω1", user_index(i));
+      const std::array<int, 3> v = ct.ts[found].v;
+      int at_vertex = -1, on_edge = -1; // on_edge j: edge v[j] v[j+1]
+      bool snapped = false;
       for(int j = 0; j < 3; ++j)
-        if(o[j] == 0) on_edge = j;
-      double best = std::numeric_limits<double>::infinity();
-      for(int j = 0; j < 3; ++j) {
-        const Point_2 &a = ct.vs[v[j]].uv, &b = ct.vs[v[(j + 1) % 3]].uv;
-        const double l2 = CGAL::squared_distance(a, b);
-        const double t = ((c.x() - a.x()) * (b.x() - a.x()) + (c.y() - a.y()) * (b.y() - a.y())) / l2;
-        if(on_edge == j) { edge_param = (std::max)(0., (std::min)(1., t)); break; }
-        if(on_edge >= 0) continue;
-        const double d = std::abs(CT::cross(a, b, c)) / std::sqrt(l2);
-        if(t > 0 && t < 1 && d < tol_used * (std::min)(std::sqrt(l2), loop_len) && d < best) {
-          best = d; on_edge = j; edge_param = t; snapped = true;
+        if(o[j] == 0 && o[(j + 2) % 3] == 0) at_vertex = v[j];
+      if(at_vertex < 0) {
+        double best = std::numeric_limits<double>::infinity();
+        for(int j = 0; j < 3; ++j) {
+          const double d = std::sqrt(CGAL::squared_distance(ct.vs[v[j]].uv, c));
+          // a vertex that is already a loop point is not snapped to (the seam would be degenerate):
+          // the point is then located exactly, close to it
+          if(d < tol_used * (std::min)(ct.vs[v[j]].radius, loop_len) && d < best && !ct.vs[v[j]].reserved) { best = d; at_vertex = v[j]; snapped = true; }
         }
       }
+      double edge_param = 0;
+      if(at_vertex < 0) {
+        for(int j = 0; j < 3; ++j)
+          if(o[j] == 0) on_edge = j;
+        double best = std::numeric_limits<double>::infinity();
+        for(int j = 0; j < 3; ++j) {
+          const Point_2 &a = ct.vs[v[j]].uv, &b = ct.vs[v[(j + 1) % 3]].uv;
+          const double l2 = CGAL::squared_distance(a, b);
+          const double t = ((c.x() - a.x()) * (b.x() - a.x()) + (c.y() - a.y()) * (b.y() - a.y())) / l2;
+          if(on_edge == j) { edge_param = (std::max)(0., (std::min)(1., t)); break; }
+          if(on_edge >= 0) continue;
+          const double d = std::abs(CT::cross(a, b, c)) / std::sqrt(l2);
+          if(t > 0 && t < 1 && d < tol_used * (std::min)(std::sqrt(l2), loop_len) && d < best) {
+            best = d; on_edge = j; edge_param = t; snapped = true;
+          }
+        }
+      }
+      int cv;
+      if(at_vertex >= 0) {
+        cv = at_vertex;
+        ++result.number_of_loop_points_on_target_vertices;
+      } else if(on_edge >= 0) {
+        const int a = v[on_edge], b = v[(on_edge + 1) % 3];
+        internal::Stitch_vertex x = ct.interpolate(a, b, edge_param);
+        if(!snapped) x.uv = c; // exactly on the edge: keep the exact chart point
+        cv = ct.add_vertex(x);
+        ct.split_edge(a, b, cv);
+        ++result.number_of_loop_points_on_target_edges;
+      } else {
+        internal::Stitch_vertex x;
+        x.uv = c;
+        x.has_chart = true;
+        // barycentric coordinates in the (sub)triangle: the piecewise-linear image of c
+        const double A = CT::cross(ct.vs[v[0]].uv, ct.vs[v[1]].uv, ct.vs[v[2]].uv);
+        const double b0 = CT::cross(c, ct.vs[v[1]].uv, ct.vs[v[2]].uv) / A;
+        const double b1 = CT::cross(ct.vs[v[0]].uv, c, ct.vs[v[2]].uv) / A;
+        const double b2 = 1 - b0 - b1;
+        double lmin = std::numeric_limits<double>::infinity();
+        for(int j = 0; j < 3; ++j) {
+          x.p[j] = b0 * ct.vs[v[0]].p[j] + b1 * ct.vs[v[1]].p[j] + b2 * ct.vs[v[2]].p[j];
+          lmin = (std::min)(lmin, std::sqrt(CGAL::squared_distance(ct.vs[v[j]].uv, ct.vs[v[(j + 1) % 3]].uv)));
+        }
+        x.radius = lmin;
+        cv = ct.add_vertex(x);
+        ct.split_face(found, cv);
+      }
+      if(snapped) ++result.number_of_snapped_points;
+      if(ct.vs[cv].reserved)
+        throw Invalid_input(Error::DEGENERATE_INPUT, "loop chart point " + std::to_string(user_index(i)) +
+                            " coincides with an earlier loop point: the seam would be degenerate",
+                            user_index(i));
+      ct.vs[cv].reserved = true;
+      loop_cv[i] = cv;
     }
-    int cv;
-    if(at_vertex >= 0) {
-      cv = at_vertex;
-      ++result.number_of_loop_points_on_target_vertices;
-    } else if(on_edge >= 0) {
-      const int a = v[on_edge], b = v[(on_edge + 1) % 3];
-      internal::Stitch_vertex x = ct.interpolate(a, b, edge_param);
-      if(!snapped) x.uv = c; // exactly on the edge: keep the exact chart point
-      cv = ct.add_vertex(x);
-      ct.split_edge(a, b, cv);
-      ++result.number_of_loop_points_on_target_edges;
-    } else {
-      internal::Stitch_vertex x;
-      x.uv = c;
-      x.has_chart = true;
-      // barycentric coordinates in the (sub)triangle: the piecewise-linear image of c
-      const double A = CT::cross(ct.vs[v[0]].uv, ct.vs[v[1]].uv, ct.vs[v[2]].uv);
-      const double b0 = CT::cross(c, ct.vs[v[1]].uv, ct.vs[v[2]].uv) / A;
-      const double b1 = CT::cross(ct.vs[v[0]].uv, c, ct.vs[v[2]].uv) / A;
-      const double b2 = 1 - b0 - b1;
-      double lmin = std::numeric_limits<double>::infinity();
-      for(int j = 0; j < 3; ++j) {
-        x.p[j] = b0 * ct.vs[v[0]].p[j] + b1 * ct.vs[v[1]].p[j] + b2 * ct.vs[v[2]].p[j];
-        lmin = (std::min)(lmin, std::sqrt(CGAL::squared_distance(ct.vs[v[j]].uv, ct.vs[v[(j + 1) % 3]].uv)));
-      }
-      x.radius = lmin;
-      cv = ct.add_vertex(x);
-      ct.split_face(found, cv);
+
+    // ---- 2. trace the segments ----
+    ct.vs[loop_cv[0]].on_chain = true;
+    for(std::size_t i = 0; i < n; ++i) ct.trace(loop_cv[i], loop_cv[(i + 1) % n], user_index(i), chains[i]);
+    }; // embed
+
+    result.snap_tolerance_used = tol;
+    try {
+      embed(tol);
+    } catch(const Invalid_input& e) {
+      if(!(tol > 0) || e.code() != Error::DEGENERATE_INPUT) throw;
+      ct = ct0;
+      result = Stitch_result();
+      for(auto& ch : chains) ch.clear();
+      result.snap_tolerance_used = 0;
+      embed(0.);
     }
-    if(snapped) ++result.number_of_snapped_points;
-    if(ct.vs[cv].reserved)
-      throw Invalid_input(Error::DEGENERATE_INPUT, "loop chart point " + std::to_string(user_index(i)) +
-                          " coincides with an earlier loop point: the seam would be degenerate",
-                          user_index(i));
-    ct.vs[cv].reserved = true;
-    loop_cv[i] = cv;
-  }
 
-  // ---- 2. trace the segments ----
-  ct.vs[loop_cv[0]].on_chain = true;
-  for(std::size_t i = 0; i < n; ++i) ct.trace(loop_cv[i], loop_cv[(i + 1) % n], user_index(i), chains[i]);
-  }; // embed
+    // ---- 3. better triangles inside the split target faces (same surface) ----
+    result.number_of_flips = ct.improve_by_flips(100 * ct.ts.size() + 1000);
 
-  result.snap_tolerance_used = tol;
-  try {
-    embed(tol);
-  } catch(const Invalid_input& e) {
-    if(!(tol > 0) || e.code() != Error::DEGENERATE_INPUT) throw;
-    ct = ct0;
-    result = Stitch_result();
-    for(auto& ch : chains) ch.clear();
-    result.snap_tolerance_used = 0;
-    embed(0.);
-  }
-
-  // ---- 3. better triangles inside the split target faces (same surface) ----
-  result.number_of_flips = ct.improve_by_flips(100 * ct.ts.size() + 1000);
-
-  // ---- 4. remove the faces on the left of the chain ----
-  std::vector<char> removed(ct.ts.size(), 0);
-  {
-    std::vector<int> stack;
-    for(const auto& ch : chains)
-      for(const auto& e : ch) {
-        const int t = ct.triangle_of(e.first, e.second);
-        if(t < 0 || !ct.ts[t].in_region)
-          throw Invalid_input(Error::OUTSIDE_TARGET_REGION, "the loop runs along the border of the target "
-                              "region Ω1 with Ω1 on its right: the part to remove is not inside Ω1");
-        if(!removed[t]) { removed[t] = 1; stack.push_back(t); }
+    // ---- 4. remove the faces on the left of the chain ----
+    removed.assign(ct.ts.size(), 0);
+    {
+      std::vector<int> stack;
+      for(const auto& ch : chains)
+        for(const auto& e : ch) {
+          const int t = ct.triangle_of(e.first, e.second);
+          if(t < 0 || !ct.ts[t].in_region)
+            throw Invalid_input(Error::OUTSIDE_TARGET_REGION, "the loop runs along the border of the target "
+                                "region Ω1 with Ω1 on its right: the part to remove is not inside Ω1");
+          if(!removed[t]) { removed[t] = 1; stack.push_back(t); }
+        }
+      while(!stack.empty()) {
+        const int t = stack.back();
+        stack.pop_back();
+        for(int j = 0; j < 3; ++j) {
+          const int a = ct.ts[t].v[j], b = ct.ts[t].v[(j + 1) % 3];
+          if(ct.chain_edges.count(CT::ukey(a, b))) continue;
+          const int g = ct.triangle_of(b, a);
+          if(g < 0 || removed[g]) continue;
+          if(!ct.ts[g].in_region)
+            throw Invalid_input(Error::OUTSIDE_TARGET_REGION, "the part of the target enclosed by the loop "
+                                "is not inside the target region Ω1 (target face #" +
+                                std::to_string(ct.ts[g].origin) + " would be removed): enlarge Ω1",
+                                static_cast<std::size_t>(ct.ts[g].origin));
+          removed[g] = 1;
+          stack.push_back(g);
+        }
       }
-    while(!stack.empty()) {
-      const int t = stack.back();
-      stack.pop_back();
-      for(int j = 0; j < 3; ++j) {
-        const int a = ct.ts[t].v[j], b = ct.ts[t].v[(j + 1) % 3];
-        if(ct.chain_edges.count(CT::ukey(a, b))) continue;
-        const int g = ct.triangle_of(b, a);
-        if(g < 0 || removed[g]) continue;
-        if(!ct.ts[g].in_region)
-          throw Invalid_input(Error::OUTSIDE_TARGET_REGION, "the part of the target enclosed by the loop "
-                              "is not inside the target region Ω1 (target face #" +
-                              std::to_string(ct.ts[g].origin) + " would be removed): enlarge Ω1",
-                              static_cast<std::size_t>(ct.ts[g].origin));
-        removed[g] = 1;
-        stack.push_back(g);
-      }
+      for(const auto& ch : chains)
+        for(const auto& e : ch) {
+          const int t = ct.triangle_of(e.second, e.first);
+          if(t >= 0 && removed[t])
+            throw Invalid_input(Error::DEGENERATE_INPUT, "the embedded loop does not separate the target "
+                                "region Ω1 (both sides of a seam edge would be removed)");
+        }
     }
-    for(const auto& ch : chains)
-      for(const auto& e : ch) {
-        const int t = ct.triangle_of(e.second, e.first);
-        if(t >= 0 && removed[t])
-          throw Invalid_input(Error::DEGENERATE_INPUT, "the embedded loop does not separate the target "
-                              "region Ω1 (both sides of a seam edge would be removed)");
-      }
   }
 
   // ---- 5. output vertices ----
@@ -586,6 +617,8 @@ Stitch_result stitch_into_target(
   for(std::size_t t = 0; t < ct.ts.size(); ++t)
     if(ct.ts[t].alive)
       for(int x : ct.ts[t].v) (removed[t] ? in_removed : in_kept)[x] = 1;
+  for(std::size_t x = 0; x < removed_vertex.size(); ++x)
+    if(removed_vertex[x]) in_removed[x] = 1;
   for(std::size_t x = 0; x < ct.vs.size(); ++x) // a vertex is removed iff only removed faces use it
     if(in_kept[x] || ct.vs[x].on_chain || (x < n_target_vertices && !in_removed[x])) {
       cv_out[x] = static_cast<std::ptrdiff_t>(points.size());
@@ -654,10 +687,12 @@ Stitch_result stitch_into_target(
     else result.number_of_steiner_vertices += internal::triangulate_split_face(c, side_points, points, polygons);
   }
 
-  result.number_of_split_target_edges = ct.number_of_split_edges;
-  result.number_of_split_target_faces = ct.number_of_split_faces;
-  result.number_of_vertices_passed_through = ct.number_of_vertices_passed_through;
-  result.number_of_snapped_points += ct.number_of_tolerance_snaps;
+  if(seam_mode == Seam_triangulation::EMBEDDED) {
+    result.number_of_split_target_edges = ct.number_of_split_edges;
+    result.number_of_split_target_faces = ct.number_of_split_faces;
+    result.number_of_vertices_passed_through = ct.number_of_vertices_passed_through;
+    result.number_of_snapped_points += ct.number_of_tolerance_snaps;
+  }
 
   // ---- 7. build the output ----
   if(!Polygon_mesh_processing::is_polygon_soup_a_polygon_mesh(polygons))

@@ -1,0 +1,508 @@
+// Copyright (c) 2026 Poisson_mesh_merging contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Author(s): Poisson_mesh_merging founding engineers
+//
+// The target side of the seam for `Seam_triangulation::REMESHED` (stitch.h). Embedding a loop that
+// is much finer than the target, or that crosses target edges at shallow angles, exactly in the
+// target leaves needles that no snapping removes: a crossing at angle θ makes an angle θ on both
+// sides, and a target vertex a little off the loop makes a sliver. Here the target faces that
+// meet the loop (and those around target vertices too close to it) are removed instead, and the
+// strip between the loop and the kept faces is triangulated afresh in the target chart: CGAL's
+// constrained Delaunay triangulation of the loop and the kept border, refined by CGAL's
+// `Delaunay_mesher_2` (Ruppert/Shewchuk, angles >= 20.7 degrees away from sharp input corners).
+// Points that the mesher puts on a loop segment become seam vertices (the source side gets them
+// as split border edges), points on a kept target edge split the kept face behind it, and the
+// others are lifted to the target surface through the chart.
+
+#ifndef CGAL_POISSON_MESH_MERGING_INTERNAL_STITCH_REMESH_H
+#define CGAL_POISSON_MESH_MERGING_INTERNAL_STITCH_REMESH_H
+
+#include <CGAL/Poisson_mesh_merging/Error.h>
+#include <CGAL/Poisson_mesh_merging/internal/stitch_chart_triangulation.h>
+
+#include <CGAL/Constrained_Delaunay_triangulation_2.h>
+#include <CGAL/Delaunay_mesh_face_base_2.h>
+#include <CGAL/Delaunay_mesh_size_criteria_2.h>
+#include <CGAL/Delaunay_mesher_2.h>
+#include <CGAL/Polygon_2_algorithms.h>
+#include <CGAL/Triangulation_vertex_base_with_info_2.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <limits>
+#include <queue>
+#include <string>
+#include <unordered_map>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Poisson_mesh_merging {
+namespace internal {
+
+/// A bucket grid over the chart triangles of the target region (the first `n` triangles of `ct`
+/// whose flag `in_region` is set), for locating points and segments.
+class Chart_face_grid
+{
+public:
+  Chart_face_grid(const Stitch_chart_triangulation& ct, std::size_t n)
+  {
+    std::size_t n_region = 0;
+    for(std::size_t f = 0; f < n; ++f)
+      if(ct.ts[f].in_region) {
+        ++n_region;
+        for(int x : ct.ts[f].v) {
+          xmin = (std::min)(xmin, ct.vs[x].uv.x()); xmax = (std::max)(xmax, ct.vs[x].uv.x());
+          ymin = (std::min)(ymin, ct.vs[x].uv.y()); ymax = (std::max)(ymax, ct.vs[x].uv.y());
+        }
+      }
+    G = (std::max)(1, static_cast<int>(std::sqrt(static_cast<double>(n_region))));
+    cw = (xmax - xmin) / G;
+    ch = (ymax - ymin) / G;
+    cells.resize(static_cast<std::size_t>(G) * G);
+    for(std::size_t f = 0; f < n; ++f)
+      if(ct.ts[f].in_region) {
+        std::array<double, 4> b = box(ct, f);
+        for(int j = cell(b[1], ymin, ch); j <= cell(b[3], ymin, ch); ++j)
+          for(int i = cell(b[0], xmin, cw); i <= cell(b[2], xmin, cw); ++i)
+            cells[static_cast<std::size_t>(j) * G + i].push_back(static_cast<int>(f));
+      }
+  }
+
+  /// the triangles whose cells meet the box (a triangle may be reported more than once)
+  template <typename F>
+  void for_each_in_box(double x0, double y0, double x1, double y1, F f) const
+  {
+    if(x1 < xmin || x0 > xmax || y1 < ymin || y0 > ymax) return;
+    for(int j = cell(y0, ymin, ch); j <= cell(y1, ymin, ch); ++j)
+      for(int i = cell(x0, xmin, cw); i <= cell(x1, xmin, cw); ++i)
+        for(int t : cells[static_cast<std::size_t>(j) * G + i]) f(t);
+  }
+
+  static std::array<double, 4> box(const Stitch_chart_triangulation& ct, std::size_t f)
+  {
+    std::array<double, 4> b = {std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
+                               -std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};
+    for(int x : ct.ts[f].v) {
+      b[0] = (std::min)(b[0], ct.vs[x].uv.x()); b[2] = (std::max)(b[2], ct.vs[x].uv.x());
+      b[1] = (std::min)(b[1], ct.vs[x].uv.y()); b[3] = (std::max)(b[3], ct.vs[x].uv.y());
+    }
+    return b;
+  }
+
+private:
+  int cell(double v, double lo, double w) const
+  {
+    if(!(w > 0)) return 0;
+    return (std::max)(0, (std::min)(G - 1, static_cast<int>(std::floor((v - lo) / w))));
+  }
+
+  double xmin = std::numeric_limits<double>::infinity(), ymin = xmin, xmax = -xmin, ymax = -xmin;
+  double cw = 0, ch = 0;
+  int G = 1;
+  std::vector<std::vector<int> > cells;
+};
+
+/// What `remesh_seam_strip()` did, for `Stitch_result`.
+struct Remesh_counts
+{
+  std::size_t removed_faces = 0, removed_vertices_near_loop = 0, steiner_vertices = 0;
+  std::size_t loop_splits = 0, kept_edge_splits = 0;
+  bool quality_reached = true;
+};
+
+/// Replaces the target faces around the loop `cpt` (chart points, counterclockwise, simple) in
+/// `ct` (the unrefined chart triangulation of the target, whose first `n_target_faces` triangles
+/// are the target's faces) by a quality triangulation of the strip between the loop and the kept
+/// faces; see the file comment. On return `loop_cv[i]` is the vertex of loop point `i`,
+/// `chains[i]` the directed edges of loop segment `i` (through the points the mesher put on it),
+/// and `removed_vertex[x]` tells which of the first `n_target_vertices` vertices were removed.
+/// `clearance`: target vertices closer to the loop than `clearance` times their shortest chart
+/// edge are removed with their faces. Throws `Invalid_input` if the loop leaves the target region.
+template <typename UserIndex>
+Remesh_counts remesh_seam_strip(Stitch_chart_triangulation& ct, const std::size_t n_target_faces,
+                                const std::size_t n_target_vertices, const Chart_face_grid& grid,
+                                const std::vector<std::array<double, 2> >& cpt, const double clearance,
+                                UserIndex user_index, std::vector<int>& loop_cv,
+                                std::vector<std::vector<std::pair<int, int> > >& chains,
+                                std::vector<char>& removed_vertex)
+{
+  using CT = Stitch_chart_triangulation;
+  using K = CT::EPICK;
+  using Point_2 = K::Point_2;
+  using Error = Error_code;
+  const std::size_t n = cpt.size();
+  Remesh_counts counts;
+
+  std::vector<Point_2> L(n);
+  for(std::size_t i = 0; i < n; ++i) L[i] = Point_2(cpt[i][0], cpt[i][1]);
+  auto orient = [](const Point_2& a, const Point_2& b, const Point_2& c) { return CT::orient(a, b, c); };
+  auto uv = [&](int x) -> const Point_2& { return ct.vs[x].uv; };
+  auto contains = [&](std::size_t f, const Point_2& c) { // closed chart triangle
+    const auto& v = ct.ts[f].v;
+    for(int j = 0; j < 3; ++j)
+      if(orient(uv(v[j]), uv(v[(j + 1) % 3]), c) < 0) return false;
+    return true;
+  };
+  auto region_neighbour = [&](std::size_t f, int j) { // across edge j of target face f, -1 if none in Ω1
+    const int a = ct.ts[f].v[j], b = ct.ts[f].v[(j + 1) % 3];
+    const int g = ct.triangle_of(b, a);
+    return g >= 0 && ct.ts[g].in_region ? g : -1;
+  };
+
+  // ---- 1. the faces that meet the loop (R0), with the loop segments that meet each ----
+  std::vector<std::vector<std::size_t> > face_segments(n_target_faces);
+  std::vector<std::size_t> stamp(n_target_faces, std::numeric_limits<std::size_t>::max());
+  std::vector<std::size_t> r0;
+  for(std::size_t i = 0; i < n; ++i) {
+    const Point_2 &a = L[i], &b = L[(i + 1) % n];
+    const K::Segment_2 s(a, b);
+    bool covered_a = false;
+    grid.for_each_in_box((std::min)(a.x(), b.x()), (std::min)(a.y(), b.y()), (std::max)(a.x(), b.x()),
+                         (std::max)(a.y(), b.y()), [&](int t) {
+      const std::size_t f = static_cast<std::size_t>(t);
+      if(stamp[f] == i) return;
+      stamp[f] = i;
+      const auto& v = ct.ts[f].v;
+      if(!CGAL::do_intersect(s, K::Triangle_2(uv(v[0]), uv(v[1]), uv(v[2])))) return;
+      if(contains(f, a)) covered_a = true;
+      for(int j = 0; j < 3; ++j)
+        if(region_neighbour(f, j) < 0 && CGAL::do_intersect(s, K::Segment_2(uv(v[j]), uv(v[(j + 1) % 3]))))
+          throw Invalid_input(Error::OUTSIDE_TARGET_REGION, "segment " + std::to_string(user_index(i)) +
+                              " of the loop in the target chart meets the border of the target region Ω1: "
+                              "enlarge Ω1 or move the loop inside it", user_index(i));
+      if(face_segments[f].empty()) r0.push_back(f);
+      face_segments[f].push_back(i);
+    });
+    if(!covered_a)
+      throw Invalid_input(Error::OUTSIDE_TARGET_REGION, "loop chart point " + std::to_string(user_index(i)) +
+                          " is outside the chart of the target region Ω1", user_index(i));
+  }
+
+  // ---- 2. the faces inside the loop: components of the other Ω1 faces next to R0 ----
+  enum : char { kept = 0, meets_loop = 1, inside = 2, around_removed_vertex = 3 };
+  std::vector<char> in_R(n_target_faces, kept);
+  for(std::size_t f : r0) in_R[f] = meets_loop;
+  {
+    std::vector<char> seen(n_target_faces, 0);
+    for(std::size_t f0 : r0)
+      for(int j0 = 0; j0 < 3; ++j0) {
+        const int g0 = region_neighbour(f0, j0);
+        if(g0 < 0 || in_R[g0] || seen[g0]) continue;
+        std::vector<std::size_t> comp = {static_cast<std::size_t>(g0)};
+        seen[g0] = 1;
+        bool touches_border = false;
+        for(std::size_t k = 0; k < comp.size(); ++k)
+          for(int j = 0; j < 3; ++j) {
+            const int g = region_neighbour(comp[k], j);
+            if(g < 0) { touches_border = true; continue; }
+            if(in_R[g] || seen[g]) continue;
+            seen[g] = 1;
+            comp.push_back(static_cast<std::size_t>(g));
+          }
+        const auto& v = ct.ts[comp[0]].v;
+        const Point_2 c((uv(v[0]).x() + uv(v[1]).x() + uv(v[2]).x()) / 3,
+                        (uv(v[0]).y() + uv(v[1]).y() + uv(v[2]).y()) / 3);
+        if(CGAL::bounded_side_2(L.begin(), L.end(), c, K()) != CGAL::ON_BOUNDED_SIDE) continue;
+        if(touches_border)
+          throw Invalid_input(Error::OUTSIDE_TARGET_REGION, "the loop encloses a part of the border of the "
+                              "target region Ω1: Ω1 must contain the whole part of the target inside the loop");
+        for(std::size_t f : comp) in_R[f] = inside;
+      }
+  }
+
+  // ---- 3. target vertices: inside, on or too close to the loop are removed ----
+  removed_vertex.assign(n_target_vertices, 0);
+  std::vector<char> decided(ct.vs.size(), 0);
+  for(std::size_t f = 0; f < n_target_faces; ++f) {
+    if(!in_R[f]) continue;
+    for(int x : ct.ts[f].v) {
+      if(decided[x]) continue;
+      decided[x] = 1;
+      const std::vector<int> st = ct.star(x);
+      bool interior = true; // closed star, all in Ω1
+      for(int t : st) {
+        if(!ct.ts[t].in_region) interior = false;
+        const int a = ct.next_in(t, x);
+        if(ct.triangle_of(a, x) < 0) interior = false;
+      }
+      double d2 = std::numeric_limits<double>::infinity();
+      for(int t : st) {
+        for(std::size_t i : face_segments[t])
+          d2 = (std::min)(d2, CGAL::to_double(CGAL::squared_distance(uv(x), K::Segment_2(L[i], L[(i + 1) % n]))));
+      }
+      // a vertex of a face inside the loop (that does not meet it) is inside
+      const CGAL::Bounded_side side = in_R[f] == inside ? CGAL::ON_BOUNDED_SIDE
+                                      : CGAL::bounded_side_2(L.begin(), L.end(), uv(x), K());
+      const bool near = side == CGAL::ON_BOUNDARY || d2 < clearance * clearance * ct.vs[x].radius * ct.vs[x].radius;
+      if(side == CGAL::ON_BOUNDED_SIDE || (near && interior)) {
+        if(!interior)
+          throw Invalid_input(Error::OUTSIDE_TARGET_REGION, "the loop encloses a vertex of the border of the "
+                              "target region Ω1: enlarge Ω1 or move the loop inside it");
+        removed_vertex[x] = 1;
+        if(side != CGAL::ON_BOUNDED_SIDE) ++counts.removed_vertices_near_loop;
+        for(int t : st)
+          if(!in_R[t]) in_R[t] = around_removed_vertex;
+      } else if(side == CGAL::ON_BOUNDARY) {
+        throw Invalid_input(Error::OUTSIDE_TARGET_REGION, "the loop goes through a vertex of the border of "
+                            "the target region Ω1: enlarge Ω1 or move the loop inside it");
+      }
+    }
+  }
+  // the vertices of the added faces are kept (they are off the loop by construction)
+
+  // ---- 4. the constrained Delaunay triangulation of the strip ----
+  struct Info { int id = -1; }; // -1: new; loop point i: -2 - i (then its vertex of ct); kept vertex: its vertex of ct
+  using Vb = CGAL::Triangulation_vertex_base_with_info_2<Info, K>;
+  using Fb = CGAL::Delaunay_mesh_face_base_2<K>;
+  using Tds = CGAL::Triangulation_data_structure_2<Vb, Fb>;
+  using CDT = CGAL::Constrained_Delaunay_triangulation_2<K, Tds, CGAL::Exact_predicates_tag>;
+  using VH = typename CDT::Vertex_handle;
+  using FH = typename CDT::Face_handle;
+  CDT cdt;
+  std::vector<VH> loop_vh(n);
+  for(std::size_t i = 0; i < n; ++i) {
+    loop_vh[i] = cdt.insert(L[i]);
+    if(loop_vh[i]->info().id != -1)
+      throw Invalid_input(Error::DEGENERATE_INPUT, "loop chart point " + std::to_string(user_index(i)) +
+                          " coincides with another point of the seam", user_index(i));
+    loop_vh[i]->info().id = -2 - static_cast<int>(i);
+  }
+  std::unordered_map<int, VH> kept_vh;
+  std::vector<std::pair<int, int> > kept_border; // directed edges of the R faces with a kept face (or nothing) behind
+  for(std::size_t f = 0; f < n_target_faces; ++f) {
+    if(!in_R[f]) continue;
+    const auto& v = ct.ts[f].v;
+    for(int j = 0; j < 3; ++j) {
+      const int a = v[j], b = v[(j + 1) % 3];
+      const int g = ct.triangle_of(b, a);
+      if(g < 0 || !in_R[g]) kept_border.emplace_back(a, b);
+      if(!removed_vertex[a] && !kept_vh.count(a)) {
+        VH h = cdt.insert(uv(a));
+        if(h->info().id != -1)
+          throw Invalid_input(Error::DEGENERATE_INPUT, "target vertex " + std::to_string(ct.vs[a].target_index) +
+                              " coincides with a loop point in the target chart", ct.vs[a].target_index);
+        h->info().id = a;
+        kept_vh.emplace(a, h);
+      }
+    }
+  }
+  for(std::size_t i = 0; i < n; ++i) cdt.insert_constraint(loop_vh[i], loop_vh[(i + 1) % n]);
+  if(cdt.number_of_vertices() != n + kept_vh.size())
+    throw Invalid_input(Error::DEGENERATE_INPUT, "the loop touches or crosses itself in the target chart: it must be simple");
+  for(const auto& e : kept_border) cdt.insert_constraint(kept_vh.at(e.first), kept_vh.at(e.second));
+  if(cdt.number_of_vertices() != n + kept_vh.size())
+    throw Invalid_input(Error::DEGENERATE_INPUT, "the loop meets a kept target edge in the target chart");
+
+  // the strip: faces at odd nesting depth (crossing a constraint changes the depth)
+  {
+    for(FH f : cdt.all_face_handles()) f->set_in_domain(false);
+    std::unordered_map<FH, int> depth;
+    std::queue<FH> q;
+    depth[cdt.infinite_face()] = 0;
+    q.push(cdt.infinite_face());
+    std::vector<FH> next_level;
+    int level = 0;
+    while(!q.empty() || !next_level.empty()) {
+      if(q.empty()) {
+        ++level;
+        for(FH f : next_level)
+          if(!depth.count(f)) { depth[f] = level; q.push(f); }
+        next_level.clear();
+        continue;
+      }
+      const FH f = q.front();
+      q.pop();
+      if(level % 2 == 1 && !cdt.is_infinite(f)) f->set_in_domain(true);
+      for(int j = 0; j < 3; ++j) {
+        const FH g = f->neighbor(j);
+        if(depth.count(g)) continue;
+        if(cdt.is_constrained(std::make_pair(f, j))) next_level.push_back(g);
+        else { depth[g] = level; q.push(g); }
+      }
+    }
+  }
+  // every loop segment has the strip on its right (the loop runs counterclockwise)
+  for(std::size_t i = 0; i < n; ++i) {
+    FH f;
+    int j;
+    bool ok = cdt.is_edge(loop_vh[i], loop_vh[(i + 1) % n], f, j);
+    if(ok) {
+      const FH g = f->neighbor(j);
+      const VH fv = f->vertex(j), gv = g->vertex(g->index(f));
+      const bool f_right = !cdt.is_infinite(fv) && orient(L[i], L[(i + 1) % n], fv->point()) < 0;
+      const FH right = f_right ? f : g, left = f_right ? g : f;
+      ok = right->is_in_domain() && !left->is_in_domain();
+    }
+    if(!ok)
+      throw Invalid_input(Error::DEGENERATE_INPUT, "loop segment " + std::to_string(user_index(i)) +
+                          " does not border the strip of the target that it replaces", user_index(i));
+  }
+
+  // ---- 5. Delaunay refinement (angles >= 20.7 degrees; no size bound: sizes follow the input) ----
+  {
+    using Criteria = CGAL::Delaunay_mesh_size_criteria_2<CDT>;
+    CGAL::Delaunay_mesher_2<CDT, Criteria> mesher(cdt, Criteria(0.125, 0));
+    mesher.init(true);
+    const std::size_t max_steps = 50 * cdt.number_of_vertices() + 10000;
+    std::size_t steps = 0;
+    while(mesher.try_one_step_refine_mesh())
+      if(++steps > max_steps) { counts.quality_reached = false; break; }
+  }
+
+  // ---- 6. back to the target: the new vertices ----
+  auto constrained_neighbours = [&](VH v) {
+    std::vector<VH> r;
+    auto ec = cdt.incident_edges(v), done = ec;
+    do {
+      if(!cdt.is_infinite(*ec) && cdt.is_constrained(*ec)) {
+        const FH f = ec->first;
+        const int j = ec->second;
+        const VH a = f->vertex(cdt.cw(j)), b = f->vertex(cdt.ccw(j));
+        r.push_back(a == v ? b : a);
+      }
+    } while(++ec != done);
+    return r;
+  };
+  // the new vertices along the constraint from `a` to `b` (in order); false if none leads there
+  auto walk = [&](VH a, VH b, std::vector<VH>& inner) {
+    for(VH first : constrained_neighbours(a)) {
+      inner.clear();
+      VH prev = a, cur = first;
+      while(cur != b && cur->info().id == -1) {
+        inner.push_back(cur);
+        VH nxt = VH();
+        for(VH w : constrained_neighbours(cur))
+          if(w != prev) { nxt = w; break; }
+        if(nxt == VH()) break;
+        prev = cur;
+        cur = nxt;
+      }
+      if(cur == b) return true;
+    }
+    inner.clear();
+    return false;
+  };
+  auto lift = [&](const Point_2& c, std::array<double, 3>& p) { // piecewise-linear image of a chart point
+    int best = -1;
+    double best_min = -std::numeric_limits<double>::infinity();
+    std::array<double, 3> best_b = {0, 0, 0};
+    grid.for_each_in_box(c.x(), c.y(), c.x(), c.y(), [&](int t) {
+      if(!in_R[t]) return;
+      const auto& v = ct.ts[t].v;
+      const double A = CT::cross(uv(v[0]), uv(v[1]), uv(v[2]));
+      std::array<double, 3> b = {CT::cross(c, uv(v[1]), uv(v[2])) / A, CT::cross(uv(v[0]), c, uv(v[2])) / A, 0};
+      b[2] = 1 - b[0] - b[1];
+      const double m = (std::min)({b[0], b[1], b[2]});
+      if(m > best_min) { best_min = m; best = t; best_b = b; }
+    });
+    if(best < 0) return false;
+    for(double& b : best_b) b = (std::max)(0., b);
+    const double s = best_b[0] + best_b[1] + best_b[2];
+    const auto& v = ct.ts[best].v;
+    for(int k = 0; k < 3; ++k)
+      p[k] = (best_b[0] * ct.vs[v[0]].p[k] + best_b[1] * ct.vs[v[1]].p[k] + best_b[2] * ct.vs[v[2]].p[k]) / s;
+    return true;
+  };
+  auto param = [](const Point_2& a, const Point_2& b, const Point_2& c) { // projection of c on ab, in [0, 1]
+    const double dx = b.x() - a.x(), dy = b.y() - a.y();
+    const double t = ((c.x() - a.x()) * dx + (c.y() - a.y()) * dy) / (dx * dx + dy * dy);
+    return (std::max)(0., (std::min)(1., t));
+  };
+  auto new_vertex = [&](const Point_2& c, const std::array<double, 3>& p, double radius) {
+    Stitch_vertex x;
+    x.uv = c;
+    x.p = p;
+    x.has_chart = true;
+    x.radius = radius;
+    return ct.add_vertex(x);
+  };
+
+  // loop points: the piecewise-linear image of their chart point
+  loop_cv.assign(n, -1);
+  for(std::size_t i = 0; i < n; ++i) {
+    std::array<double, 3> p;
+    if(!lift(L[i], p))
+      throw Invalid_input(Error::OUTSIDE_TARGET_REGION, "loop chart point " + std::to_string(user_index(i)) +
+                          " is outside the chart of the target region Ω1", user_index(i));
+    loop_cv[i] = new_vertex(L[i], p, 0.);
+    ct.vs[loop_cv[i]].reserved = ct.vs[loop_cv[i]].on_chain = true;
+    loop_vh[i]->info().id = loop_cv[i];
+  }
+  // the points on loop segment i: on the 3D segment between its loop points (the seam is straight there)
+  chains.assign(n, {});
+  for(std::size_t i = 0; i < n; ++i) {
+    std::vector<VH> inner;
+    if(!walk(loop_vh[i], loop_vh[(i + 1) % n], inner))
+      throw Invalid_input(Error::DEGENERATE_INPUT, "loop segment " + std::to_string(user_index(i)) +
+                          " is lost in the triangulation of the seam strip", user_index(i));
+    int prev = loop_cv[i];
+    const int a = loop_cv[i], b = loop_cv[(i + 1) % n];
+    for(VH h : inner) {
+      const double t = param(L[i], L[(i + 1) % n], h->point());
+      std::array<double, 3> p;
+      for(int k = 0; k < 3; ++k) p[k] = ct.vs[a].p[k] + t * (ct.vs[b].p[k] - ct.vs[a].p[k]);
+      const int x = new_vertex(h->point(), p, 0.);
+      ct.vs[x].on_chain = true;
+      h->info().id = x;
+      ct.add_chain_edge(prev, x, chains[i]);
+      prev = x;
+      ++counts.loop_splits;
+    }
+    ct.add_chain_edge(prev, b, chains[i]);
+  }
+  // remove R (before splitting the kept border, so that only the kept side is split)
+  for(std::size_t f = 0; f < n_target_faces; ++f)
+    if(in_R[f]) { ct.kill(static_cast<int>(f)); ++counts.removed_faces; }
+  // the points on kept target edges: on the target edge; the kept face behind is split
+  for(const auto& e : kept_border) {
+    std::vector<VH> inner;
+    const VH va = kept_vh.at(e.first), vb = kept_vh.at(e.second);
+    {
+      FH f;
+      int j;
+      // (an inexact split point slightly off the edge leaves a flat triangle: the edge is then
+      // still there, but no longer constrained)
+      if(cdt.is_edge(va, vb, f, j) && cdt.is_constrained(std::make_pair(f, j))) continue;
+    }
+    if(!walk(va, vb, inner))
+      throw Invalid_input(Error::DEGENERATE_INPUT, "a kept target edge is lost in the triangulation of the seam strip");
+    int prev = e.first;
+    for(VH h : inner) {
+      const double t = param(uv(e.first), uv(e.second), h->point());
+      const Stitch_vertex x = ct.interpolate(e.first, e.second, t);
+      const int id = ct.add_vertex(x);
+      h->info().id = id;
+      ct.split_edge(prev, e.second, id);
+      prev = id;
+      ++counts.kept_edge_splits;
+    }
+  }
+  // the other new points: lifted through the chart
+  for(VH h : cdt.finite_vertex_handles()) {
+    if(h->info().id != -1) continue;
+    std::array<double, 3> p;
+    if(!lift(h->point(), p))
+      throw Invalid_input(Error::DEGENERATE_INPUT, "a point of the triangulation of the seam strip is "
+                          "outside the target region Ω1");
+    h->info().id = new_vertex(h->point(), p, 0.);
+    ++counts.steiner_vertices;
+  }
+  // ---- 7. the strip's triangles ----
+  for(FH f : cdt.finite_face_handles()) {
+    if(!f->is_in_domain()) continue;
+    if(ct.add_triangle(f->vertex(0)->info().id, f->vertex(1)->info().id, f->vertex(2)->info().id, true, -1) < 0)
+      throw Invalid_input(Error::DEGENERATE_INPUT, "the triangulation of the seam strip does not fit the kept "
+                          "target faces (non-manifold result)");
+  }
+  return counts;
+}
+
+} // namespace internal
+} // namespace Poisson_mesh_merging
+} // namespace CGAL
+
+#endif // CGAL_POISSON_MESH_MERGING_INTERNAL_STITCH_REMESH_H
