@@ -66,8 +66,8 @@ struct Stitch_result
   std::size_t number_of_loop_points_on_target_edges = 0;    ///< loop points that are (or snapped to) a point of a target edge
   std::size_t number_of_vertices_passed_through = 0;        ///< existing vertices that a chart segment goes through
   std::size_t number_of_snapped_points = 0;       ///< points moved by the snap tolerance (not exactly degenerate)
-  std::size_t number_of_flips = 0;                ///< edge flips inside split target faces (quality; the surface is unchanged)
   /// @}
+  std::size_t number_of_flips = 0;                ///< edge flips for 3D angles (embedded: inside split target faces, the surface is unchanged; remeshed: in the strip)
   /// the snap tolerance applied: the requested one, or 0 if snapping made the loop touch itself
   /// and the embedding was redone exactly (0 when remeshed)
   double snap_tolerance_used = 0;
@@ -111,7 +111,8 @@ inline bool is_finite3(const std::array<double, 3>& p)
 /// the refinement puts on a loop segment becomes a seam vertex on the straight 3D segment between
 /// the two loop points; one put on a kept target edge splits that edge and the kept face behind it
 /// (on the target edge: the kept face keeps its plane); the others get the piecewise-linear image of
-/// their chart point. Loop points are never moved: `v_i` is placed exactly at the target point of
+/// their chart point. The strip's edges are then flipped where that increases the smallest 3D
+/// angle (the chart may stretch: mean value coordinates do). Loop points are never moved: `v_i` is placed exactly at the target point of
 /// `c_i`, and no target vertex is shared with the seam. The strip's triangles are chords of the
 /// target near the seam (their vertices are on the target surface). Measured on jittered grids
 /// (test_stitch's sweep, 10 random loops each): no seam triangle below 20.7 degrees on the target
@@ -448,6 +449,8 @@ Stitch_result stitch_into_target(
     result.number_of_split_target_edges = rc.kept_edge_splits;
     result.number_of_points_on_loop_segments = rc.loop_splits;
     result.remeshed_strip_quality_reached = rc.quality_reached;
+    // the strip is Delaunay in the chart; angles in 3D differ where the chart stretches
+    result.number_of_flips = ct.improve_by_flips(100 * ct.ts.size() + 1000);
     result.snap_tolerance_used = 0;
     removed.assign(ct.ts.size(), 0);
   } else {

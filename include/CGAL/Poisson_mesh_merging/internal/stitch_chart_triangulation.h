@@ -197,12 +197,14 @@ public:
     return worst;
   }
 
-  /// Improves the triangles made by the refinement without changing the surface: flips the new
-  /// edges inside a target face (not a piece of a target edge, not on the polyline) when that
-  /// increases the smallest 3D angle of the two triangles (Lawson's flip algorithm with the
-  /// max-min angle criterion). Both triangles lie in the plane of their target face, so the
-  /// geometry is unchanged; a flip is only done when the quadrilateral is strictly convex in the
-  /// chart (exact predicates). Returns the number of flips.
+  /// Improves the triangles made by the refinement: flips the new edges between two triangles of
+  /// the same origin (the pieces of one target face, or two triangles of a remeshed strip, whose
+  /// origin is -1), not pieces of target edges nor on the polyline, when that increases the
+  /// smallest 3D angle of the two triangles (Lawson's flip algorithm with the max-min angle
+  /// criterion). The pieces of a target face lie in its plane, so there the geometry is
+  /// unchanged; in a strip the flip changes which chord joins the four points (all on the
+  /// target). A flip is only done when the quadrilateral is strictly convex in the chart (exact
+  /// predicates), so the chart triangulation stays valid. Returns the number of flips.
   std::size_t improve_by_flips(std::size_t max_flips)
   {
     std::vector<std::uint64_t> queue;
@@ -220,7 +222,7 @@ public:
       const int a = static_cast<int>(k >> 32), b = static_cast<int>(k & 0xffffffffu);
       if(target_edges.count(k) || chain_edges.count(k)) continue;
       const int t1 = triangle_of(a, b), t2 = triangle_of(b, a);
-      if(t1 < 0 || t2 < 0 || ts[t1].origin != ts[t2].origin || ts[t1].origin < 0) continue;
+      if(t1 < 0 || t2 < 0 || ts[t1].origin != ts[t2].origin) continue;
       const int c = third(t1, a, b), d = third(t2, a, b);
       if(edge_triangle.count(key(c, d)) || edge_triangle.count(key(d, c))) continue;
       if(orient(vs[a].uv, vs[d].uv, vs[c].uv) <= 0 || orient(vs[b].uv, vs[c].uv, vs[d].uv) <= 0) continue;
