@@ -112,9 +112,10 @@ inline bool is_finite3(const std::array<double, 3>& p)
 /// the two loop points; one put on a kept target edge splits that edge and the kept face behind it
 /// (on the target edge: the kept face keeps its plane); the others get the piecewise-linear image of
 /// their chart point. The strip's edges are then flipped where that increases the smallest 3D
-/// angle (the chart may stretch: mean value coordinates do). Loop points are never moved: `v_i` is placed exactly at the target point of
-/// `c_i`, and no target vertex is shared with the seam. The strip's triangles are chords of the
-/// target near the seam (their vertices are on the target surface). Measured on jittered grids
+/// angle (the chart may stretch: mean value coordinates do). Loop points are never moved: `v_i`
+/// is placed exactly at the target point of `c_i`, and no target vertex is shared with the seam.
+/// The strip's triangles are chords of the target near the seam (their vertices are on the
+/// target surface). Measured on jittered grids
 /// (test_stitch's sweep, 10 random loops each): no seam triangle below 20.7 degrees on the target
 /// side, where the exact embedding below leaves 0.01 to 3.5 degrees.
 ///
@@ -138,8 +139,8 @@ inline bool is_finite3(const std::array<double, 3>& p)
 /// the face with its corners and seam points. The face's corners and other edges are kept, so its
 /// neighbours are untouched.
 ///
-/// Snapping (exact embedding only). Every chart vertex `x` has a local length `ℓ(x)`: the shortest chart edge of `Ω1`
-/// incident to it (for a new vertex: the edge or face it was put on). A loop point within
+/// Snapping (exact embedding only). Every chart vertex `x` has a local length `ℓ(x)`: the
+/// shortest chart edge of `Ω1` incident to it (for a new vertex: the edge or face it was put on). A loop point within
 /// `snap_tolerance × min(ℓ(x), λ)` of a vertex `x` of its face *is* that vertex (`λ`: the shorter
 /// chart loop edge at that point); otherwise one within `snap_tolerance × min(|e|, λ)` of an edge
 /// `e` is put on the edge (the edge is split, not the face); a segment that passes within
