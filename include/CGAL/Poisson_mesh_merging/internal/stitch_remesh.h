@@ -106,6 +106,85 @@ private:
   std::vector<std::vector<int> > cells;
 };
 
+/// Gabriel encroachment seen from the strip only (constrained Delaunay refinement, Shewchuk 2002):
+/// a constrained edge is encroached by the apex of an adjacent triangle unless that triangle is
+/// inside the loop polygon `loop` (the region's side, never refined). `CGAL::Delaunay_mesher_2`
+/// counts both apexes, so another loop point across the region's side would split loop segments
+/// that the strip does not need split, and each split splits a source face. The side is decided
+/// by the triangle's centroid (a triangle of the constrained triangulation never crosses the loop).
+template <typename Tr>
+struct Is_locally_conforming_Gabriel_outside_loop : CGAL::Mesh_2::Is_locally_conforming_Gabriel<Tr>
+{
+  using Base = CGAL::Mesh_2::Is_locally_conforming_Gabriel<Tr>;
+  using Vertex_handle = typename Tr::Vertex_handle;
+  using Face_handle = typename Tr::Face_handle;
+  using Point = typename Tr::Point;
+  using Base::operator();
+
+  const std::vector<Point>* loop = nullptr;
+
+  bool inside_loop(const Tr& tr, const Face_handle& f) const
+  {
+    if(tr.is_infinite(f)) return false;
+    const Point &a = f->vertex(0)->point(), &b = f->vertex(1)->point(), &c = f->vertex(2)->point();
+    const Point g((a.x() + b.x() + c.x()) / 3, (a.y() + b.y() + c.y()) / 3);
+    return CGAL::bounded_side_2(loop->begin(), loop->end(), g, typename Tr::Geom_traits()) == CGAL::ON_BOUNDED_SIDE;
+  }
+  bool operator()(const Tr& tr, const Face_handle& fh, const int i) const
+  {
+    const Vertex_handle va = fh->vertex(tr.cw(i)), vb = fh->vertex(tr.ccw(i));
+    const Face_handle g = fh->neighbor(i);
+    const Vertex_handle vi = fh->vertex(i), mvi = tr.tds().mirror_vertex(fh, i);
+    return (tr.is_infinite(vi) || Base::operator()(tr, va, vb, vi->point()) || inside_loop(tr, fh)) &&
+           (tr.is_infinite(mvi) || Base::operator()(tr, va, vb, mvi->point()) || inside_loop(tr, g));
+  }
+  bool operator()(const Tr& tr, const Vertex_handle& va, const Vertex_handle& vb) const
+  {
+    Face_handle fh;
+    int i;
+    const bool is_edge = tr.is_edge(va, vb, fh, i);
+    CGAL_assertion(is_edge);
+    (void)is_edge;
+    return (*this)(tr, fh, i);
+  }
+};
+
+/// `CGAL::Delaunay_mesher_2` (whose edge level is a fixed type) with
+/// `Is_locally_conforming_Gabriel_outside_loop`; the domain must be marked beforehand.
+template <typename Tr, typename Criteria>
+class Strip_mesher
+{
+  using Conform = Is_locally_conforming_Gabriel_outside_loop<Tr>;
+  struct Edges_level : CGAL::Mesh_2::Refine_edges_with_clusters<Tr, Conform>
+  {
+    using CGAL::Mesh_2::Refine_edges_with_clusters<Tr, Conform>::Refine_edges_with_clusters;
+    void set_loop(const std::vector<typename Tr::Point>& loop) { this->is_locally_conform.loop = &loop; }
+  };
+  using Faces_level = CGAL::Mesh_2::Refine_faces<Tr, Criteria, Edges_level>;
+
+public:
+  Strip_mesher(Tr& tr, const Criteria& criteria, const std::vector<typename Tr::Point>& loop)
+    : m_criteria(criteria), m_clusters(tr), m_edges(tr, m_clusters, m_null_level),
+      m_faces(tr, m_criteria, m_edges), m_visitor(m_faces, m_edges, m_null_visitor)
+  {
+    m_edges.set_loop(loop);
+    m_clusters.create_clusters();
+    m_edges.scan_triangulation();
+    m_faces.scan_triangulation();
+  }
+  /// inserts one point; false when the refinement is done
+  bool step() { return m_faces.one_step(m_visitor); }
+
+private:
+  Criteria m_criteria;
+  CGAL::Null_mesher_level m_null_level;
+  CGAL::Null_mesh_visitor m_null_visitor;
+  CGAL::Mesh_2::Clusters<Tr> m_clusters;
+  Edges_level m_edges;
+  Faces_level m_faces;
+  CGAL::Mesh_2::Refine_edges_visitor_from_faces<Faces_level> m_visitor;
+};
+
 /// What `remesh_seam_strip()` did, for `Stitch_result`.
 struct Remesh_counts
 {
@@ -345,11 +424,10 @@ Remesh_counts remesh_seam_strip(Stitch_chart_triangulation& ct, const std::size_
   // ---- 5. Delaunay refinement (angles >= 20.7 degrees; no size bound: sizes follow the input) ----
   {
     using Criteria = CGAL::Delaunay_mesh_size_criteria_2<CDT>;
-    CGAL::Delaunay_mesher_2<CDT, Criteria> mesher(cdt, Criteria(0.125, 0));
-    mesher.init(true);
+    Strip_mesher<CDT, Criteria> mesher(cdt, Criteria(0.125, 0), L);
     const std::size_t max_steps = 50 * cdt.number_of_vertices() + 10000;
     std::size_t steps = 0;
-    while(mesher.try_one_step_refine_mesh())
+    while(mesher.step())
       if(++steps > max_steps) { counts.quality_reached = false; break; }
   }
 
