@@ -104,10 +104,11 @@ inline bool is_finite3(const std::array<double, 3>& p)
 /// faces around every target vertex closer to the polygon than half its shortest chart edge
 /// (such a vertex would force a sliver; vertices on the border of `Ω1` are never removed this
 /// way). The strip between the polygon and the kept faces is triangulated afresh in the chart:
-/// CGAL's constrained Delaunay triangulation of the loop points and the kept border, refined by
-/// `CGAL::Delaunay_mesher_2` to angles of at least 20.7 degrees in the chart (Ruppert's
-/// algorithm; no size bound, so the triangles grade from the loop's spacing to the target's, and
-/// only sharp corners of the loop or of the kept border can keep a smaller angle). A point that
+/// CGAL's constrained Delaunay triangulation of the loop points and the kept border, refined with
+/// CGAL's Mesh_2 (the algorithm of `CGAL::Delaunay_mesher_2`, encroachment seen from the strip
+/// only) to angles of at least 20.7 degrees in the chart (Ruppert's algorithm; no size bound, so
+/// the triangles grade from the loop's spacing to the target's, and only sharp corners of the loop
+/// or of the kept border can keep a smaller angle). A point that
 /// the refinement puts on a loop segment becomes a seam vertex on the straight 3D segment between
 /// the two loop points; one put on a kept target edge splits that edge and the kept face behind it
 /// (on the target edge: the kept face keeps its plane); the others get the piecewise-linear image of
