@@ -225,6 +225,9 @@ public:
       if(t1 < 0 || t2 < 0 || ts[t1].origin != ts[t2].origin) continue;
       const int c = third(t1, a, b), d = third(t2, a, b);
       if(edge_triangle.count(key(c, d)) || edge_triangle.count(key(d, c))) continue;
+      // (a kept face outside Ω1 split at a point of its edge on the border of Ω1 has a corner
+      // without chart point: its pieces are left as they are)
+      if(!vs[a].has_chart || !vs[b].has_chart || !vs[c].has_chart || !vs[d].has_chart) continue;
       if(orient(vs[a].uv, vs[d].uv, vs[c].uv) <= 0 || orient(vs[b].uv, vs[c].uv, vs[d].uv) <= 0) continue;
       const double before = (std::max)(min_angle_cos_max(vs[a].p, vs[b].p, vs[c].p), min_angle_cos_max(vs[b].p, vs[a].p, vs[d].p));
       const double after = (std::max)(min_angle_cos_max(vs[a].p, vs[d].p, vs[c].p), min_angle_cos_max(vs[b].p, vs[c].p, vs[d].p));
