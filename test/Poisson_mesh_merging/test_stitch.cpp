@@ -982,11 +982,14 @@ void expect_error(F f, PMM::Error_code code, const Error_setup& s)
 BOOST_AUTO_TEST_CASE(errors)
 {
   using E = PMM::Error_code;
+  // the errors that depend on the loop's geometry, in both seam triangulations
+  for(Seam mode : {REMESHED, EMBEDDED}) {
+  const auto seam = PMM::parameters::seam_triangulation(mode);
   {
     Error_setup s(0.45); // loop points outside Ω1
     expect_error([&](SM& out) {
       PMM::stitch_into_target(s.disk, all_faces(s.disk), get(CGAL::vertex_point, s.disk), s.loop, s.chart, s.target,
-                              s.omega, xy_chart(s.target), out);
+                              s.omega, xy_chart(s.target), out, seam);
     }, E::OUTSIDE_TARGET_REGION, s);
   }
   {
@@ -1002,8 +1005,31 @@ BOOST_AUTO_TEST_CASE(errors)
     });
     expect_error([&](SM& out) {
       PMM::stitch_into_target(s.disk, all_faces(s.disk), get(CGAL::vertex_point, s.disk), s.loop, s.chart, s.target,
-                              s.omega, xy_chart(s.target), out);
+                              s.omega, xy_chart(s.target), out, seam);
     }, E::OUTSIDE_TARGET_REGION, s);
+  }
+  {
+    // self-intersecting chart loop (a segment crosses another one)
+    Error_setup s;
+    auto crossing = s.chart;
+    std::swap(crossing[4], crossing[5]);
+    expect_error([&](SM& out) {
+      PMM::stitch_into_target(s.disk, all_faces(s.disk), get(CGAL::vertex_point, s.disk), s.loop, crossing, s.target,
+                              s.omega, xy_chart(s.target), out, seam);
+    }, E::DEGENERATE_INPUT, s);
+  }
+  {
+    // Ω1 with a hole inside the loop: the part of the target to replace is not all in Ω1
+    Error_setup s;
+    s.omega = faces_where(s.target, [](double x, double y, double) {
+      const double r = std::hypot(x - 0.5, y - 0.5);
+      return r < 0.45 && r > 0.08;
+    });
+    expect_error([&](SM& out) {
+      PMM::stitch_into_target(s.disk, all_faces(s.disk), get(CGAL::vertex_point, s.disk), s.loop, s.chart, s.target,
+                              s.omega, xy_chart(s.target), out, seam);
+    }, E::OUTSIDE_TARGET_REGION, s);
+  }
   }
   {
     Error_setup s;
@@ -1072,13 +1098,6 @@ BOOST_AUTO_TEST_CASE(errors)
       PMM::stitch_into_target(s.disk, all_faces(s.disk), get(CGAL::vertex_point, s.disk), s.loop, s.chart, s.target,
                               s.omega, flipped, out);
     }, E::PARAMETERIZATION_FAILED, s);
-    // self-intersecting chart loop (a segment crosses another one)
-    auto crossing = s.chart;
-    std::swap(crossing[4], crossing[5]);
-    expect_error([&](SM& out) {
-      PMM::stitch_into_target(s.disk, all_faces(s.disk), get(CGAL::vertex_point, s.disk), s.loop, crossing, s.target,
-                              s.omega, xy_chart(s.target), out);
-    }, E::DEGENERATE_INPUT, s);
     // too few points
     expect_error([&](SM& out) {
       PMM::stitch_into_target(s.disk, all_faces(s.disk), get(CGAL::vertex_point, s.disk),
