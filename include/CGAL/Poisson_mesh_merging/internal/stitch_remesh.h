@@ -411,7 +411,8 @@ Remesh_counts remesh_seam_strip(Stitch_chart_triangulation& ct, const std::size_
     bool ok = cdt.is_edge(loop_vh[i], loop_vh[(i + 1) % n], f, j);
     if(ok) {
       const FH g = f->neighbor(j);
-      const VH fv = f->vertex(j), gv = g->vertex(g->index(f));
+      const VH fv = f->vertex(j);
+      // (the loop is inside the kept border, so both sides are finite faces)
       const bool f_right = !cdt.is_infinite(fv) && orient(L[i], L[(i + 1) % n], fv->point()) < 0;
       const FH right = f_right ? f : g, left = f_right ? g : f;
       ok = right->is_in_domain() && !left->is_in_domain();
