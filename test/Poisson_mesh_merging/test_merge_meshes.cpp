@@ -126,16 +126,17 @@ double check_merge(const Mesh& source, const std::vector<Mesh::Face_index>& roi,
         BOOST_CHECK(out.point(Mesh::Vertex_index(Mesh::size_type(o))) == r.deformed_positions.at(v));
     }
   BOOST_CHECK(r.feature_distortion.number_of_faces > 0);
-  // the deformation's scale is the Horn fit on the pinned loop itself (for ∂Ω0: the reported T's)
+  // the deformation's scale (loop_transform) is the Horn fit on the pinned loop itself, here on the
+  // loop's points in the output (for ∂Ω0: the reported T's)
   {
     std::vector<K::Point_3> p, q;
     for(auto v : r.boundary.vertices) {
       p.push_back(source.point(v));
       q.push_back(out.point(Mesh::Vertex_index(Mesh::size_type(r.stitch.source_to_output[std::size_t(v)]))));
     }
-    BOOST_CHECK_CLOSE_FRACTION(r.deformation_scale, PMM::fit_similarity_transformation(p, q).scale(), 1e-9);
+    BOOST_CHECK_CLOSE_FRACTION(r.boundary.loop_transform.scale(), PMM::fit_similarity_transformation(p, q).scale(), 1e-9);
     if(choice == PMM::Boundary_choice::UNOPTIMIZED)
-      BOOST_CHECK_CLOSE_FRACTION(r.deformation_scale, r.boundary.transform.scale(), 1e-12);
+      BOOST_CHECK_CLOSE_FRACTION(r.boundary.loop_transform.scale(), r.boundary.transform.scale(), 1e-12);
   }
   // no face at the seam (in neither input) thinner than the thinnest face of Ω0 and Ω1
   {

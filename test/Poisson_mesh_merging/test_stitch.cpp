@@ -371,6 +371,7 @@ Seam_quality run_flat(double tolerance, int nloop, unsigned seed, bool check_exa
   BOOST_TEST(qs.min_area > 0);
   const Seam_quality sq = seam_quality(out, res);
   if(remeshed) {
+    BOOST_TEST(res.remeshed_strip_quality_reached);
     // the strip is Delaunay refined to 20.7 degrees except at sharp input corners; the loop's
     // corners here are above 90 degrees on the strip's side, the target's angles above 15
     BOOST_TEST(sq.target_side >= (std::min)(20.7, q_in_t.min_angle) - 1e-6);
@@ -724,8 +725,10 @@ Quality run_snap(int kind, double eps, double tolerance, PMM::Stitch_result* res
             << ", split faces " << res.number_of_split_target_faces << " | min area out " << q.min_area << " (inputs "
             << (std::min)(qt.min_area, qd.min_area) << "), min angle out " << q.min_angle << " (inputs "
             << (std::min)(qt.min_angle, qd.min_angle) << ")" << std::endl;
-  if(mode == REMESHED) // the strip is refined to 20.7 degrees; the other faces are the inputs'
+  if(mode == REMESHED) { // the strip is refined to 20.7 degrees; the other faces are the inputs'
+    BOOST_TEST(res.remeshed_strip_quality_reached);
     BOOST_TEST(q.min_angle >= (std::min)({20., qt.min_angle, qd.min_angle}) - 1e-9);
+  }
   if(res_out) *res_out = res;
   return q;
 }

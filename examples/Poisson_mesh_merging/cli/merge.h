@@ -106,7 +106,7 @@ inline Merger::Result merge_and_write(const Merger& merger, const Mesh& source, 
     std::unordered_map<Mesh::Face_index, PMM::Face_distortion> per_face;
     PMM::measure_face_distortions(source, r.boundary.enclosed_faces,
                                   boost::make_assoc_property_map(r.deformed_positions),
-                                  r.deformation_scale, boost::make_assoc_property_map(per_face));
+                                  r.boundary.loop_transform.scale(), boost::make_assoc_property_map(per_face));
     std::unordered_map<Mesh::Face_index, double> conformal;
     for(const auto& kv : per_face) conformal[kv.first] = kv.second.conformal;
     // red at sigma1/sigma2 = 1.5 in every heat map, so that two of them compare side by side

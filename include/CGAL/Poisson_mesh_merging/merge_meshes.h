@@ -71,11 +71,8 @@ struct Merge_result
   Deformation_result deformation;
   /// where every target and source vertex went in the output (see `Stitch_result`)
   Stitch_result stitch;
-  /// the scale `s` of the Laplacian coordinates in the deformation: the scale of the Horn fit on
-  /// the boundary itself (`boundary.transform` is fitted on `boundary.fitted_on`, the loop before
-  /// the alternation's last step; for `∂Ω0` they are the same)
-  double deformation_scale = 1.;
-  /// the distortion of the pasted region `Ω` and of the feature `Ωf`, relative to `deformation_scale`
+  /// the distortion of the pasted region `Ω` and of the feature `Ωf`, relative to the scale of
+  /// `boundary.loop_transform`, the one the deformation scales the Laplacian coordinates by
   Distortion_statistics region_distortion, feature_distortion;
   /// the deformed position of every vertex of `Ω` (before stitching; the loop vertices are at
   /// their target points)
@@ -211,17 +208,10 @@ public:
 
         t = clock::now();
         std::vector<std::pair<source_vertex, typename Corr::Target_point_3> > constraints;
-        std::vector<typename Kernel::Point_3> loop_p, loop_q;
-        for(source_vertex v : loop) {
-          constraints.emplace_back(v, q.at(v));
-          const auto& p = get(CGAL::vertex_point, m_source, v);
-          const auto& x = q.at(v);
-          loop_p.emplace_back(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
-          loop_q.emplace_back(CGAL::to_double(x.x()), CGAL::to_double(x.y()), CGAL::to_double(x.z()));
-        }
-        // the scale of the loop that is pinned (see `Merge_result::deformation_scale`)
-        const double s = fit_similarity_transformation(loop_p, loop_q, parameters::geom_traits(Kernel())).scale();
-        candidate.deformation_scale = s;
+        for(source_vertex v : loop) constraints.emplace_back(v, q.at(v));
+        // the scale of the pinned loop's own fit (`transform` is fitted on `fitted_on`, the loop
+        // before the alternation's last step; for ∂Ω0 they are the same)
+        const double s = candidate.boundary.loop_transform.scale();
         candidate.deformation = deform_dual_laplacian(
           m_source, candidate.boundary.enclosed_faces, constraints,
           boost::make_assoc_property_map(candidate.deformed_positions),
@@ -251,7 +241,6 @@ public:
         result.feature_margin = m;
         result.boundary = std::move(candidate.boundary);
         result.deformation = candidate.deformation;
-        result.deformation_scale = candidate.deformation_scale;
         result.deformed_positions = std::move(candidate.deformed_positions);
         result.region_distortion = candidate.region_distortion;
         result.feature_distortion = candidate.feature_distortion;

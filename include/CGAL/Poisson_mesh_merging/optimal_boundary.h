@@ -60,6 +60,9 @@ struct Optimal_boundary
   /// point itself, the previous loop when an earlier pair had a lower energy (the Horn fit does
   /// not minimise `E`, so the fixed-point pair is not always the best one seen)
   std::vector<vertex_descriptor> fitted_on;
+  /// the Horn fit of the loop `vertices` itself (`transform` when `fitted_on == vertices`): the
+  /// similarity that the pinned loop undergoes, whose scale the deformation uses
+  Similarity_transformation_3<Kernel> loop_transform;
   /// `E(boundary, transform) = Σ ‖s R e − e*‖ · |e|` over the loop's edges
   double energy = (std::numeric_limits<double>::infinity)();
   /// the energy `E(L_{k+1}, T_k)` of every iteration `k`, `T_k` fitted on `L_k`, `L_0 = ∂Ω0`
@@ -390,6 +393,8 @@ compute_optimal_boundary(const TriangleMesh& tm, const FaceRange1& roi_faces,
     loop_vertices.clear();
     for(halfedge_descriptor h : loop) loop_vertices.push_back(source(h, tm));
   }
+
+  result.loop_transform = result.fitted_on == result.vertices ? result.transform : fit(result.vertices);
 
   // Ω: the feature and the band faces reached from it without crossing the loop
   internal::Face_set<TriangleMesh> roi(tm, roi_faces), enclosed(tm, feature_faces);

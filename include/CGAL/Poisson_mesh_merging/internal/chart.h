@@ -275,15 +275,16 @@ public:
       std::size_t flipped = 0;
       std::vector<face_descriptor> good_faces;
       classify_faces(flipped, number_of_degenerate_faces, &good_faces);
-      double total = 0.;
-      for(face_descriptor f : faces(mesh)) total += signed_uv_area(f);
-      if(flipped == 0 && strict)
+      if(flipped == 0 && strict) {
+        double total = 0.;
+        for(face_descriptor f : faces(mesh)) total += signed_uv_area(f);
         for(face_descriptor f : faces(mesh)) {
           const auto v = face_vertices(f);
           if(!is_filled(f) && CGAL::orientation(get(uv, v[0]), get(uv, v[1]), get(uv, v[2])) !=
                                 (total < 0. ? CGAL::NEGATIVE : CGAL::POSITIVE))
             ++flipped;
         }
+      }
       if(flipped == 0 && SMP::internal::is_one_to_one_mapping(mesh, good_faces, uv)) return true;
       if(flipped < best_flipped) best_flipped = flipped; // solved, but not one-to-one
       return false;

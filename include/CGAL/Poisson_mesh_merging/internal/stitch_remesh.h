@@ -9,8 +9,9 @@
 // sides, and a target vertex a little off the loop makes a sliver. Here the target faces that
 // meet the loop (and those around target vertices too close to it) are removed instead, and the
 // strip between the loop and the kept faces is triangulated afresh in the target chart: CGAL's
-// constrained Delaunay triangulation of the loop and the kept border, refined by CGAL's
-// `Delaunay_mesher_2` (Ruppert/Shewchuk, angles >= 20.7 degrees away from sharp input corners).
+// constrained Delaunay triangulation of the loop and the kept border, refined with CGAL's Mesh_2
+// (the algorithm of `Delaunay_mesher_2`, Ruppert/Shewchuk, angles >= 20.7 degrees away from sharp
+// input corners; encroachment seen from the strip only, see `Strip_mesher`).
 // Points that the mesher puts on a loop segment become seam vertices (the source side gets them
 // as split border edges), points on a kept target edge split the kept face behind it, and the
 // others are lifted to the target surface through the chart.
@@ -491,12 +492,11 @@ Remesh_counts remesh_seam_strip(Stitch_chart_triangulation& ct, const std::size_
     const double t = ((c.x() - a.x()) * dx + (c.y() - a.y()) * dy) / (dx * dx + dy * dy);
     return (std::max)(0., (std::min)(1., t));
   };
-  auto new_vertex = [&](const Point_2& c, const std::array<double, 3>& p, double radius) {
+  auto new_vertex = [&](const Point_2& c, const std::array<double, 3>& p) { // (never snapped to: no radius)
     Stitch_vertex x;
     x.uv = c;
     x.p = p;
     x.has_chart = true;
-    x.radius = radius;
     return ct.add_vertex(x);
   };
 
@@ -507,7 +507,7 @@ Remesh_counts remesh_seam_strip(Stitch_chart_triangulation& ct, const std::size_
     if(!lift(L[i], p))
       throw Invalid_input(Error::OUTSIDE_TARGET_REGION, "loop chart point " + std::to_string(user_index(i)) +
                           " is outside the chart of the target region Ω1", user_index(i));
-    loop_cv[i] = new_vertex(L[i], p, 0.);
+    loop_cv[i] = new_vertex(L[i], p);
     ct.vs[loop_cv[i]].reserved = ct.vs[loop_cv[i]].on_chain = true;
     loop_vh[i]->info().id = loop_cv[i];
   }
@@ -524,7 +524,7 @@ Remesh_counts remesh_seam_strip(Stitch_chart_triangulation& ct, const std::size_
       const double t = param(L[i], L[(i + 1) % n], h->point());
       std::array<double, 3> p;
       for(int k = 0; k < 3; ++k) p[k] = ct.vs[a].p[k] + t * (ct.vs[b].p[k] - ct.vs[a].p[k]);
-      const int x = new_vertex(h->point(), p, 0.);
+      const int x = new_vertex(h->point(), p);
       ct.vs[x].on_chain = true;
       h->info().id = x;
       ct.add_chain_edge(prev, x, chains[i]);
@@ -567,7 +567,7 @@ Remesh_counts remesh_seam_strip(Stitch_chart_triangulation& ct, const std::size_
     if(!lift(h->point(), p))
       throw Invalid_input(Error::DEGENERATE_INPUT, "a point of the triangulation of the seam strip is "
                           "outside the target region Ω1");
-    h->info().id = new_vertex(h->point(), p, 0.);
+    h->info().id = new_vertex(h->point(), p);
     ++counts.steiner_vertices;
   }
   // ---- 7. the strip's triangles ----
