@@ -59,23 +59,18 @@ void check_result(const Mesh& m, const std::vector<face_t<Mesh> >& roi,
                   const std::vector<face_t<Mesh> >& feature, CorrMap q, const Result& r)
 {
   auto vpm = get(CGAL::vertex_point, m);
-  // T is the Horn fit of fitted_on
-  std::vector<K::Point_3> P, Q;
-  for(auto v : r.fitted_on) { P.push_back(get(vpm, v)); Q.push_back(get(q, v)); }
-  const auto T = PMM::fit_similarity_transformation(P, Q);
-  for(int i = 0; i < 3; ++i)
-    for(int j = 0; j < 3; ++j)
-      BOOST_CHECK_SMALL(T.rotation()[i][j] - r.transform.rotation()[i][j], 1e-12);
-  BOOST_CHECK_CLOSE_FRACTION(T.scale(), r.transform.scale(), 1e-12);
-  // loop_transform is the Horn fit of the loop itself
-  P.clear();
-  Q.clear();
-  for(auto v : r.vertices) { P.push_back(get(vpm, v)); Q.push_back(get(q, v)); }
-  const auto TL = PMM::fit_similarity_transformation(P, Q);
-  for(int i = 0; i < 3; ++i)
-    for(int j = 0; j < 3; ++j)
-      BOOST_CHECK_SMALL(TL.rotation()[i][j] - r.loop_transform.rotation()[i][j], 1e-12);
-  BOOST_CHECK_CLOSE_FRACTION(TL.scale(), r.loop_transform.scale(), 1e-12);
+  // transform is the Horn fit of fitted_on, loop_transform the one of the loop itself
+  auto check_fit = [&](const auto& loop, const auto& reported) {
+    std::vector<K::Point_3> P, Q;
+    for(auto v : loop) { P.push_back(get(vpm, v)); Q.push_back(get(q, v)); }
+    const auto T = PMM::fit_similarity_transformation(P, Q);
+    for(int i = 0; i < 3; ++i)
+      for(int j = 0; j < 3; ++j)
+        BOOST_CHECK_SMALL(T.rotation()[i][j] - reported.rotation()[i][j], 1e-12);
+    BOOST_CHECK_CLOSE_FRACTION(T.scale(), reported.scale(), 1e-12);
+  };
+  check_fit(r.fitted_on, r.transform);
+  check_fit(r.vertices, r.loop_transform);
   // the loop: closed, simple, with the energy reported
   const auto& R = r.transform.rotation();
   const double s = r.transform.scale();
