@@ -40,15 +40,15 @@ check "missing correspondence" 1 "has no line in" -- "$pmm" boundary --mesh "$sr
 echo "12 1 2" > "$tmp/C_bad.txt"
 check "malformed correspondence" 1 "line 1: expected" -- "$pmm" boundary --mesh "$src" --source-roi "$tmp/roi.txt" --feature "$tmp/feature.txt" --correspondence "$tmp/C_bad.txt" --report "$tmp/R3.json"
 check "merge" 0 "written to" -- "$pmm" merge --source "$src" --target "$tgt" --source-roi "$tmp/roi.txt" --feature "$tmp/feature.txt" --target-roi "$tmp/troi.txt" -o "$tmp/out.off" --report "$tmp/M.json" --distortion-ply "$tmp/D.ply"
-for field in source_to_output target_to_output distortion feature_distortion timings_ms parameterization feature_margin seam; do
+for field in source_to_output target_to_output distortion feature_distortion timings_ms parameterization boundary_candidates chosen_candidate seam; do
   check "merge report field $field" 0 "\"$field\":" -- cat "$tmp/M.json"
 done
 check "merge bad deformation" 2 "dual-laplacian" -- "$pmm" merge --source "$src" --target "$tgt" --source-roi "$tmp/roi.txt" --feature "$tmp/feature.txt" --target-roi "$tmp/troi.txt" -o "$tmp/out.off" --deformation foo
 check "merge bad seam" 2 "seam needs 'remeshed' or 'embedded'" -- "$pmm" merge --source "$src" --target "$tgt" --source-roi "$tmp/roi.txt" --feature "$tmp/feature.txt" --target-roi "$tmp/troi.txt" -o "$tmp/out2.off" --seam exact
-check "merge embedded seam" 0 "written to" -- "$pmm" merge --source "$src" --target "$tgt" --source-roi "$tmp/roi.txt" --feature "$tmp/feature.txt" --target-roi "$tmp/troi.txt" -o "$tmp/out3.off" --report "$tmp/M3.json" --seam embedded --feature-margin 0
+check "merge embedded seam" 0 "written to" -- "$pmm" merge --source "$src" --target "$tgt" --source-roi "$tmp/roi.txt" --feature "$tmp/feature.txt" --target-roi "$tmp/troi.txt" -o "$tmp/out3.off" --report "$tmp/M3.json" --seam embedded --feature-proximity 0
 check "merge embedded seam report" 0 "\"triangulation\": \"embedded\"" -- cat "$tmp/M3.json"
 check "merge remeshed seam report" 0 "\"triangulation\": \"remeshed\"" -- cat "$tmp/M.json"
-check "merge bad margin" 2 "feature-margin needs a number in" -- "$pmm" merge --source "$src" --target "$tgt" --source-roi "$tmp/roi.txt" --feature "$tmp/feature.txt" --target-roi "$tmp/troi.txt" -o "$tmp/out2.off" --feature-margin 1
-check "boundary margin" 0 "fixed point|cycle detected|iteration limit" -- "$pmm" boundary --mesh "$src" --source-roi "$tmp/roi.txt" --feature "$tmp/feature.txt" --correspondence "$tmp/C.txt" --report "$tmp/R4.json" --feature-margin 0.5
+check "merge bad proximity" 2 "feature-proximity needs a number >= 0" -- "$pmm" merge --source "$src" --target "$tgt" --source-roi "$tmp/roi.txt" --feature "$tmp/feature.txt" --target-roi "$tmp/troi.txt" -o "$tmp/out2.off" --feature-proximity -1
+check "boundary proximity" 0 "fixed point|cycle detected|iteration limit" -- "$pmm" boundary --mesh "$src" --source-roi "$tmp/roi.txt" --feature "$tmp/feature.txt" --correspondence "$tmp/C.txt" --report "$tmp/R4.json" --feature-proximity 2
 echo "$passed passed, $failed failed"
 [ "$failed" -eq 0 ]

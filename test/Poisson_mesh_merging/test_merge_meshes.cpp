@@ -173,24 +173,28 @@ double check_merge(const Mesh& source, const std::vector<Mesh::Face_index>& roi,
     // degrees where the inputs have 4.4), so that side is only reported
     BOOST_CHECK_EQUAL(below_target_side, 0u);
   }
-  // the automatic feature margin: the paper's optimum (margin 0) is among the candidates, and the
-  // boundary kept is the candidate whose feature is the least distorted
+  // the automatic choice: the paper's optimum (exponent 0) first, the user's ∂Ω0 last unless its
+  // loop was tried already, every loop once; the boundary kept is the first candidate whose
+  // feature is the least distorted
   if(choice == PMM::Boundary_choice::OPTIMAL) {
-    BOOST_REQUIRE(!r.margin_candidates.empty());
-    BOOST_CHECK(r.margin_candidates.front().feature_margin == 0.);
-    double best = r.margin_candidates.front().feature_mean_conformal;
-    for(const auto& c : r.margin_candidates) {
-      best = (std::min)(best, c.feature_mean_conformal);
-      if(c.feature_margin == r.feature_margin) {
-        BOOST_CHECK(c.energy == r.boundary.energy);
-        BOOST_CHECK(c.loop_size == r.boundary.vertices.size());
-      }
+    const auto& c = r.boundary_candidates;
+    BOOST_REQUIRE(!c.empty());
+    BOOST_REQUIRE(r.chosen_candidate < c.size());
+    BOOST_CHECK(!c.front().unoptimized && c.front().feature_proximity == 0.);
+    for(std::size_t i = 0; i + 1 < c.size(); ++i) BOOST_CHECK(!c[i].unoptimized);
+    const auto& kept = c[r.chosen_candidate];
+    BOOST_CHECK(kept.energy == r.boundary.energy);
+    BOOST_CHECK(kept.loop_size == r.boundary.vertices.size());
+    BOOST_CHECK(kept.feature_mean_conformal == r.feature_distortion.mean_conformal);
+    for(std::size_t i = 0; i < c.size(); ++i) {
+      if(i < r.chosen_candidate) BOOST_CHECK(c[i].feature_mean_conformal > kept.feature_mean_conformal);
+      else BOOST_CHECK(c[i].feature_mean_conformal >= kept.feature_mean_conformal);
     }
-    BOOST_CHECK(r.feature_distortion.mean_conformal <= best + Merger::margin_preference);
-    for(const auto& c : r.margin_candidates) // no smaller margin was as good
-      if(c.feature_margin < r.feature_margin) BOOST_CHECK(c.feature_mean_conformal > r.feature_distortion.mean_conformal);
+    BOOST_TEST_MESSAGE("kept candidate " << r.chosen_candidate << " of " << c.size() << ": "
+                       << (kept.unoptimized ? "the unoptimized boundary" : "feature proximity ")
+                       << (kept.unoptimized ? 0. : kept.feature_proximity));
   } else {
-    BOOST_CHECK(r.margin_candidates.size() == 1u);
+    BOOST_CHECK(r.boundary_candidates.size() == 1u && r.boundary_candidates.front().unoptimized);
   }
   if(parameterizations) *parameterizations = r.source_parameterization + " | " + r.target_parameterization;
   return r.feature_distortion.mean_conformal;

@@ -19,7 +19,9 @@
 
 #include "pmm_test_annulus.h"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <set>
 
@@ -53,10 +55,51 @@ struct Regions
   }
 };
 
+// t = d_f / (d_f + d_0) of every band vertex (d_f, d_0: distances along band edges to ∂Ωf and
+// ∂Ω0), by an independent Dijkstra; and the factor of `feature_proximity = alpha` of an edge
+template <typename Mesh>
+std::map<vertex_t<Mesh>, double> relative_positions(const Mesh& m, const PMM::Band<Mesh>& band)
+{
+  auto vpm = get(CGAL::vertex_point, m);
+  std::set<face_t<Mesh> > bf(band.faces.begin(), band.faces.end());
+  auto distances = [&](const auto& from) {
+    std::map<vertex_t<Mesh>, double> d;
+    std::set<std::pair<double, vertex_t<Mesh> > > queue;
+    for(auto h : from) { d[source(h, m)] = 0; queue.insert({0., source(h, m)}); }
+    while(!queue.empty()) {
+      auto [dv, v] = *queue.begin();
+      queue.erase(queue.begin());
+      for(auto h : CGAL::halfedges_around_source(v, m)) {
+        if(!bf.count(face(h, m)) && !bf.count(face(opposite(h, m), m))) continue;
+        const auto w = target(h, m);
+        const double dw = dv + std::sqrt(CGAL::squared_distance(get(vpm, v), get(vpm, w)));
+        if(!d.count(w) || dw < d[w]) {
+          if(d.count(w)) queue.erase({d[w], w});
+          d[w] = dw;
+          queue.insert({dw, w});
+        }
+      }
+    }
+    return d;
+  };
+  const auto df = distances(band.inner_border), d0 = distances(band.outer_border);
+  std::map<vertex_t<Mesh>, double> t;
+  for(auto v : band.vertices) t[v] = df.at(v) / (df.at(v) + d0.at(v));
+  return t;
+}
+
+template <typename Mesh>
+double proximity_factor(const Mesh& m, const std::map<vertex_t<Mesh>, double>& t,
+                        typename boost::graph_traits<Mesh>::halfedge_descriptor h, double alpha)
+{
+  return std::pow(1.1 / (0.5 * (t.at(source(h, m)) + t.at(target(h, m))) + 0.1), alpha);
+}
+
 // Checks the result against independent computations; returns it.
 template <typename Mesh, typename Result, typename CorrMap>
 void check_result(const Mesh& m, const std::vector<face_t<Mesh> >& roi,
-                  const std::vector<face_t<Mesh> >& feature, CorrMap q, const Result& r)
+                  const std::vector<face_t<Mesh> >& feature, CorrMap q, const Result& r,
+                  double feature_proximity = 0.)
 {
   auto vpm = get(CGAL::vertex_point, m);
   // transform is the Horn fit of fitted_on, loop_transform the one of the loop itself
@@ -95,13 +138,19 @@ void check_result(const Mesh& m, const std::vector<face_t<Mesh> >& roi,
     E += weight(edge(r.halfedges[i], m));
   }
   BOOST_CHECK_CLOSE_FRACTION(E, r.energy, 1e-9);
-  // exact optimum for T: a minimum cut in the dual graph of the band
+  // exact optimum for T of the (weighted) energy: a minimum cut in the dual graph of the band
   std::set<face_t<Mesh> > fset(feature.begin(), feature.end());
   std::vector<face_t<Mesh> > band;
   for(auto f : roi) if(!fset.count(f)) band.push_back(f);
   CGAL::Poisson_mesh_merging::internal::Face_set<Mesh> fs(m, feature);
   pmm_test::Band_view<Mesh> bv(m, band, fs.border_cycles().front().front());
-  BOOST_CHECK_SMALL(bv.min_cut(weight) - r.energy, 1e-9 * (1 + r.energy));
+  const auto t = relative_positions(m, PMM::extract_band(m, roi, feature));
+  auto weighted = [&](auto e) {
+    return weight(e) * (feature_proximity > 0. ? proximity_factor(m, t, halfedge(e, m), feature_proximity) : 1.);
+  };
+  double E_weighted = 0;
+  for(auto h : r.halfedges) E_weighted += weighted(edge(h, m));
+  BOOST_CHECK_SMALL(bv.min_cut(weighted) - E_weighted, 1e-9 * (1 + E_weighted));
   // the enclosed region: the feature plus band faces, with the loop as its border, on the left
   std::set<face_t<Mesh> > enclosed(r.enclosed_faces.begin(), r.enclosed_faces.end());
   for(auto f : feature) BOOST_CHECK(enclosed.count(f));
@@ -114,7 +163,9 @@ void check_result(const Mesh& m, const std::vector<face_t<Mesh> >& roi,
   BOOST_CHECK_EQUAL(es.border_cycles().front().size(), r.halfedges.size());
   // history and flags
   BOOST_REQUIRE_EQUAL(r.energy_history.size(), r.iterations);
-  BOOST_CHECK_EQUAL(*std::min_element(r.energy_history.begin(), r.energy_history.end()), r.energy);
+  // the reported pair has the lowest (weighted) energy of the alternation
+  if(r.iterations > 0)
+    BOOST_CHECK_CLOSE_FRACTION(*std::min_element(r.energy_history.begin(), r.energy_history.end()), E_weighted, 1e-12);
   BOOST_CHECK(!(r.converged && r.cycle_detected));
 }
 
@@ -235,12 +286,12 @@ BOOST_AUTO_TEST_CASE(bad_inputs_are_reported_and_inputs_untouched)
   for(auto v : vertices(m)) BOOST_CHECK(m.point(v) == copy.point(v));
 }
 
-// feature_margin: the correspondence is a similarity near the feature and bends further out, so
-// the cheapest loop hugs ∂Ωf; with a margin m every loop vertex must be at relative position
-// t = d_f / (d_f + d_0) >= m across the band, or next to a band vertex that is (the loop runs
-// along the border of the faces whose three vertices are below m). The distances are recomputed
-// here by an independent Dijkstra over the band's edges.
-BOOST_AUTO_TEST_CASE(feature_margin_keeps_the_loop_off_the_feature)
+// feature_proximity: the correspondence is a similarity near the feature and bends further out,
+// so the paper's cheapest loop hugs ∂Ωf. With an exponent α, `check_result` checks the loop
+// against a minimum cut of the weighted costs, recomputed from an independent Dijkstra over the
+// band's edges, and the reported pair against the weighted energies of the alternation; here:
+// the loop moves away from the feature and `energy` stays the paper's.
+BOOST_AUTO_TEST_CASE(feature_proximity_weighs_the_loop_off_the_feature)
 {
   Surface_mesh m = pmm_test::make_uv_sphere<Surface_mesh>(1., 32, 40);
   auto [roi, feature] = Regions::around(m, 0, 0.35, 1.2);
@@ -250,52 +301,35 @@ BOOST_AUTO_TEST_CASE(feature_margin_keeps_the_loop_off_the_feature)
     return K::Point_3(p.x() + 0.3 * d2 * d2, p.y() - 0.2 * d2 * p.x(), p.z());
   });
   boost::associative_property_map<std::map<vertex_t<Surface_mesh>, K::Point_3> > q(qmap);
-  const auto band = PMM::extract_band(m, roi, feature);
-  std::set<vertex_t<Surface_mesh> > in_band(band.vertices.begin(), band.vertices.end());
-  auto distances = [&](const std::vector<Surface_mesh::Halfedge_index>& from) {
-    std::map<vertex_t<Surface_mesh>, double> d;
-    std::set<std::pair<double, vertex_t<Surface_mesh> > > queue;
-    for(auto h : from) { d[source(h, m)] = 0; queue.insert({0., source(h, m)}); }
-    std::set<Surface_mesh::Face_index> bf(band.faces.begin(), band.faces.end());
-    while(!queue.empty()) {
-      auto [dv, v] = *queue.begin();
-      queue.erase(queue.begin());
-      for(auto h : CGAL::halfedges_around_source(v, m)) {
-        if(!bf.count(face(h, m)) && !bf.count(face(opposite(h, m), m))) continue;
-        const auto w = target(h, m);
-        const double dw = dv + std::sqrt(CGAL::squared_distance(m.point(v), m.point(w)));
-        if(!d.count(w) || dw < d[w]) {
-          if(d.count(w)) queue.erase({d[w], w});
-          d[w] = dw;
-          queue.insert({dw, w});
-        }
-      }
+  const auto t = relative_positions(m, PMM::extract_band(m, roi, feature));
+  auto cost = [&](const std::vector<Surface_mesh::Halfedge_index>& loop,
+                  const PMM::Similarity_transformation_3<K>& T, double alpha) {
+    double E = 0.;
+    for(auto h : loop) {
+      const K::Vector_3 e = m.point(target(h, m)) - m.point(source(h, m));
+      E += T.edge_deviation(e, qmap.at(target(h, m)) - qmap.at(source(h, m))) * std::sqrt(e.squared_length()) *
+           proximity_factor(m, t, h, alpha);
     }
-    return d;
+    return E;
   };
-  auto df = distances(band.inner_border), d0 = distances(band.outer_border);
-  auto t = [&](vertex_t<Surface_mesh> v) { return df.at(v) / (df.at(v) + d0.at(v)); };
-  auto off_the_margin = [&](const std::vector<vertex_t<Surface_mesh> >& loop, double margin) {
-    for(auto v : loop) {
-      bool ok = t(v) >= margin;
-      for(auto w : CGAL::vertices_around_target(v, m)) ok = ok || (in_band.count(w) && t(w) >= margin);
-      if(!ok) return false;
-    }
-    return true;
+  auto mean_t = [&](const std::vector<vertex_t<Surface_mesh> >& loop) {
+    double sum = 0.;
+    for(auto v : loop) sum += t.at(v);
+    return sum / double(loop.size());
   };
-  const auto r0 = PMM::compute_optimal_boundary(m, roi, feature, q);
-  check_result(m, roi, feature, q, r0);
-  BOOST_CHECK(!off_the_margin(r0.vertices, 0.5)); // without a margin the loop hugs the feature
-  for(double margin : {0.25, 0.5, 0.75}) {
-    const auto r = PMM::compute_optimal_boundary(m, roi, feature, q, PMM::parameters::feature_margin(margin));
-    BOOST_TEST_MESSAGE("margin " << margin << ": loop of " << r.vertices.size() << " vertices, energy " << r.energy);
-    BOOST_CHECK(off_the_margin(r.vertices, margin));
-    BOOST_CHECK(r.energy >= r0.energy * (1 - 1e-12)); // the optimum over fewer loops
-    std::set<face_t<Surface_mesh> > enclosed(r.enclosed_faces.begin(), r.enclosed_faces.end());
-    for(auto f : feature) BOOST_CHECK(enclosed.count(f));
+  std::vector<double> mean;
+  for(double alpha : {0., 1., 4.}) {
+    const auto r = PMM::compute_optimal_boundary(m, roi, feature, q, PMM::parameters::feature_proximity(alpha));
+    check_result(m, roi, feature, q, r, alpha);
+    BOOST_CHECK_CLOSE_FRACTION(r.energy, cost(r.halfedges, r.transform, 0.), 1e-12);
+    mean.push_back(mean_t(r.vertices));
+    BOOST_TEST_MESSAGE("proximity " << alpha << ": loop of " << r.vertices.size() << " vertices, mean t "
+                       << mean.back() << ", energy " << r.energy);
   }
-  for(double bad : {-0.1, 1.0, std::nan("")})
-    BOOST_CHECK_EXCEPTION(PMM::compute_optimal_boundary(m, roi, feature, q, PMM::parameters::feature_margin(bad)),
+  BOOST_CHECK(mean[0] < 0.25); // the paper's optimum hugs the feature
+  BOOST_CHECK(mean[2] > mean[0] + 0.25);
+  for(double bad : {-0.1, std::numeric_limits<double>::infinity(), std::nan("")})
+    BOOST_CHECK_EXCEPTION(PMM::compute_optimal_boundary(m, roi, feature, q, PMM::parameters::feature_proximity(bad)),
                           PMM::Invalid_input,
                           [](const PMM::Invalid_input& e) { return e.code() == PMM::Error_code::INVALID_PARAMETER; });
 }

@@ -25,10 +25,11 @@ inline const char* boundary_usage()
 {
   return "poisson_mesh_merge boundary --mesh S --source-roi SEL --feature SEL --correspondence C.txt\n"
          "                            --report R.json [--loop-search exact|paper] [--max-iterations N]\n"
-         "                            [--feature-margin M]\n"
+         "                            [--feature-proximity A]\n"
          "  the optimal merging boundary of the band SEL(roi) minus SEL(feature) of mesh S, for the\n"
-         "  corresponding points of C.txt (one band vertex a line: 'vertex_index x y z'); with M > 0\n"
-         "  the loop keeps to the part of the band at relative position >= M from the feature (default 0)";
+         "  corresponding points of C.txt (one band vertex a line: 'vertex_index x y z'); with A > 0\n"
+         "  the loop's costs weigh more near the feature, by (1.1 / (t + 0.1))^A at relative position t\n"
+         "  across the band (default 0: the paper's energy)";
 }
 
 inline CGAL::Poisson_mesh_merging::Loop_search parse_loop_search(const Arguments& args)
@@ -121,13 +122,13 @@ inline int run_boundary(const Arguments& args)
 {
   namespace PMM = CGAL::Poisson_mesh_merging;
   args.check_known({"--mesh", "--source-roi", "--feature", "--correspondence", "--report",
-                    "--loop-search", "--max-iterations", "--feature-margin"});
+                    "--loop-search", "--max-iterations", "--feature-proximity"});
   const std::string mesh_file = args.get("--mesh"), roi_file = args.get("--source-roi"),
                     feature_file = args.get("--feature"), corr_file = args.get("--correspondence"),
                     report_file = args.get("--report");
   const PMM::Loop_search mode = parse_loop_search(args);
   const long max_iterations = args.get_integer("--max-iterations", 50, 0);
-  const double margin = args.get_margin(0.);
+  const double proximity = args.get_proximity(0.);
   try {
     const auto t0 = std::chrono::steady_clock::now();
     Mesh mesh = read_mesh(mesh_file); // not modified, but holds the correspondence property
@@ -138,7 +139,7 @@ inline int run_boundary(const Arguments& args)
     const auto t1 = std::chrono::steady_clock::now();
     const auto r = PMM::compute_optimal_boundary(
       mesh, roi, feature, q,
-      PMM::parameters::loop_search(mode, PMM::parameters::feature_margin(margin,
+      PMM::parameters::loop_search(mode, PMM::parameters::feature_proximity(proximity,
         CGAL::parameters::number_of_iterations(std::size_t(max_iterations)).visitor(Progress_printer()))));
     const auto t2 = std::chrono::steady_clock::now();
     const double ms_read = std::chrono::duration<double, std::milli>(t1 - t0).count();

@@ -92,13 +92,13 @@ public:
     return v;
   }
 
-  /// `--feature-margin`: a number in [0, 1)
-  double get_margin(double fallback) const
+  /// `--feature-proximity`: a number >= 0
+  double get_proximity(double fallback) const
   {
-    const double m = get_double("--feature-margin", fallback);
-    if(!(m >= 0. && m < 1.))
-      throw Usage_error("option --feature-margin needs a number in [0, 1), not '" + get("--feature-margin") + "'");
-    return m;
+    const double a = get_double("--feature-proximity", fallback);
+    if(!(a >= 0.))
+      throw Usage_error("option --feature-proximity needs a number >= 0, not '" + get("--feature-proximity") + "'");
+    return a;
   }
 
   /// throws if an option outside `known` was given

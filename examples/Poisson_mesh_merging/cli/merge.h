@@ -31,13 +31,14 @@ inline const char* merge_usage()
 {
   return "poisson_mesh_merge merge    --source S --target T --source-roi SEL --feature SEL --target-roi SEL\n"
          "                            -o OUT [--report R.json] [--boundary optimal|unoptimized]\n"
-         "                            [--loop-search exact|paper] [--max-iterations N] [--feature-margin auto|M]\n"
+         "                            [--loop-search exact|paper] [--max-iterations N] [--feature-proximity auto|A]\n"
          "                            [--alignment auto|TX,TY,ANGLE_DEG,SCALE] [--deformation dual-laplacian|arap]\n"
          "                            [--seam remeshed|embedded] [--distortion-ply D.ply]\n"
          "  pastes the feature SEL(feature) of S, cut along the optimal boundary inside SEL(roi), onto\n"
-         "  the region SEL(target-roi) of T, and writes the merged mesh OUT; with M in [0, 1) the optimal\n"
-         "  loop keeps to the band faces at relative position >= M from the feature; auto (default)\n"
-         "  tries M = 0, 0.25, 0.5, 0.75, 0.9 and keeps the one whose feature is the least distorted;\n"
+         "  the region SEL(target-roi) of T, and writes the merged mesh OUT; with A >= 0 the loop search\n"
+         "  weighs deviations near the feature ((1.1 / (t + 0.1))^A at relative position t across the\n"
+         "  band); auto (default) tries A = 0, 0.5, 1, 2, 4, 8 and the unoptimized boundary, and keeps\n"
+         "  the one whose feature is the least distorted;\n"
          "  --seam embedded splits the target faces along the loop instead of remeshing the strip";
 }
 
@@ -54,7 +55,7 @@ struct Merge_options
   CGAL::Poisson_mesh_merging::Boundary_choice boundary = CGAL::Poisson_mesh_merging::Boundary_choice::OPTIMAL;
   CGAL::Poisson_mesh_merging::Loop_search loop_search = CGAL::Poisson_mesh_merging::Loop_search::EXACT;
   std::size_t max_iterations = 50;
-  double feature_margin = -1.; // automatic
+  double feature_proximity = -1.; // automatic
   CGAL::Poisson_mesh_merging::Chart_alignment alignment;
   CGAL::Poisson_mesh_merging::Deformation deformation = CGAL::Poisson_mesh_merging::Deformation::DUAL_LAPLACIAN;
   CGAL::Poisson_mesh_merging::Seam_triangulation seam = CGAL::Poisson_mesh_merging::Seam_triangulation::REMESHED;
@@ -75,12 +76,13 @@ inline std::string distortion_json(const CGAL::Poisson_mesh_merging::Distortion_
   return os.str();
 }
 
-inline std::string margin_candidates_json(const Merger::Result& r)
+inline std::string boundary_candidates_json(const Merger::Result& r)
 {
   std::ostringstream os;
-  for(std::size_t i = 0; i < r.margin_candidates.size(); ++i) {
-    const auto& c = r.margin_candidates[i];
-    os << (i ? ", " : "") << "{\"feature_margin\": " << json_number(c.feature_margin)
+  for(std::size_t i = 0; i < r.boundary_candidates.size(); ++i) {
+    const auto& c = r.boundary_candidates[i];
+    os << (i ? ", " : "") << "{\"boundary\": \"" << (c.unoptimized ? "unoptimized" : "optimal")
+       << "\", \"feature_proximity\": " << json_number(c.feature_proximity)
        << ", \"energy\": " << json_number(c.energy) << ", \"loop_size\": " << c.loop_size
        << ", \"feature_mean_conformal\": " << json_number(c.feature_mean_conformal) << "}";
   }
@@ -99,7 +101,7 @@ inline Merger::Result merge_and_write(const Merger& merger, const Mesh& source, 
            PMM::parameters::loop_search(o.loop_search,
              PMM::parameters::deformation(o.deformation,
                PMM::parameters::parameterization_alignment(o.alignment,
-                 PMM::parameters::feature_margin(o.feature_margin,
+                 PMM::parameters::feature_proximity(o.feature_proximity,
                    PMM::parameters::seam_triangulation(o.seam,
                     CGAL::parameters::number_of_iterations(o.max_iterations).visitor(Progress_printer()))))))));
   if(!ply_file.empty()) {
@@ -124,13 +126,13 @@ inline Merger::Result merge_and_write(const Merger& merger, const Mesh& source, 
         << ", " << json_number(r.alignment.angle_degrees) << ", " << json_number(r.alignment.scale) << "],\n"
         << "  \"parameterization\": {\"source\": \"" << r.source_parameterization << "\", \"target\": \""
         << r.target_parameterization << "\"},\n"
-        << "  \"feature_margin\": " << json_number(r.feature_margin) << ",\n"
         << "  \"seam\": {\"triangulation\": \""
         << (o.seam == PMM::Seam_triangulation::REMESHED ? "remeshed" : "embedded")
         << "\", \"vertices\": " << r.stitch.number_of_seam_vertices
         << ", \"steiner_vertices\": " << r.stitch.number_of_steiner_vertices
         << ", \"removed_target_faces\": " << r.stitch.number_of_removed_target_faces << "},\n"
-        << "  \"margin_candidates\": [" << margin_candidates_json(r) << "],\n"
+        << "  \"boundary_candidates\": [" << boundary_candidates_json(r) << "],\n"
+        << "  \"chosen_candidate\": " << r.chosen_candidate << ",\n"
         << "  \"timings_ms\": {\"charts\": " << json_number(r.timings_ms.charts)
         << ", \"correspondence\": " << json_number(r.timings_ms.correspondence)
         << ", \"boundary\": " << json_number(r.timings_ms.boundary)
@@ -161,7 +163,7 @@ inline Merge_options parse_merge_options(const Arguments& args)
   else if(b != "optimal") throw Usage_error("option --boundary needs 'optimal' or 'unoptimized', not '" + b + "'");
   o.loop_search = parse_loop_search(args);
   o.max_iterations = std::size_t(args.get_integer("--max-iterations", 50, 0));
-  if(args.get("--feature-margin", "auto") != "auto") o.feature_margin = args.get_margin(0.);
+  if(args.get("--feature-proximity", "auto") != "auto") o.feature_proximity = args.get_proximity(0.);
   o.alignment = parse_alignment(args.get("--alignment", "auto"));
   const std::string d = args.get("--deformation", "dual-laplacian");
   if(d == "arap") o.deformation = PMM::Deformation::ARAP;
@@ -177,7 +179,7 @@ inline int run_merge(const Arguments& args)
 {
   namespace PMM = CGAL::Poisson_mesh_merging;
   args.check_known({"--source", "--target", "--source-roi", "--feature", "--target-roi", "-o", "--report",
-                    "--boundary", "--loop-search", "--max-iterations", "--feature-margin", "--alignment", "--deformation",
+                    "--boundary", "--loop-search", "--max-iterations", "--feature-proximity", "--alignment", "--deformation",
                     "--seam", "--distortion-ply"});
   const Merge_options o = parse_merge_options(args);
   const std::string out_file = args.get("-o");

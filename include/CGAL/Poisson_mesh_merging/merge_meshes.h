@@ -19,6 +19,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <limits>
 #include <string>
 #include <unordered_map>
 #include <utility>
@@ -54,17 +55,18 @@ struct Merge_result
   Optimal_boundary<SourceMesh, Kernel> boundary;
   /// the alignment of the charts that was used
   Chart_alignment alignment;
-  /// one boundary tried by the automatic `feature_margin`
-  struct Margin_candidate
+  /// one boundary tried by the automatic `feature_proximity`
+  struct Boundary_candidate
   {
-    double feature_margin;           ///< the margin
-    double energy;                   ///< the energy of its optimal boundary
-    std::size_t loop_size;           ///< the number of vertices of that boundary
+    bool unoptimized;                ///< `∂Ω0` itself (the user's boundary)
+    double feature_proximity;        ///< the exponent of its loop search (0 for `∂Ω0`)
+    double energy;                   ///< the paper's energy of the loop
+    std::size_t loop_size;           ///< the number of vertices of the loop
     double feature_mean_conformal;   ///< the feature's mean `σ1/σ2` after the deformation
   };
-  /// the margin of the boundary kept, and every margin tried (with a loop not tried before)
-  double feature_margin = 0.;
-  std::vector<Margin_candidate> margin_candidates;
+  /// every boundary tried (each with a loop not tried before), and the index of the one kept
+  std::vector<Boundary_candidate> boundary_candidates;
+  std::size_t chosen_candidate = 0;
   /// the parameterizations of the two charts (see `Correspondence_result`)
   std::string source_parameterization, target_parameterization;
   /// the deformation's iterations and residuals
@@ -116,12 +118,9 @@ public:
   Mesh_merger(const Mesh_merger&) = delete;
   Mesh_merger& operator=(const Mesh_merger&) = delete;
 
-  /// the margins tried by `feature_margin = -1` (automatic): the paper's optimum (0) and loops
-  /// kept further and further from the feature
-  static std::vector<double> automatic_feature_margins() { return {0., 0.25, 0.5, 0.75, 0.9}; }
-  /// how much a larger margin must lower the feature's mean `σ1/σ2` to be preferred (the smaller
-  /// margin's loop is closer to the paper's optimum)
-  static constexpr double margin_preference = 1e-3;
+  /// the exponents tried by `feature_proximity = -1` (automatic): the paper's optimum (0) and
+  /// loops kept further and further from the feature; `∂Ω0` is tried after them
+  static std::vector<double> automatic_feature_proximities() { return {0., 0.5, 1., 2., 4., 8.}; }
 
   /// the correspondence object (charts, location)
   const Corr& correspondence() const { return m_correspondence; }
@@ -130,11 +129,12 @@ public:
   ///
   /// Named parameters: `parameterization_alignment` (default automatic), `boundary`
   /// (`Boundary_choice::OPTIMAL`), `loop_search` (`Loop_search::EXACT`), `number_of_iterations`
-  /// (of the boundary alternation, 50), `feature_margin` (see `compute_optimal_boundary()`; by
-  /// default, or when negative, automatic: the boundary is computed for each margin of
-  /// `automatic_feature_margins()`, each is deformed, and the one whose feature is the least
-  /// distorted, mean `σ1/σ2`, is stitched, a larger margin only if it is better by more than
-  /// `margin_preference`; `Merge_result::margin_candidates` lists them),
+  /// (of the boundary alternation, 50), `feature_proximity` (see `compute_optimal_boundary()`;
+  /// by default, or when negative, automatic: the boundary is computed for each exponent of
+  /// `automatic_feature_proximities()`, each loop and then `∂Ω0` itself are deformed, and the one
+  /// whose feature is the least distorted, mean `σ1/σ2`, is stitched, the first one on a tie;
+  /// `Merge_result::boundary_candidates` lists them, so that the feature is never more distorted
+  /// than with the user's boundary),
   /// `deformation` (`Deformation::DUAL_LAPLACIAN`),
   /// `seam_triangulation` (`Seam_triangulation::REMESHED`) and `snap_tolerance` (0.1, for
   /// `Seam_triangulation::EMBEDDED`), passed to `stitch_into_target()`,
@@ -163,9 +163,9 @@ public:
     const Seam_triangulation seam =
       choose_parameter(get_parameter(np, internal_np::seam_triangulation), Seam_triangulation::REMESHED);
     const double snap_tolerance = choose_parameter(get_parameter(np, internal_np::snap_tolerance), 0.1);
-    const double margin = choose_parameter(get_parameter(np, internal_np::feature_margin), -1.);
-    if(!(margin < 1.)) // NaN or >= 1; negative means automatic
-      throw Invalid_input(Error_code::INVALID_PARAMETER, "feature_margin must be below 1 (negative: automatic)");
+    const double proximity = choose_parameter(get_parameter(np, internal_np::feature_proximity), -1.);
+    if(!(proximity < (std::numeric_limits<double>::infinity)())) // NaN or infinite; negative: automatic
+      throw Invalid_input(Error_code::INVALID_PARAMETER, "feature_proximity must be finite (negative: automatic)");
 
     Result result;
     // 1. correspondence of every band vertex
@@ -183,23 +183,28 @@ public:
     result.timings_ms.charts = m_chart_ms;
     result.timings_ms.correspondence = ms_since(t);
 
-    // 2.-4. for each candidate margin: the boundary, the deformation of Ω with the loop pinned
-    // on its target points (Laplacian scaled by s), the distortion of the pasted region and of
-    // the feature relative to s; the candidate whose feature is the least distorted is kept
-    // (all before stitching, the only step that writes `out`, so that `out` is untouched on failure)
-    std::vector<double> margins(1, margin);
-    if(choice == Boundary_choice::UNOPTIMIZED) margins.assign(1, 0.);
-    else if(margin < 0.) margins = automatic_feature_margins();
+    // 2.-4. for each candidate: the boundary, the deformation of Ω with the loop pinned on its
+    // target points (Laplacian scaled by s), the distortion of the pasted region and of the
+    // feature relative to s; the candidate whose feature is the least distorted is kept (all
+    // before stitching, the only step that writes `out`, so that `out` is untouched on failure)
+    struct Trial { bool unoptimized; double proximity; };
+    std::vector<Trial> trials;
+    if(choice == Boundary_choice::UNOPTIMIZED) trials.push_back({true, 0.});
+    else if(proximity >= 0.) trials.push_back({false, proximity});
+    else {
+      for(double a : automatic_feature_proximities()) trials.push_back({false, a});
+      trials.push_back({true, 0.});
+    }
     bool have_best = false;
     std::vector<std::vector<source_vertex> > loops_tried;
-    for(double m : margins) {
+    for(const Trial& trial : trials) {
       Result candidate;
       try {
         t = clock::now();
         candidate.boundary = compute_optimal_boundary(
           m_source, m_roi, m_feature, boost::make_assoc_property_map(q),
-          parameters::loop_search(mode, parameters::feature_margin(m,
-            CGAL::parameters::number_of_iterations(choice == Boundary_choice::UNOPTIMIZED ? 0 : iterations)
+          parameters::loop_search(mode, parameters::feature_proximity(trial.proximity,
+            CGAL::parameters::number_of_iterations(trial.unoptimized ? 0 : iterations)
               .visitor(visitor))));
         result.timings_ms.boundary += ms_since(t);
         const auto& loop = candidate.boundary.vertices;
@@ -226,19 +231,18 @@ public:
           m_source, m_feature, boost::make_assoc_property_map(candidate.deformed_positions), s);
         result.timings_ms.distortion += ms_since(t);
       } catch(const Invalid_input&) {
-        // a candidate of the automatic margin that fails (e.g. its region cannot be deformed) is
-        // skipped; the first one, margin 0, is the plain optimal boundary and must succeed
-        if(m == margins.front()) throw;
+        // a candidate of the automatic choice that fails (e.g. its region cannot be deformed)
+        // is skipped; the first one, the paper's optimum, must succeed
+        if(&trial == &trials.front()) throw;
         continue;
       }
 
-      result.margin_candidates.push_back({m, candidate.boundary.energy, candidate.boundary.vertices.size(),
-                                          candidate.feature_distortion.mean_conformal});
-      // a larger margin must lower the feature's mean σ1/σ2 by more than `margin_preference`
-      if(!have_best ||
-         candidate.feature_distortion.mean_conformal < result.feature_distortion.mean_conformal - margin_preference) {
+      result.boundary_candidates.push_back({trial.unoptimized, trial.proximity, candidate.boundary.energy,
+                                            candidate.boundary.vertices.size(),
+                                            candidate.feature_distortion.mean_conformal});
+      if(!have_best || candidate.feature_distortion.mean_conformal < result.feature_distortion.mean_conformal) {
         have_best = true;
-        result.feature_margin = m;
+        result.chosen_candidate = result.boundary_candidates.size() - 1;
         result.boundary = std::move(candidate.boundary);
         result.deformation = candidate.deformation;
         result.deformed_positions = std::move(candidate.deformed_positions);

@@ -21,6 +21,7 @@
 #include <CGAL/Named_function_parameters.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <limits>
 #include <functional>
@@ -39,7 +40,7 @@ namespace Poisson_mesh_merging {
 /// The reported pair (`boundary`, `transform`) is the pair of lowest energy among those the
 /// alternation produced: `transform` is the Horn fit of the loop `fitted_on`, and `boundary` is
 /// a globally cheapest enclosing loop for `transform` (with `Loop_search::EXACT`), so `energy`
-/// is the exact optimum of `E(·, transform)`.
+/// is the exact optimum of `E(·, transform)` (of its weighted form with `feature_proximity`).
 template <typename TriangleMesh, typename Kernel>
 struct Optimal_boundary
 {
@@ -63,9 +64,11 @@ struct Optimal_boundary
   /// the Horn fit of the loop `vertices` itself (`transform` when `fitted_on == vertices`): the
   /// similarity that the pinned loop undergoes, whose scale the deformation uses
   Similarity_transformation_3<Kernel> loop_transform;
-  /// `E(boundary, transform) = Σ ‖s R e − e*‖ · |e|` over the loop's edges
+  /// `E(boundary, transform) = Σ ‖s R e − e*‖ · |e|` over the loop's edges (the paper's energy,
+  /// also with `feature_proximity`)
   double energy = (std::numeric_limits<double>::infinity)();
   /// the energy `E(L_{k+1}, T_k)` of every iteration `k`, `T_k` fitted on `L_k`, `L_0 = ∂Ω0`
+  /// (weighted as minimised, with `feature_proximity`)
   std::vector<double> energy_history;
   /// the number of loop searches done
   std::size_t iterations = 0;
@@ -150,54 +153,28 @@ std::vector<double> band_distances(
   return d;
 }
 
-// The band the loop is searched in when it must stay off the feature: the band faces whose
-// vertices' relative position t = d_f / (d_f + d_0) across the band is below `margin`
-// (d_f, d_0: distances along band edges to ∂Ωf and to ∂Ω0) join the feature, with what they
-// enclose. Halves the margin while that would pinch the band (a narrow band), down to none.
-template <typename TriangleMesh, typename FaceRange1, typename FaceRange2, typename PointOf,
-          typename NamedParameters>
-Band<TriangleMesh> band_with_margin(const TriangleMesh& tm, const FaceRange1& roi_faces,
-                                    const FaceRange2& feature_faces, const Band<TriangleMesh>& band,
-                                    double margin, const PointOf& point, const NamedParameters& np)
+// The factor of each edge of `searcher` for `feature_proximity = alpha`:
+// ((1 + c) / (t + c))^alpha with t the mean relative position t = d_f / (d_f + d_0) of its two
+// vertices across the band (d_f, d_0: distances along band edges to ∂Ωf and to ∂Ω0; t = 0 on
+// ∂Ωf, 1 on ∂Ω0) and c = 0.1: 1 on ∂Ω0, 11^alpha next to the feature.
+template <typename TriangleMesh, typename Searcher, typename PointOf>
+std::vector<double> feature_proximity_factors(const TriangleMesh& tm, const Band<TriangleMesh>& band,
+                                              const Searcher& searcher, double alpha, const PointOf& point)
 {
-  using GT = boost::graph_traits<TriangleMesh>;
-  using face_descriptor = typename GT::face_descriptor;
-  if(!(margin > 0.)) return band;
-  std::unordered_map<typename GT::vertex_descriptor, std::size_t> id;
+  constexpr double c = 0.1;
+  std::vector<double> factor(searcher.number_of_edges(), 1.);
+  if(!(alpha > 0.)) return factor;
+  std::unordered_map<typename boost::graph_traits<TriangleMesh>::vertex_descriptor, std::size_t> id;
   for(auto v : band.vertices) id.emplace(v, id.size());
   const std::vector<double> d_f = band_distances(tm, band, id, band.inner_border, point);
   const std::vector<double> d_0 = band_distances(tm, band, id, band.outer_border, point);
-  const Face_set<TriangleMesh> roi(tm, roi_faces);
-  for(; margin > 1e-3; margin /= 2) {
-    // a face whose three vertices are all near: where the band is only a face wide, the
-    // loop may still pass next to the feature
-    auto near_feature = [&](face_descriptor f) {
-      for(auto v : vertices_around_face(halfedge(f, tm), tm)) {
-        const std::size_t i = id.at(v);
-        if(!(d_f[i] < margin * (d_f[i] + d_0[i]))) return false;
-      }
-      return true;
-    };
-    // the near faces connected to the feature, then everything they enclose (the faces of Ω0
-    // not reached from ∂Ω0 without entering them)
-    Face_set<TriangleMesh> grown(tm, feature_faces);
-    flood_fill(tm, grown, grown.faces(), [&](auto, face_descriptor g) {
-      return roi.contains(g) && !grown.contains(g) && near_feature(g);
-    });
-    Face_set<TriangleMesh> outside(tm);
-    std::vector<face_descriptor> start;
-    for(auto h : band.outer_border)
-      if(!grown.contains(face(h, tm)) && outside.insert(face(h, tm))) start.push_back(face(h, tm));
-    flood_fill(tm, outside, start, [&](auto, face_descriptor g) { return roi.contains(g) && !grown.contains(g); });
-    std::vector<face_descriptor> inside;
-    for(face_descriptor f : roi.faces())
-      if(!outside.contains(f)) inside.push_back(f);
-    try {
-      return extract_band(tm, roi_faces, inside, np);
-    } catch(const Invalid_input&) { // pinched or not an annulus any more: a smaller margin
-    }
+  auto t = [&](std::size_t i) { return d_f[i] + d_0[i] > 0. ? d_f[i] / (d_f[i] + d_0[i]) : 0.; };
+  for(std::size_t i = 0; i < factor.size(); ++i) {
+    const auto h = halfedge(searcher.edges()[i], tm);
+    const double t_e = 0.5 * (t(id.at(source(h, tm))) + t(id.at(target(h, tm))));
+    factor[i] = std::pow((1. + c) / (t_e + c), alpha);
   }
-  return band;
+  return factor;
 }
 
 } // namespace internal
@@ -243,13 +220,16 @@ Band<TriangleMesh> band_with_margin(const TriangleMesh& tm, const FaceRange1& ro
 ///       `Loop_search::PAPER` (the paper's search, not always the cheapest)}
 ///     \cgalParamDefault{`Loop_search::EXACT`}
 ///   \cgalParamNEnd
-///   \cgalParamNBegin{feature_margin}
-///     \cgalParamDescription{a number `m` in `[0, 1)`: the loop keeps to the band faces that have a
-///       vertex at relative position `d_f / (d_f + d_0) >= m` across the band (`d_f`, `d_0`: distances
-///       along band edges to `∂Ωf` and `∂Ω0`); the other band faces join the feature for the search.
-///       The margin is halved while it would pinch the band. The loop is then the exact optimum
-///       among the loops of that smaller band.}
-///     \cgalParamDefault{0 (the whole band)}
+///   \cgalParamNBegin{feature_proximity}
+///     \cgalParamDescription{an exponent `α >= 0` that makes deviations near the feature cost more:
+///       the loop search minimises `Σ ‖s R e − e*‖ · |e| · ((1 + 0.1) / (t_e + 0.1))^α`, where
+///       `t_e` is the edge's relative position `d_f / (d_f + d_0)` across the band (`d_f`, `d_0`:
+///       distances along band edges to `∂Ωf` and `∂Ω0`; 0 on `∂Ωf`, 1 on `∂Ω0`). A loop next to
+///       the feature leaves the deformation no room to spread its error out before the feature;
+///       a larger `α` trades some energy for distance (`merge_meshes()` tries several).
+///       `energy` is still the paper's energy of the loop found; `energy_history` holds the
+///       weighted energies minimised.}
+///     \cgalParamDefault{0 (the paper's energy)}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{visitor}
 ///     \cgalParamDescription{called as `visitor(iteration, energy)` after each search}
@@ -262,7 +242,7 @@ Band<TriangleMesh> band_with_margin(const TriangleMesh& tm, const FaceRange1& ro
 ///
 /// \throws Invalid_input as `extract_band()` and `check_correspondence()` do, for bad regions
 ///         or a missing corresponding point; `DEGENERATE_INPUT` if a loop has zero length;
-///         `INVALID_PARAMETER` for a negative `number_of_iterations` or a `feature_margin` outside `[0, 1)`.
+///         `INVALID_PARAMETER` for a negative `number_of_iterations` or a negative or non-finite `feature_proximity`.
 template <typename TriangleMesh, typename FaceRange1, typename FaceRange2,
           typename CorrespondenceMap,
           typename NamedParameters = parameters::Default_named_parameters>
@@ -298,18 +278,16 @@ compute_optimal_boundary(const TriangleMesh& tm, const FaceRange1& roi_faces,
   const auto visitor = choose_parameter(get_parameter(np, CGAL::internal_np::visitor),
                                         internal::No_progress_visitor());
 
-  const double margin = choose_parameter(get_parameter(np, internal_np::feature_margin), 0.);
-  if(!(margin >= 0. && margin < 1.))
-    throw Invalid_input(Error_code::INVALID_PARAMETER, "feature_margin must be in [0, 1)");
+  const double alpha = choose_parameter(get_parameter(np, internal_np::feature_proximity), 0.);
+  if(!(alpha >= 0. && alpha < (std::numeric_limits<double>::infinity)()))
+    throw Invalid_input(Error_code::INVALID_PARAMETER, "feature_proximity must be finite and >= 0");
 
   auto point = [&](vertex_descriptor v) -> Point_3 {
     const auto& p = get(vpm, v);
     return Point_3(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
   };
-  const Band<TriangleMesh> full_band = extract_band(tm, roi_faces, feature_faces, np);
-  check_correspondence(tm, full_band, correspondence, np);
-  const Band<TriangleMesh> band =
-    internal::band_with_margin(tm, roi_faces, feature_faces, full_band, margin, point, np);
+  const Band<TriangleMesh> band = extract_band(tm, roi_faces, feature_faces, np);
+  check_correspondence(tm, band, correspondence, np);
   internal::Annulus_loop_searcher<TriangleMesh> searcher(tm, band.faces, band.inner_border.front());
   auto corresponding = [&](vertex_descriptor v) -> Point_3 {
     const auto& q = get(correspondence, v);
@@ -330,15 +308,18 @@ compute_optimal_boundary(const TriangleMesh& tm, const FaceRange1& roi_faces,
     for(vertex_descriptor v : loop) { p.push_back(point(v)); q.push_back(corresponding(v)); }
     return fit_similarity_transformation(p, q, parameters::geom_traits(K()));
   };
+  const std::vector<double> factor = internal::feature_proximity_factors(tm, band, searcher, alpha, point);
+  // w: the weighted edge costs the search minimises (the paper's with alpha = 0)
   std::vector<double> w(m);
   auto set_weights = [&](const Similarity_transformation_3<K>& T) {
-    for(std::size_t i = 0; i < m; ++i) w[i] = T.edge_deviation(e_src[i], e_tgt[i]) * length[i];
+    for(std::size_t i = 0; i < m; ++i) w[i] = T.edge_deviation(e_src[i], e_tgt[i]) * length[i] * factor[i];
   };
   auto energy_of = [&](const std::vector<halfedge_descriptor>& hs) {
     double E = 0.;
     for(halfedge_descriptor h : hs) E += w[searcher.edge_id(edge(h, tm))];
     return E;
   };
+  double weighted_energy = (std::numeric_limits<double>::infinity)(); // of the reported pair
   const std::vector<double> cut_lengths =
     mode == Loop_search::PAPER ? length : std::vector<double>();
 
@@ -355,7 +336,7 @@ compute_optimal_boundary(const TriangleMesh& tm, const FaceRange1& roi_faces,
     result.halfedges = loop;
     result.vertices = loop_vertices;
     result.fitted_on = loop_vertices;
-    result.energy = energy_of(loop);
+    weighted_energy = energy_of(loop);
   }
   for(std::size_t it = 1; it <= max_iterations; ++it) {
     const Similarity_transformation_3<K> T = fit(loop_vertices);
@@ -373,8 +354,8 @@ compute_optimal_boundary(const TriangleMesh& tm, const FaceRange1& roi_faces,
     result.energy_history.push_back(E);
     result.iterations = it;
     visitor(it, E);
-    if(E < result.energy) {
-      result.energy = E;
+    if(E < weighted_energy) {
+      weighted_energy = E;
       result.transform = T;
       result.halfedges = next_loop;
       result.fitted_on = loop_vertices;
@@ -395,6 +376,11 @@ compute_optimal_boundary(const TriangleMesh& tm, const FaceRange1& roi_faces,
   }
 
   result.loop_transform = result.fitted_on == result.vertices ? result.transform : fit(result.vertices);
+  result.energy = 0.; // the paper's energy, unweighted
+  for(halfedge_descriptor h : result.halfedges) {
+    const std::size_t i = searcher.edge_id(edge(h, tm));
+    result.energy += result.transform.edge_deviation(e_src[i], e_tgt[i]) * length[i];
+  }
 
   // Ω: the feature and the band faces reached from it without crossing the loop
   internal::Face_set<TriangleMesh> roi(tm, roi_faces), enclosed(tm, feature_faces);

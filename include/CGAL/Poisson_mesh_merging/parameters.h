@@ -90,7 +90,7 @@ enum scale_t { scale };
 enum snap_tolerance_t { snap_tolerance };
 enum heat_map_maximum_t { heat_map_maximum };
 enum convergence_threshold_t { convergence_threshold };
-enum feature_margin_t { feature_margin };
+enum feature_proximity_t { feature_proximity };
 enum seam_triangulation_t { seam_triangulation };
 } // namespace internal_np
 
@@ -133,8 +133,8 @@ CGAL_PMM_ADD_NAMED_PARAMETER(snap_tolerance)
 CGAL_PMM_ADD_NAMED_PARAMETER(heat_map_maximum)
 /// `convergence_threshold(double)`: an iteration stops when its step is at most this fraction of the region's size
 CGAL_PMM_ADD_NAMED_PARAMETER(convergence_threshold)
-/// `feature_margin(double)`: how far from the feature the optimal loop must stay, as a fraction of the band's width
-CGAL_PMM_ADD_NAMED_PARAMETER(feature_margin)
+/// `feature_proximity(double)`: how much more the optimal loop's deviations cost near the feature (an exponent >= 0)
+CGAL_PMM_ADD_NAMED_PARAMETER(feature_proximity)
 /// `seam_triangulation(Seam_triangulation)`: how `stitch_into_target()` meshes the target side of the seam
 CGAL_PMM_ADD_NAMED_PARAMETER(seam_triangulation)
 
