@@ -308,8 +308,17 @@ Seam_quality run_flat(double tolerance, int nloop, unsigned seed, bool check_exa
     longest_edge = (std::max)(longest_edge, std::sqrt(CGAL::squared_distance(get(CGAL::vertex_point, target, source(e, target)),
                                                                            get(CGAL::vertex_point, target, CGAL::target(e, target)))));
   // how close to the loop a target vertex may be removed: the snapping radius (embedded), half
-  // its shortest edge (remeshed)
+  // its shortest edge or inside the diametral circle of a loop segment (remeshed)
   const double reach = 1e-9 + (remeshed ? 0.5 * longest_edge : 0.1 * tolerance);
+  auto encroaches_the_loop = [&](double x, double y) {
+    for(std::size_t i = 0; remeshed && i < chart.size(); ++i) {
+      const auto &a = chart[i], &b = chart[(i + 1) % chart.size()];
+      const double cx = 0.5 * (a.x() + b.x()), cy = 0.5 * (a.y() + b.y());
+      const double r2 = 0.25 * ((b.x() - a.x()) * (b.x() - a.x()) + (b.y() - a.y()) * (b.y() - a.y()));
+      if((x - cx) * (x - cx) + (y - cy) * (y - cy) < r2 * (1 + 1e-9)) return true;
+    }
+    return false;
+  };
 
   BOOST_TEST(CGAL::is_valid_polygon_mesh(out));
   BOOST_TEST(CGAL::is_triangle_mesh(out));
@@ -325,7 +334,7 @@ Seam_quality run_flat(double tolerance, int nloop, unsigned seed, bool check_exa
   for(std::size_t i = 0; i < tl.size(); ++i) {
     auto p = get(CGAL::vertex_point, target, tl[i]);
     const double d = distance_to_polygon(chart, p.x(), p.y());
-    if(d < reach) continue;
+    if(d < reach || encroaches_the_loop(p.x(), p.y())) continue;
     if(inside_polygon(chart, p.x(), p.y())) {
       ++checked_in;
       if(res.target_to_output[i] != -1) ++wrong_inside;

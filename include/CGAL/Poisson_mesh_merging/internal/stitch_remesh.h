@@ -201,7 +201,9 @@ struct Remesh_counts
 /// `chains[i]` the directed edges of loop segment `i` (through the points the mesher put on it),
 /// and `removed_vertex[x]` tells which of the first `n_target_vertices` vertices were removed.
 /// `clearance`: target vertices closer to the loop than `clearance` times their shortest chart
-/// edge are removed with their faces. Throws `Invalid_input` if the loop leaves the target region.
+/// edge are removed with their faces, and so are those in the diametral circle of a loop segment
+/// (connected to the removed faces, off `∂Ω1`). Throws `Invalid_input` if the loop leaves the
+/// target region.
 template <typename UserIndex>
 Remesh_counts remesh_seam_strip(Stitch_chart_triangulation& ct, const std::size_t n_target_faces,
                                 const std::size_t n_target_vertices, const Chart_face_grid& grid,
@@ -329,6 +331,45 @@ Remesh_counts remesh_seam_strip(Stitch_chart_triangulation& ct, const std::size_
       } else if(side == CGAL::ON_BOUNDARY) {
         throw Invalid_input(Error::OUTSIDE_TARGET_REGION, "the loop goes through a vertex of the border of "
                             "the target region Ω1: enlarge Ω1 or move the loop inside it");
+      }
+    }
+  }
+  // Target vertices in the diametral circle of a loop segment would encroach it: the mesher would
+  // split the segment, and each split splits a source face behind it (a fine target makes fans of
+  // needles out of the coarse source's faces). They are removed too, as far as they are connected
+  // to the removed faces and not on the border of Ω1, so that the strip grades from the loop's
+  // lengths to the target's across its width rather than along the loop.
+  {
+    std::vector<char> encroaching(ct.vs.size(), 0);
+    for(std::size_t i = 0; i < n; ++i) {
+      const Point_2 &a = L[i], &b = L[(i + 1) % n];
+      const Point_2 c = CGAL::midpoint(a, b);
+      const double r2 = CGAL::to_double(CGAL::squared_distance(a, b)) / 4, r = std::sqrt(r2);
+      grid.for_each_in_box(c.x() - r, c.y() - r, c.x() + r, c.y() + r, [&](int t) {
+        for(int x : ct.ts[t].v)
+          if(CGAL::to_double(CGAL::squared_distance(uv(x), c)) < r2) encroaching[x] = 1;
+      });
+    }
+    std::vector<int> stack;
+    for(std::size_t f = 0; f < n_target_faces; ++f)
+      if(in_R[f])
+        for(int x : ct.ts[f].v)
+          if(encroaching[x] && !removed_vertex[x]) stack.push_back(x);
+    while(!stack.empty()) {
+      const int x = stack.back();
+      stack.pop_back();
+      if(removed_vertex[x]) continue;
+      const std::vector<int> st = ct.star(x);
+      bool interior = true;
+      for(int t : st)
+        if(!ct.ts[t].in_region || ct.triangle_of(ct.next_in(t, x), x) < 0) interior = false;
+      if(!interior) continue;
+      removed_vertex[x] = 1;
+      ++counts.removed_vertices_near_loop;
+      for(int t : st) {
+        if(!in_R[t]) in_R[t] = around_removed_vertex;
+        for(int y : ct.ts[t].v)
+          if(encroaching[y] && !removed_vertex[y]) stack.push_back(y);
       }
     }
   }
