@@ -185,6 +185,13 @@ double check_merge(const Mesh& source, const std::vector<Mesh::Face_index>& roi,
     const auto& kept = c[r.chosen_candidate];
     BOOST_CHECK(kept.energy == r.boundary.energy);
     BOOST_CHECK(kept.loop_size == r.boundary.vertices.size());
+    // an optimal loop has no ear: no band face with two consecutive loop edges
+    const std::set<Mesh::Face_index> in_feature(feature.begin(), feature.end());
+    const auto& hs = r.boundary.halfedges;
+    for(std::size_t i = 0; !kept.unoptimized && i < hs.size(); ++i) {
+      const auto f = face(hs[i], source);
+      BOOST_CHECK(in_feature.count(f) || f != face(hs[(i + 1) % hs.size()], source));
+    }
     BOOST_CHECK(kept.feature_mean_conformal == r.feature_distortion.mean_conformal);
     for(std::size_t i = 0; i < c.size(); ++i) {
       if(i < r.chosen_candidate) BOOST_CHECK(c[i].feature_mean_conformal > kept.feature_mean_conformal);

@@ -134,7 +134,8 @@ public:
   /// `automatic_feature_proximities()`, each loop and then `∂Ω0` itself are deformed, and the one
   /// whose feature is the least distorted, mean `σ1/σ2`, is stitched, the first one on a tie;
   /// `Merge_result::boundary_candidates` lists them, so that the feature is never more distorted
-  /// than with the user's boundary),
+  /// than with the user's boundary; the optimal loops are shortened across their ears,
+  /// `clip_loop_ears`),
   /// `deformation` (`Deformation::DUAL_LAPLACIAN`),
   /// `seam_triangulation` (`Seam_triangulation::REMESHED`) and `snap_tolerance` (0.1, for
   /// `Seam_triangulation::EMBEDDED`), passed to `stitch_into_target()`,
@@ -203,9 +204,9 @@ public:
         t = clock::now();
         candidate.boundary = compute_optimal_boundary(
           m_source, m_roi, m_feature, boost::make_assoc_property_map(q),
-          parameters::loop_search(mode, parameters::feature_proximity(trial.proximity,
+          parameters::loop_search(mode, parameters::feature_proximity(trial.proximity, parameters::clip_loop_ears(true,
             CGAL::parameters::number_of_iterations(trial.unoptimized ? 0 : iterations)
-              .visitor(visitor))));
+              .visitor(visitor)))));
         result.timings_ms.boundary += ms_since(t);
         const auto& loop = candidate.boundary.vertices;
         if(std::find(loops_tried.begin(), loops_tried.end(), loop) != loops_tried.end()) continue;

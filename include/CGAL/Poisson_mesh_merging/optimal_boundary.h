@@ -231,6 +231,14 @@ std::vector<double> feature_proximity_factors(const TriangleMesh& tm, const Band
 ///       weighted energies minimised.}
 ///     \cgalParamDefault{0 (the paper's energy)}
 ///   \cgalParamNEnd
+///   \cgalParamNBegin{clip_loop_ears}
+///     \cgalParamDescription{if `true`, the loop found is then shortened across every band face
+///       that has two consecutive loop edges (an ear: its three corners would be pinned, and it
+///       would take the shape of their corresponding points, however thin), repeatedly; `energy`
+///       and `loop_transform` are those of the shortened loop, `transform` is unchanged. Not
+///       applied with `number_of_iterations = 0` (`∂Ω0` as it is).}
+///     \cgalParamDefault{`false` (the exact optimum)}
+///   \cgalParamNEnd
 ///   \cgalParamNBegin{visitor}
 ///     \cgalParamDescription{called as `visitor(iteration, energy)` after each search}
 ///     \cgalParamDefault{no call}
@@ -278,6 +286,7 @@ compute_optimal_boundary(const TriangleMesh& tm, const FaceRange1& roi_faces,
   const auto visitor = choose_parameter(get_parameter(np, CGAL::internal_np::visitor),
                                         internal::No_progress_visitor());
 
+  const bool clip_ears = choose_parameter(get_parameter(np, internal_np::clip_loop_ears), false);
   const double alpha = choose_parameter(get_parameter(np, internal_np::feature_proximity), 0.);
   if(!(alpha >= 0. && alpha < (std::numeric_limits<double>::infinity)()))
     throw Invalid_input(Error_code::INVALID_PARAMETER, "feature_proximity must be finite and >= 0");
@@ -375,6 +384,27 @@ compute_optimal_boundary(const TriangleMesh& tm, const FaceRange1& roi_faces,
     for(halfedge_descriptor h : loop) loop_vertices.push_back(source(h, tm));
   }
 
+  if(clip_ears && max_iterations > 0) {
+    // An ear: a band face with two consecutive loop edges a -> b -> c on its side (Ω is on the
+    // left of the loop). Its three corners are pinned, so it takes the shape of their target
+    // points, however thin; the loop is shortened to a -> c (b leaves Ω: the face was its only
+    // one inside), until no ear is left.
+    const internal::Face_set<TriangleMesh> feature(tm, feature_faces);
+    auto& hs = result.halfedges;
+    for(bool clipped = true; clipped && hs.size() > 3;) {
+      clipped = false;
+      for(std::size_t i = 0; i < hs.size() && hs.size() > 3; ++i) {
+        const std::size_t j = (i + 1) % hs.size();
+        const face_descriptor f = face(hs[i], tm);
+        if(f != face(hs[j], tm) || feature.contains(f)) continue;
+        hs[i] = opposite(next(hs[j], tm), tm); // a -> c
+        hs.erase(hs.begin() + static_cast<std::ptrdiff_t>(j));
+        clipped = true;
+      }
+    }
+    result.vertices.clear();
+    for(halfedge_descriptor h : hs) result.vertices.push_back(source(h, tm));
+  }
   result.loop_transform = result.fitted_on == result.vertices ? result.transform : fit(result.vertices);
   result.energy = 0.; // the paper's energy, unweighted
   for(halfedge_descriptor h : result.halfedges) {

@@ -91,6 +91,7 @@ enum snap_tolerance_t { snap_tolerance };
 enum heat_map_maximum_t { heat_map_maximum };
 enum convergence_threshold_t { convergence_threshold };
 enum feature_proximity_t { feature_proximity };
+enum clip_loop_ears_t { clip_loop_ears };
 enum seam_triangulation_t { seam_triangulation };
 } // namespace internal_np
 
@@ -135,6 +136,8 @@ CGAL_PMM_ADD_NAMED_PARAMETER(heat_map_maximum)
 CGAL_PMM_ADD_NAMED_PARAMETER(convergence_threshold)
 /// `feature_proximity(double)`: how much more the optimal loop's deviations cost near the feature (an exponent >= 0)
 CGAL_PMM_ADD_NAMED_PARAMETER(feature_proximity)
+/// `clip_loop_ears(bool)`: whether `compute_optimal_boundary()` shortens the loop across its ears
+CGAL_PMM_ADD_NAMED_PARAMETER(clip_loop_ears)
 /// `seam_triangulation(Seam_triangulation)`: how `stitch_into_target()` meshes the target side of the seam
 CGAL_PMM_ADD_NAMED_PARAMETER(seam_triangulation)
 
