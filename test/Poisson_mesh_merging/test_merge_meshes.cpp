@@ -22,6 +22,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <set>
 #include <string>
 
@@ -84,11 +85,19 @@ std::set<std::array<std::ptrdiff_t, 3> > input_faces(const Mesh& m, const FaceRa
   return r;
 }
 
-// every check of the issue; returns the feature's mean conformal distortion
-double check_merge(const Mesh& source, const std::vector<Mesh::Face_index>& roi,
-                   const std::vector<Mesh::Face_index>& feature, const Mesh& target,
-                   const std::vector<Mesh::Face_index>& target_roi, PMM::Boundary_choice choice,
-                   std::string* parameterizations = nullptr)
+// what check_merge() returns: the feature's mean conformal distortion, and that of the
+// automatic choice's ∂Ω0 candidate (NaN if not tried or its loop was another candidate's)
+struct Merge_check
+{
+  double feature_mean_conformal;
+  double unoptimized_candidate = std::numeric_limits<double>::quiet_NaN();
+};
+
+// every check of the issue
+Merge_check check_merge(const Mesh& source, const std::vector<Mesh::Face_index>& roi,
+                        const std::vector<Mesh::Face_index>& feature, const Mesh& target,
+                        const std::vector<Mesh::Face_index>& target_roi, PMM::Boundary_choice choice,
+                        std::string* parameterizations = nullptr)
 {
   Mesh out;
   auto r = PMM::merge_meshes(source, roi, feature, target, target_roi, out,
@@ -204,7 +213,25 @@ double check_merge(const Mesh& source, const std::vector<Mesh::Face_index>& roi,
     BOOST_CHECK(r.boundary_candidates.size() == 1u && r.boundary_candidates.front().unoptimized);
   }
   if(parameterizations) *parameterizations = r.source_parameterization + " | " + r.target_parameterization;
-  return r.feature_distortion.mean_conformal;
+  Merge_check result{r.feature_distortion.mean_conformal};
+  for(const auto& c : r.boundary_candidates)
+    if(c.unoptimized && choice == PMM::Boundary_choice::OPTIMAL) result.unoptimized_candidate = c.feature_mean_conformal;
+  return result;
+}
+
+// the optimal boundary lowers the feature's distortion, and the automatic choice's ∂Ω0 candidate
+// is exactly the unoptimized merge
+void check_optimal_beats_unoptimized(const Mesh& source, const std::vector<Mesh::Face_index>& roi,
+                                     const std::vector<Mesh::Face_index>& feature, const Mesh& target,
+                                     const std::vector<Mesh::Face_index>& target_roi,
+                                     std::string* parameterizations = nullptr)
+{
+  const Merge_check opt = check_merge(source, roi, feature, target, target_roi, PMM::Boundary_choice::OPTIMAL,
+                                      parameterizations);
+  const Merge_check uno = check_merge(source, roi, feature, target, target_roi, PMM::Boundary_choice::UNOPTIMIZED);
+  BOOST_CHECK(opt.feature_mean_conformal < uno.feature_mean_conformal);
+  if(!std::isnan(opt.unoptimized_candidate))
+    BOOST_CHECK_EQUAL(opt.unoptimized_candidate, uno.feature_mean_conformal);
 }
 
 Mesh bumpy_sphere()
@@ -226,9 +253,7 @@ BOOST_AUTO_TEST_CASE(bumpy_sphere_onto_larger_sphere)
   const Mesh target = pmm_test::make_uv_sphere<Mesh>(2., 50, 70);
   const auto roi = disk(source, 0, 0.9), feature = disk(source, 0, 0.45);
   const auto target_roi = disk(target, 1 + 25 * 70, 2.2); // a vertex on the equator
-  const double opt = check_merge(source, roi, feature, target, target_roi, PMM::Boundary_choice::OPTIMAL);
-  const double uno = check_merge(source, roi, feature, target, target_roi, PMM::Boundary_choice::UNOPTIMIZED);
-  BOOST_CHECK(opt < uno);
+  check_optimal_beats_unoptimized(source, roi, feature, target, target_roi);
 }
 
 // Real pairs of CGAL meshes (radii as fractions of the bounding-box diagonals).
@@ -241,9 +266,7 @@ void real_pair(const char* source_name, std::size_t sc, double rf, double r0, co
   const double ds = diagonal(source), dt = diagonal(target);
   const auto roi = disk(source, sc, r0 * ds), feature = disk(source, sc, rf * ds);
   const auto target_roi = disk(target, tc, r1 * dt);
-  const double opt = check_merge(source, roi, feature, target, target_roi, PMM::Boundary_choice::OPTIMAL);
-  const double uno = check_merge(source, roi, feature, target, target_roi, PMM::Boundary_choice::UNOPTIMIZED);
-  BOOST_CHECK(opt < uno);
+  check_optimal_beats_unoptimized(source, roi, feature, target, target_roi);
 }
 
 BOOST_AUTO_TEST_CASE(devil_horn_onto_sphere966) { real_pair("mannequin-devil.off", 11829, 0.1, 0.2, "sphere966.off", 848, 0.45); }
@@ -260,9 +283,7 @@ BOOST_AUTO_TEST_CASE(steep_regions_use_a_parameterization_fallback)
   const auto roi = disk(source, 2002, 0.15), feature = disk(source, 2002, 0.06);
   const auto target_roi = disk(target, 8386, 0.21);
   std::string used;
-  const double opt = check_merge(source, roi, feature, target, target_roi, PMM::Boundary_choice::OPTIMAL, &used);
-  const double uno = check_merge(source, roi, feature, target, target_roi, PMM::Boundary_choice::UNOPTIMIZED);
+  check_optimal_beats_unoptimized(source, roi, feature, target, target_roi, &used);
   BOOST_TEST_MESSAGE("parameterizations: " << used);
   BOOST_CHECK(used.compare(0, 7, "LSCM | ") != 0); // the source chart is not plain LSCM
-  BOOST_CHECK(opt < uno);
 }
