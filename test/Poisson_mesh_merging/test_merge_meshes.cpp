@@ -256,6 +256,29 @@ BOOST_AUTO_TEST_CASE(bumpy_sphere_onto_larger_sphere)
   check_optimal_beats_unoptimized(source, roi, feature, target, target_roi);
 }
 
+// Bad parameters: a specific error, and the output mesh untouched.
+BOOST_AUTO_TEST_CASE(bad_parameters_leave_the_output_untouched)
+{
+  const Mesh source = bumpy_sphere();
+  const Mesh target = pmm_test::make_uv_sphere<Mesh>(2., 50, 70);
+  const auto roi = disk(source, 0, 0.9), feature = disk(source, 0, 0.45);
+  const auto target_roi = disk(target, 1 + 25 * 70, 2.2);
+  Merger merger(source, roi, feature, target, target_roi);
+  Mesh out = pmm_test::make_uv_sphere<Mesh>(1., 4, 5);
+  const std::size_t nv = num_vertices(out), nf = num_faces(out);
+  auto invalid = [](const PMM::Invalid_input& e) { return e.code() == PMM::Error_code::INVALID_PARAMETER; };
+  for(double bad : {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity()})
+    BOOST_CHECK_EXCEPTION(merger.merge(out, PMM::parameters::feature_proximity(bad)), PMM::Invalid_input, invalid);
+  BOOST_CHECK_EXCEPTION(merger.merge(out, CGAL::parameters::number_of_iterations(-1)), PMM::Invalid_input, invalid);
+  BOOST_CHECK_EQUAL(num_vertices(out), nv);
+  BOOST_CHECK_EQUAL(num_faces(out), nf);
+  // a fixed exponent: one candidate, that exponent
+  const auto r = merger.merge(out, PMM::parameters::feature_proximity(2.));
+  BOOST_REQUIRE_EQUAL(r.boundary_candidates.size(), 1u);
+  BOOST_CHECK(!r.boundary_candidates.front().unoptimized && r.boundary_candidates.front().feature_proximity == 2.);
+  BOOST_CHECK(CGAL::is_closed(out));
+}
+
 // Real pairs of CGAL meshes (radii as fractions of the bounding-box diagonals).
 void real_pair(const char* source_name, std::size_t sc, double rf, double r0, const char* target_name,
                std::size_t tc, double r1)
