@@ -40,7 +40,8 @@ namespace Poisson_mesh_merging {
 /// The reported pair (`boundary`, `transform`) is the pair of lowest energy among those the
 /// alternation produced: `transform` is the Horn fit of the loop `fitted_on`, and `boundary` is
 /// a globally cheapest enclosing loop for `transform` (with `Loop_search::EXACT`), so `energy`
-/// is the exact optimum of `E(·, transform)` (of its weighted form with `feature_proximity`).
+/// is the exact optimum of `E(·, transform)` (of its weighted form with `feature_proximity`;
+/// not after `clip_loop_ears`).
 template <typename TriangleMesh, typename Kernel>
 struct Optimal_boundary
 {
