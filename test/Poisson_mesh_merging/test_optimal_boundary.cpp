@@ -146,7 +146,8 @@ void check_result(const Mesh& m, const std::vector<face_t<Mesh> >& roi,
   for(auto f : roi) if(!fset.count(f)) band.push_back(f);
   CGAL::Poisson_mesh_merging::internal::Face_set<Mesh> fs(m, feature);
   pmm_test::Band_view<Mesh> bv(m, band, fs.border_cycles().front().front());
-  const auto t = relative_positions(m, PMM::extract_band(m, roi, feature));
+  const auto t = feature_proximity > 0. ? relative_positions(m, PMM::extract_band(m, roi, feature))
+                                         : std::map<vertex_t<Mesh>, double>();
   auto weighted = [&](auto e) {
     return weight(e) * (feature_proximity > 0. ? proximity_factor(m, t, halfedge(e, m), feature_proximity) : 1.);
   };

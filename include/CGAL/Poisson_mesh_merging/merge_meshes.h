@@ -196,7 +196,6 @@ public:
       for(double a : automatic_feature_proximities()) trials.push_back({false, a});
       trials.push_back({true, 0.});
     }
-    bool have_best = false;
     std::vector<std::vector<source_vertex> > loops_tried;
     for(const Trial& trial : trials) {
       Result candidate;
@@ -241,8 +240,8 @@ public:
       result.boundary_candidates.push_back({trial.unoptimized, trial.proximity, candidate.boundary.energy,
                                             candidate.boundary.vertices.size(),
                                             candidate.feature_distortion.mean_conformal});
-      if(!have_best || candidate.feature_distortion.mean_conformal < result.feature_distortion.mean_conformal) {
-        have_best = true;
+      if(result.boundary_candidates.size() == 1 ||
+         candidate.feature_distortion.mean_conformal < result.feature_distortion.mean_conformal) {
         result.chosen_candidate = result.boundary_candidates.size() - 1;
         result.boundary = std::move(candidate.boundary);
         result.deformation = candidate.deformation;

@@ -102,8 +102,9 @@ inline bool is_finite3(const std::array<double, 3>& p)
 /// <b>Remeshed strip (`Seam_triangulation::REMESHED`, the default).</b> The target faces whose
 /// chart triangle meets the polygon `c_0 .. c_{n-1}` or its inside are removed, and so are the
 /// faces around every target vertex closer to the polygon than half its shortest chart edge
-/// (such a vertex would force a sliver; vertices on the border of `Ω1` are never removed this
-/// way). The strip between the polygon and the kept faces is triangulated afresh in the chart:
+/// (such a vertex would force a sliver) or inside the diametral circle of a loop segment and
+/// connected to the removed faces (it would make the refinement split the segment, and with it
+/// the region face behind it); vertices on the border of `Ω1` are never removed this way. The strip between the polygon and the kept faces is triangulated afresh in the chart:
 /// CGAL's constrained Delaunay triangulation of the loop points and the kept border, refined with
 /// CGAL's Mesh_2 (the algorithm of `CGAL::Delaunay_mesher_2`, encroachment seen from the strip
 /// only) to angles of at least 20.7 degrees in the chart (Ruppert's algorithm; no size bound, so

@@ -179,26 +179,6 @@ public:
     ++number_of_split_edges;
   }
 
-  /// whether flipping the edge `ab` of the triangles `(a, b, c)` and `(b, a, d)` into `cd` keeps
-  /// the surface's orientation: both new triangles face the side of the old pair, and their
-  /// normals are within 60 degrees of each other (no new sharp crease)
-  static bool flip_keeps_orientation_3(const std::array<double, 3>& a, const std::array<double, 3>& b,
-                                       const std::array<double, 3>& c, const std::array<double, 3>& d)
-  {
-    auto normal = [](const std::array<double, 3>& o, const std::array<double, 3>& x, const std::array<double, 3>& y) {
-      const double u[3] = {x[0] - o[0], x[1] - o[1], x[2] - o[2]}, v[3] = {y[0] - o[0], y[1] - o[1], y[2] - o[2]};
-      return std::array<double, 3>{u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]};
-    };
-    auto dot = [](const std::array<double, 3>& u, const std::array<double, 3>& v) {
-      return u[0] * v[0] + u[1] * v[1] + u[2] * v[2];
-    };
-    const std::array<double, 3> n1 = normal(a, b, c), n2 = normal(b, a, d);
-    const std::array<double, 3> n = {n1[0] + n2[0], n1[1] + n2[1], n1[2] + n2[2]};
-    const std::array<double, 3> m1 = normal(a, d, c), m2 = normal(b, c, d);
-    const double m12 = dot(m1, m2);
-    return dot(m1, n) > 0 && dot(m2, n) > 0 && m12 > 0 && 4 * m12 * m12 >= dot(m1, m1) * dot(m2, m2);
-  }
-
   static double min_angle_cos_max(const std::array<double, 3>& a, const std::array<double, 3>& b,
                                   const std::array<double, 3>& c)
   { // the largest cosine of the three angles (the smallest angle has the largest cosine)
@@ -245,17 +225,10 @@ public:
       if(t1 < 0 || t2 < 0 || ts[t1].origin != ts[t2].origin) continue;
       const int c = third(t1, a, b), d = third(t2, a, b);
       if(edge_triangle.count(key(c, d)) || edge_triangle.count(key(d, c))) continue;
-      if(ts[t1].origin >= 0) {
-        // the pieces of one target face, in its plane: convex in the chart (a kept face outside
-        // Ω1 split at a point of its edge on the border of Ω1 has a corner without chart point:
-        // its pieces are left as they are)
-        if(!vs[a].has_chart || !vs[b].has_chart || !vs[c].has_chart || !vs[d].has_chart) continue;
-        if(orient(vs[a].uv, vs[d].uv, vs[c].uv) <= 0 || orient(vs[b].uv, vs[c].uv, vs[d].uv) <= 0) continue;
-      } else if(!flip_keeps_orientation_3(vs[a].p, vs[b].p, vs[c].p, vs[d].p)) {
-        // triangles of the remeshed strip: chords of the target, the chart (which stretches) is
-        // not their plane; the flip must not fold the surface
-        continue;
-      }
+      // (a kept face outside Ω1 split at a point of its edge on the border of Ω1 has a corner
+      // without chart point: its pieces are left as they are)
+      if(!vs[a].has_chart || !vs[b].has_chart || !vs[c].has_chart || !vs[d].has_chart) continue;
+      if(orient(vs[a].uv, vs[d].uv, vs[c].uv) <= 0 || orient(vs[b].uv, vs[c].uv, vs[d].uv) <= 0) continue;
       const double before = (std::max)(min_angle_cos_max(vs[a].p, vs[b].p, vs[c].p), min_angle_cos_max(vs[b].p, vs[a].p, vs[d].p));
       const double after = (std::max)(min_angle_cos_max(vs[a].p, vs[d].p, vs[c].p), min_angle_cos_max(vs[b].p, vs[c].p, vs[d].p));
       if(!(after < before - 1e-12)) continue;

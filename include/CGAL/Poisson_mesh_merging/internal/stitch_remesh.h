@@ -298,6 +298,16 @@ Remesh_counts remesh_seam_strip(Stitch_chart_triangulation& ct, const std::size_
 
   // ---- 3. target vertices: inside, on or too close to the loop are removed ----
   removed_vertex.assign(n_target_vertices, 0);
+  auto closed_star_in_region = [&](int x, const std::vector<int>& st) {
+    for(int t : st)
+      if(!ct.ts[t].in_region || ct.triangle_of(ct.next_in(t, x), x) < 0) return false;
+    return true;
+  };
+  auto remove_vertex = [&](int x, const std::vector<int>& st) { // with its star
+    removed_vertex[x] = 1;
+    for(int t : st)
+      if(!in_R[t]) in_R[t] = around_removed_vertex;
+  };
   std::vector<char> decided(ct.vs.size(), 0);
   for(std::size_t f = 0; f < n_target_faces; ++f) {
     if(!in_R[f]) continue;
@@ -305,12 +315,7 @@ Remesh_counts remesh_seam_strip(Stitch_chart_triangulation& ct, const std::size_
       if(decided[x]) continue;
       decided[x] = 1;
       const std::vector<int> st = ct.star(x);
-      bool interior = true; // closed star, all in Ω1
-      for(int t : st) {
-        if(!ct.ts[t].in_region) interior = false;
-        const int a = ct.next_in(t, x);
-        if(ct.triangle_of(a, x) < 0) interior = false;
-      }
+      const bool interior = closed_star_in_region(x, st);
       double d2 = std::numeric_limits<double>::infinity();
       for(int t : st) {
         for(std::size_t i : face_segments[t])
@@ -324,10 +329,8 @@ Remesh_counts remesh_seam_strip(Stitch_chart_triangulation& ct, const std::size_
         if(!interior)
           throw Invalid_input(Error::OUTSIDE_TARGET_REGION, "the loop encloses a vertex of the border of the "
                               "target region Ω1: enlarge Ω1 or move the loop inside it");
-        removed_vertex[x] = 1;
+        remove_vertex(x, st);
         if(side != CGAL::ON_BOUNDED_SIDE) ++counts.removed_vertices_near_loop;
-        for(int t : st)
-          if(!in_R[t]) in_R[t] = around_removed_vertex;
       } else if(side == CGAL::ON_BOUNDARY) {
         throw Invalid_input(Error::OUTSIDE_TARGET_REGION, "the loop goes through a vertex of the border of "
                             "the target region Ω1: enlarge Ω1 or move the loop inside it");
@@ -360,17 +363,12 @@ Remesh_counts remesh_seam_strip(Stitch_chart_triangulation& ct, const std::size_
       stack.pop_back();
       if(removed_vertex[x]) continue;
       const std::vector<int> st = ct.star(x);
-      bool interior = true;
-      for(int t : st)
-        if(!ct.ts[t].in_region || ct.triangle_of(ct.next_in(t, x), x) < 0) interior = false;
-      if(!interior) continue;
-      removed_vertex[x] = 1;
+      if(!closed_star_in_region(x, st)) continue;
+      remove_vertex(x, st);
       ++counts.removed_vertices_near_loop;
-      for(int t : st) {
-        if(!in_R[t]) in_R[t] = around_removed_vertex;
+      for(int t : st)
         for(int y : ct.ts[t].v)
           if(encroaching[y] && !removed_vertex[y]) stack.push_back(y);
-      }
     }
   }
   // the vertices of the added faces are kept (they are off the loop by construction)
