@@ -27,7 +27,7 @@ int main(int argc, char** argv)
   std::printf("%8s %9s %9s %-12s %8s %9s %9s %9s %9s %9s %9s %10s\n", "roi_vtx", "band_vtx", "loop",
               "boundary", "charts_s", "locate_s", "bound_s", "deform_s", "stitch_s", "total_s",
               "def_iter", "feat_conf");
-  for(int n : {100, 320, 560}) {
+  for(int n : {100, 320, 610}) {
     const int n_lat = n, n_lon = (3 * n) / 2;
     // Ω0 (geodesic radius 1) covers about (1 - cos 1) / 2 = 23% of the sphere
     if(0.23 * n_lat * n_lon > max_roi) break;

@@ -135,6 +135,26 @@ Merge_check check_merge(const Mesh& source, const std::vector<Mesh::Face_index>&
         BOOST_CHECK(out.point(Mesh::Vertex_index(Mesh::size_type(o))) == r.deformed_positions.at(v));
     }
   BOOST_CHECK(r.feature_distortion.number_of_faces > 0);
+  // the feature's faces are output faces (the seam relaxation never changes them), but for those
+  // with a loop edge that the seam split (where the loop runs along the feature's border)
+  {
+    std::set<std::array<std::ptrdiff_t, 3> > out_faces;
+    for(auto f : faces(out)) {
+      std::array<std::ptrdiff_t, 3> t;
+      int k = 0;
+      for(auto v : vertices_around_face(halfedge(f, out), out)) t[k++] = std::ptrdiff_t(v);
+      std::sort(t.begin(), t.end());
+      out_faces.insert(t);
+    }
+    const std::set<std::size_t> seam(r.stitch.seam.begin(), r.stitch.seam.end());
+    std::size_t split = 0;
+    for(const auto& t : input_faces(source, feature, r.stitch.source_to_output)) {
+      const int on_seam = int(seam.count(std::size_t(t[0])) + seam.count(std::size_t(t[1])) + seam.count(std::size_t(t[2])));
+      if(on_seam >= 2 && !out_faces.count(t)) ++split;
+      else BOOST_CHECK(out_faces.count(t) == 1u);
+    }
+    if(split > 0) BOOST_TEST_MESSAGE(split << " feature faces with a split loop edge");
+  }
   // the deformation's scale (loop_transform) is the Horn fit on the pinned loop itself, here on the
   // loop's points in the output (for ∂Ω0: the reported T's)
   {
@@ -295,6 +315,71 @@ void real_pair(const char* source_name, std::size_t sc, double rf, double r0, co
 BOOST_AUTO_TEST_CASE(devil_horn_onto_sphere966) { real_pair("mannequin-devil.off", 11829, 0.1, 0.2, "sphere966.off", 848, 0.45); }
 BOOST_AUTO_TEST_CASE(devil_other_horn_onto_sphere966) { real_pair("mannequin-devil.off", 12457, 0.1, 0.18, "sphere966.off", 848, 0.45); }
 BOOST_AUTO_TEST_CASE(lion_nose_onto_bear) { real_pair("lion-head.off", 6353, 0.08, 0.16, "bear.off", 59, 0.25); }
+
+// The seam relaxation where the deformation makes caps at the seam (the wrinkled mane of the lion
+// pasted on the smooth bunny: the chart shortens the wrinkles, so loop points land closer together
+// than their source edges). With it, against the same merge without it: the same boundary and
+// feature (same output positions of the feature's vertices), something repaired, and the
+// region's triangles at the seam no thinner, with fewer of them below the inputs' smallest angle.
+BOOST_AUTO_TEST_CASE(seam_relaxation_on_a_wrinkled_band)
+{
+  const Mesh source = pmm_test::read_cgal_mesh<Mesh>("lion-head.off");
+  const Mesh target = pmm_test::read_cgal_mesh<Mesh>("bunny00.off");
+  const double ds = diagonal(source), dt = diagonal(target);
+  const auto roi = disk(source, 6353, 0.2 * ds), feature = disk(source, 6353, 0.1 * ds);
+  const auto target_roi = disk(target, 6350, 0.3 * dt);
+  double inputs = 180;
+  for(auto f : roi) inputs = (std::min)(inputs, min_angle_deg(source, f));
+  for(auto f : target_roi) inputs = (std::min)(inputs, min_angle_deg(target, f));
+  Merger merger(source, roi, feature, target, target_roi);
+  struct Seam_side { double min_angle = 180; std::size_t below_inputs = 0; };
+  auto region_side_at_seam = [&](const Mesh& out, const auto& r) {
+    std::set<std::size_t> seam(r.stitch.seam.begin(), r.stitch.seam.end());
+    std::set<Mesh::Vertex_index> loop(r.boundary.vertices.begin(), r.boundary.vertices.end());
+    std::ptrdiff_t first_region = std::ptrdiff_t(num_vertices(out));
+    for(auto v : vertices(source))
+      if(r.stitch.source_to_output[std::size_t(v)] >= 0 && !loop.count(v))
+        first_region = (std::min)(first_region, r.stitch.source_to_output[std::size_t(v)]);
+    Seam_side s;
+    for(auto f : faces(out)) {
+      bool on_seam = false, region = false;
+      for(auto v : vertices_around_face(halfedge(f, out), out)) {
+        on_seam = on_seam || seam.count(std::size_t(v));
+        region = region || std::ptrdiff_t(v) >= first_region;
+      }
+      if(!on_seam || !region) continue;
+      const double a = min_angle_deg(out, f);
+      s.min_angle = (std::min)(s.min_angle, a);
+      if(a < inputs) ++s.below_inputs;
+    }
+    return s;
+  };
+  Mesh relaxed, plain;
+  const auto r1 = merger.merge(relaxed);
+  const auto r0 = merger.merge(plain, PMM::parameters::relax_seam(false));
+  BOOST_CHECK(CGAL::is_valid_polygon_mesh(relaxed) && CGAL::is_closed(relaxed));
+  BOOST_CHECK_EQUAL(euler(relaxed), euler(target));
+  BOOST_CHECK(r0.stitch.number_of_relaxed_region_vertices == 0u && r0.stitch.number_of_region_flips == 0u);
+  BOOST_CHECK(r1.stitch.number_of_relaxed_region_vertices > 0u);
+  BOOST_REQUIRE((r1.boundary.vertices == r0.boundary.vertices));
+  BOOST_CHECK_EQUAL(r1.feature_distortion.mean_conformal, r0.feature_distortion.mean_conformal);
+  std::set<Mesh::Vertex_index> feature_vertices;
+  for(auto f : feature)
+    for(auto v : vertices_around_face(halfedge(f, source), source)) feature_vertices.insert(v);
+  for(auto v : feature_vertices) {
+    const std::size_t o1 = std::size_t(r1.stitch.source_to_output[std::size_t(v)]);
+    const std::size_t o0 = std::size_t(r0.stitch.source_to_output[std::size_t(v)]);
+    BOOST_CHECK(relaxed.point(Mesh::Vertex_index(Mesh::size_type(o1))) == plain.point(Mesh::Vertex_index(Mesh::size_type(o0))));
+  }
+  const Seam_side with = region_side_at_seam(relaxed, r1), without = region_side_at_seam(plain, r0);
+  BOOST_TEST_MESSAGE("region side at the seam: smallest angle " << without.min_angle << " -> " << with.min_angle
+                     << " degrees, below the inputs' " << inputs << ": " << without.below_inputs << " -> "
+                     << with.below_inputs << " (" << r1.stitch.number_of_relaxed_region_vertices << " vertices moved, "
+                     << r1.stitch.number_of_region_flips << " flips); region mean sigma1/sigma2 "
+                     << r0.region_distortion.mean_conformal << " -> " << r1.region_distortion.mean_conformal);
+  BOOST_CHECK(with.min_angle >= without.min_angle);
+  BOOST_CHECK(with.below_inputs < without.below_inputs);
+}
 
 // Steep, strongly curved regions (cow onto camel, radii in mesh units): LSCM folds the source
 // chart (80 flipped faces with the default pins), the fallback parameterization is taken, and the

@@ -3,7 +3,9 @@
 //
 // Tests of stitch_into_target(), with both seam triangulations (remeshed strip, exact embedding):
 // flat closed-form cases (exact areas), a closed sphere, real meshes, degenerate loops (on target
-// vertices and edges; snapping), a region with a handle, and every documented error.
+// vertices and edges; snapping), a region with a handle, every documented error, and the seam
+// relaxation on the region's side (on its own, on jittered grids; the exact area and position
+// checks of the other cases run without it, since it moves region vertices by design).
 
 #define BOOST_TEST_MODULE test_stitch
 #include <boost/test/unit_test.hpp>
@@ -292,17 +294,21 @@ Seam_quality run_flat(double tolerance, int nloop, unsigned seed, bool check_exa
   OutMesh out;
   PMM::Stitch_result res;
   const bool remeshed = mode == REMESHED;
-  if(tolerance < 0) { // the default
+  // (without the seam relaxation, which moves region vertices and flips region edges by design:
+  // the positions and areas are checked exactly below; the relaxation has its own tests)
+  if(tolerance < 0) { // the default tolerance
     res = remeshed ? PMM::stitch_into_target(disk, all_faces(disk), get(CGAL::vertex_point, disk), loop, chart, target,
-                                             omega, xy_chart(target), out)
+                                             omega, xy_chart(target), out, PMM::parameters::relax_seam(false))
                    : PMM::stitch_into_target(disk, all_faces(disk), get(CGAL::vertex_point, disk), loop, chart, target,
-                                             omega, xy_chart(target), out, PMM::parameters::seam_triangulation(mode));
+                                             omega, xy_chart(target), out,
+                                             PMM::parameters::seam_triangulation(mode, PMM::parameters::relax_seam(false)));
     tolerance = 0.1;
     BOOST_TEST(res.snap_tolerance_used == (remeshed ? 0. : tolerance));
   } else
     res = PMM::stitch_into_target(disk, all_faces(disk), get(CGAL::vertex_point, disk), loop, chart, target, omega,
                                   xy_chart(target), out,
-                                  PMM::parameters::seam_triangulation(mode, PMM::parameters::snap_tolerance(tolerance)));
+                                  PMM::parameters::seam_triangulation(mode, PMM::parameters::snap_tolerance(
+                                    tolerance, PMM::parameters::relax_seam(false))));
   double longest_edge = 0;
   for(auto e : edges(target))
     longest_edge = (std::max)(longest_edge, std::sqrt(CGAL::squared_distance(get(CGAL::vertex_point, target, source(e, target)),
@@ -538,7 +544,8 @@ BOOST_AUTO_TEST_CASE(region_face_with_two_split_border_edges)
     SM out;
     auto res = PMM::stitch_into_target(disk, all_faces(disk), get(CGAL::vertex_point, disk), loop, chart, target,
                                        all_faces(target), xy_chart(target), out,
-                                       PMM::parameters::seam_triangulation(mode, PMM::parameters::snap_tolerance(0.)));
+                                       PMM::parameters::seam_triangulation(mode, PMM::parameters::snap_tolerance(
+                                         0., PMM::parameters::relax_seam(false))));
     BOOST_TEST(CGAL::is_valid_polygon_mesh(out));
     BOOST_TEST(euler(out) == 1);
     check_seam(out, res);
@@ -879,7 +886,8 @@ BOOST_AUTO_TEST_CASE(snapping_conflict_retried_exactly)
     SM out;
     auto res = PMM::stitch_into_target(disk, all_faces(disk), get(CGAL::vertex_point, disk), loop, chart, target,
                                        all_faces(target), xy_chart(target), out,
-                                       PMM::parameters::seam_triangulation(EMBEDDED, PMM::parameters::snap_tolerance(tol)));
+                                       PMM::parameters::seam_triangulation(EMBEDDED, PMM::parameters::snap_tolerance(
+                                         tol, PMM::parameters::relax_seam(false)))); // exact area below
     BOOST_TEST(CGAL::is_valid_polygon_mesh(out));
     BOOST_TEST(euler(out) == 1);
     check_seam(out, res);
@@ -1230,4 +1238,236 @@ BOOST_AUTO_TEST_CASE(split_face_triangulation)
   BOOST_TEST_MESSAGE("graded triangulation beats the fan in " << better << " of " << compared);
   BOOST_TEST(compared >= 10);
   BOOST_TEST(better >= compared * 3 / 4);
+}
+
+// The seam relaxation on the region's side (internal::relax_region_seam), on its own: a jittered
+// grid, the target outside a square seam, the region inside it with a fixed block (the feature)
+// in its middle, and region vertices next to the seam pushed almost onto it (caps and needles, as
+// the deformation makes them). Flat (z = 0), on a paraboloid, and flat with the pushed vertices
+// made seam vertices (a zigzag seam: nothing can move, only flips repair). The soup must stay an oriented
+// 2-manifold with the same vertices; the seam, the target's faces, the fixed vertices and their
+// faces must not change; flat, every vertex stays in the plane and the region keeps its area with
+// no folded face; the smallest angle at the seam must increase, the largest distortion of a source
+// triangle must not; and no flip that the rule allows may be left (checked here independently on
+// the result).
+BOOST_AUTO_TEST_CASE(seam_relaxation)
+{
+  using V3 = std::array<double, 3>;
+  using Tri = std::array<std::size_t, 3>;
+  for(int scenario = 0; scenario < 3; ++scenario) {
+    const bool curved = scenario == 1, zigzag = scenario == 2;
+    std::mt19937 gen(curved ? 11 : 5);
+    std::uniform_real_distribution<double> jitter(-0.15, 0.15);
+    const int N = 14, lo = 3, hi = 10; // the seam: the border of the square [lo, hi]^2
+    auto id = [&](int i, int j) { return std::size_t(j * N + i); };
+    auto lift = [&](double x, double y) { return V3{x, y, curved ? 0.02 * ((x - 6.5) * (x - 6.5) + (y - 6.5) * (y - 6.5)) : 0.}; };
+    std::vector<V3> pos;
+    std::vector<char> seam, fixed;
+    for(int j = 0; j < N; ++j)
+      for(int i = 0; i < N; ++i) {
+        const bool on_seam = (i == lo || i == hi) ? (j >= lo && j <= hi) : ((j == lo || j == hi) && i >= lo && i <= hi);
+        const bool interior = i > 0 && j > 0 && i < N - 1 && j < N - 1 && !on_seam;
+        const double x = i + (interior ? jitter(gen) : 0.), y = j + (interior ? jitter(gen) : 0.);
+        pos.push_back(lift(x, y));
+        seam.push_back(on_seam);
+        fixed.push_back(i >= 6 && i <= 7 && j >= 6 && j <= 7);
+      }
+    std::vector<Tri> target_faces, region_faces;
+    for(int j = 0; j + 1 < N; ++j)
+      for(int i = 0; i + 1 < N; ++i) {
+        const bool in = i >= lo && i < hi && j >= lo && j < hi;
+        auto& out = in ? region_faces : target_faces;
+        out.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1)});
+        out.push_back({id(i, j), id(i + 1, j + 1), id(i, j + 1)});
+      }
+    const std::vector<V3> source_pos = pos; // the region's source triangles: the unpushed grid
+    // caps and needles: region vertices next to the seam pushed almost onto it, towards a point of
+    // the nearest seam side (a push that would fold a face is not made)
+    std::uniform_real_distribution<double> u01(0., 1.);
+    auto ccw = [&](const Tri& t) {
+      return (pos[t[1]][0] - pos[t[0]][0]) * (pos[t[2]][1] - pos[t[0]][1]) -
+             (pos[t[1]][1] - pos[t[0]][1]) * (pos[t[2]][0] - pos[t[0]][0]) > 0.;
+    };
+    for(int j = lo + 1; j < hi; ++j)
+      for(int i = lo + 1; i < hi; ++i) {
+        const int d[4] = {i - lo, hi - i, j - lo, hi - j};
+        const int side = int(std::min_element(d, d + 4) - d);
+        if(d[side] != 1 || u01(gen) < 0.2) continue;
+        const V3 p = pos[id(i, j)];
+        const double s = (side < 2 ? p[1] : p[0]) + 0.6 * (u01(gen) - 0.5);
+        const double xs = side == 0 ? lo : side == 1 ? hi : s, ys = side == 2 ? lo : side == 3 ? hi : s;
+        const double t = 0.9 + 0.09 * u01(gen);
+        pos[id(i, j)] = lift(p[0] + t * (xs - p[0]), p[1] + t * (ys - p[1]));
+        bool folds = false;
+        for(const Tri& f : region_faces)
+          if((f[0] == id(i, j) || f[1] == id(i, j) || f[2] == id(i, j)) && !ccw(f)) folds = true;
+        if(folds) pos[id(i, j)] = p;
+        else if(zigzag) seam[id(i, j)] = 1;
+      }
+    std::vector<Tri> polygons = target_faces;
+    const std::size_t first_region = polygons.size();
+    polygons.insert(polygons.end(), region_faces.begin(), region_faces.end());
+    const std::vector<Tri> polygons0 = polygons;
+    const std::vector<V3> pos0 = pos;
+
+    auto angle = [&](const Tri& t) { return PMM::internal::smallest_angle(pos[t[0]], pos[t[1]], pos[t[2]]); };
+    auto normal = [&](const Tri& t) {
+      const V3 u = {pos[t[1]][0] - pos[t[0]][0], pos[t[1]][1] - pos[t[0]][1], pos[t[1]][2] - pos[t[0]][2]};
+      const V3 w = {pos[t[2]][0] - pos[t[0]][0], pos[t[2]][1] - pos[t[0]][1], pos[t[2]][2] - pos[t[0]][2]};
+      return V3{u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0]};
+    };
+    auto at_seam_min = [&](const std::vector<Tri>& ps) {
+      double m = pi;
+      for(std::size_t f = first_region; f < ps.size(); ++f)
+        if(seam[ps[f][0]] || seam[ps[f][1]] || seam[ps[f][2]]) m = (std::min)(m, angle(ps[f]));
+      return m;
+    };
+    auto below = [&](const std::vector<Tri>& ps, double bound) {
+      std::size_t n = 0;
+      for(std::size_t f = first_region; f < ps.size(); ++f)
+        if((seam[ps[f][0]] || seam[ps[f][1]] || seam[ps[f][2]]) && angle(ps[f]) < bound) ++n;
+      return n;
+    };
+    const double bound = 20. * pi / 180.;
+    const double before = at_seam_min(polygons);
+    const std::size_t below_before = below(polygons, bound);
+    BOOST_TEST(before * 180 / pi < 3.); // the pushed vertices made thin triangles, not folded ones
+    for(std::size_t f = first_region; f < polygons.size(); ++f) BOOST_REQUIRE(normal(polygons[f])[2] > 0.);
+    double area0 = 0.;
+    for(std::size_t f = first_region; f < polygons.size(); ++f) area0 += 0.5 * std::abs(normal(polygons[f])[2]);
+
+    std::vector<std::array<V3, 3> > shape;
+    for(std::size_t f = first_region; f < polygons.size(); ++f)
+      shape.push_back({source_pos[polygons[f][0]], source_pos[polygons[f][1]], source_pos[polygons[f][2]]});
+    auto worst_distortion = [&] { // of the source triangles, flipped or not
+      double w = 0.;
+      for(std::size_t f = first_region; f < polygons0.size(); ++f) {
+        const Tri& t = polygons0[f];
+        w = (std::max)(w, PMM::internal::conformal_distortion(shape[f - first_region], {pos[t[0]], pos[t[1]], pos[t[2]]}));
+      }
+      return w;
+    };
+    const double worst_before = worst_distortion();
+    const PMM::internal::Seam_relaxation_counts counts = PMM::internal::relax_region_seam(
+      pos, polygons, first_region, seam, fixed, shape, std::vector<char>(shape.size(), 1), bound);
+    const double worst_after = worst_distortion();
+    BOOST_TEST_MESSAGE("  largest sigma1/sigma2 of a source triangle " << worst_before << " -> " << worst_after);
+    BOOST_TEST(worst_after <= worst_before); // a move never makes its faces' worst distortion larger
+    const double after = at_seam_min(polygons);
+    BOOST_TEST_MESSAGE((curved ? "paraboloid" : zigzag ? "zigzag" : "flat") << ": smallest angle at the seam " << before * 180 / pi
+                       << " -> " << after * 180 / pi << " degrees, " << counts.moved_vertices
+                       << " vertices moved, " << counts.flips << " flips");
+    const std::size_t below_after = below(polygons, bound);
+    BOOST_TEST_MESSAGE("  triangles at the seam below 20 degrees: " << below_before << " -> " << below_after);
+    if(zigzag) { // the pushed seam vertices make ears of the seam that no flip can widen
+      BOOST_TEST(counts.flips > 0u);
+      BOOST_TEST(below_after < below_before);
+    } else {
+      BOOST_TEST(counts.moved_vertices > 0u);
+      BOOST_TEST(after > 2. * before);
+    }
+
+    // an oriented 2-manifold with the same vertices and the same border
+    BOOST_TEST(PMP::is_polygon_soup_a_polygon_mesh(polygons));
+    std::map<std::pair<std::size_t, std::size_t>, int> directed, directed0;
+    for(const Tri& t : polygons) for(int k = 0; k < 3; ++k) ++directed[{t[k], t[(k + 1) % 3]}];
+    for(const Tri& t : polygons0) for(int k = 0; k < 3; ++k) ++directed0[{t[k], t[(k + 1) % 3]}];
+    std::set<std::size_t> used, used0;
+    for(const Tri& t : polygons) used.insert(t.begin(), t.end());
+    for(const Tri& t : polygons0) used0.insert(t.begin(), t.end());
+    BOOST_TEST((used == used0));
+    for(const auto& e : directed0)
+      if(!directed0.count({e.first.second, e.first.first})) BOOST_TEST(directed.count(e.first) == 1u);
+    // unchanged: the target's faces, the seam, the fixed vertices and every face with one of them
+    for(std::size_t f = 0; f < first_region; ++f) BOOST_TEST((polygons[f] == polygons0[f]));
+    for(std::size_t x = 0; x < pos.size(); ++x)
+      if(seam[x] || fixed[x] || x % N == 0 || x % N == std::size_t(N - 1)) BOOST_TEST((pos[x] == pos0[x]));
+    for(std::size_t f = first_region; f < polygons.size(); ++f) {
+      const Tri& t = polygons0[f];
+      if(fixed[t[0]] || fixed[t[1]] || fixed[t[2]]) BOOST_TEST((polygons[f] == t));
+    }
+    if(!curved) { // in the plane, same area, no fold
+      double area = 0.;
+      for(std::size_t f = first_region; f < polygons.size(); ++f) {
+        const V3 n = normal(polygons[f]);
+        BOOST_TEST(n[2] > 0.);
+        area += 0.5 * n[2];
+      }
+      BOOST_TEST(std::abs(area - area0) <= 1e-12 * area0);
+      for(const V3& p : pos) BOOST_TEST(p[2] == 0.);
+    } else { // the moves are tangential: a vertex leaves the paraboloid by much less than the mesh size
+      double off = 0.;
+      for(std::size_t x = 0; x < pos.size(); ++x) off = (std::max)(off, std::abs(pos[x][2] - lift(pos[x][0], pos[x][1])[2]));
+      BOOST_TEST_MESSAGE("paraboloid: largest distance of a vertex to the surface " << off);
+      BOOST_TEST(off < 0.05);
+    }
+    // no allowed flip is left: a pair of free region faces at the seam (or around a moved
+    // vertex) below the bound that a flip would improve without folding or duplicating an edge
+    std::vector<char> movable(pos.size(), 0);
+    for(std::size_t f = first_region; f < polygons0.size(); ++f) {
+      const Tri& t = polygons0[f];
+      if(!fixed[t[0]] && !fixed[t[1]] && !fixed[t[2]] && (seam[t[0]] || seam[t[1]] || seam[t[2]]))
+        for(std::size_t x : t) if(!seam[x]) movable[x] = 1;
+    }
+    std::map<std::pair<std::size_t, std::size_t>, std::size_t> face_of;
+    std::set<std::pair<std::size_t, std::size_t> > edges;
+    for(std::size_t f = 0; f < polygons.size(); ++f)
+      for(int k = 0; k < 3; ++k) {
+        const std::size_t a = polygons[f][k], b = polygons[f][(k + 1) % 3];
+        face_of[{a, b}] = f;
+        edges.insert({(std::min)(a, b), (std::max)(a, b)});
+      }
+    auto free_face = [&](std::size_t f) {
+      const Tri& t = polygons[f];
+      if(f < first_region || fixed[t[0]] || fixed[t[1]] || fixed[t[2]]) return false;
+      return bool(seam[t[0]] || seam[t[1]] || seam[t[2]] || movable[t[0]] || movable[t[1]] || movable[t[2]]);
+    };
+    std::size_t left = 0;
+    for(std::size_t f = first_region; f < polygons.size(); ++f)
+      for(int k = 0; k < 3; ++k) {
+        const std::size_t a = polygons[f][k], b = polygons[f][(k + 1) % 3], c = polygons[f][(k + 2) % 3];
+        auto it = face_of.find({b, a});
+        if(it == face_of.end() || !free_face(f) || !free_face(it->second)) continue;
+        const Tri& g = polygons[it->second];
+        const std::size_t d = g[0] + g[1] + g[2] - a - b;
+        const double old_angle = (std::min)(angle(polygons[f]), angle(g));
+        if(!(old_angle < bound) || edges.count({(std::min)(c, d), (std::max)(c, d)})) continue;
+        const Tri nf = {a, d, c}, ng = {b, c, d};
+        if(!((std::min)(angle(nf), angle(ng)) > old_angle * (1 + 1e-9))) continue;
+        const V3 m1 = normal(polygons[f]), m2 = normal(g), n1 = normal(nf), n2 = normal(ng);
+        const V3 mean = {m1[0] + m2[0], m1[1] + m2[1], m1[2] + m2[2]};
+        auto cosine = [](const V3& u, const V3& w) {
+          return (u[0] * w[0] + u[1] * w[1] + u[2] * w[2]) /
+                 std::sqrt((u[0] * u[0] + u[1] * u[1] + u[2] * u[2]) * (w[0] * w[0] + w[1] * w[1] + w[2] * w[2]));
+        };
+        if(cosine(n1, mean) >= 0.5 && cosine(n2, mean) >= 0.5) ++left;
+      }
+    BOOST_TEST(left == 0u);
+  }
+}
+
+// internal::conformal_distortion (the seam relaxation's acceptance test) on closed-form maps: a
+// similarity in 3D gives 1, a stretch by 2 gives 2, the shear [[1, 1], [0, 1]] gives the square
+// of the golden ratio, a flat image gives infinity.
+BOOST_AUTO_TEST_CASE(conformal_distortion_closed_form)
+{
+  using V3 = std::array<double, 3>;
+  const std::array<V3, 3> s = {V3{0, 0, 0}, V3{1, 0, 0}, V3{0, 1, 0}};
+  // rotation by 40 degrees about (1, 2, 2) / 3, scale 3, translation
+  const double c = std::cos(40 * pi / 180), sn = std::sin(40 * pi / 180), a[3] = {1. / 3, 2. / 3, 2. / 3};
+  auto similar = [&](const V3& p) {
+    V3 r;
+    const double d = a[0] * p[0] + a[1] * p[1] + a[2] * p[2];
+    const V3 x = {a[1] * p[2] - a[2] * p[1], a[2] * p[0] - a[0] * p[2], a[0] * p[1] - a[1] * p[0]};
+    for(int i = 0; i < 3; ++i) r[i] = 3 * (p[i] * c + x[i] * sn + a[i] * d * (1 - c)) + (i + 1) * 0.7;
+    return r;
+  };
+  BOOST_TEST(PMM::internal::conformal_distortion(s, {similar(s[0]), similar(s[1]), similar(s[2])}) ==
+             1., boost::test_tools::tolerance(1e-12));
+  BOOST_TEST(PMM::internal::conformal_distortion(s, {V3{0, 0, 0}, V3{2, 0, 0}, V3{0, 1, 0}}) == 2.,
+             boost::test_tools::tolerance(1e-12));
+  const double golden = 0.5 * (1 + std::sqrt(5.));
+  BOOST_TEST(PMM::internal::conformal_distortion(s, {V3{0, 0, 0}, V3{1, 0, 0}, V3{1, 1, 0}}) == golden * golden,
+             boost::test_tools::tolerance(1e-12));
+  BOOST_TEST(std::isinf(PMM::internal::conformal_distortion(s, {V3{0, 0, 0}, V3{1, 0, 0}, V3{2, 0, 0}})));
 }

@@ -130,7 +130,9 @@ inline Merger::Result merge_and_write(const Merger& merger, const Mesh& source, 
         << (o.seam == PMM::Seam_triangulation::REMESHED ? "remeshed" : "embedded")
         << "\", \"vertices\": " << r.stitch.number_of_seam_vertices
         << ", \"steiner_vertices\": " << r.stitch.number_of_steiner_vertices
-        << ", \"removed_target_faces\": " << r.stitch.number_of_removed_target_faces << "},\n"
+        << ", \"removed_target_faces\": " << r.stitch.number_of_removed_target_faces
+        << ", \"relaxed_region_vertices\": " << r.stitch.number_of_relaxed_region_vertices
+        << ", \"region_flips\": " << r.stitch.number_of_region_flips << "},\n"
         << "  \"boundary_candidates\": [" << boundary_candidates_json(r) << "],\n"
         << "  \"chosen_candidate\": " << r.chosen_candidate << ",\n"
         << "  \"timings_ms\": {\"charts\": " << json_number(r.timings_ms.charts)

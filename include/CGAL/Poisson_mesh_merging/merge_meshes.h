@@ -15,6 +15,7 @@
 #include <CGAL/Poisson_mesh_merging/optimal_boundary.h>
 #include <CGAL/Poisson_mesh_merging/stitch.h>
 
+#include <CGAL/property_map.h>
 #include <boost/property_map/property_map.hpp>
 
 #include <algorithm>
@@ -22,6 +23,7 @@
 #include <limits>
 #include <string>
 #include <unordered_map>
+#include <unordered_set>
 #include <utility>
 #include <vector>
 
@@ -76,8 +78,9 @@ struct Merge_result
   /// the distortion of the pasted region `Ω` and of the feature `Ωf`, relative to the scale of
   /// `boundary.loop_transform`, the one the deformation scales the Laplacian coordinates by
   Distortion_statistics region_distortion, feature_distortion;
-  /// the deformed position of every vertex of `Ω` (before stitching; the loop vertices are at
-  /// their target points)
+  /// the position of every vertex of `Ω` in the output: the deformation's, but for the region
+  /// vertices next to the seam that the seam relaxation moved (`Stitch_result`); the loop
+  /// vertices are at their target points
   std::unordered_map<vertex_descriptor, Point_3> deformed_positions;
   Merge_timings timings_ms;
 };
@@ -138,7 +141,8 @@ public:
   /// `clip_loop_ears`),
   /// `deformation` (`Deformation::DUAL_LAPLACIAN`),
   /// `seam_triangulation` (`Seam_triangulation::REMESHED`) and `snap_tolerance` (0.1, for
-  /// `Seam_triangulation::EMBEDDED`), passed to `stitch_into_target()`,
+  /// `Seam_triangulation::EMBEDDED`) and `relax_seam` (`true`; the feature's vertices are
+  /// constrained), passed to `stitch_into_target()`,
   /// `visitor` (progress of the boundary alternation).
   template <typename OutputMesh, typename NamedParameters = parameters::Default_named_parameters>
   Result merge(OutputMesh& out, const NamedParameters& np = parameters::default_values()) const
@@ -164,6 +168,7 @@ public:
     const Seam_triangulation seam =
       choose_parameter(get_parameter(np, internal_np::seam_triangulation), Seam_triangulation::REMESHED);
     const double snap_tolerance = choose_parameter(get_parameter(np, internal_np::snap_tolerance), 0.1);
+    const bool relax_seam = choose_parameter(get_parameter(np, internal_np::relax_seam), true);
     const double proximity = choose_parameter(get_parameter(np, internal_np::feature_proximity), -1.);
     if(!(proximity < (std::numeric_limits<double>::infinity)())) // NaN or infinite; negative: automatic
       throw Invalid_input(Error_code::INVALID_PARAMETER, "feature_proximity must be finite (negative: automatic)");
@@ -256,12 +261,36 @@ public:
     t = clock::now();
     std::vector<typename Corr::Target_point_2> loop_chart;
     for(source_vertex v : loop) loop_chart.push_back(chart_point.at(v));
-    result.stitch = stitch_into_target(m_source, result.boundary.enclosed_faces,
-                                       boost::make_assoc_property_map(result.deformed_positions),
-                                       loop, loop_chart, m_target, m_target_roi,
-                                       boost::make_assoc_property_map(corr.target_chart), out,
-                                       parameters::seam_triangulation(seam, parameters::snap_tolerance(snap_tolerance)));
+    std::unordered_set<source_vertex> feature_vertices;
+    for(source_face f : m_feature)
+      for(source_vertex v : vertices_around_face(halfedge(f, m_source), m_source)) feature_vertices.insert(v);
+    result.stitch = stitch_into_target(
+      m_source, result.boundary.enclosed_faces, boost::make_assoc_property_map(result.deformed_positions),
+      loop, loop_chart, m_target, m_target_roi, boost::make_assoc_property_map(corr.target_chart), out,
+      parameters::seam_triangulation(seam, parameters::snap_tolerance(snap_tolerance, parameters::relax_seam(
+        relax_seam, CGAL::parameters::vertex_is_constrained_map(CGAL::make_boolean_property_map(feature_vertices))))));
     result.timings_ms.stitching = ms_since(t);
+
+    // the region's vertices where the output has them, if the seam relaxation moved some
+    if(result.stitch.number_of_relaxed_region_vertices > 0) {
+      t = clock::now();
+      using out_vertex = typename boost::graph_traits<OutputMesh>::vertex_descriptor;
+      const std::vector<out_vertex> out_vertices(vertices(out).begin(), vertices(out).end());
+      const auto out_points = get(CGAL::vertex_point, out);
+      std::size_t i = 0;
+      for(source_vertex v : vertices(m_source)) {
+        const std::ptrdiff_t o = result.stitch.source_to_output[i++];
+        auto it = result.deformed_positions.find(v);
+        if(o < 0 || it == result.deformed_positions.end()) continue;
+        const auto& p = get(out_points, out_vertices[static_cast<std::size_t>(o)]);
+        it->second = typename Result::Point_3(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
+      }
+      result.region_distortion =
+        measure_distortion(m_source, result.boundary.enclosed_faces,
+                           boost::make_assoc_property_map(result.deformed_positions),
+                           result.boundary.loop_transform.scale());
+      result.timings_ms.distortion += ms_since(t);
+    }
     return result;
   }
 

@@ -93,6 +93,7 @@ enum convergence_threshold_t { convergence_threshold };
 enum feature_proximity_t { feature_proximity };
 enum clip_loop_ears_t { clip_loop_ears };
 enum seam_triangulation_t { seam_triangulation };
+enum relax_seam_t { relax_seam };
 } // namespace internal_np
 
 namespace parameters {
@@ -140,6 +141,7 @@ CGAL_PMM_ADD_NAMED_PARAMETER(feature_proximity)
 CGAL_PMM_ADD_NAMED_PARAMETER(clip_loop_ears)
 /// `seam_triangulation(Seam_triangulation)`: how `stitch_into_target()` meshes the target side of the seam
 CGAL_PMM_ADD_NAMED_PARAMETER(seam_triangulation)
+CGAL_PMM_ADD_NAMED_PARAMETER(relax_seam)
 
 #undef CGAL_PMM_ADD_NAMED_PARAMETER
 

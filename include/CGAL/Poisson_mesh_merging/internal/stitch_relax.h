@@ -1,0 +1,281 @@
+// Copyright (c) 2026 Poisson_mesh_merging contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Author(s): Poisson_mesh_merging founding engineers
+//
+// The region's side of the seam (stitch.h). The deformation pins the loop at its target points
+// and the region's faces next to it follow: where the target points of two loop vertices are
+// closer together than their source edge (a wrinkled band pasted on a smooth target: the chart
+// shortens the wrinkles), the region vertex between them lands almost on the loop segment and its
+// face becomes a cap (170-179 degrees). Two local passes repair that, on the merged polygon soup,
+// without moving the seam, the target side or the constrained (feature) vertices, and only where
+// a region triangle at the seam has an angle below `angle_bound`:
+// 1. tangential relaxation of the free region vertices of the faces at the seam: the vertex moves
+//    in its tangent plane towards the mean, over its faces, of the apex that would make each face
+//    similar to its source triangle on its current opposite edge (a full step, else halved up to
+//    three times); a move is kept only if it increases the smallest angle of the vertex's faces,
+//    does not increase their largest distortion `σ1/σ2` against their source triangles, and turns
+//    none of their normals by more than 90 degrees (so it never fattens a triangle that was thin
+//    in the source: that would be distortion, not repair);
+// 2. edge flips between two region faces at the seam or around its free vertices, where the flip
+//    increases the pair's smallest angle, creates no existing edge and keeps both new normals
+//    within 60 degrees of the pair's mean normal (the vertices do not move, so the distortion
+//    measured on the source triangles does not change).
+// Written here because CGAL 5.5's `PMP::tangential_relaxation()` needs a built mesh (with an
+// inexact kernel) and aims at the neighbours' centroid (its `allow_move_functor` can only veto a
+// move), and its `remove_almost_degenerate_faces()` (experimental) also collapses needle edges,
+// which would remove source vertices.
+
+#ifndef CGAL_POISSON_MESH_MERGING_INTERNAL_STITCH_RELAX_H
+#define CGAL_POISSON_MESH_MERGING_INTERNAL_STITCH_RELAX_H
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <unordered_map>
+#include <unordered_set>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Poisson_mesh_merging {
+namespace internal {
+
+struct Seam_relaxation_counts
+{
+  std::size_t moved_vertices = 0, flips = 0;
+};
+
+/// the smallest angle (radians) of triangle `abc`; 0 if degenerate
+inline double smallest_angle(const std::array<double, 3>& a, const std::array<double, 3>& b,
+                             const std::array<double, 3>& c)
+{
+  const std::array<const std::array<double, 3>*, 3> p = {&a, &b, &c};
+  double best = 4.;
+  for(int k = 0; k < 3; ++k) {
+    const auto &o = *p[k], &u = *p[(k + 1) % 3], &w = *p[(k + 2) % 3];
+    const double x[3] = {u[0] - o[0], u[1] - o[1], u[2] - o[2]}, y[3] = {w[0] - o[0], w[1] - o[1], w[2] - o[2]};
+    const double cr[3] = {x[1] * y[2] - x[2] * y[1], x[2] * y[0] - x[0] * y[2], x[0] * y[1] - x[1] * y[0]};
+    const double s = std::sqrt(cr[0] * cr[0] + cr[1] * cr[1] + cr[2] * cr[2]);
+    const double d = x[0] * y[0] + x[1] * y[1] + x[2] * y[2];
+    if(!(s > 0.)) return 0.;
+    best = (std::min)(best, std::atan2(s, d));
+  }
+  return best;
+}
+
+/// `σ1/σ2` of the linear map from triangle `s` to triangle `t` (each in its own plane, both taken
+/// counterclockwise), infinity if either is flat
+inline double conformal_distortion(const std::array<std::array<double, 3>, 3>& s,
+                                   const std::array<std::array<double, 3>, 3>& t)
+{
+  using V3 = std::array<double, 3>;
+  auto frame = [](const std::array<V3, 3>& p, double m[2][2]) { // columns: the two edges in 2D
+    const V3 e = {p[1][0] - p[0][0], p[1][1] - p[0][1], p[1][2] - p[0][2]};
+    const V3 f = {p[2][0] - p[0][0], p[2][1] - p[0][1], p[2][2] - p[0][2]};
+    const double le = std::sqrt(e[0] * e[0] + e[1] * e[1] + e[2] * e[2]);
+    const V3 c = {e[1] * f[2] - e[2] * f[1], e[2] * f[0] - e[0] * f[2], e[0] * f[1] - e[1] * f[0]};
+    m[0][0] = le; m[1][0] = 0.;
+    m[0][1] = (e[0] * f[0] + e[1] * f[1] + e[2] * f[2]) / le;
+    m[1][1] = std::sqrt(c[0] * c[0] + c[1] * c[1] + c[2] * c[2]) / le;
+  };
+  double S[2][2], T[2][2];
+  frame(s, S);
+  frame(t, T);
+  const double det = S[0][0] * S[1][1] - S[0][1] * S[1][0];
+  if(!(std::abs(det) > 0.) || !(T[1][1] > 0.)) return std::numeric_limits<double>::infinity();
+  const double Si[2][2] = {{S[1][1] / det, -S[0][1] / det}, {-S[1][0] / det, S[0][0] / det}};
+  const double a = T[0][0] * Si[0][0] + T[0][1] * Si[1][0], b = T[0][0] * Si[0][1] + T[0][1] * Si[1][1];
+  const double c = T[1][0] * Si[0][0] + T[1][1] * Si[1][0], d = T[1][0] * Si[0][1] + T[1][1] * Si[1][1];
+  const double q = std::hypot(0.5 * (a + d), 0.5 * (c - b)), r = std::hypot(0.5 * (a - d), 0.5 * (c + b));
+  return q - r > 0. ? (q + r) / (q - r) : std::numeric_limits<double>::infinity();
+}
+
+/// Relaxes the faces `polygons[first_region ..]` (the region's side) next to the seam, see the
+/// file comment. `pos`: double coordinates of every point (updated for the moved ones);
+/// `seam[x]` / `fixed[x]`: point `x` is a seam vertex / may not move and its faces may not change;
+/// `shape[f - first_region]`: the source triangle of region face `f` (its corners in the same
+/// order), if `has_shape[f - first_region]` (not for the pieces of a split face).
+inline Seam_relaxation_counts relax_region_seam(std::vector<std::array<double, 3> >& pos,
+                                                std::vector<std::array<std::size_t, 3> >& polygons,
+                                                const std::size_t first_region, const std::vector<char>& seam,
+                                                const std::vector<char>& fixed,
+                                                const std::vector<std::array<std::array<double, 3>, 3> >& shape,
+                                                const std::vector<char>& has_shape, const double angle_bound)
+{
+  using V3 = std::array<double, 3>;
+  Seam_relaxation_counts counts;
+  auto sub = [](const V3& a, const V3& b) { return V3{a[0] - b[0], a[1] - b[1], a[2] - b[2]}; };
+  auto dot = [](const V3& a, const V3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; };
+  auto cross = [](const V3& u, const V3& w) {
+    return V3{u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0]};
+  };
+  auto normal = [&](const std::array<std::size_t, 3>& f) { return cross(sub(pos[f[1]], pos[f[0]]), sub(pos[f[2]], pos[f[0]])); };
+  auto angle = [&](const std::array<std::size_t, 3>& f) { return smallest_angle(pos[f[0]], pos[f[1]], pos[f[2]]); };
+  auto distortion = [&](std::size_t f) { // of a region face with a source shape
+    const auto& t = polygons[f];
+    return conformal_distortion(shape[f - first_region], {pos[t[0]], pos[t[1]], pos[t[2]]});
+  };
+
+  // the region faces at the seam without a fixed vertex, and their free vertices
+  std::vector<std::size_t> ring;
+  std::vector<char> movable(pos.size(), 0);
+  for(std::size_t f = first_region; f < polygons.size(); ++f) {
+    const auto& t = polygons[f];
+    if(fixed[t[0]] || fixed[t[1]] || fixed[t[2]] || !(seam[t[0]] || seam[t[1]] || seam[t[2]])) continue;
+    ring.push_back(f);
+    for(std::size_t x : t)
+      if(!seam[x]) movable[x] = 1;
+  }
+  if(ring.empty()) return counts;
+  std::unordered_map<std::size_t, std::vector<std::size_t> > star; // movable vertex -> its faces
+  for(std::size_t f = first_region; f < polygons.size(); ++f)
+    for(std::size_t x : polygons[f])
+      if(movable[x]) star[x].push_back(f);
+  std::vector<std::size_t> free_vertices;
+  for(const auto& kv : star) free_vertices.push_back(kv.first);
+  std::sort(free_vertices.begin(), free_vertices.end()); // a deterministic order
+
+  // ---- 1. tangential relaxation ----
+  // The goal of a move: the mean over the vertex's faces of the apex that makes each face similar
+  // to its source triangle on its current opposite edge (the centroid of the neighbours if no
+  // face has a source triangle).
+  std::vector<char> moved(pos.size(), 0);
+  for(int pass = 0; pass < 10; ++pass) {
+    bool any = false;
+    for(std::size_t x : free_vertices) {
+      const std::vector<std::size_t>& faces = star[x];
+      V3 n = {0, 0, 0};
+      double before = 4., worst_before = 0.;
+      std::vector<V3> old_normals;
+      for(std::size_t f : faces) {
+        before = (std::min)(before, angle(polygons[f]));
+        if(has_shape[f - first_region]) worst_before = (std::max)(worst_before, distortion(f));
+        old_normals.push_back(normal(polygons[f]));
+        for(int j = 0; j < 3; ++j) n[j] += old_normals.back()[j];
+      }
+      const double ln = std::sqrt(dot(n, n));
+      if(!(before < angle_bound) || !(ln > 0.)) continue;
+      for(int j = 0; j < 3; ++j) n[j] /= ln;
+      V3 goal = {0, 0, 0}, centroid = {0, 0, 0};
+      std::size_t n_goal = 0, n_centroid = 0;
+      for(std::size_t f : faces) {
+        const auto& t = polygons[f];
+        const int i = t[0] == x ? 0 : t[1] == x ? 1 : 2;
+        const V3 &y = pos[t[(i + 1) % 3]], &z = pos[t[(i + 2) % 3]];
+        for(int j = 0; j < 3; ++j) centroid[j] += y[j] + z[j];
+        n_centroid += 2;
+        if(!has_shape[f - first_region]) continue;
+        const auto& S = shape[f - first_region];
+        const V3 e = sub(S[(i + 2) % 3], S[(i + 1) % 3]), h = sub(S[i], S[(i + 1) % 3]);
+        const V3 ns = cross(e, cross(h, e)); // in the source plane, across e towards the apex
+        const double le2 = dot(e, e), lns = std::sqrt(dot(ns, ns));
+        if(!(le2 > 0.) || !(lns > 0.)) continue;
+        const double alpha = dot(h, e) / le2, beta = dot(h, ns) / (lns * std::sqrt(le2)); // in units of |e|
+        const V3 et = sub(z, y), across = cross(n, et);
+        for(int j = 0; j < 3; ++j) goal[j] += y[j] + alpha * et[j] + beta * across[j];
+        ++n_goal;
+      }
+      V3 d;
+      for(int j = 0; j < 3; ++j) d[j] = (n_goal ? goal[j] / double(n_goal) : centroid[j] / double(n_centroid)) - pos[x][j];
+      const double dn = dot(d, n);
+      for(int j = 0; j < 3; ++j) d[j] -= dn * n[j];
+      const V3 p = pos[x];
+      bool kept = false;
+      for(double step = 1.; step > 0.1 && !kept; step *= 0.5) {
+        pos[x] = V3{p[0] + step * d[0], p[1] + step * d[1], p[2] + step * d[2]};
+        double after = 4., worst_after = 0.;
+        bool folds = false;
+        for(std::size_t i = 0; i < faces.size(); ++i) {
+          after = (std::min)(after, angle(polygons[faces[i]]));
+          if(has_shape[faces[i] - first_region]) worst_after = (std::max)(worst_after, distortion(faces[i]));
+          if(!(dot(normal(polygons[faces[i]]), old_normals[i]) > 0.)) folds = true;
+        }
+        kept = !folds && after > before * (1. + 1e-9) && worst_after <= worst_before;
+      }
+      if(!kept) pos[x] = p;
+      else { any = true; moved[x] = 1; }
+    }
+    if(!any) break;
+  }
+  counts.moved_vertices = static_cast<std::size_t>(std::count(moved.begin(), moved.end(), 1));
+
+  // ---- 2. flips between two region faces of the ring or around its free vertices ----
+  std::vector<char> flippable(polygons.size(), 0);
+  std::vector<std::size_t> flippable_faces;
+  for(std::size_t f = first_region; f < polygons.size(); ++f) {
+    const auto& t = polygons[f];
+    if(fixed[t[0]] || fixed[t[1]] || fixed[t[2]]) continue;
+    for(std::size_t x : t)
+      if(seam[x] || movable[x]) flippable[f] = 1;
+    if(flippable[f]) flippable_faces.push_back(f);
+  }
+  auto key = [](std::size_t a, std::size_t b) { return std::make_pair((std::min)(a, b), (std::max)(a, b)); };
+  struct Pair_hash
+  {
+    std::size_t operator()(const std::pair<std::size_t, std::size_t>& e) const
+    {
+      return std::hash<std::uint64_t>()(static_cast<std::uint64_t>(e.first) * 0x9E3779B97F4A7C15ull ^ e.second);
+    }
+  };
+  std::unordered_set<std::pair<std::size_t, std::size_t>, Pair_hash> edges; // every edge of the soup
+  std::unordered_map<std::pair<std::size_t, std::size_t>, std::size_t, Pair_hash> face_of; // directed edge -> flippable face
+  for(std::size_t f = 0; f < polygons.size(); ++f)
+    for(int j = 0; j < 3; ++j) {
+      edges.insert(key(polygons[f][j], polygons[f][(j + 1) % 3]));
+      if(flippable[f]) face_of[{polygons[f][j], polygons[f][(j + 1) % 3]}] = f;
+    }
+  // each flip increases the pair's smallest angle; the cap only guards against cycling
+  const std::size_t max_flips = 10 * flippable_faces.size();
+  for(bool changed = true; changed && counts.flips < max_flips;) {
+    changed = false;
+    for(std::size_t f : flippable_faces) {
+      for(int j = 0; j < 3; ++j) {
+        const std::size_t a = polygons[f][j], b = polygons[f][(j + 1) % 3], c = polygons[f][(j + 2) % 3];
+        const auto it = face_of.find({b, a});
+        if(it == face_of.end()) continue;
+        const std::size_t g = it->second;
+        std::size_t d = polygons[g][0];
+        for(std::size_t y : polygons[g])
+          if(y != a && y != b) d = y;
+        const double old_angle = (std::min)(angle(polygons[f]), angle(polygons[g]));
+        if(!(old_angle < angle_bound) || c == d || edges.count(key(c, d))) continue;
+        const std::array<std::size_t, 3> nf = {a, d, c}, ng = {b, c, d};
+        if(!((std::min)(angle(nf), angle(ng)) > old_angle * (1. + 1e-9))) continue;
+        V3 mean = normal(polygons[f]);
+        const V3 ngl = normal(polygons[g]);
+        for(int i = 0; i < 3; ++i) mean[i] += ngl[i];
+        const V3 n1 = normal(nf), n2 = normal(ng);
+        const double lm = std::sqrt(dot(mean, mean));
+        if(!(dot(n1, mean) >= 0.5 * lm * std::sqrt(dot(n1, n1))) ||
+           !(dot(n2, mean) >= 0.5 * lm * std::sqrt(dot(n2, n2))))
+          continue;
+        for(int i = 0; i < 3; ++i) {
+          face_of.erase({polygons[f][i], polygons[f][(i + 1) % 3]});
+          face_of.erase({polygons[g][i], polygons[g][(i + 1) % 3]});
+        }
+        edges.erase(key(a, b));
+        edges.insert(key(c, d));
+        polygons[f] = nf;
+        polygons[g] = ng;
+        for(int i = 0; i < 3; ++i) {
+          face_of[{nf[i], nf[(i + 1) % 3]}] = f;
+          face_of[{ng[i], ng[(i + 1) % 3]}] = g;
+        }
+        ++counts.flips;
+        changed = true;
+        break; // polygons[f] changed: look at its new edges in the next sweep
+      }
+    }
+  }
+  return counts;
+}
+
+} // namespace internal
+} // namespace Poisson_mesh_merging
+} // namespace CGAL
+
+#endif // CGAL_POISSON_MESH_MERGING_INTERNAL_STITCH_RELAX_H
