@@ -221,13 +221,20 @@ inline Seam_relaxation_counts relax_region_seam(std::vector<std::array<double, 3
       return std::hash<std::uint64_t>()(static_cast<std::uint64_t>(e.first) * 0x9E3779B97F4A7C15ull ^ e.second);
     }
   };
-  std::unordered_set<std::pair<std::size_t, std::size_t>, Pair_hash> edges; // every edge of the soup
+  // the edges of the soup at the flippable faces' vertices (a flip's new edge joins two of them)
+  std::vector<char> near(pos.size(), 0);
+  for(std::size_t f : flippable_faces)
+    for(std::size_t x : polygons[f]) near[x] = 1;
+  std::unordered_set<std::pair<std::size_t, std::size_t>, Pair_hash> edges;
   std::unordered_map<std::pair<std::size_t, std::size_t>, std::size_t, Pair_hash> face_of; // directed edge -> flippable face
-  for(std::size_t f = 0; f < polygons.size(); ++f)
+  for(std::size_t f = 0; f < polygons.size(); ++f) {
+    const auto& t = polygons[f];
+    if(!(near[t[0]] || near[t[1]] || near[t[2]])) continue;
     for(int j = 0; j < 3; ++j) {
-      edges.insert(key(polygons[f][j], polygons[f][(j + 1) % 3]));
-      if(flippable[f]) face_of[{polygons[f][j], polygons[f][(j + 1) % 3]}] = f;
+      edges.insert(key(t[j], t[(j + 1) % 3]));
+      if(flippable[f]) face_of[{t[j], t[(j + 1) % 3]}] = f;
     }
+  }
   // each flip increases the pair's smallest angle; the cap only guards against cycling
   const std::size_t max_flips = 10 * flippable_faces.size();
   for(bool changed = true; changed && counts.flips < max_flips;) {
