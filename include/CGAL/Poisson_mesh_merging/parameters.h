@@ -141,6 +141,7 @@ CGAL_PMM_ADD_NAMED_PARAMETER(feature_proximity)
 CGAL_PMM_ADD_NAMED_PARAMETER(clip_loop_ears)
 /// `seam_triangulation(Seam_triangulation)`: how `stitch_into_target()` meshes the target side of the seam
 CGAL_PMM_ADD_NAMED_PARAMETER(seam_triangulation)
+/// `relax_seam(bool)`: whether `stitch_into_target()` repairs the region's triangles at the seam
 CGAL_PMM_ADD_NAMED_PARAMETER(relax_seam)
 
 #undef CGAL_PMM_ADD_NAMED_PARAMETER
