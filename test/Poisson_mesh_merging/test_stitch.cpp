@@ -1355,7 +1355,7 @@ BOOST_AUTO_TEST_CASE(seam_relaxation)
     BOOST_TEST(worst_after <= worst_before); // a move never makes its faces' worst distortion larger
     const double after = at_seam_min(polygons);
     BOOST_TEST_MESSAGE((curved ? "paraboloid" : zigzag ? "zigzag" : "flat") << ": smallest angle at the seam " << before * 180 / pi
-                       << " -> " << after * 180 / pi << " degrees, " << counts.moved_vertices
+                       << " -> " << after * 180 / pi << " degrees, " << counts.moved_vertices.size()
                        << " vertices moved, " << counts.flips << " flips");
     const std::size_t below_after = below(polygons, bound);
     BOOST_TEST_MESSAGE("  triangles at the seam below 20 degrees: " << below_before << " -> " << below_after);
@@ -1363,7 +1363,7 @@ BOOST_AUTO_TEST_CASE(seam_relaxation)
       BOOST_TEST(counts.flips > 0u);
       BOOST_TEST(below_after < below_before);
     } else {
-      BOOST_TEST(counts.moved_vertices > 0u);
+      BOOST_TEST(!counts.moved_vertices.empty());
       BOOST_TEST(after > 2. * before);
     }
 

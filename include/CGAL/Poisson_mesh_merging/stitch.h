@@ -766,13 +766,11 @@ Stitch_result stitch_into_target(
     for(std::size_t x : result.seam) on_seam[x] = 1;
     for(s_vertex v : region.vertices())
       if(get(constrained, v)) fixed[s_out.at(v)] = 1;
-    const std::vector<std::array<double, 3> > before = pos;
     const internal::Seam_relaxation_counts rc =
       internal::relax_region_seam(pos, polygons, first_region_polygon, on_seam, fixed, region_shape,
                                   region_has_shape, relax_angle_bound_degrees * CGAL_PI / 180.);
-    for(std::size_t x = 0; x < points.size(); ++x)
-      if(pos[x] != before[x]) points[x] = make_point(pos[x]);
-    result.number_of_relaxed_region_vertices = rc.moved_vertices;
+    for(std::size_t x : rc.moved_vertices) points[x] = make_point(pos[x]);
+    result.number_of_relaxed_region_vertices = rc.moved_vertices.size();
     result.number_of_region_flips = rc.flips;
   }
 

@@ -29,6 +29,8 @@
 #ifndef CGAL_POISSON_MESH_MERGING_INTERNAL_STITCH_RELAX_H
 #define CGAL_POISSON_MESH_MERGING_INTERNAL_STITCH_RELAX_H
 
+#include <CGAL/Poisson_mesh_merging/internal/stitch_chart_triangulation.h>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -46,25 +48,15 @@ namespace internal {
 
 struct Seam_relaxation_counts
 {
-  std::size_t moved_vertices = 0, flips = 0;
+  std::vector<std::size_t> moved_vertices; ///< the points moved (indices into `pos`)
+  std::size_t flips = 0;
 };
 
 /// the smallest angle (radians) of triangle `abc`; 0 if degenerate
 inline double smallest_angle(const std::array<double, 3>& a, const std::array<double, 3>& b,
                              const std::array<double, 3>& c)
 {
-  const std::array<const std::array<double, 3>*, 3> p = {&a, &b, &c};
-  double best = 4.;
-  for(int k = 0; k < 3; ++k) {
-    const auto &o = *p[k], &u = *p[(k + 1) % 3], &w = *p[(k + 2) % 3];
-    const double x[3] = {u[0] - o[0], u[1] - o[1], u[2] - o[2]}, y[3] = {w[0] - o[0], w[1] - o[1], w[2] - o[2]};
-    const double cr[3] = {x[1] * y[2] - x[2] * y[1], x[2] * y[0] - x[0] * y[2], x[0] * y[1] - x[1] * y[0]};
-    const double s = std::sqrt(cr[0] * cr[0] + cr[1] * cr[1] + cr[2] * cr[2]);
-    const double d = x[0] * y[0] + x[1] * y[1] + x[2] * y[2];
-    if(!(s > 0.)) return 0.;
-    best = (std::min)(best, std::atan2(s, d));
-  }
-  return best;
+  return std::acos((std::min)(1., Stitch_chart_triangulation::min_angle_cos_max(a, b, c)));
 }
 
 /// `σ1/σ2` of the linear map from triangle `s` to triangle `t` (each in its own plane, both taken
@@ -121,16 +113,16 @@ inline Seam_relaxation_counts relax_region_seam(std::vector<std::array<double, 3
   };
 
   // the region faces at the seam without a fixed vertex, and their free vertices
-  std::vector<std::size_t> ring;
+  bool any_ring_face = false;
   std::vector<char> movable(pos.size(), 0);
   for(std::size_t f = first_region; f < polygons.size(); ++f) {
     const auto& t = polygons[f];
     if(fixed[t[0]] || fixed[t[1]] || fixed[t[2]] || !(seam[t[0]] || seam[t[1]] || seam[t[2]])) continue;
-    ring.push_back(f);
+    any_ring_face = true;
     for(std::size_t x : t)
       if(!seam[x]) movable[x] = 1;
   }
-  if(ring.empty()) return counts;
+  if(!any_ring_face) return counts;
   std::unordered_map<std::size_t, std::vector<std::size_t> > star; // movable vertex -> its faces
   for(std::size_t f = first_region; f < polygons.size(); ++f)
     for(std::size_t x : polygons[f])
@@ -201,7 +193,8 @@ inline Seam_relaxation_counts relax_region_seam(std::vector<std::array<double, 3
     }
     if(!any) break;
   }
-  counts.moved_vertices = static_cast<std::size_t>(std::count(moved.begin(), moved.end(), 1));
+  for(std::size_t x : free_vertices)
+    if(moved[x]) counts.moved_vertices.push_back(x);
 
   // ---- 2. flips between two region faces of the ring or around its free vertices ----
   std::vector<char> flippable(polygons.size(), 0);
