@@ -10,9 +10,12 @@
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/Euler_operations.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstddef>
 #include <random>
+#include <set>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -31,6 +34,26 @@ template <typename Mesh>
 std::vector<face_t<Mesh> > all_faces(const Mesh& m)
 {
   return std::vector<face_t<Mesh> >(faces(m).begin(), faces(m).end());
+}
+
+/// face `f` of `m` as the sorted triple of `index(v)` of its vertices (e.g. their output indices)
+template <typename Mesh, typename Index>
+std::array<std::ptrdiff_t, 3> face_triple(const Mesh& m, face_t<Mesh> f, const Index& index)
+{
+  std::array<std::ptrdiff_t, 3> t;
+  int k = 0;
+  for(auto v : vertices_around_face(halfedge(f, m), m)) t[k++] = index(v);
+  std::sort(t.begin(), t.end());
+  return t;
+}
+
+/// the faces of `m` as sorted triples of their vertices' indices
+template <typename Mesh>
+std::set<std::array<std::ptrdiff_t, 3> > face_triples(const Mesh& m)
+{
+  std::set<std::array<std::ptrdiff_t, 3> > r;
+  for(auto f : faces(m)) r.insert(face_triple(m, f, [](vertex_t<Mesh> v) { return std::ptrdiff_t(v); }));
+  return r;
 }
 
 /// path of a mesh of CGAL's data set, e.g. `cgal_mesh_path("elephant.off")`

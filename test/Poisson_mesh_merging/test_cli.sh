@@ -48,7 +48,7 @@ check "merge bad seam" 2 "seam needs 'remeshed' or 'embedded'" -- "$pmm" merge -
 check "merge embedded seam" 0 "written to" -- "$pmm" merge --source "$src" --target "$tgt" --source-roi "$tmp/roi.txt" --feature "$tmp/feature.txt" --target-roi "$tmp/troi.txt" -o "$tmp/out3.off" --report "$tmp/M3.json" --seam embedded --feature-proximity 0
 check "merge embedded seam report" 0 "\"triangulation\": \"embedded\"" -- cat "$tmp/M3.json"
 check "merge remeshed seam report" 0 "\"triangulation\": \"remeshed\"" -- cat "$tmp/M.json"
-check "merge seam relaxation report" 0 "\"relaxed_region_vertices\": [0-9]*, \"region_flips\": [0-9]*}" -- cat "$tmp/M.json"
+check "merge seam relaxation report" 0 "\"relaxed_strip_vertices\": [0-9]*, \"relaxed_region_vertices\": [0-9]*, \"region_flips\": [0-9]*}" -- cat "$tmp/M.json"
 check "merge bad proximity" 2 "feature-proximity needs a number >= 0" -- "$pmm" merge --source "$src" --target "$tgt" --source-roi "$tmp/roi.txt" --feature "$tmp/feature.txt" --target-roi "$tmp/troi.txt" -o "$tmp/out2.off" --feature-proximity -1
 check "boundary proximity" 0 "fixed point|cycle detected|iteration limit" -- "$pmm" boundary --mesh "$src" --source-roi "$tmp/roi.txt" --feature "$tmp/feature.txt" --correspondence "$tmp/C.txt" --report "$tmp/R4.json" --feature-proximity 2
 echo "$passed passed, $failed failed"

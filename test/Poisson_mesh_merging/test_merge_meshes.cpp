@@ -76,10 +76,7 @@ std::set<std::array<std::ptrdiff_t, 3> > input_faces(const Mesh& m, const FaceRa
 {
   std::set<std::array<std::ptrdiff_t, 3> > r;
   for(auto f : fs) {
-    std::array<std::ptrdiff_t, 3> t;
-    int k = 0;
-    for(auto v : vertices_around_face(halfedge(f, m), m)) t[k++] = to_output[std::size_t(v)];
-    std::sort(t.begin(), t.end());
+    const auto t = pmm_test::face_triple(m, f, [&](Mesh::Vertex_index v) { return to_output[std::size_t(v)]; });
     if(t[0] >= 0) r.insert(t);
   }
   return r;
@@ -135,25 +132,22 @@ Merge_check check_merge(const Mesh& source, const std::vector<Mesh::Face_index>&
         BOOST_CHECK(out.point(Mesh::Vertex_index(Mesh::size_type(o))) == r.deformed_positions.at(v));
     }
   BOOST_CHECK(r.feature_distortion.number_of_faces > 0);
-  // the feature's faces are output faces (the seam relaxation never changes them), but for those
-  // with a loop edge that the seam split (where the loop runs along the feature's border)
+  // the whole feature is there: each of its faces is an output face (the seam relaxation never
+  // changes them, and the remeshed seam does not split their loop edges where the loop runs along
+  // the feature's border)
   {
-    std::set<std::array<std::ptrdiff_t, 3> > out_faces;
-    for(auto f : faces(out)) {
-      std::array<std::ptrdiff_t, 3> t;
-      int k = 0;
-      for(auto v : vertices_around_face(halfedge(f, out), out)) t[k++] = std::ptrdiff_t(v);
-      std::sort(t.begin(), t.end());
-      out_faces.insert(t);
+    const auto out_faces = pmm_test::face_triples(out);
+    std::size_t missing = 0, on_loop = 0;
+    const std::set<Mesh::Vertex_index> loop_vertices(r.boundary.vertices.begin(), r.boundary.vertices.end());
+    for(auto f : feature) {
+      const auto t = pmm_test::face_triple(source, f, [&](Mesh::Vertex_index v) { return r.stitch.source_to_output[std::size_t(v)]; });
+      missing += out_faces.count(t) == 0;
+      int l = 0;
+      for(auto v : vertices_around_face(halfedge(f, source), source)) l += int(loop_vertices.count(v));
+      on_loop += l >= 2;
     }
-    const std::set<std::size_t> seam(r.stitch.seam.begin(), r.stitch.seam.end());
-    std::size_t split = 0;
-    for(const auto& t : input_faces(source, feature, r.stitch.source_to_output)) {
-      const int on_seam = int(seam.count(std::size_t(t[0])) + seam.count(std::size_t(t[1])) + seam.count(std::size_t(t[2])));
-      if(on_seam >= 2 && !out_faces.count(t)) ++split;
-      else BOOST_CHECK(out_faces.count(t) == 1u);
-    }
-    if(split > 0) BOOST_TEST_MESSAGE(split << " feature faces with a split loop edge");
+    BOOST_CHECK_EQUAL(missing, 0u);
+    if(on_loop > 0) BOOST_TEST_MESSAGE(on_loop << " feature faces with two vertices on the loop, all whole");
   }
   // the deformation's scale (loop_transform) is the Horn fit on the pinned loop itself, here on the
   // loop's points in the output (for ∂Ω0: the reported T's)

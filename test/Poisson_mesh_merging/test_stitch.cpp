@@ -1250,6 +1250,167 @@ BOOST_AUTO_TEST_CASE(split_face_triangulation)
 // no folded face; the smallest angle at the seam must increase, the largest distortion of a source
 // triangle must not; and no flip that the rule allows may be left (checked here independently on
 // the result).
+/// `n` loop points on the circle (cx, cy, r) of the xy plane, at angles 2 pi (j + phase) / n, lifted
+/// to z = height(x, y); the chart points are their (x, y)
+template <typename Height>
+void circle_loop(int n, double phase, double cx, double cy, double r, const Height& height,
+                 std::vector<Point_3>& border, std::vector<Point_2>& chart)
+{
+  for(int j = 0; j < n; ++j) {
+    const double a = 2 * pi * (j + phase) / n, x = cx + r * std::cos(a), y = cy + r * std::sin(a);
+    border.emplace_back(x, y, height(x, y));
+    chart.emplace_back(x, y);
+  }
+}
+
+// The remeshed seam splits long loop segments (its refinement needs points on them), which splits
+// the region faces behind them. A region face whose three vertices are constrained (the feature's
+// faces in merge_meshes) is output whole instead: a coarse disk (8 loop points, segments about 5
+// target edges long) pasted into a fine grid, with the vertices of its left half constrained.
+BOOST_AUTO_TEST_CASE(constrained_region_faces_stay_whole)
+{
+  using V = boost::graph_traits<SM>::vertex_descriptor;
+  SM target = pmm_test::make_flat_grid<SM>(24, 24, 1., 1., 0.2, 7);
+  const double cx = 0.5, cy = 0.5, r = 0.27;
+  auto omega = faces_where(target, [&](double x, double y, double) { return std::hypot(x - cx, y - cy) < 0.42; });
+  const int nloop = 8, R = 3;
+  std::vector<Point_3> border;
+  std::vector<Point_2> chart;
+  circle_loop(nloop, 0.5, cx, cy, r, [](double, double) { return 0.; }, border, chart);
+  SM disk = make_disk<SM>(border, Point_3(cx, cy, 0), R, 0.2);
+  const auto loop = disk_border(disk, nloop, R);
+  const long target_euler = euler(target);
+  std::set<V> left;
+  for(auto v : vertices(disk))
+    if(disk.point(v).x() < cx) left.insert(v);
+  for(int constrained = 0; constrained < 2; ++constrained) {
+    std::set<V> fixed;
+    if(constrained) fixed = left;
+    SM out;
+    const PMM::Stitch_result res = PMM::stitch_into_target(
+      disk, all_faces(disk), get(CGAL::vertex_point, disk), loop, chart, target, omega, xy_chart(target), out,
+      CGAL::parameters::vertex_is_constrained_map(CGAL::make_boolean_property_map(fixed)));
+    BOOST_TEST(CGAL::is_valid_polygon_mesh(out));
+    BOOST_TEST(euler(out) == target_euler);
+    check_seam(out, res);
+    BOOST_TEST(res.remeshed_strip_quality_reached);
+    const auto of = pmm_test::face_triples(out);
+    std::size_t whole = 0, constrained_faces = 0, split_left = 0, split_right = 0;
+    for(auto f : faces(disk)) {
+      bool all = true, on_loop = false;
+      for(auto v : vertices_around_face(halfedge(f, disk), disk)) {
+        all = all && left.count(v);
+        on_loop = on_loop || std::find(loop.begin(), loop.end(), v) != loop.end();
+      }
+      const bool found = of.count(pmm_test::face_triple(disk, f, [&](V v) { return res.source_to_output[std::size_t(v)]; })) == 1;
+      if(all) { ++constrained_faces; whole += found; }
+      if(on_loop && !found) ++(all ? split_left : split_right);
+    }
+    const Seam_quality sq = seam_quality(out, res);
+    std::cout << "constrained region faces " << (constrained ? "whole" : "free") << ": points on loop segments "
+              << res.number_of_points_on_loop_segments << ", split loop faces left " << split_left << " right "
+              << split_right << ", seam min angle target side " << sq.target_side << " region side " << sq.region_side
+              << std::endl;
+    // the right half is split in both runs (its faces are free), the left half only without constraints
+    BOOST_TEST(split_right > 0u);
+    if(constrained) {
+      BOOST_TEST(whole == constrained_faces);
+      BOOST_TEST(split_left == 0u);
+    } else
+      BOOST_TEST(split_left > 0u);
+    BOOST_TEST(sq.target_side > 10.);
+  }
+}
+
+// The remeshed strip is refined in the target chart; where the chart compresses a steep target
+// (here the xy projection of z = 2x^2, slopes up to 3 on the loop), chart-quality triangles are
+// thin in 3D. relax_seam moves the strip's Steiner points on the target: the smallest 3D angle of
+// the triangles at Steiner points grows, every strip point stays on the target surface, and the
+// kept target is untouched. (A coarse target and a fine loop: the strip grades with Steiner points.)
+BOOST_AUTO_TEST_CASE(strip_relaxation_on_a_steep_target)
+{
+  auto height = [](double x, double) { return 2 * x * x; };
+  SM target = pmm_test::make_grid<SM>(8, 8, 1., 1., height, 0.2, 3);
+  const double cx = 0.5, cy = 0.5, r = 0.27;
+  auto omega = faces_where(target, [&](double x, double y, double) { return std::hypot(x - cx, y - cy) < 0.45; });
+  const int nloop = 60, R = 4;
+  std::vector<Point_3> border;
+  std::vector<Point_2> chart;
+  circle_loop(nloop, 0., cx, cy, r, height, border, chart);
+  SM disk = make_disk<SM>(border, Point_3(cx, cy, height(cx, cy)), R, 0.1);
+  const auto loop = disk_border(disk, nloop, R);
+  // the target triangle under a chart point, for the independent on-the-surface check
+  auto surface_z = [&](double x, double y) {
+    for(auto f : faces(target)) {
+      std::array<Point_3, 3> q;
+      int k = 0;
+      for(auto v : vertices_around_face(halfedge(f, target), target)) q[k++] = target.point(v);
+      auto cr = [](const Point_3& a, const Point_3& b, double px, double py) {
+        return (b.x() - a.x()) * (py - a.y()) - (b.y() - a.y()) * (px - a.x());
+      };
+      const double A = cr(q[0], q[1], q[2].x(), q[2].y());
+      const double b0 = cr(q[1], q[2], x, y) / A, b1 = cr(q[2], q[0], x, y) / A, b2 = 1 - b0 - b1;
+      if(b0 >= -1e-12 && b1 >= -1e-12 && b2 >= -1e-12) return b0 * q[0].z() + b1 * q[1].z() + b2 * q[2].z();
+    }
+    return std::numeric_limits<double>::quiet_NaN();
+  };
+  double strip_min[2] = {0, 0};
+  for(int relax = 0; relax < 2; ++relax) {
+    SM out;
+    const PMM::Stitch_result res = PMM::stitch_into_target(
+      disk, all_faces(disk), get(CGAL::vertex_point, disk), loop, chart, target, omega, xy_chart(target), out,
+      PMM::parameters::relax_seam(relax == 1));
+    BOOST_TEST(CGAL::is_valid_polygon_mesh(out));
+    BOOST_TEST(euler(out) == euler(target));
+    check_seam(out, res);
+    BOOST_TEST((res.number_of_relaxed_strip_vertices > 0u) == (relax == 1));
+    // the output's target part: kept vertices (their exact points), then the seam and the strip's points
+    auto vl = vertex_list(out);
+    std::size_t kept = 0, wrong = 0;
+    for(std::size_t i = 0; i < res.target_to_output.size(); ++i)
+      if(res.target_to_output[i] >= 0) {
+        ++kept;
+        if(out.point(vl[res.target_to_output[i]]) != target.point(vertex_list(target)[i])) ++wrong;
+      }
+    BOOST_TEST(wrong == 0u);
+    std::set<std::size_t> seam(res.seam.begin(), res.seam.end());
+    std::size_t first_region = vl.size();
+    for(auto x : res.source_to_output)
+      if(x >= 0 && !seam.count(std::size_t(x))) first_region = (std::min)(first_region, std::size_t(x));
+    double off_surface = 0;
+    for(std::size_t i = kept; i < first_region; ++i) {
+      const Point_3& p = out.point(vl[i]);
+      off_surface = (std::max)(off_surface, std::abs(p.z() - surface_z(p.x(), p.y())));
+    }
+    BOOST_TEST(off_surface < 1e-9);
+    // the strip's Steiner points: its new points off the seam and off the target's edges
+    std::set<std::size_t> steiner;
+    for(std::size_t i = kept; i < first_region; ++i) {
+      if(seam.count(i)) continue;
+      bool on_edge = false;
+      for(auto e : edges(target))
+        on_edge = on_edge || CGAL::squared_distance(out.point(vl[i]), K::Segment_3(target.point(source(e, target)),
+                                                                                  target.point(CGAL::target(e, target)))) < 1e-24;
+      if(!on_edge) steiner.insert(i);
+    }
+    BOOST_TEST(!steiner.empty());
+    strip_min[relax] = 180;
+    for(auto f : faces(out)) {
+      std::vector<std::array<double, 3> > p;
+      bool at_steiner = false;
+      for(auto v : vertices_around_face(halfedge(f, out), out)) {
+        p.push_back(d3(out.point(v)));
+        at_steiner = at_steiner || steiner.count(std::size_t(v));
+      }
+      if(at_steiner) strip_min[relax] = (std::min)(strip_min[relax], min_angle_deg(p[0], p[1], p[2]));
+    }
+    std::cout << "steep target, relax_seam " << relax << ": smallest angle at Steiner points " << strip_min[relax]
+              << " degrees, " << res.number_of_relaxed_strip_vertices << " strip points moved, "
+              << res.number_of_flips << " flips, " << res.number_of_steiner_vertices << " Steiner points" << std::endl;
+  }
+  BOOST_TEST(strip_min[1] > strip_min[0] + 3.); // (measured: 9.7 -> 17.4 degrees)
+}
+
 BOOST_AUTO_TEST_CASE(seam_relaxation)
 {
   using V3 = std::array<double, 3>;

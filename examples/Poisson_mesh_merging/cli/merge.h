@@ -131,6 +131,7 @@ inline Merger::Result merge_and_write(const Merger& merger, const Mesh& source, 
         << "\", \"vertices\": " << r.stitch.number_of_seam_vertices
         << ", \"steiner_vertices\": " << r.stitch.number_of_steiner_vertices
         << ", \"removed_target_faces\": " << r.stitch.number_of_removed_target_faces
+        << ", \"relaxed_strip_vertices\": " << r.stitch.number_of_relaxed_strip_vertices
         << ", \"relaxed_region_vertices\": " << r.stitch.number_of_relaxed_region_vertices
         << ", \"region_flips\": " << r.stitch.number_of_region_flips << "},\n"
         << "  \"boundary_candidates\": [" << boundary_candidates_json(r) << "],\n"

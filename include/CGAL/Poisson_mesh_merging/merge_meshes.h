@@ -141,8 +141,10 @@ public:
   /// `clip_loop_ears`),
   /// `deformation` (`Deformation::DUAL_LAPLACIAN`),
   /// `seam_triangulation` (`Seam_triangulation::REMESHED`) and `snap_tolerance` (0.1, for
-  /// `Seam_triangulation::EMBEDDED`) and `relax_seam` (`true`; the feature's vertices are
-  /// constrained), passed to `stitch_into_target()`,
+  /// `Seam_triangulation::EMBEDDED`) and `relax_seam` (`true`), passed to `stitch_into_target()`
+  /// with the feature's vertices constrained (the feature is output whole with the remeshed seam:
+  /// each of its faces is an output face; the exact embedding splits the feature faces whose loop
+  /// edges cross target edges),
   /// `visitor` (progress of the boundary alternation).
   template <typename OutputMesh, typename NamedParameters = parameters::Default_named_parameters>
   Result merge(OutputMesh& out, const NamedParameters& np = parameters::default_values()) const

@@ -59,6 +59,7 @@ struct Stitch_result
   /// @{
   std::size_t number_of_removed_target_vertices_near_seam = 0; ///< target vertices outside the loop removed for being too close to it
   std::size_t number_of_points_on_loop_segments = 0;  ///< points put on loop segments by the refinement (seam vertices)
+  std::size_t number_of_relaxed_strip_vertices = 0;   ///< Steiner points of the strip moved on the target for 3D angles
   bool remeshed_strip_quality_reached = true;     ///< `false` if the refinement hit its step cap (the output is still valid)
   /// @}
   /// \name With `Seam_triangulation::EMBEDDED`
@@ -119,9 +120,16 @@ inline bool is_finite3(const std::array<double, 3>& p)
 /// or of the kept border can keep a smaller angle). A point that
 /// the refinement puts on a loop segment becomes a seam vertex on the straight 3D segment between
 /// the two loop points; one put on a kept target edge splits that edge and the kept face behind it
-/// (on the target edge: the kept face keeps its plane); the others get the piecewise-linear image of
+/// (on the target edge: the kept face keeps its plane), unless the pieces would have an angle
+/// below 20 degrees and below the kept face's own: that face then joins the strip, which is
+/// triangulated again (three times at most); the others get the piecewise-linear image of
 /// their chart point. The strip's edges are then flipped where that increases the smallest 3D
-/// angle (the chart may stretch: mean value coordinates do). Loop points are never moved: `v_i`
+/// angle (the chart may stretch: mean value coordinates do), and with `relax_seam` its Steiner
+/// points move on the target (see below). A loop segment that is an edge of a region face whose
+/// three vertices are constrained (`vertex_is_constrained_map`: the feature's faces in
+/// `merge_meshes()`) is never split, so that face is output whole: a refinement point that would
+/// encroach such a segment, or lie behind it, is not inserted (the strip next to it may keep
+/// triangles below 20.7 degrees). Loop points are never moved: `v_i`
 /// is placed exactly at the target point of `c_i`, and no target vertex is shared with the seam.
 /// The strip's triangles are chords of the target near the seam (their vertices are on the
 /// target surface). Measured on jittered grids
@@ -175,7 +183,12 @@ inline bool is_finite3(const std::array<double, 3>& p)
 /// of the vertex's faces without increasing their largest distortion `σ1/σ2` against the source
 /// (a triangle that was thin in the source stays thin), and edges between two such region faces are
 /// flipped where that increases the pair's smallest angle without folding (normals within 60
-/// degrees). The seam, the target side and the constrained vertices and their faces do not change.
+/// degrees). The seam, the target's kept faces and the constrained vertices and their faces do
+/// not change. With the remeshed seam, the strip's Steiner points are moved too, on the target:
+/// each towards the target point nearest the 3D centroid of its neighbours (its chart step through
+/// the Jacobian of the lift) or towards their chart centroid, lifted back onto the target, a move
+/// kept when it widens the smallest 3D angle of its triangles and keeps them counterclockwise in the
+/// chart (where the chart stretches, a triangle of 20.7 degrees in the chart can be a cap in 3D).
 /// Measured on 45 pairs of CGAL's meshes (homer, lion-head, mannequin-devil onto sphere966, bear,
 /// bunny00): the region triangles at the seam below the smallest angle of both input regions went
 /// from 37 (in 13 pairs, down to 0.9 degrees) to 3 (in 2 pairs, down to 2.4 degrees), with no
@@ -236,7 +249,9 @@ inline bool is_finite3(const std::array<double, 3>& p)
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{vertex_is_constrained_map}  (in `np1`)
 ///     \cgalParamDescription{the region vertices that the seam relaxation may not move, nor change
-///                           the faces of (`merge_meshes()` passes the feature's vertices)}
+///                           the faces of (`merge_meshes()` passes the feature's vertices); with
+///                           the remeshed seam, a region face whose three vertices are constrained
+///                           is also output whole (its loop edges are not split)}
 ///     \cgalParamType{a model of `ReadablePropertyMap`, source vertex -> `bool`}
 ///     \cgalParamDefault{no vertex is constrained}
 ///   \cgalParamNEnd
@@ -490,16 +505,29 @@ Stitch_result stitch_into_target(
   const Seam_triangulation seam_mode =
     choose_parameter(get_parameter(np1, internal_np::seam_triangulation), Seam_triangulation::REMESHED);
   if(seam_mode == Seam_triangulation::REMESHED) {
+    // the loop edges of region faces whose vertices are all constrained: not split, so that those
+    // faces are output whole
+    std::vector<char> keep_whole(n, 0);
+    for(std::size_t i = 0; i < n; ++i) {
+      const auto h = halfedge(loop[i], loop[(i + 1) % n], source_mesh);
+      if(!h.second || !region.contains(face(h.first, source_mesh))) continue;
+      bool all = true;
+      for(s_vertex v : vertices_around_face(h.first, source_mesh)) all = all && get(constrained, v);
+      keep_whole[i] = all;
+    }
     const internal::Remesh_counts rc = internal::remesh_seam_strip(
-      ct, tfaces.size(), n_target_vertices, grid, cpt, remesh_clearance, user_index, loop_cv, chains, removed_vertex);
+      ct, tfaces.size(), n_target_vertices, grid, cpt, keep_whole, relax, remesh_clearance, user_index, loop_cv, chains,
+      removed_vertex);
     result.number_of_removed_target_faces = rc.removed_faces;
     result.number_of_removed_target_vertices_near_seam = rc.removed_vertices_near_loop;
     result.number_of_steiner_vertices = rc.steiner_vertices;
     result.number_of_split_target_edges = rc.kept_edge_splits;
     result.number_of_points_on_loop_segments = rc.loop_splits;
     result.remeshed_strip_quality_reached = rc.quality_reached;
-    // the strip is Delaunay in the chart; angles in 3D differ where the chart stretches
-    result.number_of_flips = ct.improve_by_flips(100 * ct.ts.size() + 1000);
+    // (the strip is Delaunay in the chart; angles in 3D differ where the chart stretches, hence the
+    // strip's flips and moved Steiner points)
+    result.number_of_flips = rc.flips;
+    result.number_of_relaxed_strip_vertices = rc.relaxed_steiner_vertices;
     result.snap_tolerance_used = 0;
     removed.assign(ct.ts.size(), 0);
   } else {

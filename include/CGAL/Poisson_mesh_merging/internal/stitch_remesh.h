@@ -113,6 +113,11 @@ private:
 /// counts both apexes, so another loop point across the region's side would split loop segments
 /// that the strip does not need split, and each split splits a source face. The side is decided
 /// by the triangle's centroid (a triangle of the constrained triangulation never crosses the loop).
+/// (Ignoring the apexes beyond the kept border too, by the domain marks, let circumcentres escape
+/// the strip there: the refinement relies on those edges being Gabriel from both sides.)
+/// Loop segments flagged in `whole` (the edges of source faces that must stay whole) are never
+/// encroached, by a vertex or by a refinement point: `Strip_criteria` keeps the points that they
+/// would hide from the strip out.
 template <typename Tr>
 struct Is_locally_conforming_Gabriel_outside_loop : CGAL::Mesh_2::Is_locally_conforming_Gabriel<Tr>
 {
@@ -120,9 +125,9 @@ struct Is_locally_conforming_Gabriel_outside_loop : CGAL::Mesh_2::Is_locally_con
   using Vertex_handle = typename Tr::Vertex_handle;
   using Face_handle = typename Tr::Face_handle;
   using Point = typename Tr::Point;
-  using Base::operator();
 
   const std::vector<Point>* loop = nullptr;
+  const std::vector<char>* whole = nullptr; // per loop segment
 
   bool inside_loop(const Tr& tr, const Face_handle& f) const
   {
@@ -131,9 +136,20 @@ struct Is_locally_conforming_Gabriel_outside_loop : CGAL::Mesh_2::Is_locally_con
     const Point g((a.x() + b.x() + c.x()) / 3, (a.y() + b.y() + c.y()) / 3);
     return CGAL::bounded_side_2(loop->begin(), loop->end(), g, typename Tr::Geom_traits()) == CGAL::ON_BOUNDED_SIDE;
   }
+  /// whether (va, vb) is a loop segment flagged in `whole` (loop point i has the info id -2 - i)
+  bool is_whole(const Vertex_handle& va, const Vertex_handle& vb) const
+  {
+    const long n = static_cast<long>(whole->size());
+    const long i = -2L - va->info().id, j = -2L - vb->info().id;
+    if(i < 0 || j < 0 || i >= n || j >= n) return false;
+    if((i + 1) % n == j) return (*whole)[static_cast<std::size_t>(i)] != 0;
+    if((j + 1) % n == i) return (*whole)[static_cast<std::size_t>(j)] != 0;
+    return false;
+  }
   bool operator()(const Tr& tr, const Face_handle& fh, const int i) const
   {
     const Vertex_handle va = fh->vertex(tr.cw(i)), vb = fh->vertex(tr.ccw(i));
+    if(is_whole(va, vb)) return true;
     const Face_handle g = fh->neighbor(i);
     const Vertex_handle vi = fh->vertex(i), mvi = tr.tds().mirror_vertex(fh, i);
     return (tr.is_infinite(vi) || Base::operator()(tr, va, vb, vi->point()) || inside_loop(tr, fh)) &&
@@ -148,6 +164,66 @@ struct Is_locally_conforming_Gabriel_outside_loop : CGAL::Mesh_2::Is_locally_con
     (void)is_edge;
     return (*this)(tr, fh, i);
   }
+  /// whether the point `p` (to be inserted) leaves the edge unencroached
+  bool operator()(const Tr& tr, const Vertex_handle& va, const Vertex_handle& vb, const Point& p) const
+  {
+    return is_whole(va, vb) || Base::operator()(tr, va, vb, p);
+  }
+  bool operator()(const Tr& tr, const Face_handle& fh, const int i, const Point& p) const
+  {
+    return (*this)(tr, fh->vertex(tr.cw(i)), fh->vertex(tr.ccw(i)), p);
+  }
+};
+
+/// CGAL's criteria (smallest angle, no size bound), but a triangle whose circumcentre (the point
+/// the mesher would insert) encroaches a loop segment that must stay whole, or is hidden from the
+/// triangle by one, is accepted as it is: the mesher may not split that segment, nor insert a
+/// point on the region's side, and a point in its diametral circle would make a triangle on it
+/// with an obtuse apex. (The mesher splits any other segment in the way: a circumcentre is hidden
+/// only by segments that a vertex of the triangle encroaches, Shewchuk 2002.) The segment from the
+/// triangle's centroid to the circumcentre is tested against each such segment (there are few:
+/// where the loop runs along the feature's border).
+template <typename CDT>
+class Strip_criteria : public CGAL::Delaunay_mesh_size_criteria_2<CDT>
+{
+  using Base = CGAL::Delaunay_mesh_size_criteria_2<CDT>;
+  using Point_2 = typename CDT::Point;
+  using Segment_2 = typename CDT::Geom_traits::Segment_2;
+
+public:
+  using Quality = typename Base::Quality;
+
+  Strip_criteria(const double aspect_bound, const std::vector<Segment_2>& whole_segments)
+    : CGAL::Delaunay_mesh_criteria_2<CDT>(aspect_bound), Base(aspect_bound, 0), m_whole(&whole_segments) {}
+
+  class Is_bad : public Base::Is_bad
+  {
+    const std::vector<Segment_2>* whole;
+
+  public:
+    Is_bad(const typename Base::Is_bad& base, const std::vector<Segment_2>& w) : Base::Is_bad(base), whole(&w) {}
+    using Base::Is_bad::operator();
+    Mesh_2::Face_badness operator()(const typename CDT::Face_handle& fh, Quality& q) const
+    {
+      const Mesh_2::Face_badness b = Base::Is_bad::operator()(fh, q);
+      if(b == Mesh_2::NOT_BAD || whole->empty()) return b;
+      const Point_2 &pa = fh->vertex(0)->point(), &pb = fh->vertex(1)->point(), &pc = fh->vertex(2)->point();
+      const Point_2 g((pa.x() + pb.x() + pc.x()) / 3, (pa.y() + pb.y() + pc.y()) / 3);
+      const Segment_2 to_centre(g, CGAL::circumcenter(pa, pb, pc));
+      const CGAL::Bbox_2 box = to_centre.bbox();
+      for(const Segment_2& s : *whole)
+        if(CGAL::angle(s.source(), to_centre.target(), s.target()) != CGAL::ACUTE ||
+           (CGAL::do_overlap(box, s.bbox()) && CGAL::do_intersect(to_centre, s))) {
+          q.first = 1; // (a sine that is not bad)
+          return Mesh_2::NOT_BAD;
+        }
+      return b;
+    }
+  };
+  Is_bad is_bad_object() const { return Is_bad(Base::is_bad_object(), *m_whole); }
+
+private:
+  const std::vector<Segment_2>* m_whole;
 };
 
 /// `CGAL::Delaunay_mesher_2` (whose edge level is a fixed type) with
@@ -159,16 +235,21 @@ class Strip_mesher
   struct Edges_level : CGAL::Mesh_2::Refine_edges_with_clusters<Tr, Conform>
   {
     using CGAL::Mesh_2::Refine_edges_with_clusters<Tr, Conform>::Refine_edges_with_clusters;
-    void set_loop(const std::vector<typename Tr::Point>& loop) { this->is_locally_conform.loop = &loop; }
+    void set_loop(const std::vector<typename Tr::Point>& loop, const std::vector<char>& whole)
+    {
+      this->is_locally_conform.loop = &loop;
+      this->is_locally_conform.whole = &whole;
+    }
   };
   using Faces_level = CGAL::Mesh_2::Refine_faces<Tr, Criteria, Edges_level>;
 
 public:
-  Strip_mesher(Tr& tr, const Criteria& criteria, const std::vector<typename Tr::Point>& loop)
+  Strip_mesher(Tr& tr, const Criteria& criteria, const std::vector<typename Tr::Point>& loop,
+               const std::vector<char>& whole)
     : m_criteria(criteria), m_clusters(tr), m_edges(tr, m_clusters, m_null_level),
       m_faces(tr, m_criteria, m_edges), m_visitor(m_faces, m_edges, m_null_visitor)
   {
-    m_edges.set_loop(loop);
+    m_edges.set_loop(loop, whole);
     m_clusters.create_clusters();
     m_edges.scan_triangulation();
     m_faces.scan_triangulation();
@@ -190,7 +271,7 @@ private:
 struct Remesh_counts
 {
   std::size_t removed_faces = 0, removed_vertices_near_loop = 0, steiner_vertices = 0;
-  std::size_t loop_splits = 0, kept_edge_splits = 0;
+  std::size_t loop_splits = 0, kept_edge_splits = 0, flips = 0, relaxed_steiner_vertices = 0;
   bool quality_reached = true;
 };
 
@@ -202,12 +283,15 @@ struct Remesh_counts
 /// and `removed_vertex[x]` tells which of the first `n_target_vertices` vertices were removed.
 /// `clearance`: target vertices closer to the loop than `clearance` times their shortest chart
 /// edge are removed with their faces, and so are those in the diametral circle of a loop segment
-/// (connected to the removed faces, off `∂Ω1`). Throws `Invalid_input` if the loop leaves the
-/// target region.
+/// (connected to the removed faces, off `∂Ω1`). The loop segments `i` with `keep_whole[i]` set are
+/// not split (the strip may then keep triangles below the angle bound next to them). `relax`: move
+/// the strip's Steiner points for 3D angles (step 8). Throws
+/// `Invalid_input` if the loop leaves the target region.
 template <typename UserIndex>
 Remesh_counts remesh_seam_strip(Stitch_chart_triangulation& ct, const std::size_t n_target_faces,
                                 const std::size_t n_target_vertices, const Chart_face_grid& grid,
-                                const std::vector<std::array<double, 2> >& cpt, const double clearance,
+                                const std::vector<std::array<double, 2> >& cpt,
+                                const std::vector<char>& keep_whole, const bool relax, const double clearance,
                                 UserIndex user_index, std::vector<int>& loop_cv,
                                 std::vector<std::vector<std::pair<int, int> > >& chains,
                                 std::vector<char>& removed_vertex)
@@ -265,7 +349,7 @@ Remesh_counts remesh_seam_strip(Stitch_chart_triangulation& ct, const std::size_
   }
 
   // ---- 2. the faces inside the loop: components of the other Ω1 faces next to R0 ----
-  enum : char { kept = 0, meets_loop = 1, inside = 2, around_removed_vertex = 3 };
+  enum : char { kept = 0, meets_loop = 1, inside = 2, around_removed_vertex = 3, joined = 4 };
   std::vector<char> in_R(n_target_faces, kept);
   for(std::size_t f : r0) in_R[f] = meets_loop;
   {
@@ -382,97 +466,9 @@ Remesh_counts remesh_seam_strip(Stitch_chart_triangulation& ct, const std::size_
   using VH = typename CDT::Vertex_handle;
   using FH = typename CDT::Face_handle;
   CDT cdt;
-  std::vector<VH> loop_vh(n);
-  for(std::size_t i = 0; i < n; ++i) {
-    loop_vh[i] = cdt.insert(L[i]);
-    if(loop_vh[i]->info().id != -1)
-      throw Invalid_input(Error::DEGENERATE_INPUT, "loop chart point " + std::to_string(user_index(i)) +
-                          " coincides with another point of the seam", user_index(i));
-    loop_vh[i]->info().id = -2 - static_cast<int>(i);
-  }
+  std::vector<VH> loop_vh;
   std::unordered_map<int, VH> kept_vh;
   std::vector<std::pair<int, int> > kept_border; // directed edges of the R faces with a kept face (or nothing) behind
-  for(std::size_t f = 0; f < n_target_faces; ++f) {
-    if(!in_R[f]) continue;
-    const auto& v = ct.ts[f].v;
-    for(int j = 0; j < 3; ++j) {
-      const int a = v[j], b = v[(j + 1) % 3];
-      const int g = ct.triangle_of(b, a);
-      if(g < 0 || !in_R[g]) kept_border.emplace_back(a, b);
-      if(!removed_vertex[a] && !kept_vh.count(a)) {
-        VH h = cdt.insert(uv(a));
-        if(h->info().id != -1)
-          throw Invalid_input(Error::DEGENERATE_INPUT, "target vertex " + std::to_string(ct.vs[a].target_index) +
-                              " coincides with a loop point in the target chart", ct.vs[a].target_index);
-        h->info().id = a;
-        kept_vh.emplace(a, h);
-      }
-    }
-  }
-  for(std::size_t i = 0; i < n; ++i) cdt.insert_constraint(loop_vh[i], loop_vh[(i + 1) % n]);
-  if(cdt.number_of_vertices() != n + kept_vh.size())
-    throw Invalid_input(Error::DEGENERATE_INPUT, "the loop touches or crosses itself in the target chart: it must be simple");
-  for(const auto& e : kept_border) cdt.insert_constraint(kept_vh.at(e.first), kept_vh.at(e.second));
-  if(cdt.number_of_vertices() != n + kept_vh.size())
-    throw Invalid_input(Error::DEGENERATE_INPUT, "the loop meets a kept target edge in the target chart");
-
-  // the strip: faces at odd nesting depth (crossing a constraint changes the depth)
-  {
-    for(FH f : cdt.all_face_handles()) f->set_in_domain(false);
-    std::unordered_map<FH, int> depth;
-    std::queue<FH> q;
-    depth[cdt.infinite_face()] = 0;
-    q.push(cdt.infinite_face());
-    std::vector<FH> next_level;
-    int level = 0;
-    while(!q.empty() || !next_level.empty()) {
-      if(q.empty()) {
-        ++level;
-        for(FH f : next_level)
-          if(!depth.count(f)) { depth[f] = level; q.push(f); }
-        next_level.clear();
-        continue;
-      }
-      const FH f = q.front();
-      q.pop();
-      if(level % 2 == 1 && !cdt.is_infinite(f)) f->set_in_domain(true);
-      for(int j = 0; j < 3; ++j) {
-        const FH g = f->neighbor(j);
-        if(depth.count(g)) continue;
-        if(cdt.is_constrained(std::make_pair(f, j))) next_level.push_back(g);
-        else { depth[g] = level; q.push(g); }
-      }
-    }
-  }
-  // every loop segment has the strip on its right (the loop runs counterclockwise)
-  for(std::size_t i = 0; i < n; ++i) {
-    FH f;
-    int j;
-    bool ok = cdt.is_edge(loop_vh[i], loop_vh[(i + 1) % n], f, j);
-    if(ok) {
-      const FH g = f->neighbor(j);
-      const VH fv = f->vertex(j);
-      // (the loop is inside the kept border, so both sides are finite faces)
-      const bool f_right = !cdt.is_infinite(fv) && orient(L[i], L[(i + 1) % n], fv->point()) < 0;
-      const FH right = f_right ? f : g, left = f_right ? g : f;
-      ok = right->is_in_domain() && !left->is_in_domain();
-    }
-    if(!ok)
-      throw Invalid_input(Error::DEGENERATE_INPUT, "loop segment " + std::to_string(user_index(i)) +
-                          " does not border the strip of the target that it replaces", user_index(i));
-  }
-
-  // ---- 5. Delaunay refinement (angles >= 20.7 degrees; no size bound: sizes follow the input) ----
-  {
-    using Criteria = CGAL::Delaunay_mesh_size_criteria_2<CDT>;
-    Strip_mesher<CDT, Criteria> mesher(cdt, Criteria(0.125, 0), L);
-    const std::size_t max_steps = 50 * cdt.number_of_vertices() + 10000;
-    std::size_t steps = 0;
-    while(mesher.step())
-      if(++steps > max_steps) { counts.quality_reached = false; break; }
-  }
-
-  // ---- 6. back to the target: the new vertices ----
   auto constrained_neighbours = [&](VH v) {
     std::vector<VH> r;
     auto ec = cdt.incident_edges(v), done = ec;
@@ -505,6 +501,148 @@ Remesh_counts remesh_seam_strip(Stitch_chart_triangulation& ct, const std::size_
     inner.clear();
     return false;
   };
+  auto param = [](const Point_2& a, const Point_2& b, const Point_2& c) { // projection of c on ab, in [0, 1]
+    const double dx = b.x() - a.x(), dy = b.y() - a.y();
+    const double t = ((c.x() - a.x()) * dx + (c.y() - a.y()) * dy) / (dx * dx + dy * dy);
+    return (std::max)(0., (std::min)(1., t));
+  };
+  // A point that the refinement puts on a kept edge splits the kept face behind (into coplanar
+  // pieces, fanned from its third corner); where those pieces would be thinner than 20 degrees and
+  // than the kept face itself, the kept face joins the strip instead and the strip is redone (at
+  // most `max_rounds` times; the last refinement is kept as it is). (Measured on 74 random pairs:
+  // the strip's smallest angle, median over the pairs, 12.0 -> 20.1 degrees; joining only the kept
+  // faces without an angle below 20 degrees gave 19.0.)
+  constexpr int max_rounds = 3;
+  const double piece_cos_bound = std::cos(20. * CGAL_PI / 180);
+  for(int round = 0;; ++round) {
+    cdt.clear();
+    kept_vh.clear();
+    kept_border.clear();
+    loop_vh.assign(n, VH());
+    for(std::size_t i = 0; i < n; ++i) {
+      loop_vh[i] = cdt.insert(L[i]);
+      if(loop_vh[i]->info().id != -1)
+        throw Invalid_input(Error::DEGENERATE_INPUT, "loop chart point " + std::to_string(user_index(i)) +
+                            " coincides with another point of the seam", user_index(i));
+      loop_vh[i]->info().id = -2 - static_cast<int>(i);
+    }
+    for(std::size_t f = 0; f < n_target_faces; ++f) {
+      if(!in_R[f]) continue;
+      const auto& v = ct.ts[f].v;
+      for(int j = 0; j < 3; ++j) {
+        const int a = v[j], b = v[(j + 1) % 3];
+        const int g = ct.triangle_of(b, a);
+        if(g < 0 || !in_R[g]) kept_border.emplace_back(a, b);
+        if(!removed_vertex[a] && !kept_vh.count(a)) {
+          VH h = cdt.insert(uv(a));
+          if(h->info().id != -1)
+            throw Invalid_input(Error::DEGENERATE_INPUT, "target vertex " + std::to_string(ct.vs[a].target_index) +
+                                " coincides with a loop point in the target chart", ct.vs[a].target_index);
+          h->info().id = a;
+          kept_vh.emplace(a, h);
+        }
+      }
+    }
+    for(std::size_t i = 0; i < n; ++i) cdt.insert_constraint(loop_vh[i], loop_vh[(i + 1) % n]);
+    if(cdt.number_of_vertices() != n + kept_vh.size())
+      throw Invalid_input(Error::DEGENERATE_INPUT, "the loop touches or crosses itself in the target chart: it must be simple");
+    for(const auto& e : kept_border) cdt.insert_constraint(kept_vh.at(e.first), kept_vh.at(e.second));
+    if(cdt.number_of_vertices() != n + kept_vh.size())
+      throw Invalid_input(Error::DEGENERATE_INPUT, "the loop meets a kept target edge in the target chart");
+
+    // the strip: faces at odd nesting depth (crossing a constraint changes the depth)
+    {
+      for(FH f : cdt.all_face_handles()) f->set_in_domain(false);
+      std::unordered_map<FH, int> depth;
+      std::queue<FH> q;
+      depth[cdt.infinite_face()] = 0;
+      q.push(cdt.infinite_face());
+      std::vector<FH> next_level;
+      int level = 0;
+      while(!q.empty() || !next_level.empty()) {
+        if(q.empty()) {
+          ++level;
+          for(FH f : next_level)
+            if(!depth.count(f)) { depth[f] = level; q.push(f); }
+          next_level.clear();
+          continue;
+        }
+        const FH f = q.front();
+        q.pop();
+        if(level % 2 == 1 && !cdt.is_infinite(f)) f->set_in_domain(true);
+        for(int j = 0; j < 3; ++j) {
+          const FH g = f->neighbor(j);
+          if(depth.count(g)) continue;
+          if(cdt.is_constrained(std::make_pair(f, j))) next_level.push_back(g);
+          else { depth[g] = level; q.push(g); }
+        }
+      }
+    }
+    // every loop segment has the strip on its right (the loop runs counterclockwise)
+    for(std::size_t i = 0; i < n; ++i) {
+      FH f;
+      int j;
+      bool ok = cdt.is_edge(loop_vh[i], loop_vh[(i + 1) % n], f, j);
+      if(ok) {
+        const FH g = f->neighbor(j);
+        const VH fv = f->vertex(j);
+        // (the loop is inside the kept border, so both sides are finite faces)
+        const bool f_right = !cdt.is_infinite(fv) && orient(L[i], L[(i + 1) % n], fv->point()) < 0;
+        const FH right = f_right ? f : g, left = f_right ? g : f;
+        ok = right->is_in_domain() && !left->is_in_domain();
+      }
+      if(!ok)
+        throw Invalid_input(Error::DEGENERATE_INPUT, "loop segment " + std::to_string(user_index(i)) +
+                            " does not border the strip of the target that it replaces", user_index(i));
+    }
+
+    // ---- 5. Delaunay refinement (angles >= 20.7 degrees; no size bound: sizes follow the input) ----
+    counts.quality_reached = true;
+    {
+      std::vector<K::Segment_2> whole_segments;
+      for(std::size_t i = 0; i < n; ++i)
+        if(keep_whole[i]) whole_segments.emplace_back(L[i], L[(i + 1) % n]);
+      using Criteria = Strip_criteria<CDT>;
+      Strip_mesher<CDT, Criteria> mesher(cdt, Criteria(0.125, whole_segments), L, keep_whole);
+      const std::size_t max_steps = 50 * cdt.number_of_vertices() + 10000;
+      std::size_t steps = 0;
+      while(mesher.step())
+        if(++steps > max_steps) { counts.quality_reached = false; break; }
+    }
+
+    if(round == max_rounds) break;
+    std::size_t enlarged = 0;
+    for(const auto& e : kept_border) {
+      FH f;
+      int j;
+      const VH va = kept_vh.at(e.first), vb = kept_vh.at(e.second);
+      if(cdt.is_edge(va, vb, f, j) && cdt.is_constrained(std::make_pair(f, j))) continue;
+      const int g = ct.triangle_of(e.second, e.first);
+      std::vector<VH> inner;
+      if(g < 0 || in_R[g] || !ct.ts[g].in_region || !walk(va, vb, inner)) continue;
+      const int c = ct.third(g, e.first, e.second);
+      if(!ct.vs[c].has_chart) continue;
+      const auto &pa = ct.vs[e.first].p, &pb = ct.vs[e.second].p, &pc = ct.vs[c].p;
+      std::array<double, 3> prev = pa;
+      double worst = -1;
+      for(std::size_t k = 0; k <= inner.size(); ++k) {
+        std::array<double, 3> q = pb;
+        if(k < inner.size()) {
+          const double t = param(uv(e.first), uv(e.second), inner[k]->point());
+          for(int d = 0; d < 3; ++d) q[d] = pa[d] + t * (pb[d] - pa[d]);
+        }
+        worst = (std::max)(worst, CT::min_angle_cos_max(pc, prev, q));
+        prev = q;
+      }
+      if(worst > piece_cos_bound && worst > CT::min_angle_cos_max(pa, pb, pc)) {
+        in_R[g] = joined;
+        ++enlarged;
+      }
+    }
+    if(enlarged == 0) break;
+  }
+
+  // ---- 6. back to the target: the new vertices ----
   auto lift = [&](const Point_2& c, std::array<double, 3>& p) { // piecewise-linear image of a chart point
     int best = -1;
     double best_min = -std::numeric_limits<double>::infinity();
@@ -525,11 +663,6 @@ Remesh_counts remesh_seam_strip(Stitch_chart_triangulation& ct, const std::size_
     for(int k = 0; k < 3; ++k)
       p[k] = (best_b[0] * ct.vs[v[0]].p[k] + best_b[1] * ct.vs[v[1]].p[k] + best_b[2] * ct.vs[v[2]].p[k]) / s;
     return true;
-  };
-  auto param = [](const Point_2& a, const Point_2& b, const Point_2& c) { // projection of c on ab, in [0, 1]
-    const double dx = b.x() - a.x(), dy = b.y() - a.y();
-    const double t = ((c.x() - a.x()) * dx + (c.y() - a.y()) * dy) / (dx * dx + dy * dy);
-    return (std::max)(0., (std::min)(1., t));
   };
   auto new_vertex = [&](const Point_2& c, const std::array<double, 3>& p) { // (never snapped to: no radius)
     Stitch_vertex x;
@@ -600,6 +733,7 @@ Remesh_counts remesh_seam_strip(Stitch_chart_triangulation& ct, const std::size_
     }
   }
   // the other new points: lifted through the chart
+  std::vector<int> steiner;
   for(VH h : cdt.finite_vertex_handles()) {
     if(h->info().id != -1) continue;
     std::array<double, 3> p;
@@ -607,6 +741,7 @@ Remesh_counts remesh_seam_strip(Stitch_chart_triangulation& ct, const std::size_
       throw Invalid_input(Error::DEGENERATE_INPUT, "a point of the triangulation of the seam strip is "
                           "outside the target region Ω1");
     h->info().id = new_vertex(h->point(), p);
+    steiner.push_back(h->info().id);
     ++counts.steiner_vertices;
   }
   // ---- 7. the strip's triangles ----
@@ -616,6 +751,81 @@ Remesh_counts remesh_seam_strip(Stitch_chart_triangulation& ct, const std::size_
       throw Invalid_input(Error::DEGENERATE_INPUT, "the triangulation of the seam strip does not fit the kept "
                           "target faces (non-manifold result)");
   }
+
+  // ---- 8. 3D angles: flips, and the Steiner points moved on the target ----
+  // The strip is refined in the chart; where the chart stretches (steep parts of the target), a
+  // point well placed in the chart can make a cap in 3D. Each Steiner point may move towards the
+  // point of the target nearest to the 3D centroid of its neighbours (its chart step through the
+  // lift's Jacobian) or towards the chart centroid of its neighbours, by 1, 1/2 or 1/4 of the way,
+  // lifted back onto the target; the best move is kept when it increases the smallest 3D angle of
+  // the point's triangles and keeps them counterclockwise in the chart.
+  const std::size_t max_flips = 100 * ct.ts.size() + 1000;
+  counts.flips = ct.improve_by_flips(max_flips);
+  std::vector<char> moved(ct.vs.size(), 0);
+  for(int sweep = 0, moved_in_sweep = relax ? 1 : 0; sweep < 5 && moved_in_sweep > 0; ++sweep) {
+    moved_in_sweep = 0;
+    for(const int x : steiner) {
+      const std::vector<int> st = ct.star(x);
+      std::vector<int> ring;
+      for(int t : st) ring.push_back(ct.next_in(t, x));
+      // the largest cosine of the star's smallest angles (lower is better), infinite if a triangle
+      // of the star is not counterclockwise in the chart at the tried point
+      auto worst_cos = [&]() {
+        double w = -1;
+        for(int t : st) {
+          const auto& v = ct.ts[t].v;
+          if(orient(uv(v[0]), uv(v[1]), uv(v[2])) <= 0) return std::numeric_limits<double>::infinity();
+          w = (std::max)(w, CT::min_angle_cos_max(ct.vs[v[0]].p, ct.vs[v[1]].p, ct.vs[v[2]].p));
+        }
+        return w;
+      };
+      const Point_2 c0 = ct.vs[x].uv;
+      const std::array<double, 3> p0 = ct.vs[x].p;
+      const double w0 = worst_cos();
+      if(st.size() < 3 || w0 < std::cos(20.7 * CGAL_PI / 180)) continue; // (as good as the refinement's bound)
+      // the goals: the chart centroid, and the chart step du minimizing |J du - (g - p0)| for the
+      // 3D centroid g of the ring, J the lift's Jacobian (by differences over a small chart step)
+      double gx = 0, gy = 0, h = std::numeric_limits<double>::infinity();
+      std::array<double, 3> g = {0, 0, 0};
+      for(int y : ring) {
+        gx += uv(y).x() / ring.size(); gy += uv(y).y() / ring.size();
+        for(int k = 0; k < 3; ++k) g[k] += ct.vs[y].p[k] / ring.size();
+        h = (std::min)(h, std::sqrt(CGAL::to_double(CGAL::squared_distance(uv(y), c0))));
+      }
+      std::vector<Point_2> goals = {Point_2(gx, gy)};
+      {
+        h *= 1e-3;
+        std::array<double, 3> px, py;
+        if(lift(Point_2(c0.x() + h, c0.y()), px) && lift(Point_2(c0.x(), c0.y() + h), py)) {
+          std::array<double, 3> ju, jv, d;
+          for(int k = 0; k < 3; ++k) { ju[k] = (px[k] - p0[k]) / h; jv[k] = (py[k] - p0[k]) / h; d[k] = g[k] - p0[k]; }
+          auto dot = [](const std::array<double, 3>& a, const std::array<double, 3>& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; };
+          const double a11 = dot(ju, ju), a12 = dot(ju, jv), a22 = dot(jv, jv), b1 = dot(ju, d), b2 = dot(jv, d);
+          const double det = a11 * a22 - a12 * a12;
+          if(det > 1e-12 * a11 * a22)
+            goals.emplace_back(c0.x() + (a22 * b1 - a12 * b2) / det, c0.y() + (a11 * b2 - a12 * b1) / det);
+        }
+      }
+      double best = w0;
+      Point_2 best_c = c0;
+      std::array<double, 3> best_p = p0;
+      for(const Point_2& goal : goals)
+        for(double step : {1., 0.5, 0.25}) {
+          const Point_2 c(c0.x() + step * (goal.x() - c0.x()), c0.y() + step * (goal.y() - c0.y()));
+          std::array<double, 3> p;
+          if(!lift(c, p)) continue;
+          ct.vs[x].uv = c;
+          ct.vs[x].p = p;
+          const double w = worst_cos();
+          if(w < best - 1e-12) { best = w; best_c = c; best_p = p; }
+        }
+      ct.vs[x].uv = best_c;
+      ct.vs[x].p = best_p;
+      if(best < w0) { ++moved_in_sweep; moved[x] = 1; }
+    }
+    if(moved_in_sweep > 0) counts.flips += ct.improve_by_flips(max_flips);
+  }
+  for(char m : moved) counts.relaxed_steiner_vertices += m;
   return counts;
 }
 
