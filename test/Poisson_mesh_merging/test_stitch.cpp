@@ -1240,16 +1240,6 @@ BOOST_AUTO_TEST_CASE(split_face_triangulation)
   BOOST_TEST(better >= compared * 3 / 4);
 }
 
-// The seam relaxation on the region's side (internal::relax_region_seam), on its own: a jittered
-// grid, the target outside a square seam, the region inside it with a fixed block (the feature)
-// in its middle, and region vertices next to the seam pushed almost onto it (caps and needles, as
-// the deformation makes them). Flat (z = 0), on a paraboloid, and flat with the pushed vertices
-// made seam vertices (a zigzag seam: nothing can move, only flips repair). The soup must stay an oriented
-// 2-manifold with the same vertices; the seam, the target's faces, the fixed vertices and their
-// faces must not change; flat, every vertex stays in the plane and the region keeps its area with
-// no folded face; the smallest angle at the seam must increase, the largest distortion of a source
-// triangle must not; and no flip that the rule allows may be left (checked here independently on
-// the result).
 /// `n` loop points on the circle (cx, cy, r) of the xy plane, at angles 2 pi (j + phase) / n, lifted
 /// to z = height(x, y); the chart points are their (x, y)
 template <typename Height>
@@ -1408,9 +1398,19 @@ BOOST_AUTO_TEST_CASE(strip_relaxation_on_a_steep_target)
               << " degrees, " << res.number_of_relaxed_strip_vertices << " strip points moved, "
               << res.number_of_flips << " flips, " << res.number_of_steiner_vertices << " Steiner points" << std::endl;
   }
-  BOOST_TEST(strip_min[1] > strip_min[0] + 3.); // (measured: 9.7 -> 17.4 degrees)
+  BOOST_TEST(strip_min[1] > strip_min[0] + 3.); // (measured: 9.3 -> 18.6 degrees)
 }
 
+// The seam relaxation on the region's side (internal::relax_region_seam), on its own: a jittered
+// grid, the target outside a square seam, the region inside it with a fixed block (the feature)
+// in its middle, and region vertices next to the seam pushed almost onto it (caps and needles, as
+// the deformation makes them). Flat (z = 0), on a paraboloid, and flat with the pushed vertices
+// made seam vertices (a zigzag seam: nothing can move, only flips repair). The soup must stay an oriented
+// 2-manifold with the same vertices; the seam, the target's faces, the fixed vertices and their
+// faces must not change; flat, every vertex stays in the plane and the region keeps its area with
+// no folded face; the smallest angle at the seam must increase, the largest distortion of a source
+// triangle must not; and no flip that the rule allows may be left (checked here independently on
+// the result).
 BOOST_AUTO_TEST_CASE(seam_relaxation)
 {
   using V3 = std::array<double, 3>;
