@@ -514,6 +514,11 @@ Remesh_counts remesh_seam_strip(Stitch_chart_triangulation& ct, const std::size_
   // faces without an angle below 20 degrees gave 19.0.)
   constexpr int max_rounds = 3;
   const double piece_cos_bound = std::cos(20. * CGAL_PI / 180);
+  // the refinement's bound on the squared sine of the smallest angle (20.7 degrees)
+  constexpr double sine2_bound = 0.125;
+  std::vector<K::Segment_2> whole_segments; // the loop segments never split
+  for(std::size_t i = 0; i < n; ++i)
+    if(keep_whole[i]) whole_segments.emplace_back(L[i], L[(i + 1) % n]);
   for(int round = 0;; ++round) {
     cdt.clear();
     kept_vh.clear();
@@ -599,11 +604,8 @@ Remesh_counts remesh_seam_strip(Stitch_chart_triangulation& ct, const std::size_
     // ---- 5. Delaunay refinement (angles >= 20.7 degrees; no size bound: sizes follow the input) ----
     counts.quality_reached = true;
     {
-      std::vector<K::Segment_2> whole_segments;
-      for(std::size_t i = 0; i < n; ++i)
-        if(keep_whole[i]) whole_segments.emplace_back(L[i], L[(i + 1) % n]);
       using Criteria = Strip_criteria<CDT>;
-      Strip_mesher<CDT, Criteria> mesher(cdt, Criteria(0.125, whole_segments), L, keep_whole);
+      Strip_mesher<CDT, Criteria> mesher(cdt, Criteria(sine2_bound, whole_segments), L, keep_whole);
       const std::size_t max_steps = 50 * cdt.number_of_vertices() + 10000;
       std::size_t steps = 0;
       while(mesher.step())
@@ -782,7 +784,7 @@ Remesh_counts remesh_seam_strip(Stitch_chart_triangulation& ct, const std::size_
       const Point_2 c0 = ct.vs[x].uv;
       const std::array<double, 3> p0 = ct.vs[x].p;
       const double w0 = worst_cos();
-      if(st.size() < 3 || w0 < std::cos(20.7 * CGAL_PI / 180)) continue; // (as good as the refinement's bound)
+      if(st.size() < 3 || w0 < std::sqrt(1 - sine2_bound)) continue; // (as good as the refinement's bound)
       // the goals: the chart centroid, and the chart step du minimizing |J du - (g - p0)| for the
       // 3D centroid g of the ring, J the lift's Jacobian (by differences over a small chart step)
       double gx = 0, gy = 0, h = std::numeric_limits<double>::infinity();
