@@ -15,8 +15,9 @@ namespace CGAL {
 namespace Poisson_mesh_merging {
 
 /// \ingroup PkgPoissonMeshMergingRef
-/// What went wrong with a user input. Every public function that can fail on user input
-/// throws `Invalid_input` with one of these codes and leaves all of its inputs untouched.
+/// What went wrong. Every public function that can fail on user input throws `Invalid_input`
+/// with one of these codes and leaves all of its inputs untouched; `INTERNAL_ERROR` alone is not
+/// the input's fault.
 enum class Error_code
 {
   EMPTY_REGION,              ///< a region (face range) is empty
@@ -33,7 +34,9 @@ enum class Error_code
   OUTSIDE_TARGET_REGION,     ///< a band vertex maps outside Ω1 (index: that vertex)
   INVALID_PARAMETER,         ///< an option has an invalid value
   IO_ERROR,                  ///< a file could not be read or written, or is malformed
-  INVALID_LOOP               ///< a loop is not the ordered border cycle of its region, or runs the wrong way (index: a loop position)
+  INVALID_LOOP,              ///< a loop is not the ordered border cycle of its region, or runs the wrong way (index: a loop position)
+  INVALID_MESH,              ///< a mesh file or mesh is not a valid triangle mesh: a coordinate not finite or out of bounds, an index out of range, a non-manifold edge or vertex, inconsistent orientation (index: the vertex or face)
+  INTERNAL_ERROR             ///< a step of the package failed on input that passed its checks: not the input's fault, please report it
 };
 
 /// \ingroup PkgPoissonMeshMergingRef
@@ -56,6 +59,8 @@ inline const char* get_error_message(Error_code code)
   case Error_code::INVALID_PARAMETER: return "invalid parameter";
   case Error_code::IO_ERROR: return "input/output error";
   case Error_code::INVALID_LOOP: return "invalid loop";
+  case Error_code::INVALID_MESH: return "invalid mesh";
+  case Error_code::INTERNAL_ERROR: return "internal error";
   }
   return "unknown error";
 }
@@ -80,6 +85,20 @@ public:
 private:
   Error_code m_code;
   std::size_t m_index;
+};
+
+/// \ingroup PkgPoissonMeshMergingRef
+/// The exception thrown when a step of the package fails on input that passed its checks: not
+/// the input's fault (a bug, or a case the package does not handle yet; please report it).
+/// `code()` is `Error_code::INTERNAL_ERROR`.
+class Internal_error : public std::logic_error
+{
+public:
+  explicit Internal_error(const std::string& what)
+    : std::logic_error(std::string(get_error_message(Error_code::INTERNAL_ERROR)) + ": " + what)
+  {}
+
+  Error_code code() const { return Error_code::INTERNAL_ERROR; }
 };
 
 } // namespace Poisson_mesh_merging

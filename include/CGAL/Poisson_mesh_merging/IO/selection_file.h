@@ -17,6 +17,7 @@
 #include <boost/property_map/property_map.hpp>
 
 #include <cstddef>
+#include <filesystem>
 #include <fstream>
 #include <limits>
 #include <memory>
@@ -116,27 +117,12 @@ private:
 template <typename Descriptor>
 using File_order_index_map = internal::File_order_index_map<Descriptor>;
 
-/// \ingroup PkgPoissonMeshMergingRef
-/// reads a selection file of CGAL's Polyhedron demo (`*.selection.txt`).
-///
-/// Line 1 holds the selected vertex indices, line 2 the selected face indices, line 3 the
-/// selected edges as pairs of vertex indices, all separated by white space (as written by
-/// `Scene_polyhedron_selection_item::save()`). Lines may be empty, and missing lines at the end
-/// of the file mean empty lines; lines after the third are ignored (as the demo does). Unlike
-/// the demo, which silently stops at the first token that is not a number, every token must be a
-/// non-negative decimal integer. Indices are not checked against a mesh here
-/// (see `faces_from_indices()`), and repeated indices are kept as they are.
-///
-/// \param filename the path of the file
-/// \returns the three lists, in file order
-/// \throws Invalid_input with `Error_code::IO_ERROR` if the file cannot be opened, or naming the
-///         file, line and token if a token is not a non-negative integer, or if line 3 holds an
-///         odd number of indices.
-inline Selection read_selection_file(const std::string& filename)
+#ifndef DOXYGEN_RUNNING
+namespace internal {
+/// the selection in the stream `in`, read as `read_selection_file()` reads a file (named
+/// `filename` in the messages)
+inline Selection read_selection(std::istream& in, const std::string& filename)
 {
-  std::ifstream in(filename);
-  if(!in)
-    throw Invalid_input(Error_code::IO_ERROR, "cannot open selection file '" + filename + "'");
   Selection s;
   std::string line;
   for(int line_number = 1; line_number <= 3; ++line_number) {
@@ -157,6 +143,35 @@ inline Selection read_selection_file(const std::string& filename)
   if(in.bad())
     throw Invalid_input(Error_code::IO_ERROR, "error while reading selection file '" + filename + "'");
   return s;
+}
+} // namespace internal
+#endif
+
+/// \ingroup PkgPoissonMeshMergingRef
+/// reads a selection file of CGAL's Polyhedron demo (`*.selection.txt`).
+///
+/// Line 1 holds the selected vertex indices, line 2 the selected face indices, line 3 the
+/// selected edges as pairs of vertex indices, all separated by white space (as written by
+/// `Scene_polyhedron_selection_item::save()`). Lines may be empty, and missing lines at the end
+/// of the file mean empty lines; lines after the third are ignored (as the demo does). Unlike
+/// the demo, which silently stops at the first token that is not a number, every token must be a
+/// non-negative decimal integer. Indices are not checked against a mesh here
+/// (see `faces_from_indices()`), and repeated indices are kept as they are.
+///
+/// \param filename the path of the file
+/// \returns the three lists, in file order
+/// \throws Invalid_input with `Error_code::IO_ERROR` if the file cannot be opened, or naming the
+///         file, line and token if a token is not a non-negative integer, or if line 3 holds an
+///         odd number of indices.
+inline Selection read_selection_file(const std::string& filename)
+{
+  std::error_code ec;
+  if(std::filesystem::is_directory(filename, ec))
+    throw Invalid_input(Error_code::IO_ERROR, "'" + filename + "' is a directory, not a selection file");
+  std::ifstream in(filename);
+  if(!in)
+    throw Invalid_input(Error_code::IO_ERROR, "cannot open selection file '" + filename + "'");
+  return internal::read_selection(in, filename);
 }
 
 /// \ingroup PkgPoissonMeshMergingRef

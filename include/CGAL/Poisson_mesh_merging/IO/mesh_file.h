@@ -1,0 +1,273 @@
+// Copyright (c) 2026 Poisson_mesh_merging contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Author(s): Poisson_mesh_merging founding engineers
+//
+// Reading a triangle mesh from a file that the user gives, with every check the package needs
+// before it trusts the mesh: the syntax of the file, finite and bounded coordinates, indices in
+// range, triangles, a 2-manifold with a consistent orientation. A failure names the file, the
+// element (vertex or face number) and its line, and says what to change.
+
+#ifndef CGAL_POISSON_MESH_MERGING_IO_MESH_FILE_H
+#define CGAL_POISSON_MESH_MERGING_IO_MESH_FILE_H
+
+#include <CGAL/Poisson_mesh_merging/Error.h>
+#include <CGAL/Poisson_mesh_merging/internal/input_checks.h>
+#include <CGAL/Poisson_mesh_merging/internal/mesh_file_parsers.h>
+
+#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
+#include <CGAL/boost/graph/named_params_helper.h>
+#include <CGAL/Named_function_parameters.h>
+
+#include <algorithm>
+#include <array>
+#include <cctype>
+#include <cstddef>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <string_view>
+#include <system_error>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Poisson_mesh_merging {
+namespace IO {
+
+#ifndef DOXYGEN_RUNNING
+namespace internal {
+
+using namespace CGAL::Poisson_mesh_merging::internal;
+
+/// the whole content of `filename`, after the checks that need no parsing
+inline std::string read_file_content(const std::string& filename)
+{
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::file_status st = fs::status(filename, ec);
+  if(ec || !fs::exists(st))
+    throw Invalid_input(Error_code::IO_ERROR, "mesh file '" + filename + "' does not exist");
+  if(fs::is_directory(st))
+    throw Invalid_input(Error_code::IO_ERROR, "'" + filename + "' is a directory, not a mesh file");
+  std::ifstream in(filename, std::ios::binary);
+  if(!in) throw Invalid_input(Error_code::IO_ERROR, "cannot open mesh file '" + filename + "' for reading");
+  std::string content;
+  if(fs::is_regular_file(st)) { // the size is known: one read
+    const std::uintmax_t size = fs::file_size(filename, ec);
+    if(!ec) {
+      content.resize(static_cast<std::size_t>(size));
+      in.read(&content[0], static_cast<std::streamsize>(size));
+      content.resize(static_cast<std::size_t>(in.gcount()));
+    }
+  }
+  if(content.empty()) // not a regular file (a pipe), or the size was not available
+    content.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  if(in.bad()) throw Invalid_input(Error_code::IO_ERROR, "error while reading mesh file '" + filename + "'");
+  if(content.empty()) throw Invalid_input(Error_code::IO_ERROR, "mesh file '" + filename + "' is empty");
+  return content;
+}
+
+/// the lower-case extension of `filename` without the dot
+inline std::string extension(const std::string& filename)
+{
+  std::string ext = std::filesystem::path(filename).extension().string();
+  if(!ext.empty()) ext.erase(0, 1);
+  for(char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return ext;
+}
+
+/// Checks that the triangles form an oriented 2-manifold: no triangle uses a vertex twice, an edge
+/// has at most two triangles, run in opposite directions, and the triangles around each vertex form
+/// one fan. Each vertex's outgoing edges are gathered once (compressed rows), so the check is
+/// linear in the size of the soup.
+inline void check_manifold(const Triangle_soup& soup, const Mesh_file_context& file)
+{
+  const std::size_t nv = soup.points.size(), nf = soup.triangles.size();
+  auto face_line = [&](std::size_t f) { return soup.triangle_line[f]; };
+  for(std::size_t f = 0; f < nf; ++f) {
+    const auto& t = soup.triangles[f];
+    for(int j = 0; j < 3; ++j)
+      if(t[j] == t[(j + 1) % 3])
+        file.fail(Error_code::INVALID_MESH, face_line(f), "face " + std::to_string(f) + " uses vertex " +
+                  std::to_string(t[j]) + " twice (a degenerate face): remove it", f);
+  }
+  // corners by vertex: for the corner of face f at vertex a = t[j], the edge a -> t[j+1]
+  std::vector<std::size_t> first(nv + 1, 0);
+  for(const auto& t : soup.triangles)
+    for(std::size_t a : t) ++first[a + 1];
+  for(std::size_t v = 0; v < nv; ++v) first[v + 1] += first[v];
+  struct Corner { std::size_t next, prev, face; };
+  std::vector<Corner> corners(3 * nf);
+  {
+    std::vector<std::size_t> fill(first.begin(), first.end() - 1);
+    for(std::size_t f = 0; f < nf; ++f)
+      for(int j = 0; j < 3; ++j) {
+        const auto& t = soup.triangles[f];
+        corners[fill[t[j]]++] = Corner{t[(j + 1) % 3], t[(j + 2) % 3], f};
+      }
+  }
+  auto by_next = [](const Corner& a, const Corner& b) { return a.next < b.next; };
+  for(std::size_t v = 0; v < nv; ++v)
+    std::sort(corners.begin() + first[v], corners.begin() + first[v + 1], by_next);
+  // the corner of vertex a whose edge goes to b, or nullptr
+  auto find = [&](std::size_t a, std::size_t b) -> const Corner* {
+    const auto begin = corners.begin() + first[a], end = corners.begin() + first[a + 1];
+    const auto it = std::lower_bound(begin, end, Corner{b, 0, 0}, by_next);
+    return it != end && it->next == b ? &*it : nullptr;
+  };
+  for(std::size_t a = 0; a < nv; ++a) {
+    for(std::size_t i = first[a]; i < first[a + 1]; ++i) {
+      const Corner& c = corners[i];
+      if(i + 1 < first[a + 1] && corners[i + 1].next == c.next) {
+        // two faces run through a -> b in the same direction
+        const std::size_t g = corners[i + 1].face;
+        const bool third = find(c.next, a) != nullptr;
+        file.fail(Error_code::INVALID_MESH, face_line(g), "faces " + std::to_string(c.face) + " and " +
+                  std::to_string(g) + " both run through edge " + std::to_string(a) + " -> " +
+                  std::to_string(c.next) + (third ? " (and a third face through its opposite): the edge is not "
+                                                    "manifold; remove the extra faces"
+                                                  : ": their orientations disagree; orient the mesh "
+                                                    "consistently (e.g. CGAL::Polygon_mesh_processing::"
+                                                    "orient_polygon_soup())"), g);
+      }
+    }
+  }
+  // one fan a vertex: the link edges next -> prev form one path or one cycle
+  std::vector<char> visited;
+  for(std::size_t a = 0; a < nv; ++a) {
+    const std::size_t n = first[a + 1] - first[a];
+    if(n < 2) continue;
+    visited.assign(n, 0);
+    std::size_t start = first[a]; // a corner that no other corner precedes, if any (a path's start)
+    for(std::size_t i = first[a]; i < first[a + 1]; ++i) {
+      // corner i's edge a -> next is preceded by the corner whose prev is next, found at next's
+      // edge next -> a (the opposite face): the fan goes on across edge a - next
+      bool preceded = false;
+      for(const Corner* o = find(corners[i].next, a); o; o = nullptr) preceded = true;
+      if(!preceded) { start = i; break; }
+    }
+    std::size_t count = 0;
+    for(std::size_t i = start;;) {
+      visited[i - first[a]] = 1;
+      ++count;
+      // across the edge a - prev: the corner of a whose next is prev
+      const Corner* o = find(a, corners[i].prev);
+      if(!o) break;
+      const std::size_t j = static_cast<std::size_t>(o - corners.data());
+      if(visited[j - first[a]]) break;
+      i = j;
+    }
+    if(count != n) {
+      std::size_t other = 0;
+      for(std::size_t i = 0; i < n; ++i)
+        if(!visited[i]) { other = corners[first[a] + i].face; break; }
+      file.fail(Error_code::INVALID_MESH, soup.point_line[a], "vertex " + std::to_string(a) +
+                " is not manifold: its faces form separate fans (faces " +
+                std::to_string(corners[start].face) + " and " + std::to_string(other) +
+                " are in different ones); split the vertex or remove faces", a);
+    }
+  }
+}
+
+/// checks the soup as a whole: faces present, the extent of the points, the manifold
+inline void check_triangle_soup(const Triangle_soup& soup, const Mesh_file_context& file)
+{
+  if(soup.points.empty()) file.fail(Error_code::INVALID_MESH, 0, "the file has no vertices");
+  if(soup.triangles.empty())
+    file.fail(Error_code::INVALID_MESH, 0, "the file has " + std::to_string(soup.points.size()) +
+              " vertices but no faces (a point cloud?); a triangle mesh is needed");
+  Extent_check extent;
+  for(const auto& p : soup.points) extent.add(p[0], p[1], p[2]);
+  const std::string d = extent.defect("the vertices");
+  if(!d.empty()) file.fail(Error_code::DEGENERATE_INPUT, 0, d);
+  check_manifold(soup, file);
+}
+
+/// parses and checks the content of a mesh file of format `ext` ("off", "obj" or "ply")
+inline void read_triangle_soup_from_text(std::string_view text, const std::string& ext, Triangle_soup& soup,
+                                         const Mesh_file_context& file)
+{
+  if(ext == "off") parse_off(text, soup, file);
+  else if(ext == "obj") parse_obj(text, soup, file);
+  else if(ext == "ply") parse_ply(text, soup, file);
+  else
+    throw Invalid_input(Error_code::IO_ERROR, "mesh file '" + file.filename() + "': unknown format '" +
+                        (ext.empty() ? std::string("(no extension)") : "." + ext) +
+                        "'; OFF, OBJ or PLY files (.off, .obj, .ply) are read");
+  check_triangle_soup(soup, file);
+}
+
+} // namespace internal
+#endif
+
+/// \ingroup PkgPoissonMeshMergingRef
+/// reads the triangles of an OFF (ASCII), OBJ or PLY (ASCII or binary) file, as a validated
+/// triangle soup: `points[i]` is the file's vertex `i`, `triangles[f]` its face `f` (vertex
+/// indices, 0-based, in the file's orientation).
+///
+/// Checked, in this order, with the element and its line named in the message:
+/// - the file exists, is not a directory, is not empty, and its extension is `.off`, `.obj` or
+///   `.ply` (any case);
+/// - its syntax, and every count of its header against the bytes that the file can hold (before
+///   anything is reserved);
+/// - every coordinate is a finite number of magnitude at most 1e50;
+/// - every face is a triangle whose indices name vertices of the file;
+/// - the vertices' bounding box has a diagonal of at least 1e-50 and of at least 1e-9 times their
+///   largest absolute coordinate (enough significant digits for the shape);
+/// - the triangles form an oriented 2-manifold (with or without border): no triangle uses a vertex
+///   twice, an edge has at most two triangles, which run through it in opposite directions, and
+///   the triangles around each vertex form one fan.
+/// Vertices that no face uses are kept (so that indices stay the file's).
+///
+/// \throws Invalid_input with `IO_ERROR` (a file that cannot be read, a syntax error or a count
+///         that the file cannot hold), `NOT_A_TRIANGLE_MESH` (a face that is not a triangle),
+///         `INVALID_MESH` (a coordinate, an index, a non-manifold edge or vertex, an inconsistent
+///         orientation) or `DEGENERATE_INPUT` (the extent); `index()` is the vertex or face number.
+///         `points` and `triangles` are not modified then.
+template <typename Point>
+void read_triangle_soup(const std::string& filename, std::vector<Point>& points,
+                        std::vector<std::array<std::size_t, 3> >& triangles)
+{
+  const internal::Mesh_file_context file(filename);
+  const std::string ext = internal::extension(filename);
+  internal::Triangle_soup soup;
+  if(ext != "off" && ext != "obj" && ext != "ply") // fails before the file is read
+    internal::read_triangle_soup_from_text(std::string_view(), ext, soup, file);
+  internal::read_triangle_soup_from_text(internal::read_file_content(filename), ext, soup, file);
+  std::vector<Point> p;
+  p.reserve(soup.points.size());
+  for(const auto& x : soup.points) p.emplace_back(x[0], x[1], x[2]);
+  points.swap(p);
+  triangles.swap(soup.triangles);
+}
+
+/// \ingroup PkgPoissonMeshMergingRef
+/// reads a triangle mesh from an OFF, OBJ or PLY file with the checks of
+/// `read_triangle_soup()`, into `tm`: vertex `i` and face `f` of the file are the `i`-th vertex
+/// and the `f`-th face of `vertices(tm)` and `faces(tm)` when `tm` was empty.
+///
+/// \tparam TriangleMesh a model of `MutableFaceGraph`
+/// \param np an optional sequence of named parameters: `vertex_point_map` (the point map of `tm`
+///        that receives the points; default `boost::get(CGAL::vertex_point, tm)`)
+/// \throws Invalid_input as `read_triangle_soup()`; `tm` is not modified then.
+template <typename TriangleMesh, typename NamedParameters = parameters::Default_named_parameters>
+void read_triangle_mesh(const std::string& filename, TriangleMesh& tm,
+                        const NamedParameters& np = parameters::default_values())
+{
+  using VPM = typename GetVertexPointMap<TriangleMesh, NamedParameters>::type;
+  using Point = typename boost::property_traits<VPM>::value_type;
+  std::vector<Point> points;
+  std::vector<std::array<std::size_t, 3> > triangles;
+  read_triangle_soup(filename, points, triangles);
+  TriangleMesh local;
+  Polygon_mesh_processing::polygon_soup_to_polygon_mesh(points, triangles, local, parameters::default_values(),
+                                                        np);
+  tm = std::move(local);
+}
+
+} // namespace IO
+} // namespace Poisson_mesh_merging
+} // namespace CGAL
+
+#endif // CGAL_POISSON_MESH_MERGING_IO_MESH_FILE_H
