@@ -26,6 +26,7 @@
 #include <CGAL/Polygon_mesh_processing/measure.h>
 
 #include <boost/mpl/list.hpp>
+#include <boost/property_map/function_property_map.hpp>
 
 #include <cmath>
 #include <functional>
@@ -494,7 +495,20 @@ BOOST_AUTO_TEST_CASE_TEMPLATE(correspondence_check, Mesh, Mesh_types)
                                  [&] { PMM::check_correspondence(m, band, map); });
   BOOST_CHECK_EQUAL(idx, get(vid, missing));
   corr[missing] = K::Point_3(0, std::numeric_limits<double>::infinity(), 0);
-  expect_error(m, PMM::Error_code::MISSING_CORRESPONDENCE, [&] { PMM::check_correspondence(m, band, map); });
+  idx = expect_error(m, PMM::Error_code::INVALID_CORRESPONDENCE, [&] { PMM::check_correspondence(m, band, map); });
+  BOOST_CHECK_EQUAL(idx, get(vid, missing));
+  corr[missing] = K::Point_3(0, 2e50, 0); // beyond the coordinate bound
+  expect_error(m, PMM::Error_code::INVALID_CORRESPONDENCE, [&] { PMM::check_correspondence(m, band, map); });
+  // all equal, or a million times larger or smaller than the band (a similarity of the band to
+  // within the scale bounds passes)
+  for(double scale : {0., 1e-7, 2e6, 2e-6, 5e5}) {
+    for(auto v : band.vertices) {
+      const auto& p = get(CGAL::vertex_point, m, v);
+      corr[v] = K::Point_3(3 + scale * p.y(), 1 - scale * p.x(), scale * p.z());
+    }
+    if(scale > 1e-6 && scale < 1e6) PMM::check_correspondence(m, band, map);
+    else expect_error(m, PMM::Error_code::DEGENERATE_INPUT, [&] { PMM::check_correspondence(m, band, map); });
+  }
 }
 
 // --------------------------------------------------------------------------------------------

@@ -185,16 +185,17 @@ public:
   /// locates every band vertex in the target chart under `alignment` and evaluates its 3D point
   /// on the target.
   /// \throws Invalid_input `OUTSIDE_TARGET_REGION` (index: the source vertex, in `vertices(source)`
-  ///         order) when a band vertex falls outside Ω1; `INVALID_PARAMETER` for a non-finite
-  ///         alignment or a scale <= 0.
+  ///         order) when a band vertex falls outside Ω1; `INVALID_PARAMETER` for an alignment out of
+  ///         the ranges of `check_alignment()`.
   Result locate(const Chart_alignment& requested) const
   {
     namespace PMP = CGAL::Polygon_mesh_processing;
     const Chart_alignment al = resolve_alignment(requested);
-    if(!std::isfinite(al.tx) || !std::isfinite(al.ty) || !std::isfinite(al.angle_degrees) ||
-       !std::isfinite(al.scale) || !(al.scale > 0.))
-      throw Invalid_input(Error_code::INVALID_PARAMETER,
-                          "the alignment needs finite TX, TY, ANGLE_DEG and a SCALE > 0");
+    if(requested.automatic && al.scale < internal::min_correspondence_scale)
+      throw Invalid_input(Error_code::OUTSIDE_TARGET_REGION,
+                          "the band fits in the target region only when shrunk to " +
+                            internal::number_to_string(al.scale) + " of its size; enlarge the target region");
+    check_alignment(al);
     const double pi = std::acos(-1.);
     internal::Similarity_2 sim;
     sim.c = al.scale * std::cos(al.angle_degrees * pi / 180.);
@@ -216,6 +217,12 @@ public:
       const Source_vertex sv = m_src.to_input_vertex[static_cast<std::size_t>(cv)];
       const auto& p = get(m_src.uv, cv);
       const std::array<double, 2> x = sim(CGAL::to_double(p.x()), CGAL::to_double(p.y()));
+      if(!(std::abs(x[0]) <= internal::max_abs_coordinate && std::abs(x[1]) <= internal::max_abs_coordinate))
+        throw Invalid_input(Error_code::INVALID_PARAMETER,
+                            "the alignment puts source vertex " + std::to_string(source_index(sv)) + " at (" +
+                              internal::number_to_string(x[0]) + ", " + internal::number_to_string(x[1]) +
+                              ") in the target chart, beyond the accepted coordinates; use a smaller TX, TY or SCALE",
+                            source_index(sv));
       const typename Target_traits::Point_3 q(x[0], x[1], 0);
       const auto loc = PMP::locate_with_AABB_tree(q, m_tree, cm, uv3_params);
       const double d = distance_to_target_chart(q, loc);
@@ -247,6 +254,27 @@ public:
       r.vertices.push_back(e);
     }
     return r;
+  }
+
+  /// \throws Invalid_input with `INVALID_PARAMETER` unless TX, TY are finite within 1e50, ANGLE_DEG
+  ///         within [-360, 360] and SCALE within [1e-6, 1e6] (beyond, the band's chart would be a
+  ///         million times smaller or larger than its region)
+  static void check_alignment(const Chart_alignment& al)
+  {
+    auto in = [](double x, double lo, double hi) { return x >= lo && x <= hi; }; // false for NaN
+    const double m = internal::max_abs_coordinate;
+    if(!in(al.tx, -m, m) || !in(al.ty, -m, m))
+      throw Invalid_input(Error_code::INVALID_PARAMETER, "the alignment's TX and TY must be finite numbers within " +
+                          internal::number_to_string(m) + ", not " + internal::number_to_string(al.tx) + ", " +
+                          internal::number_to_string(al.ty));
+    if(!in(al.angle_degrees, -360., 360.))
+      throw Invalid_input(Error_code::INVALID_PARAMETER, "the alignment's ANGLE_DEG must be from -360 to 360, not " +
+                          internal::number_to_string(al.angle_degrees));
+    if(!in(al.scale, internal::min_correspondence_scale, internal::max_correspondence_scale))
+      throw Invalid_input(Error_code::INVALID_PARAMETER, "the alignment's SCALE must be from " +
+                          internal::number_to_string(internal::min_correspondence_scale) + " to " +
+                          internal::number_to_string(internal::max_correspondence_scale) + ", not " +
+                          internal::number_to_string(al.scale));
   }
 
   // the scale of automatic_alignment(), see there
@@ -408,6 +436,13 @@ private:
                             std::to_string(chi) + " instead of 1, 1 and 1; select one disk-like patch without holes or handles",
                           index[fs.faces().front()]);
     }
+    std::unordered_map<Target_vertex, std::size_t> vertex_index;
+    {
+      std::size_t i = 0;
+      for(Target_vertex v : vertices(m_target)) vertex_index.emplace(v, i++);
+    }
+    internal::check_vertex_points(fs.vertices(), m_vpm2, [&](Target_vertex v) { return vertex_index.at(v); },
+                                  "the target region Omega1", Error_code::INVALID_MESH);
     return fs.faces();
   }
 

@@ -172,8 +172,9 @@ public:
     const double snap_tolerance = choose_parameter(get_parameter(np, internal_np::snap_tolerance), 0.1);
     const bool relax_seam = choose_parameter(get_parameter(np, internal_np::relax_seam), true);
     const double proximity = choose_parameter(get_parameter(np, internal_np::feature_proximity), -1.);
-    if(!(proximity < (std::numeric_limits<double>::infinity)())) // NaN or infinite; negative: automatic
-      throw Invalid_input(Error_code::INVALID_PARAMETER, "feature_proximity must be finite (negative: automatic)");
+    if(!(proximity <= max_feature_proximity)) // NaN or too large; negative: automatic
+      throw Invalid_input(Error_code::INVALID_PARAMETER, "feature_proximity must be at most " +
+                          internal::number_to_string(max_feature_proximity) + " (negative: automatic)");
 
     Result result;
     // 1. correspondence of every band vertex
@@ -237,9 +238,9 @@ public:
         candidate.feature_distortion = measure_distortion(
           m_source, m_feature, boost::make_assoc_property_map(candidate.deformed_positions), s);
         result.timings_ms.distortion += ms_since(t);
-      } catch(const Invalid_input&) {
-        // a candidate of the automatic choice that fails (e.g. its region cannot be deformed)
-        // is skipped; the first one, the paper's optimum, must succeed
+      } catch(const internal::Region_not_deformable&) {
+        // a candidate of the automatic choice whose region cannot be deformed is skipped; the
+        // first one, the paper's optimum, must succeed
         if(&trial == &trials.front()) throw;
         continue;
       }

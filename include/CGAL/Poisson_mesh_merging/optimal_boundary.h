@@ -80,6 +80,11 @@ struct Optimal_boundary
   bool cycle_detected = false;
 };
 
+/// \ingroup PkgPoissonMeshMergingRef
+/// The largest accepted `feature_proximity`: its factor next to the feature, 11^64 (about 4e66),
+/// keeps every weighted loop cost far from overflow.
+constexpr double max_feature_proximity = 64.;
+
 namespace internal {
 
 struct No_progress_visitor
@@ -289,8 +294,10 @@ compute_optimal_boundary(const TriangleMesh& tm, const FaceRange1& roi_faces,
 
   const bool clip_ears = choose_parameter(get_parameter(np, internal_np::clip_loop_ears), false);
   const double alpha = choose_parameter(get_parameter(np, internal_np::feature_proximity), 0.);
-  if(!(alpha >= 0. && alpha < (std::numeric_limits<double>::infinity)()))
-    throw Invalid_input(Error_code::INVALID_PARAMETER, "feature_proximity must be finite and >= 0");
+  if(!(alpha >= 0. && alpha <= max_feature_proximity))
+    throw Invalid_input(Error_code::INVALID_PARAMETER, "feature_proximity must be from 0 to " +
+                        internal::number_to_string(max_feature_proximity) + ", not " +
+                        internal::number_to_string(alpha));
 
   auto point = [&](vertex_descriptor v) -> Point_3 {
     const auto& p = get(vpm, v);

@@ -12,6 +12,7 @@
 
 #include <CGAL/Poisson_mesh_merging/Error.h>
 #include <CGAL/Poisson_mesh_merging/internal/face_set.h>
+#include <CGAL/Poisson_mesh_merging/internal/input_checks.h>
 
 #include <CGAL/Heat_method_3/Surface_mesh_geodesic_distances_3.h>
 #include <CGAL/Named_function_parameters.h>
@@ -25,14 +26,14 @@
 #include <CGAL/number_utils.h>
 #include <CGAL/property_map.h>
 
-#include <boost/graph/dijkstra_shortest_paths.hpp>
-#include <boost/property_map/function_property_map.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstddef>
 #include <functional>
 #include <limits>
+#include <queue>
 #include <sstream>
 #include <string>
 #include <unordered_map>
@@ -74,6 +75,192 @@ inline std::string format_number(double x)
   std::ostringstream os;
   os << x;
   return os.str();
+}
+
+/// The smallest angle (radians) that every face needs for the intrinsic Delaunay mode of the heat
+/// method: its flips never make a smallest angle smaller, so the cotangents stay finite
+constexpr double min_angle_for_intrinsic_delaunay = 1e-3;
+
+/// the smallest angle (radians) of the faces of a triangle mesh with double coordinates: 0 for a
+/// degenerate face, NaN never (a non-finite length counts as degenerate)
+template <typename Mesh>
+double smallest_face_angle(const Mesh& m)
+{
+  double smallest = CGAL_PI;
+  for(auto f : faces(m)) {
+    const auto h = halfedge(f, m);
+    const auto& a = m.point(source(h, m));
+    const auto& b = m.point(target(h, m));
+    const auto& c = m.point(target(next(h, m), m));
+    const double l[3] = {std::sqrt(CGAL::squared_distance(b, c)), std::sqrt(CGAL::squared_distance(c, a)),
+                         std::sqrt(CGAL::squared_distance(a, b))};
+    for(int i = 0; i < 3; ++i) {
+      const double x = l[(i + 1) % 3], y = l[(i + 2) % 3], z = l[i]; // the angle opposite z
+      const double cosine = (x * x + y * y - z * z) / (2 * x * y);
+      const double angle = std::isfinite(cosine) ? std::acos((std::max)(-1., (std::min)(1., cosine))) : 0.;
+      smallest = (std::min)(smallest, angle);
+    }
+  }
+  return smallest;
+}
+
+/// How far beyond the radius the heat method of `select_geodesic_disk()` sees, in graph distance:
+/// an edge path is longer than the geodesic by less than this factor on any reasonable mesh
+/// (2/sqrt(3) on an equilateral grid), so every vertex of the disk is in the ball.
+constexpr double ball_factor = 2.;
+
+/// The faces around `center` whose three vertices are within graph distance `bound` of it
+/// (Dijkstra along the edges, through vertices of finite coordinates only), in the order met;
+/// `d` receives the graph distance of the vertices reached.
+template <typename TriangleMesh, typename VertexPointMap>
+std::vector<typename boost::graph_traits<TriangleMesh>::face_descriptor>
+graph_distance_ball(const TriangleMesh& tm, typename boost::graph_traits<TriangleMesh>::vertex_descriptor center,
+                    double bound, const VertexPointMap& vpm,
+                    std::unordered_map<typename boost::graph_traits<TriangleMesh>::vertex_descriptor, double>& d)
+{
+  using GT = boost::graph_traits<TriangleMesh>;
+  using vertex_descriptor = typename GT::vertex_descriptor;
+  using face_descriptor = typename GT::face_descriptor;
+  auto point = [&](vertex_descriptor v) {
+    const auto& p = get(vpm, v);
+    return std::array<double, 3>{{CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())}};
+  };
+  d.clear();
+  using Entry = std::pair<double, vertex_descriptor>;
+  auto later = [](const Entry& a, const Entry& b) { return a.first > b.first; };
+  std::priority_queue<Entry, std::vector<Entry>, decltype(later)> queue(later);
+  d[center] = 0.;
+  queue.emplace(0., center);
+  std::vector<vertex_descriptor> reached;
+  while(!queue.empty()) {
+    const Entry top = queue.top();
+    queue.pop();
+    if(top.first > d[top.second]) continue;
+    reached.push_back(top.second);
+    const std::array<double, 3> p = point(top.second);
+    for(auto h : halfedges_around_target(top.second, tm)) {
+      const vertex_descriptor w = source(h, tm);
+      const std::array<double, 3> q = point(w);
+      const double l = std::sqrt((p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1]) +
+                                 (p[2] - q[2]) * (p[2] - q[2]));
+      const double nd = top.first + l;
+      if(!(nd <= bound)) continue; // beyond, or a non-finite coordinate
+      const auto it = d.find(w);
+      if(it == d.end() || nd < it->second) {
+        d[w] = nd;
+        queue.emplace(nd, w);
+      }
+    }
+  }
+  std::vector<face_descriptor> out;
+  std::unordered_set<face_descriptor> seen;
+  for(vertex_descriptor v : reached)
+    for(auto h : halfedges_around_target(v, tm)) {
+      const face_descriptor f = face(h, tm);
+      if(f == GT::null_face() || !seen.insert(f).second) continue;
+      bool inside = true;
+      for(vertex_descriptor w : vertices_around_face(halfedge(f, tm), tm))
+        if(!d.count(w)) { inside = false; break; }
+      if(inside) out.push_back(f);
+    }
+  return out;
+}
+
+/// Adds to `selection` the holes around it: the edge-connected pieces of its complement in the
+/// mesh that touch it, except the pieces that touch the mesh border and the largest piece (when
+/// no piece touches the border, the largest alone). The pieces are grown breadth first, all up to
+/// `cap` faces, then the unfinished ones up to twice that, and so on until at most one is
+/// unfinished: that one is the largest, and the work stays proportional to the selection and its
+/// holes, not to the mesh.
+template <typename TriangleMesh>
+void fill_holes_of_selection(Face_set<TriangleMesh>& selection, std::size_t cap)
+{
+  using GT = boost::graph_traits<TriangleMesh>;
+  using face_descriptor = typename GT::face_descriptor;
+  const TriangleMesh& tm = selection.mesh();
+  struct Piece
+  {
+    std::vector<face_descriptor> faces;
+    std::vector<face_descriptor> frontier; // faces whose neighbours are not visited yet
+    bool touches_border = false;
+    std::size_t parent;
+  };
+  std::vector<Piece> pieces;
+  std::unordered_map<face_descriptor, std::size_t> piece_of;
+  auto find = [&](std::size_t i) {
+    while(pieces[i].parent != i) i = pieces[i].parent = pieces[pieces[i].parent].parent;
+    return i;
+  };
+  auto merge = [&](std::size_t into, std::size_t from) { // both roots
+    Piece& a = pieces[into];
+    Piece& b = pieces[from];
+    a.faces.insert(a.faces.end(), b.faces.begin(), b.faces.end());
+    a.frontier.insert(a.frontier.end(), b.frontier.begin(), b.frontier.end());
+    a.touches_border = a.touches_border || b.touches_border;
+    b = Piece();
+    b.parent = into;
+  };
+  for(face_descriptor f : selection.faces())
+    for(auto h : halfedges_around_face(halfedge(f, tm), tm)) {
+      const face_descriptor g = face(opposite(h, tm), tm);
+      if(g == GT::null_face() || selection.contains(g) || piece_of.count(g)) continue;
+      piece_of.emplace(g, pieces.size());
+      Piece p;
+      p.faces.push_back(g);
+      p.frontier.push_back(g);
+      p.parent = pieces.size();
+      pieces.push_back(std::move(p));
+    }
+  auto grow = [&](std::size_t i, std::size_t limit) {
+    // a piece that touches the border is out whatever its size: it is not grown further
+    while(find(i) == i && !pieces[i].touches_border && !pieces[i].frontier.empty() &&
+          pieces[i].faces.size() <= limit) {
+      const face_descriptor f = pieces[i].frontier.back();
+      pieces[i].frontier.pop_back();
+      for(auto h : halfedges_around_face(halfedge(f, tm), tm)) {
+        const face_descriptor g = face(opposite(h, tm), tm);
+        if(g == GT::null_face()) { pieces[i].touches_border = true; continue; }
+        if(selection.contains(g)) continue;
+        const auto it = piece_of.find(g);
+        if(it == piece_of.end()) {
+          piece_of.emplace(g, i);
+          pieces[i].faces.push_back(g);
+          pieces[i].frontier.push_back(g);
+        } else if(find(it->second) != i) {
+          merge(i, find(it->second));
+        }
+      }
+    }
+  };
+  for(std::size_t limit = (std::max)(cap, std::size_t(64));; limit *= 2) {
+    std::size_t unfinished = 0;
+    for(std::size_t i = 0; i < pieces.size(); ++i) {
+      if(find(i) != i) continue;
+      grow(i, limit);
+      if(find(i) == i && !pieces[i].touches_border && !pieces[i].frontier.empty()) ++unfinished;
+    }
+    if(unfinished <= 1) break;
+  }
+  std::vector<std::size_t> roots;
+  for(std::size_t i = 0; i < pieces.size(); ++i)
+    if(find(i) == i) roots.push_back(i);
+  bool some_touch = false, some_unfinished = false;
+  std::size_t largest = roots.empty() ? 0 : roots.front();
+  for(std::size_t i : roots) {
+    some_touch = some_touch || pieces[i].touches_border;
+    if(pieces[i].faces.size() > pieces[largest].faces.size()) largest = i;
+  }
+  for(std::size_t i : roots) {
+    const bool unfinished = !pieces[i].touches_border && !pieces[i].frontier.empty();
+    some_unfinished = some_unfinished || unfinished;
+  }
+  for(std::size_t i : roots) {
+    const bool unfinished = !pieces[i].touches_border && !pieces[i].frontier.empty();
+    const bool keep_out = pieces[i].touches_border || unfinished ||
+                          (!some_touch && !some_unfinished && i == largest);
+    if(!keep_out)
+      for(face_descriptor g : pieces[i].faces) selection.insert(g);
+  }
 }
 
 /// what is wrong with a face set (empty message: nothing)
@@ -399,6 +586,10 @@ Band<TriangleMesh> extract_band(const TriangleMesh& tm, const FaceRange1& roi_fa
                             " the band Omega0 \\ Omega_f would be pinched there; grow Omega0 or"
                             " shrink the feature so that band faces separate them",
                           vertex_id(v));
+  const auto vpm = parameters::choose_parameter(parameters::get_parameter(np, internal_np::vertex_point),
+                                                get_const_property_map(CGAL::vertex_point, tm));
+  internal::check_vertex_points(roi.vertices(), vpm, vertex_id, "the region of interest Omega0",
+                                Error_code::INVALID_MESH);
 
   Band<TriangleMesh> band;
   internal::Face_set<TriangleMesh> band_set(tm);
@@ -443,7 +634,11 @@ Band<TriangleMesh> extract_band(const TriangleMesh& tm, const FaceRange1& roi_fa
 /// \param np optional named parameters: `vertex_index_map`, the indices reported (default: the
 ///        iteration order of `vertices(tm)`)
 /// \throws Invalid_input with `Error_code::MISSING_CORRESPONDENCE` and the vertex index for the
-///         first band vertex whose corresponding point has a non-finite coordinate.
+///         first band vertex whose corresponding point has a NaN coordinate;
+///         `INVALID_CORRESPONDENCE` for an infinite coordinate or one beyond 1e50 in magnitude;
+///         `DEGENERATE_INPUT` if the corresponding points all coincide or their extent (bounding-box
+///         diagonal) is not between 1e-6 and 1e6 times the band's (no similarity could relate
+///         them to the band), or is lost in round-off (see `read_triangle_mesh()`).
 template <typename TriangleMesh, typename CorrespondenceMap,
           typename NamedParameters = parameters::Default_named_parameters>
 void check_correspondence(const TriangleMesh& tm, const Band<TriangleMesh>& band,
@@ -451,19 +646,39 @@ void check_correspondence(const TriangleMesh& tm, const Band<TriangleMesh>& band
                           const NamedParameters& np = parameters::default_values())
 {
   const auto vim = CGAL::get_initialized_vertex_index_map(tm, np);
+  const auto vpm = parameters::choose_parameter(parameters::get_parameter(np, internal_np::vertex_point),
+                                                get_const_property_map(CGAL::vertex_point, tm));
+  internal::Extent_check q_extent, p_extent;
   for(auto v : band.vertices) {
     const auto p = get(correspondence, v);
-    const double x = CGAL::to_double(p.x()), y = CGAL::to_double(p.y()), z = CGAL::to_double(p.z());
-    if(!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z)) {
-      const std::size_t id = static_cast<std::size_t>(get(vim, v));
-      throw Invalid_input(Error_code::MISSING_CORRESPONDENCE,
-                          "band vertex " + std::to_string(id) +
-                            " has no corresponding point (non-finite coordinates); the target"
-                            " region must cover the whole band: enlarge Omega1 or adjust the"
-                            " alignment",
-                          id);
+    const double c[3] = {CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())};
+    const std::size_t id = static_cast<std::size_t>(get(vim, v));
+    for(int i = 0; i < 3; ++i) {
+      if(std::isnan(c[i]))
+        throw Invalid_input(Error_code::MISSING_CORRESPONDENCE,
+                            "band vertex " + std::to_string(id) +
+                              " has no corresponding point (non-finite coordinates); the target"
+                              " region must cover the whole band: enlarge Omega1 or adjust the"
+                              " alignment",
+                            id);
+      const std::string d = internal::coordinate_defect(c[i]);
+      if(!d.empty())
+        throw Invalid_input(Error_code::INVALID_CORRESPONDENCE, "the corresponding point of band vertex " +
+                              std::to_string(id) + ": its " + "xyz"[i] + " coordinate " + d, id);
     }
+    q_extent.add(c[0], c[1], c[2]);
+    p_extent.add_point(get(vpm, v));
   }
+  const std::string d = q_extent.defect("the corresponding points of the band vertices");
+  if(!d.empty()) throw Invalid_input(Error_code::DEGENERATE_INPUT, d);
+  const double ratio = q_extent.diagonal() / p_extent.diagonal();
+  if(!(ratio >= internal::min_correspondence_scale && ratio <= internal::max_correspondence_scale))
+    throw Invalid_input(Error_code::DEGENERATE_INPUT,
+                        "the corresponding points span " + internal::number_to_string(ratio) +
+                          " times the band's extent; a similarity of scale between " +
+                          internal::number_to_string(internal::min_correspondence_scale) + " and " +
+                          internal::number_to_string(internal::max_correspondence_scale) +
+                          " must relate them (are they in the band's units?)");
 }
 
 /// \ingroup PkgPoissonMeshMergingRef
@@ -472,15 +687,18 @@ void check_correspondence(const TriangleMesh& tm, const Band<TriangleMesh>& band
 /// contains a face incident to `center` (the largest one if several do), with its holes filled.
 ///
 /// Geodesic distances are estimated with CGAL's heat method
-/// (`Heat_method_3::Surface_mesh_geodesic_distances_3` with an intrinsic Delaunay triangulation)
-/// on a copy of the connected component of `center`; if that yields non-finite distances
-/// (degenerate faces), Dijkstra distances along the edges are used instead. The heat method is an
-/// approximation: faces near the radius may be in or out.
+/// (`Heat_method_3::Surface_mesh_geodesic_distances_3`) on a copy of the ball of the faces whose
+/// vertices are within twice the radius of `center` along the edges (so the time is proportional
+/// to the disk, not to the mesh): with an intrinsic Delaunay triangulation when every face of the
+/// ball has angles of at least 1e-3 radians, directly otherwise (CGAL's intrinsic flips do not end
+/// on degenerate faces). If that yields non-finite distances, Dijkstra distances along the edges
+/// are used instead. The heat method is an approximation: faces near the radius may be in or out.
 ///
-/// Hole filling: every edge-connected piece of the complement of the selection in the component
-/// is added to the selection, except the pieces that touch the mesh border (open component) or,
-/// when no piece does, except the largest piece (by number of faces). So the result is a
-/// topological disk whenever the geodesic ball is one; it is checked.
+/// Hole filling: every edge-connected piece of the complement of the selection in the mesh is
+/// added to the selection, except the pieces that touch the mesh border and the largest piece
+/// (by number of faces; when no piece touches the border, the largest alone). So the result is a
+/// topological disk whenever the geodesic ball is one; it is checked. The pieces are explored only
+/// as far as needed to tell the largest, so the time is proportional to the disk and its holes.
 ///
 /// \tparam TriangleMesh a model of `FaceListGraph`
 /// \tparam FaceOutputIterator an output iterator accepting `face_descriptor`s
@@ -512,7 +730,9 @@ void check_correspondence(const TriangleMesh& tm, const Band<TriangleMesh>& band
 /// \returns `out` after the selected faces were written
 /// \throws Invalid_input with `INVALID_PARAMETER` if `radius` is not a finite positive number or
 ///         `center` is not a vertex of `tm` with an incident face; `NOT_A_TRIANGLE_MESH` if the
-///         component of `center` has a face that is not a triangle; `EMPTY_REGION` if no face
+///         ball around `center` has a face that is not a triangle; `INVALID_MESH` or
+///         `DEGENERATE_INPUT` if its points are not finite, exceed the bounds of
+///         `IO::read_triangle_mesh()` or all coincide; `EMPTY_REGION` if no face
 ///         incident to `center` is within the radius (use a larger radius);
 ///         `REGION_NOT_A_DISK` if the selection is not a topological disk (the ball wraps around
 ///         a handle or covers a closed component: use a smaller radius).
@@ -565,22 +785,34 @@ select_geodesic_disk(const TriangleMesh& tm,
                           " has no incident face; choose another vertex",
                         center_id);
 
-  internal::Face_set<TriangleMesh> all(tm);
-  for(face_descriptor f : faces(tm)) all.insert(f);
-  std::unordered_set<face_descriptor> seen;
+  // The part of the mesh that the heat method sees: the faces around the center whose vertices
+  // are within graph distance (along edges, an upper bound of the geodesic distance)
+  // `ball_factor * radius` of it; so the work is proportional to the disk, not to the mesh.
+  const auto vpm = choose_parameter(get_parameter(np, internal_np::vertex_point),
+                                    get_const_property_map(CGAL::vertex_point, tm));
+  std::unordered_map<vertex_descriptor, double> graph_distance;
   const std::vector<face_descriptor> component =
-    internal::edge_connected_component(all, around.front(), seen);
+    internal::graph_distance_ball(tm, center, internal::ball_factor * radius, vpm, graph_distance);
+  auto no_face_within_radius = [&] {
+    return Invalid_input(Error_code::EMPTY_REGION,
+                         "no face around vertex " + std::to_string(center_id) +
+                           " has all its vertices within geodesic distance " +
+                           internal::format_number(radius) + "; use a larger radius",
+                         center_id);
+  };
+  if(component.empty()) throw no_face_within_radius();
   for(face_descriptor f : component)
     if(degree(f, tm) != 3)
       throw Invalid_input(Error_code::NOT_A_TRIANGLE_MESH,
                           "the mesh around vertex " + std::to_string(center_id) +
                             " has a face with " + std::to_string(degree(f, tm)) +
                             " vertices; triangulate it first");
+  const internal::Face_set<TriangleMesh> component_set(tm, component);
+  internal::check_vertex_points(component_set.vertices(), vpm, vertex_id,
+                                "the mesh around vertex " + std::to_string(center_id), Error_code::INVALID_MESH);
 
-  // geodesic distances on a copy of the component (a Surface_mesh with the internal point map
-  // that the intrinsic Delaunay mode of the heat method requires)
-  const auto vpm = choose_parameter(get_parameter(np, internal_np::vertex_point),
-                                    get_const_property_map(CGAL::vertex_point, tm));
+  // geodesic distances on a copy of the ball (a Surface_mesh with the internal point map that the
+  // intrinsic Delaunay mode of the heat method requires)
   Copy copy;
   std::vector<std::pair<vertex_descriptor, copy_vertex> > v2v;
   {
@@ -596,29 +828,32 @@ select_geodesic_disk(const TriangleMesh& tm,
       if(p.first == center) copy_center = p.second;
     CGAL_assertion(copy_center != Copy::null_vertex());
     auto dist = copy.template add_property_map<copy_vertex, double>("v:pmm_geodesic", 0.).first;
-    bool finite = true;
-    try {
-      CGAL::Heat_method_3::Surface_mesh_geodesic_distances_3<Copy, CGAL::Heat_method_3::Intrinsic_Delaunay>
-        heat(copy);
-      heat.add_source(copy_center);
-      heat.estimate_geodesic_distances(dist);
-      for(copy_vertex v : vertices(copy))
-        if(!std::isfinite(get(dist, v))) { finite = false; break; }
-    } catch(const std::exception&) {
-      finite = false;
+    // CGAL's intrinsic Delaunay flips (Intrinsic_Delaunay_triangulation_3::loop_over_edges) never
+    // end on a face whose angles are not all above zero in floating point (its cotangent weight
+    // is NaN, so the edge is flipped forever), and the heat method's Laplacian is singular there:
+    // balls with such faces take the graph distances, an upper bound of the geodesic one.
+    bool heat_ok = internal::smallest_face_angle(copy) >= internal::min_angle_for_intrinsic_delaunay;
+    if(heat_ok) {
+      try {
+        CGAL::Heat_method_3::Surface_mesh_geodesic_distances_3<Copy, CGAL::Heat_method_3::Intrinsic_Delaunay>
+          heat(copy);
+        heat.add_source(copy_center);
+        heat.estimate_geodesic_distances(dist);
+      } catch(const std::exception&) { // CGAL's solver failed: no distances
+        heat_ok = false;
+      }
     }
-    if(!finite) {
-      // Fallback for meshes where the heat method fails (degenerate faces make its cotangent
-      // Laplacian singular): graph distances along the edges, an upper bound of the geodesic one.
-      auto length = [&copy](typename boost::graph_traits<Copy>::edge_descriptor e) {
-        return std::sqrt(CGAL::squared_distance(copy.point(source(e, copy)), copy.point(target(e, copy))));
-      };
-      boost::dijkstra_shortest_paths(
-        copy, copy_center,
-        boost::distance_map(dist)
-          .weight_map(boost::make_function_property_map<typename boost::graph_traits<Copy>::edge_descriptor>(length))
-          .vertex_index_map(get(boost::vertex_index, copy)));
+    // a heat distance must lie between half the straight-line distance and twice the graph one
+    const auto& pc = copy.point(copy_center);
+    for(const auto& p : v2v) {
+      if(!heat_ok) break;
+      const double x = get(dist, p.second), g = graph_distance.at(p.first);
+      const double slack = 1e-6 * radius;
+      heat_ok = std::isfinite(x) && x >= 0.5 * std::sqrt(CGAL::squared_distance(copy.point(p.second), pc)) - slack &&
+                x <= 2. * g + slack;
     }
+    if(!heat_ok)
+      for(const auto& p : v2v) put(dist, p.second, graph_distance.at(p.first));
     for(const auto& p : v2v) distance[p.first] = get(dist, p.second);
   }
 
@@ -641,42 +876,10 @@ select_geodesic_disk(const TriangleMesh& tm,
         if(piece.size() > kept.size()) kept.swap(piece);
       }
   }
-  if(kept.empty())
-    throw Invalid_input(Error_code::EMPTY_REGION,
-                        "no face around vertex " + std::to_string(center_id) +
-                          " has all its vertices within geodesic distance " +
-                          internal::format_number(radius) + "; use a larger radius",
-                        center_id);
+  if(kept.empty()) throw no_face_within_radius();
 
   internal::Face_set<TriangleMesh> selection(tm, kept);
-  // hole filling: pieces of the complement in the component
-  {
-    internal::Face_set<TriangleMesh> complement(tm);
-    for(face_descriptor f : component)
-      if(!selection.contains(f)) complement.insert(f);
-    std::unordered_set<face_descriptor> seen_complement;
-    std::vector<std::vector<face_descriptor> > pieces;
-    std::vector<bool> touches_border;
-    for(face_descriptor f : complement.faces())
-      if(!seen_complement.count(f)) {
-        pieces.push_back(internal::edge_connected_component(complement, f, seen_complement));
-        bool border = false;
-        for(face_descriptor g : pieces.back())
-          for(halfedge_descriptor h : halfedges_around_face(halfedge(g, tm), tm))
-            if(is_border(opposite(h, tm), tm)) border = true;
-        touches_border.push_back(border);
-      }
-    const bool some_touch = std::find(touches_border.begin(), touches_border.end(), true) !=
-                            touches_border.end();
-    std::size_t largest = 0;
-    for(std::size_t i = 1; i < pieces.size(); ++i)
-      if(pieces[i].size() > pieces[largest].size()) largest = i;
-    for(std::size_t i = 0; i < pieces.size(); ++i) {
-      const bool keep_out = some_touch ? bool(touches_border[i]) : (i == largest);
-      if(!keep_out)
-        for(face_descriptor g : pieces[i]) selection.insert(g);
-    }
-  }
+  internal::fill_holes_of_selection(selection, 4 * component.size());
 
   internal::Topology_defect d =
     internal::find_topology_defect(selection, face_id, vertex_id, "the geodesic disk", 1);
