@@ -72,6 +72,15 @@ struct Deformation_result
 
 namespace internal {
 
+/// The region's linear system cannot be factored, or the deformer's result is not finite
+/// (degenerate faces): a type of its own so that the automatic boundary choice can skip such a
+/// candidate and no other failure.
+struct Region_not_deformable : Invalid_input
+{
+  explicit Region_not_deformable(const std::string& what) : Invalid_input(Error_code::DEGENERATE_INPUT, what) {}
+};
+
+
 template <typename Point>
 Eigen::Vector3d dl_to_eigen(const Point& p)
 {
@@ -317,8 +326,7 @@ Deformation_result deform_dual_laplacian(const TriangleMesh& tm,
 
     internal::Dual_laplacian_system system(tris, is_border, rest);
     if(!system.factorization_ok())
-      throw Invalid_input(Error_code::DEGENERATE_INPUT,
-                          "the dual Laplacian system of the region could not be factored");
+      throw internal::Region_not_deformable("the dual Laplacian system of the region could not be factored");
     const internal::Dual_laplacian_iteration_report rep =
       system.iterate(x, s, max_iterations, threshold * diag);
     result.number_of_iterations = rep.iterations;
@@ -357,8 +365,7 @@ Deformation_result deform_dual_laplacian(const TriangleMesh& tm,
     for(std::size_t i = 0; i < nv; ++i)
       if(is_border[i]) deformer.set_target_position(to_copy[i], Point_3(x[i].x(), x[i].y(), x[i].z()));
     if(!deformer.preprocess())
-      throw Invalid_input(Error_code::DEGENERATE_INPUT,
-                          "CGAL's ARAP deformer could not factor its system on this region");
+      throw internal::Region_not_deformable("CGAL's ARAP deformer could not factor its system on this region");
     const auto t1 = std::chrono::steady_clock::now();
     result.preprocessing_seconds = std::chrono::duration<double>(t1 - t0).count();
     std::vector<Vec3> prev(nv);
@@ -382,8 +389,7 @@ Deformation_result deform_dual_laplacian(const TriangleMesh& tm,
       if(!is_border[i]) x[i] = prev[i];
     for(std::size_t i = 0; i < nv; ++i)
       if(!x[i].allFinite())
-        throw Invalid_input(Error_code::DEGENERATE_INPUT,
-                            "CGAL's ARAP deformer produced non-finite positions on this region");
+        throw internal::Region_not_deformable("CGAL's ARAP deformer produced non-finite positions on this region");
   }
 
   // ---- output (border vertices: exactly their targets)

@@ -623,9 +623,9 @@ Stitch_result stitch_into_target(
       }
       if(snapped) ++result.number_of_snapped_points;
       if(ct.vs[cv].reserved)
-        throw Invalid_input(Error::DEGENERATE_INPUT, "loop chart point " + std::to_string(user_index(i)) +
-                            " coincides with an earlier loop point: the seam would be degenerate",
-                            user_index(i));
+        throw internal::Loop_not_simple("loop chart point " + std::to_string(user_index(i)) +
+                                        " coincides with an earlier loop point: the seam would be degenerate",
+                                        user_index(i));
       ct.vs[cv].reserved = true;
       loop_cv[i] = cv;
     }
@@ -638,8 +638,8 @@ Stitch_result stitch_into_target(
     result.snap_tolerance_used = tol;
     try {
       embed(tol);
-    } catch(const Invalid_input& e) {
-      if(!(tol > 0) || e.code() != Error::DEGENERATE_INPUT) throw;
+    } catch(const internal::Loop_not_simple&) { // snapping made the loop touch itself: embed it exactly
+      if(!(tol > 0)) throw;
       ct = ct0;
       result = Stitch_result();
       for(auto& ch : chains) ch.clear();
@@ -683,8 +683,8 @@ Stitch_result stitch_into_target(
         for(const auto& e : ch) {
           const int t = ct.triangle_of(e.second, e.first);
           if(t >= 0 && removed[t])
-            throw Invalid_input(Error::DEGENERATE_INPUT, "the embedded loop does not separate the target "
-                                "region Ω1 (both sides of a seam edge would be removed)");
+            throw Internal_error("the embedded loop does not separate the target region Ω1 (both sides "
+                                 "of a seam edge would be removed)");
         }
     }
   }
@@ -804,8 +804,7 @@ Stitch_result stitch_into_target(
 
   // ---- 8. build the output ----
   if(!Polygon_mesh_processing::is_polygon_soup_a_polygon_mesh(polygons))
-    throw Invalid_input(Error::DEGENERATE_INPUT, "the merged faces do not form a 2-manifold oriented mesh "
-                        "(are the source region and the target consistently oriented and manifold?)");
+    throw Internal_error("the merged faces do not form a 2-manifold oriented mesh");
   OutputMesh local;
   Polygon_mesh_processing::polygon_soup_to_polygon_mesh(points, polygons, local);
   out = std::move(local);

@@ -33,6 +33,16 @@ namespace CGAL {
 namespace Poisson_mesh_merging {
 namespace internal {
 
+/// The loop, as embedded in the chart triangulation (after snapping to target vertices within
+/// the tolerance), touches or crosses itself. A type of its own so that the embedding can retry
+/// without snapping on exactly this failure; without snapping it is the loop's own defect.
+struct Loop_not_simple : Invalid_input
+{
+  Loop_not_simple(const std::string& what, std::size_t index)
+    : Invalid_input(Error_code::DEGENERATE_INPUT, what, index)
+  {}
+};
+
 struct Stitch_vertex
 {
   CGAL::Exact_predicates_inexact_constructions_kernel::Point_2 uv; // chart point
@@ -330,6 +340,10 @@ public:
   {
     throw Invalid_input(c, what, i);
   }
+  [[noreturn]] static void fail_not_simple(const std::string& what, std::size_t i)
+  {
+    throw Loop_not_simple(what, i);
+  }
 
   /// Embeds the chart segment from vertex `a` to vertex `b` (both already in the triangulation)
   /// as a chain of edges, splitting the edges it crosses; appends the directed chain edges to
@@ -343,11 +357,11 @@ public:
     std::size_t steps = 0;
     auto step_to_vertex = [&](int from, int x) {
       if(x != b && (vs[x].on_chain || vs[x].reserved))
-        fail(Error_code::DEGENERATE_INPUT, where + " touches the loop elsewhere (at a loop point or "
+        fail_not_simple(where + " touches the loop elsewhere (at a loop point or "
              "an earlier segment, possibly after snapping): the loop must be simple in the chart; "
              "use a smaller snap_tolerance or a simpler loop", segment);
       if(chain_edges.count(ukey(from, x)))
-        fail(Error_code::DEGENERATE_INPUT, where + " runs along an earlier segment", segment);
+        fail_not_simple(where + " runs along an earlier segment", segment);
       add_chain_edge(from, x, chain);
       vs[x].on_chain = true;
     };
@@ -389,7 +403,7 @@ public:
           fail(Error_code::PARAMETERIZATION_FAILED, "the walk along " + where +
                " does not terminate: the target chart is not one-to-one", segment);
         if(chain_edges.count(ukey(v, w)))
-          fail(Error_code::DEGENERATE_INPUT, where + " crosses another segment: the loop must be "
+          fail_not_simple(where + " crosses another segment: the loop must be "
                "simple in the target chart", segment);
         const int far = triangle_of(w, v);
         if(far < 0 || !ts[far].in_region)

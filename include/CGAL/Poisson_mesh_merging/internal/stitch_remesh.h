@@ -527,8 +527,8 @@ Remesh_counts remesh_seam_strip(Stitch_chart_triangulation& ct, const std::size_
     for(std::size_t i = 0; i < n; ++i) {
       loop_vh[i] = cdt.insert(L[i]);
       if(loop_vh[i]->info().id != -1)
-        throw Invalid_input(Error::DEGENERATE_INPUT, "loop chart point " + std::to_string(user_index(i)) +
-                            " coincides with another point of the seam", user_index(i));
+        throw Internal_error("loop chart point " + std::to_string(user_index(i)) +
+                             " coincides with another point of the seam (the loop points were checked distinct)");
       loop_vh[i]->info().id = -2 - static_cast<int>(i);
     }
     for(std::size_t f = 0; f < n_target_faces; ++f) {
@@ -541,8 +541,8 @@ Remesh_counts remesh_seam_strip(Stitch_chart_triangulation& ct, const std::size_
         if(!removed_vertex[a] && !kept_vh.count(a)) {
           VH h = cdt.insert(uv(a));
           if(h->info().id != -1)
-            throw Invalid_input(Error::DEGENERATE_INPUT, "target vertex " + std::to_string(ct.vs[a].target_index) +
-                                " coincides with a loop point in the target chart", ct.vs[a].target_index);
+            throw Internal_error("kept target vertex " + std::to_string(ct.vs[a].target_index) +
+                                 " coincides with a loop point in the target chart (it should have been removed)");
           h->info().id = a;
           kept_vh.emplace(a, h);
         }
@@ -553,7 +553,7 @@ Remesh_counts remesh_seam_strip(Stitch_chart_triangulation& ct, const std::size_
       throw Invalid_input(Error::DEGENERATE_INPUT, "the loop touches or crosses itself in the target chart: it must be simple");
     for(const auto& e : kept_border) cdt.insert_constraint(kept_vh.at(e.first), kept_vh.at(e.second));
     if(cdt.number_of_vertices() != n + kept_vh.size())
-      throw Invalid_input(Error::DEGENERATE_INPUT, "the loop meets a kept target edge in the target chart");
+      throw Internal_error("the loop meets a kept target edge in the target chart");
 
     // the strip: faces at odd nesting depth (crossing a constraint changes the depth)
     {
@@ -597,8 +597,8 @@ Remesh_counts remesh_seam_strip(Stitch_chart_triangulation& ct, const std::size_
         ok = right->is_in_domain() && !left->is_in_domain();
       }
       if(!ok)
-        throw Invalid_input(Error::DEGENERATE_INPUT, "loop segment " + std::to_string(user_index(i)) +
-                            " does not border the strip of the target that it replaces", user_index(i));
+        throw Internal_error("loop segment " + std::to_string(user_index(i)) +
+                             " does not border the strip of the target that it replaces");
     }
 
     // ---- 5. Delaunay refinement (angles >= 20.7 degrees; no size bound: sizes follow the input) ----
@@ -690,8 +690,8 @@ Remesh_counts remesh_seam_strip(Stitch_chart_triangulation& ct, const std::size_
   for(std::size_t i = 0; i < n; ++i) {
     std::vector<VH> inner;
     if(!walk(loop_vh[i], loop_vh[(i + 1) % n], inner))
-      throw Invalid_input(Error::DEGENERATE_INPUT, "loop segment " + std::to_string(user_index(i)) +
-                          " is lost in the triangulation of the seam strip", user_index(i));
+      throw Internal_error("loop segment " + std::to_string(user_index(i)) +
+                           " is lost in the triangulation of the seam strip");
     int prev = loop_cv[i];
     const int a = loop_cv[i], b = loop_cv[(i + 1) % n];
     for(VH h : inner) {
@@ -722,7 +722,7 @@ Remesh_counts remesh_seam_strip(Stitch_chart_triangulation& ct, const std::size_
       if(cdt.is_edge(va, vb, f, j) && cdt.is_constrained(std::make_pair(f, j))) continue;
     }
     if(!walk(va, vb, inner))
-      throw Invalid_input(Error::DEGENERATE_INPUT, "a kept target edge is lost in the triangulation of the seam strip");
+      throw Internal_error("a kept target edge is lost in the triangulation of the seam strip");
     int prev = e.first;
     for(VH h : inner) {
       const double t = param(uv(e.first), uv(e.second), h->point());
@@ -740,8 +740,7 @@ Remesh_counts remesh_seam_strip(Stitch_chart_triangulation& ct, const std::size_
     if(h->info().id != -1) continue;
     std::array<double, 3> p;
     if(!lift(h->point(), p))
-      throw Invalid_input(Error::DEGENERATE_INPUT, "a point of the triangulation of the seam strip is "
-                          "outside the target region Ω1");
+      throw Internal_error("a point of the triangulation of the seam strip is outside the target region Ω1");
     h->info().id = new_vertex(h->point(), p);
     steiner.push_back(h->info().id);
     ++counts.steiner_vertices;
@@ -750,8 +749,8 @@ Remesh_counts remesh_seam_strip(Stitch_chart_triangulation& ct, const std::size_
   for(FH f : cdt.finite_face_handles()) {
     if(!f->is_in_domain()) continue;
     if(ct.add_triangle(f->vertex(0)->info().id, f->vertex(1)->info().id, f->vertex(2)->info().id, true, -1) < 0)
-      throw Invalid_input(Error::DEGENERATE_INPUT, "the triangulation of the seam strip does not fit the kept "
-                          "target faces (non-manifold result)");
+      throw Internal_error("the triangulation of the seam strip does not fit the kept target faces "
+                           "(non-manifold result)");
   }
 
   // ---- 8. 3D angles: flips, and the Steiner points moved on the target ----
