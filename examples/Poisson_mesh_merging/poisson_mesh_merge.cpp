@@ -2,7 +2,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
 // The command-line program `poisson_mesh_merge`: one subcommand per pipeline step (see
-// doc/Poisson_mesh_merging and DESIGN.md). Exit codes: 0 success, 1 bad input, 2 bad usage,
+// doc/Poisson_mesh_merging). Exit codes: 0 success, 1 bad input, 2 bad usage,
 // 3 an internal error (a failure that is not the input's: please report it).
 
 #include "cli/common.h"
@@ -13,6 +13,7 @@
 
 #include <cstring>
 #include <iostream>
+#include <new>
 #include <string>
 
 namespace {
@@ -50,12 +51,25 @@ int main(int argc, char** argv)
   for(const Subcommand& s : subcommands) {
     if(std::strcmp(argv[1], s.name)) continue;
     try {
-      return s.run(pmm_cli::Arguments(argc, argv, 2, s.flags));
+      const pmm_cli::Arguments args(argc, argv, 2, s.flags);
+      if(args.wants_help()) {
+        std::cout << "usage: " << s.usage() << "\n";
+        return 0;
+      }
+      return s.run(args);
     } catch(const pmm_cli::Usage_error& e) {
       std::cerr << "poisson_mesh_merge " << s.name << ": " << e.what() << "\nusage: " << s.usage() << "\n";
       return 2;
+    } catch(const CGAL::Poisson_mesh_merging::Invalid_input& e) { // the input's fault: what to change
+      std::cerr << "poisson_mesh_merge " << s.name << ": error: " << e.what() << "\n";
+      return 1;
+    } catch(const std::bad_alloc&) {
+      std::cerr << "poisson_mesh_merge " << s.name << ": internal error: out of memory\n";
+      return 3;
     } catch(const std::exception& e) { // a failure that is not the user's input: say so
-      std::cerr << "poisson_mesh_merge " << s.name << ": internal error: " << e.what() << "\n";
+      std::cerr << "poisson_mesh_merge " << s.name << ": " << e.what()
+                << (dynamic_cast<const CGAL::Poisson_mesh_merging::Internal_error*>(&e) ? "" : " (internal error)")
+                << "\nThis is not a problem of the input: please report it with the command line and the files.\n";
       return 3;
     }
   }

@@ -22,7 +22,7 @@ check "missing option" 2 "missing required option --radius" -- "$pmm" select --m
 check "bad number" 2 "needs a number" -- "$pmm" select --mesh "$src" --center 97 --radius abc -o "$tmp/a.txt"
 check "integer overflow" 2 "needs an integer" -- "$pmm" boundary --mesh "$src" --source-roi a --feature b --correspondence c --report d --max-iterations 99999999999999999999999
 check "unknown option" 2 "unknown option --colour" -- "$pmm" select --mesh "$src" --center 97 --radius 1 --colour red -o "$tmp/a.txt"
-check "missing mesh" 1 "cannot read mesh" -- "$pmm" select --mesh "$tmp/none.off" --center 0 --radius 1 -o "$tmp/a.txt"
+check "missing mesh" 1 "does not exist" -- "$pmm" select --mesh "$tmp/none.off" --center 0 --radius 1 -o "$tmp/a.txt"
 check "center out of range" 1 "has 2775 vertices" -- "$pmm" select --mesh "$src" --center 99999 --radius 0.1 -o "$tmp/a.txt"
 check "select roi" 0 "topological disk" -- "$pmm" select --mesh "$src" --center 97 --radius 0.15 -o "$tmp/roi.txt"
 check "select feature" 0 "topological disk" -- "$pmm" select --mesh "$src" --center 97 --radius 0.07 -o "$tmp/feature.txt"

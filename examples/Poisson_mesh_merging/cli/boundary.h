@@ -13,7 +13,10 @@
 #include <CGAL/Poisson_mesh_merging/optimal_boundary.h>
 
 #include <chrono>
+#include <filesystem>
 #include <fstream>
+#include <iterator>
+#include <string_view>
 #include <limits>
 #include <sstream>
 #include <string>
@@ -32,6 +35,12 @@ inline const char* boundary_usage()
          "  across the band (default 0: the paper's energy)";
 }
 
+/// `--feature-proximity A`: a number from 0 to `max_feature_proximity`
+inline double get_proximity(const Arguments& args, double fallback)
+{
+  return args.get_number("--feature-proximity", fallback, 0., CGAL::Poisson_mesh_merging::max_feature_proximity);
+}
+
 inline CGAL::Poisson_mesh_merging::Loop_search parse_loop_search(const Arguments& args)
 {
   const std::string s = args.get("--loop-search", "exact");
@@ -40,41 +49,62 @@ inline CGAL::Poisson_mesh_merging::Loop_search parse_loop_search(const Arguments
   throw Usage_error("option --loop-search needs 'exact' or 'paper', not '" + s + "'");
 }
 
-/// reads `vertex_index x y z` lines; every vertex not listed gets NaN (missing)
+/// reads the `vertex_index x y z` lines of `text` (blank lines and `#` comments skipped), the
+/// content of the correspondence file `filename`: every vertex not listed gets NaN (missing).
+/// Throws `Invalid_input` naming the line for a malformed line, an index out of range or
+/// repeated, or a coordinate that is not finite or beyond the package's bound.
+template <typename PointMap>
+void read_correspondence_text(std::string_view text, const std::string& filename, const Mesh& mesh, PointMap q)
+{
+  namespace PMM = CGAL::Poisson_mesh_merging;
+  namespace PI = CGAL::Poisson_mesh_merging::internal;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  for(Mesh::Vertex_index v : vertices(mesh)) put(q, v, Point_3(nan, nan, nan));
+  std::vector<bool> seen(num_vertices(mesh), false);
+  PI::Line_reader lines(text, true);
+  std::string_view line;
+  std::vector<std::string_view> t;
+  while(lines.next_significant(line, t)) {
+    const std::string where = "correspondence file '" + filename + "', line " + std::to_string(lines.number());
+    long long index = -1;
+    double p[3];
+    bool ok = t.size() == 4 && PI::parse_integer(t[0], index) && index >= 0;
+    for(int i = 0; ok && i < 3; ++i) ok = PI::parse_double(t[1 + i], p[i]);
+    if(!ok)
+      throw PMM::Invalid_input(PMM::Error_code::IO_ERROR, where + ": expected 'vertex_index x y z', got " +
+                               PI::quoted(line));
+    if(static_cast<unsigned long long>(index) >= num_vertices(mesh))
+      throw PMM::Invalid_input(PMM::Error_code::INVALID_CORRESPONDENCE,
+                               where + ": vertex " + std::to_string(index) + " does not exist (the mesh has " +
+                                 std::to_string(num_vertices(mesh)) + " vertices)", std::size_t(index));
+    for(int i = 0; i < 3; ++i) {
+      const std::string d = PI::coordinate_defect(p[i]);
+      if(!d.empty())
+        throw PMM::Invalid_input(PMM::Error_code::INVALID_CORRESPONDENCE, where + ": the " +
+                                 std::string(1, "xyz"[i]) + " coordinate of vertex " + std::to_string(index) +
+                                 " " + d, std::size_t(index));
+    }
+    if(seen[static_cast<std::size_t>(index)])
+      throw PMM::Invalid_input(PMM::Error_code::INVALID_CORRESPONDENCE,
+                               where + ": vertex " + std::to_string(index) + " listed twice", std::size_t(index));
+    seen[static_cast<std::size_t>(index)] = true;
+    put(q, Mesh::Vertex_index(static_cast<Mesh::size_type>(index)), Point_3(p[0], p[1], p[2]));
+  }
+}
+
+/// reads the correspondence file `filename` with `read_correspondence_text()`
 template <typename PointMap>
 void read_correspondence_file(const std::string& filename, const Mesh& mesh, PointMap q)
 {
   namespace PMM = CGAL::Poisson_mesh_merging;
-  std::ifstream in(filename);
+  std::error_code ec;
+  if(std::filesystem::is_directory(filename, ec))
+    throw PMM::Invalid_input(PMM::Error_code::IO_ERROR, "'" + filename + "' is a directory, not a correspondence file");
+  std::ifstream in(filename, std::ios::binary);
   if(!in)
     throw PMM::Invalid_input(PMM::Error_code::IO_ERROR, "cannot open correspondence file '" + filename + "'");
-  const double nan = std::numeric_limits<double>::quiet_NaN();
-  for(Mesh::Vertex_index v : vertices(mesh)) put(q, v, Point_3(nan, nan, nan));
-  std::vector<bool> seen(num_vertices(mesh), false);
-  std::string line;
-  for(std::size_t line_number = 1; std::getline(in, line); ++line_number) {
-    std::istringstream ls(line);
-    std::string first;
-    if(!(ls >> first) || first[0] == '#') continue; // blank or comment line
-    auto where = [&] { return "correspondence file '" + filename + "', line " + std::to_string(line_number); };
-    char* end = nullptr;
-    const long long index = std::strtoll(first.c_str(), &end, 10);
-    double x, y, z;
-    std::string extra;
-    if(*end != '\0' || index < 0 || !(ls >> x >> y >> z) || (ls >> extra))
-      throw PMM::Invalid_input(PMM::Error_code::IO_ERROR, where() + ": expected 'vertex_index x y z', got '" + line + "'");
-    if(static_cast<std::size_t>(index) >= num_vertices(mesh))
-      throw PMM::Invalid_input(PMM::Error_code::INVALID_CORRESPONDENCE,
-                               where() + ": vertex " + std::to_string(index) + " does not exist (the mesh has " +
-                                 std::to_string(num_vertices(mesh)) + " vertices)", std::size_t(index));
-    if(!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z))
-      throw PMM::Invalid_input(PMM::Error_code::INVALID_CORRESPONDENCE, where() + ": non-finite point", std::size_t(index));
-    if(seen[index])
-      throw PMM::Invalid_input(PMM::Error_code::INVALID_CORRESPONDENCE,
-                               where() + ": vertex " + std::to_string(index) + " listed twice", std::size_t(index));
-    seen[index] = true;
-    put(q, Mesh::Vertex_index(static_cast<Mesh::size_type>(index)), Point_3(x, y, z));
-  }
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  read_correspondence_text(text, filename, mesh, q);
 }
 
 /// the JSON fields common to `boundary` and `merge` (no braces)
@@ -116,8 +146,8 @@ struct Progress_printer
   }
 };
 
-/// runs `boundary`; returns 0 on success, 1 on an input error (message on stderr);
-/// throws `Usage_error` for a usage error
+/// runs `boundary`; returns 0 on success, 1 on an input error (message on stderr); throws
+/// `Usage_error` for a usage error
 inline int run_boundary(const Arguments& args)
 {
   namespace PMM = CGAL::Poisson_mesh_merging;
@@ -127,8 +157,11 @@ inline int run_boundary(const Arguments& args)
                     feature_file = args.get("--feature"), corr_file = args.get("--correspondence"),
                     report_file = args.get("--report");
   const PMM::Loop_search mode = parse_loop_search(args);
-  const long max_iterations = args.get_integer("--max-iterations", 50, 0);
-  const double proximity = args.get_proximity(0.);
+  const long max_iterations = args.get_integer("--max-iterations", 50, 0, max_iterations_bound);
+  const double proximity = get_proximity(args, 0.);
+  Output_files files({{"--mesh", mesh_file}, {"--source-roi", roi_file}, {"--feature", feature_file},
+                      {"--correspondence", corr_file}},
+                     {{"--report", report_file}});
   try {
     const auto t0 = std::chrono::steady_clock::now();
     Mesh mesh = read_mesh(mesh_file); // not modified, but holds the correspondence property
@@ -144,13 +177,14 @@ inline int run_boundary(const Arguments& args)
     const auto t2 = std::chrono::steady_clock::now();
     const double ms_read = std::chrono::duration<double, std::milli>(t1 - t0).count();
     const double ms_boundary = std::chrono::duration<double, std::milli>(t2 - t1).count();
-    std::ofstream out(report_file);
+    std::ofstream out(files.temporary(report_file));
     out << "{\n" << boundary_report_fields(r, mode) << ",\n"
         << "  \"timings_ms\": {\"read\": " << json_number(ms_read) << ", \"boundary\": "
         << json_number(ms_boundary) << "}\n}\n";
     out.close();
     if(!out)
       throw PMM::Invalid_input(PMM::Error_code::IO_ERROR, "cannot write report '" + report_file + "'");
+    files.commit();
     std::cerr << "boundary: " << r.vertices.size() << " vertices, energy " << json_number(r.energy)
               << ", " << r.iterations << " iterations, "
               << (r.converged ? "fixed point reached" : r.cycle_detected ? "cycle detected, best pair kept"

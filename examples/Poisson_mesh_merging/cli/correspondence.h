@@ -22,28 +22,30 @@
 
 namespace pmm_cli {
 
-/// parses `auto` or `TX,TY,ANGLE_DEG,SCALE`; throws `Usage_error` otherwise
+/// The accepted range of the alignment's SCALE: beyond it the band's chart would be a million
+/// times smaller or larger than its region, degenerate or far outside Ω1
+constexpr double min_alignment_scale = 1e-6, max_alignment_scale = 1e6;
+
+/// parses `auto` or `TX,TY,ANGLE_DEG,SCALE` (TX, TY finite within the coordinate bound, ANGLE_DEG
+/// from -360 to 360, SCALE from 1e-6 to 1e6); throws `Usage_error` otherwise
 inline CGAL::Poisson_mesh_merging::Chart_alignment parse_alignment(const std::string& s)
 {
   using CGAL::Poisson_mesh_merging::Chart_alignment;
   if(s == "auto") return Chart_alignment();
-  std::vector<double> v;
-  std::string::size_type start = 0;
-  while(true) {
+  std::vector<std::string> items;
+  for(std::string::size_type start = 0;;) {
     const std::string::size_type comma = s.find(',', start);
-    const std::string item = s.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
-    char* end = nullptr;
-    const double x = std::strtod(item.c_str(), &end);
-    if(item.empty() || *end != '\0' || !std::isfinite(x))
-      throw Usage_error("--alignment needs 'auto' or TX,TY,ANGLE_DEG,SCALE (four numbers), not '" + s + "'");
-    v.push_back(x);
+    items.push_back(s.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
     if(comma == std::string::npos) break;
     start = comma + 1;
   }
-  if(v.size() != 4)
+  if(items.size() != 4)
     throw Usage_error("--alignment needs 'auto' or TX,TY,ANGLE_DEG,SCALE (four numbers), not '" + s + "'");
-  if(!(v[3] > 0)) throw Usage_error("--alignment: SCALE must be > 0, not '" + s + "'");
-  return Chart_alignment::fixed(v[0], v[1], v[2], v[3]);
+  const double tx = Arguments::parse_number(items[0], "--alignment's TX", -max_option_magnitude, max_option_magnitude);
+  const double ty = Arguments::parse_number(items[1], "--alignment's TY", -max_option_magnitude, max_option_magnitude);
+  const double angle = Arguments::parse_number(items[2], "--alignment's ANGLE_DEG", -360., 360.);
+  const double scale = Arguments::parse_number(items[3], "--alignment's SCALE", min_alignment_scale, max_alignment_scale);
+  return Chart_alignment::fixed(tx, ty, angle, scale);
 }
 
 inline const char* correspondence_usage()
@@ -57,7 +59,7 @@ inline const char* correspondence_usage()
 
 /// `poisson_mesh_merge correspondence --source S --source-roi SEL --feature SEL --target T
 /// --target-roi SEL [--alignment auto|TX,TY,ANGLE_DEG,SCALE] -o C.txt`.
-/// Returns 0 on success, 1 on an input error (message on stderr); throws `Usage_error`.
+/// Returns 0 on success; throws `Usage_error` or `Invalid_input` (exit 2 or 1 in `main()`).
 inline int run_correspondence(const Arguments& args)
 {
   namespace PMM = CGAL::Poisson_mesh_merging;
@@ -68,16 +70,14 @@ inline int run_correspondence(const Arguments& args)
                     troi_file = args.get("--target-roi"), out_file = args.get("-o");
   const PMM::Chart_alignment alignment = parse_alignment(args.get("--alignment", "auto"));
 
-  bool output_opened = false;
-  try {
+  Output_files files({{"--source", source_file}, {"--target", target_file}, {"--source-roi", roi_file},
+                      {"--feature", feature_file}, {"--target-roi", troi_file}},
+                     {{"-o", out_file}});
+  {
     auto t0 = clock::now();
     auto ms = [](clock::time_point a, clock::time_point b) {
       return std::chrono::duration<double, std::milli>(b - a).count();
     };
-    // open the output first, so that an unwritable path fails before the work
-    std::ofstream out(out_file);
-    if(!out) throw PMM::Invalid_input(PMM::Error_code::IO_ERROR, "cannot write '" + out_file + "'");
-    output_opened = true;
     const Mesh source = read_mesh(source_file);
     const Mesh target = read_mesh(target_file);
     const auto roi = PMM::IO::faces_from_indices(source, PMM::IO::read_selection_file(roi_file).faces);
@@ -102,22 +102,18 @@ inline int run_correspondence(const Arguments& args)
               << (alignment.automatic ? " (auto)" : "") << "; located " << r.vertices.size()
               << " band vertices in " << ms(t2, t3) << " ms\n";
 
+    std::ofstream out(files.temporary(out_file));
     out.precision(17);
     for(const auto& e : r.vertices)
       out << c.source_index(e.source_vertex) << ' ' << e.point.x() << ' ' << e.point.y() << ' '
           << e.point.z() << '\n';
     out.close();
     if(!out) throw PMM::Invalid_input(PMM::Error_code::IO_ERROR, "error while writing '" + out_file + "'");
+    files.commit();
     std::cerr << "correspondence: wrote " << r.vertices.size() << " lines to " << out_file << " (total "
               << ms(t0, clock::now()) << " ms)\n";
     return 0;
-  } catch(const PMM::Invalid_input& e) {
-    std::cerr << "error: " << e.what();
-    if(e.index() != PMM::Invalid_input::no_index) std::cerr << " [index " << e.index() << "]";
-    std::cerr << '\n';
-    if(output_opened) std::remove(out_file.c_str()); // no partial or empty C.txt on failure
-    return 1;
-  }
+  } // on an exception, `files` removes the temporary file: an existing C.txt stays as it was
 }
 
 } // namespace pmm_cli

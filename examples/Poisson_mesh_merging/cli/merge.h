@@ -19,6 +19,7 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -89,7 +90,8 @@ inline std::string boundary_candidates_json(const Merger::Result& r)
   return os.str();
 }
 
-/// runs one merge and writes the mesh, and on request the report and the heat map
+/// runs one merge and writes the mesh, and on request the report and the heat map (empty names:
+/// not written), to the files named (the temporary files of an `Output_files`)
 inline Merger::Result merge_and_write(const Merger& merger, const Mesh& source, const Merge_options& o,
                                       const std::string& out_file, const std::string& report_file,
                                       const std::string& ply_file)
@@ -165,8 +167,8 @@ inline Merge_options parse_merge_options(const Arguments& args)
   if(b == "unoptimized") o.boundary = PMM::Boundary_choice::UNOPTIMIZED;
   else if(b != "optimal") throw Usage_error("option --boundary needs 'optimal' or 'unoptimized', not '" + b + "'");
   o.loop_search = parse_loop_search(args);
-  o.max_iterations = std::size_t(args.get_integer("--max-iterations", 50, 0));
-  if(args.get("--feature-proximity", "auto") != "auto") o.feature_proximity = args.get_proximity(0.);
+  o.max_iterations = std::size_t(args.get_integer("--max-iterations", 50, 0, max_iterations_bound));
+  if(args.get("--feature-proximity", "auto") != "auto") o.feature_proximity = get_proximity(args, 0.);
   o.alignment = parse_alignment(args.get("--alignment", "auto"));
   const std::string d = args.get("--deformation", "dual-laplacian");
   if(d == "arap") o.deformation = PMM::Deformation::ARAP;
@@ -185,8 +187,15 @@ inline int run_merge(const Arguments& args)
                     "--boundary", "--loop-search", "--max-iterations", "--feature-proximity", "--alignment", "--deformation",
                     "--seam", "--distortion-ply"});
   const Merge_options o = parse_merge_options(args);
-  const std::string out_file = args.get("-o");
-  try {
+  const std::string out_file = args.get("-o"), report_file = args.get("--report", ""),
+                    ply_file = args.get("--distortion-ply", "");
+  check_mesh_extension("-o", out_file, {"off", "obj", "ply"});
+  if(!ply_file.empty()) check_mesh_extension("--distortion-ply", ply_file, {"ply"});
+  const std::string inputs[] = {"--source", "--target", "--source-roi", "--feature", "--target-roi"};
+  std::vector<Named_path> input_files;
+  for(const std::string& key : inputs) input_files.emplace_back(key, args.get(key));
+  Output_files files(input_files, {{"-o", out_file}, {"--report", report_file}, {"--distortion-ply", ply_file}});
+  {
     const Mesh source = read_mesh(args.get("--source"));
     const Mesh target = read_mesh(args.get("--target"));
     const auto roi = PMM::IO::faces_from_indices(source, PMM::IO::read_selection_file(args.get("--source-roi")).faces);
@@ -194,16 +203,15 @@ inline int run_merge(const Arguments& args)
     const auto target_roi =
       PMM::IO::faces_from_indices(target, PMM::IO::read_selection_file(args.get("--target-roi")).faces);
     const Merger merger(source, roi, feature, target, target_roi);
-    const Merger::Result r =
-      merge_and_write(merger, source, o, out_file, args.get("--report", ""), args.get("--distortion-ply", ""));
+    auto temporary = [&files](const std::string& f) { return f.empty() ? f : files.temporary(f); };
+    const Merger::Result r = merge_and_write(merger, source, o, files.temporary(out_file), temporary(report_file),
+                                             temporary(ply_file));
+    files.commit();
     std::cerr << "merge: boundary of " << r.boundary.vertices.size() << " vertices, energy "
               << r.boundary.energy << "; feature distortion (conformal) mean "
               << r.feature_distortion.mean_conformal << ", max " << r.feature_distortion.max_conformal
               << "; " << r.timings_ms.total() << " ms; written to " << out_file << "\n";
-  } catch(const PMM::Invalid_input& e) {
-    std::cerr << "poisson_mesh_merge merge: error: " << e.what() << "\n";
-    return 1;
-  }
+  } // on an exception, `files` removes the temporary files: existing outputs stay as they were
   return 0;
 }
 
@@ -215,8 +223,8 @@ inline bool render_png(const std::string& mesh_file, const std::string& png_file
                        const std::string& camera)
 {
   if(std::system("command -v f3d >/dev/null 2>&1 && command -v xvfb-run >/dev/null 2>&1") != 0) return false;
-  const std::string cmd = "xvfb-run -a f3d '" + mesh_file + "' --output '" + png_file +
-                          "' --resolution 900,700 -q " + camera +
+  const std::string cmd = "xvfb-run -a f3d " + shell_quoted(mesh_file) + " --output " + shell_quoted(png_file) +
+                          " --resolution 900,700 -q " + camera +
                           (scalar_colors ? " -s -y" : "") + " >/dev/null 2>&1";
   return std::system(cmd.c_str()) == 0;
 }
@@ -261,9 +269,12 @@ inline int run_demo(const Arguments& args)
   args.check_known({"-o"});
   const std::string dir = args.get("-o", "pmm_demo");
   const Demo_case c = default_demo_case();
-  try {
-    if(std::system(("mkdir -p '" + dir + "'").c_str()) != 0)
-      throw PMM::Invalid_input(PMM::Error_code::IO_ERROR, "cannot create directory '" + dir + "'");
+  {
+    std::error_code ec;
+    std::filesystem::create_directories(dir, ec);
+    if(ec || !std::filesystem::is_directory(dir))
+      throw PMM::Invalid_input(PMM::Error_code::IO_ERROR, "cannot create directory '" + dir + "'" +
+                               (ec ? ": " + ec.message() : std::string()));
     const std::string data = std::string(CGAL_DATA_DIR) + "/meshes/";
     const Mesh source = read_mesh(data + c.source);
     const Mesh target = read_mesh(data + c.target);
@@ -286,9 +297,13 @@ inline int run_demo(const Arguments& args)
       o.boundary = choice;
       const std::string name = choice == PMM::Boundary_choice::OPTIMAL ? "optimal" : "unoptimized";
       std::cerr << "demo: merging with the " << name << " boundary\n";
+      const std::string mesh = dir + "/merged_" + name + ".off", report = dir + "/report_" + name + ".json",
+                        ply = dir + "/distortion_" + name + ".ply";
+      Output_files files({}, {{"merged mesh", mesh}, {"report", report}, {"heat map", ply}});
       rows.push_back({choice == PMM::Boundary_choice::OPTIMAL ? "optimal" : "unoptimized",
-                      merge_and_write(merger, source, o, dir + "/merged_" + name + ".off",
-                                      dir + "/report_" + name + ".json", dir + "/distortion_" + name + ".ply")});
+                      merge_and_write(merger, source, o, files.temporary(mesh), files.temporary(report),
+                                      files.temporary(ply))});
+      files.commit();
     }
     PMM::IO::Selection sel;
     sel.faces = PMM::IO::face_indices(source, roi);
@@ -321,9 +336,6 @@ inline int run_demo(const Arguments& args)
                          : "notice: f3d or xvfb-run not available (or failed): no pictures written to %s\n",
                 dir.c_str());
     std::printf("outputs: %s/merged_{optimal,unoptimized}.off, distortion_*.ply, report_*.json\n", dir.c_str());
-  } catch(const PMM::Invalid_input& e) {
-    std::cerr << "poisson_mesh_merge demo: error: " << e.what() << "\n";
-    return 1;
   }
   return 0;
 }

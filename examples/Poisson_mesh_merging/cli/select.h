@@ -16,6 +16,7 @@
 #include <algorithm>
 #include <cmath>
 #include <iostream>
+#include <limits>
 #include <set>
 #include <string>
 #include <vector>
@@ -30,8 +31,7 @@ inline const char* select_usage()
          "  (line 1: vertices of the faces, line 2: faces, line 3: empty)";
 }
 
-/// runs `select`; returns 0 on success, 1 on an input error (message on stderr);
-/// throws `Usage_error` for a usage error
+/// runs `select`; returns 0 on success; throws `Usage_error` or `Invalid_input` (exit 2 or 1)
 inline int run_select(const Arguments& args)
 {
   namespace PMM = CGAL::Poisson_mesh_merging;
@@ -40,12 +40,11 @@ inline int run_select(const Arguments& args)
   const std::string output = args.get("-o");
   if(!args.has("--center")) throw Usage_error("missing required option --center");
   if(!args.has("--radius")) throw Usage_error("missing required option --radius");
-  const long center_index = args.get_integer("--center", 0, 0);
-  const double radius = args.get_double("--radius", 0.);
-  if(!(radius > 0.))
-    throw Usage_error("option --radius needs a positive number, not '" + args.get("--radius") + "'");
+  const long center_index = args.get_integer("--center", 0, 0, std::numeric_limits<long>::max());
+  const double radius = args.get_number("--radius", 0., 0., max_option_magnitude, true);
+  Output_files files({{"--mesh", mesh_file}}, {{"-o", output}});
 
-  try {
+  {
     const Mesh mesh = read_mesh(mesh_file);
     if(static_cast<std::size_t>(center_index) >= num_vertices(mesh))
       throw PMM::Invalid_input(PMM::Error_code::INVALID_PARAMETER,
@@ -78,16 +77,14 @@ inline int run_select(const Arguments& args)
       }
     selection.vertices = PMM::IO::vertex_indices(mesh, vertex_set);
     std::sort(selection.vertices.begin(), selection.vertices.end());
-    PMM::IO::write_selection_file(output, selection);
+    PMM::IO::write_selection_file(files.temporary(output), selection);
+    files.commit();
 
     std::cerr << "select: " << selection.faces.size() << " faces, " << selection.vertices.size()
               << " vertices within geodesic distance " << radius << " of vertex " << center_index
               << " (a topological disk); border: " << border_edges << " edges, length "
               << border_length << "; written to " << output << std::endl;
     return 0;
-  } catch(const PMM::Invalid_input& e) {
-    std::cerr << "poisson_mesh_merge select: error: " << e.what() << std::endl;
-    return 1;
   }
 }
 
