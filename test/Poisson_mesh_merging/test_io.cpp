@@ -494,6 +494,8 @@ BOOST_AUTO_TEST_CASE(mesh_defects)
   // faces
   expect_mesh_error(mesh_file("quad.off", "OFF\n4 1 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n4 0 1 2 3\n"), E::NOT_A_TRIANGLE_MESH,
                     0, {"line 7: face 0 has 4 vertices", "triangulate"});
+  expect_mesh_error(mesh_file("edge.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n2 0 1       \n"), E::INVALID_MESH, 0,
+                    {"face 0 has 2 vertices; a face needs 3"});
   expect_mesh_error(mesh_file("few.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1   \n"), E::IO_ERROR, 0, {"lists 2 of its 3"});
   expect_mesh_error(mesh_file("range.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 3\n"), E::INVALID_MESH, 0,
                     {"vertex index 3 is out of range: the file has 3 vertices (0 to 2)"});
@@ -524,6 +526,10 @@ BOOST_AUTO_TEST_CASE(mesh_defects)
   expect_mesh_error(mesh_file("word.ply", head + "0 0 0\n1 0 0\n0 1 0\n3 0 a 2\n"), E::IO_ERROR, any, {"'a' is not an integer"});
   expect_mesh_error(mesh_file("count.ply", "ply\nformat ascii 1.0\nelement vertex 99999999999\nproperty float x\nproperty float y\n"
                               "property float z\nend_header\n0 0 0\n"), E::IO_ERROR, any, {"line 3: the header promises 99999999999 'vertex' elements"});
+  // found by fuzzing: an element without properties took no bytes, so any count passed and the
+  // reader looped over 6e17 empty elements
+  expect_mesh_error(mesh_file("noprop.ply", "ply\nformat ascii 1.0\nelement vertex 666111111111111111\nend_header\n0\n"),
+                    E::IO_ERROR, any, {"line 3: the element 'vertex' has 666111111111111111 instances but no property"});
   expect_mesh_error(mesh_file("nox.ply", "ply\nformat ascii 1.0\nelement vertex 1\nproperty float y\nend_header\n0\n"), E::IO_ERROR, any, {"x, y and z"});
   expect_mesh_error(mesh_file("noend.ply", "ply\nformat ascii 1.0\nelement vertex 1\n"), E::IO_ERROR, any, {"no 'end_header'"});
   expect_mesh_error(mesh_file("noformat.ply", "ply\nelement vertex 0\nend_header\n"), E::IO_ERROR, any, {"no 'format' line"});

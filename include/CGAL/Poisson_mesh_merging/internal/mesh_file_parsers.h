@@ -182,6 +182,9 @@ inline std::array<double, 3> parse_point(const std::vector<std::string_view>& to
 [[noreturn]] inline void fail_not_a_triangle(const Mesh_file_context& file, std::size_t line, std::size_t face,
                                              long long degree)
 {
+  if(degree < 3)
+    file.fail(Error_code::INVALID_MESH, line, "face " + std::to_string(face) + " has " + std::to_string(degree) +
+              " vertices; a face needs 3", face);
   file.fail(Error_code::NOT_A_TRIANGLE_MESH, line,
             "face " + std::to_string(face) + " has " + std::to_string(degree) +
               " vertices; the package works on triangle meshes: triangulate it first (for example "
@@ -537,6 +540,9 @@ inline void parse_ply(std::string_view text, Triangle_soup& soup, const Mesh_fil
   // counts against the bytes: an ASCII value takes at least 2 bytes (digit and separator)
   double bytes = 0.;
   for(const Ply_element& e : elements) {
+    if(e.count > 0 && e.properties.empty()) // it would take no bytes: any count would "fit"
+      file.fail(Error_code::IO_ERROR, e.line, "the element '" + e.name + "' has " + std::to_string(e.count) +
+                " instances but no property");
     double each = 0.;
     for(const Ply_property& p : e.properties)
       each += format == 0 ? 2. : static_cast<double>(std::abs(p.is_list ? p.count_type : p.type));
