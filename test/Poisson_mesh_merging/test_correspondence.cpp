@@ -456,6 +456,15 @@ BOOST_AUTO_TEST_CASE(class_relocates_cheaply)
   BOOST_TEST(error_of([&] { c.locate(PMM::Chart_alignment::fixed(0, 0, 0, 0)); }) == PMM::Error_code::INVALID_PARAMETER);
   BOOST_TEST(error_of([&] { c.locate(PMM::Chart_alignment::fixed(std::nan(""), 0, 0, 1)); }) ==
              PMM::Error_code::INVALID_PARAMETER);
+  // out of the ranges: a scale that overflows the chart (it used to crash in GMP), that makes it
+  // degenerate, an angle or a translation beyond the bounds
+  for(const auto& al : {PMM::Chart_alignment::fixed(0, 0, 0, 1e308), PMM::Chart_alignment::fixed(0, 0, 0, 1e-300),
+                        PMM::Chart_alignment::fixed(0, 0, 0, 2e6), PMM::Chart_alignment::fixed(0, 0, 1e308, 1),
+                        PMM::Chart_alignment::fixed(0, 0, 361, 1), PMM::Chart_alignment::fixed(1e51, 0, 0, 1)})
+    BOOST_TEST(error_of([&] { c.locate(al); }) == PMM::Error_code::INVALID_PARAMETER);
+  // within the ranges but far outside the target: reported as such, without a crash
+  BOOST_TEST(error_of([&] { c.locate(PMM::Chart_alignment::fixed(1e50, -1e50, 360, 1e6)); }) ==
+             PMM::Error_code::OUTSIDE_TARGET_REGION);
 }
 
 BOOST_AUTO_TEST_CASE(outside_target_region)

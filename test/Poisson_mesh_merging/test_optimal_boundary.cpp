@@ -24,6 +24,7 @@
 #include <limits>
 #include <list>
 #include <random>
+#include <functional>
 #include <map>
 #include <set>
 
@@ -285,6 +286,27 @@ BOOST_AUTO_TEST_CASE(bad_inputs_are_reported_and_inputs_untouched)
   } catch(const PMM::Invalid_input& e) {
     BOOST_CHECK(e.code() == PMM::Error_code::FEATURE_NOT_INSIDE_ROI);
   }
+  // corresponding points all equal, far beyond the coordinate bound, or a billion times smaller
+  // than the band: refused before the loop search
+  const auto good = map_vertices(m, [](const K::Point_3& p) { return p; });
+  const std::pair<std::function<K::Point_3(const K::Point_3&)>, PMM::Error_code> spoiled[] = {
+    {[](const K::Point_3&) { return K::Point_3(1, 2, 3); }, PMM::Error_code::DEGENERATE_INPUT},
+    {[](const K::Point_3& p) { return K::Point_3(p.x() * 1e300, p.y(), p.z()); }, PMM::Error_code::INVALID_CORRESPONDENCE},
+    {[](const K::Point_3& p) { return K::Point_3(p.x() * 1e-9, p.y() * 1e-9, p.z() * 1e-9); }, PMM::Error_code::DEGENERATE_INPUT}};
+  for(const auto& [f, code] : spoiled) {
+    for(auto v : band.vertices) qmap[v] = f(good.at(v));
+    BOOST_CHECK_EXCEPTION(PMM::compute_optimal_boundary(m, roi, feature, q), PMM::Invalid_input,
+                          [code = code](const PMM::Invalid_input& e) { return e.code() == code; });
+  }
+  for(auto v : band.vertices) qmap[v] = good.at(v);
+  BOOST_CHECK_EXCEPTION(PMM::compute_optimal_boundary(m, roi, feature, q, PMM::parameters::feature_proximity(65.)),
+                        PMM::Invalid_input,
+                        [](const PMM::Invalid_input& e) { return e.code() == PMM::Error_code::INVALID_PARAMETER; });
+  // a vertex of Omega0 at 1e300 (a mesh that did not come through IO::read_triangle_mesh())
+  Surface_mesh far = m;
+  far.point(band.vertices[5]) = K::Point_3(1e300, 0, 0);
+  BOOST_CHECK_EXCEPTION(PMM::compute_optimal_boundary(far, roi, feature, q), PMM::Invalid_input,
+                        [](const PMM::Invalid_input& e) { return e.code() == PMM::Error_code::INVALID_MESH; });
   BOOST_CHECK_EQUAL(num_vertices(m), num_vertices(copy));
   for(auto v : vertices(m)) BOOST_CHECK(m.point(v) == copy.point(v));
 }

@@ -322,7 +322,12 @@ compute_optimal_boundary(const TriangleMesh& tm, const FaceRange1& roi_faces,
   }
   auto fit = [&](const std::vector<vertex_descriptor>& loop) {
     std::vector<Point_3> p, q;
+    double loop_length = 0.;
     for(vertex_descriptor v : loop) { p.push_back(point(v)); q.push_back(corresponding(v)); }
+    for(std::size_t i = 0; i < p.size(); ++i) loop_length += std::sqrt(CGAL::squared_distance(p[i], p[(i + 1) % p.size()]));
+    if(!(loop_length > 0.))
+      throw Invalid_input(Error_code::DEGENERATE_INPUT, "a loop of the band (" + std::to_string(loop.size()) +
+                          " vertices) has zero length: its vertices coincide; the band's geometry is degenerate");
     return fit_similarity_transformation(p, q, parameters::geom_traits(K()));
   };
   const std::vector<double> factor = internal::feature_proximity_factors(tm, band, searcher, alpha, point);

@@ -19,6 +19,7 @@
 #include <CGAL/Simple_cartesian.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/boost/graph/Face_filtered_graph.h>
+#include <CGAL/exceptions.h>
 #include <CGAL/boost/graph/copy_face_graph.h>
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/iterator.h>
@@ -839,7 +840,7 @@ select_geodesic_disk(const TriangleMesh& tm,
           heat(copy);
         heat.add_source(copy_center);
         heat.estimate_geodesic_distances(dist);
-      } catch(const std::exception&) { // CGAL's solver failed: no distances
+      } catch(const CGAL::Failure_exception&) { // CGAL_error_msg: its factorization or solve failed
         heat_ok = false;
       }
     }
