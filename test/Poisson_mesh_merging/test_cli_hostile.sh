@@ -146,6 +146,7 @@ for r in 0 -1 nan inf 1e308 abc; do
 done
 expect "--center -1" 2 "option --center needs an integer from 0" -- "$pmm" select --mesh src.off --center -1 --radius 1 -o s.txt
 expect "--center beyond the mesh" 1 "has 2775 vertices" -- "$pmm" select --mesh src.off --center 2775 --radius 1 -o s.txt
+expect "-o with an empty name" 2 "option -o needs a value" -- "$pmm" merge "${merge_args[@]}" -o ""
 expect "-o with an unknown mesh extension" 2 "the file name must end with .off, .obj, .ply" -- "$pmm" merge "${merge_args[@]}" -o m.xyz
 expect "--distortion-ply not PLY" 2 "distortion-ply 'd.off': the file name must end with .ply" -- "$pmm" merge "${merge_args[@]}" -o m.off --distortion-ply d.off
 for sub in select correspondence boundary merge demo; do
@@ -171,6 +172,9 @@ expect "failing correspondence keeps an existing -o" 1 "not in the region of int
 expect "failing merge keeps existing outputs" 1 "maps outside the target region" -- "$pmm" merge "${merge_args[@]}" --alignment 1e40,0,0,1 -o existing.off --report C.txt.json --distortion-ply existing.ply
 expect "a successful merge writes its outputs" 0 "written to existing.off" -- "$pmm" merge "${merge_args[@]}" -o existing.off --report r.json
 if grep -q "an existing output" existing.off; then failed=$((failed + 1)); echo "FAILED: the successful merge did not replace existing.off"; else passed=$((passed + 1)); fi
+ln -sf existing.off link_out.off
+expect "a successful merge writes through a symbolic link" 0 "written to link_out.off" -- "$pmm" merge "${merge_args[@]}" -o link_out.off
+if [ -L link_out.off ] && cmp -s link_out.off existing.off; then passed=$((passed + 1)); else failed=$((failed + 1)); echo "FAILED: the symbolic link output was replaced, not written through"; fi
 
 echo "$passed passed, $failed failed"
 [ "$failed" -eq 0 ]

@@ -56,7 +56,7 @@ public:
       std::string a = argv[i];
       if(a.size() < 2 || a[0] != '-') throw Usage_error("unexpected argument '" + a + "'");
       if(flags.count(a) || a == "--help" || a == "-h") { m_values[a] = ""; continue; }
-      if(i + 1 >= argc) throw Usage_error("option " + a + " needs a value");
+      if(i + 1 >= argc || !argv[i + 1][0]) throw Usage_error("option " + a + " needs a value");
       if(m_values.count(a)) throw Usage_error("option " + a + " given twice");
       m_values[a] = argv[++i];
     }
@@ -252,7 +252,7 @@ public:
   {
     for(const Entry& e : m_entries) {
       std::error_code ec;
-      std::filesystem::rename(e.temporary, e.output, ec);
+      std::filesystem::rename(e.temporary, e.destination, ec);
       if(ec)
         throw CGAL::Poisson_mesh_merging::Invalid_input(
           CGAL::Poisson_mesh_merging::Error_code::IO_ERROR,
@@ -274,12 +274,15 @@ public:
   }
 
 private:
-  struct Entry { std::string output, temporary; int slot; };
+  struct Entry { std::string output, destination, temporary; int slot; };
 
   void create_temporary(const Named_path& o)
   {
     namespace fs = std::filesystem;
-    const fs::path p(o.second);
+    std::error_code ec;
+    // an existing symbolic link is written through (its target is replaced), not replaced itself
+    const fs::path p = fs::is_symlink(o.second, ec) && fs::exists(o.second, ec) ? fs::canonical(o.second, ec)
+                                                                               : fs::path(o.second);
     const fs::path folder = p.has_parent_path() ? p.parent_path() : fs::path(".");
     const std::string name = "." + p.filename().string() + ".pmm-" + std::to_string(::getpid()) + "-" +
                              std::to_string(m_entries.size()) + p.extension().string();
@@ -297,7 +300,7 @@ private:
       std::memcpy(internal::temporary_files[slot], tmp.c_str(), tmp.size() + 1);
       internal::number_of_temporary_files = slot + 1;
     }
-    m_entries.push_back(Entry{o.second, tmp, slot});
+    m_entries.push_back(Entry{o.second, p.string(), tmp, slot});
   }
 
   static void remove_temporary(const Entry& e)
