@@ -13,3 +13,14 @@ endforeach()
 add_test(NAME test_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_cli.sh
                                $<TARGET_FILE:poisson_mesh_merge> ${CGAL_DATA_DIR})
 set_tests_properties(test_cli PROPERTIES TIMEOUT 600)
+
+# hostile input: exit codes, messages, no file changed, within seconds
+add_test(NAME test_cli_hostile COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_cli_hostile.sh
+                                       $<TARGET_FILE:poisson_mesh_merge> ${CGAL_DATA_DIR})
+set_tests_properties(test_cli_hostile PROPERTIES TIMEOUT 600)
+
+# the fuzz targets on their corpus (seeds and the inputs that once failed: regression tests)
+add_executable(test_fuzz_corpus fuzz/test_fuzz_corpus.cpp)
+target_link_libraries(test_fuzz_corpus PRIVATE Poisson_mesh_merging)
+add_test(NAME test_fuzz_corpus COMMAND test_fuzz_corpus ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus)
+set_tests_properties(test_fuzz_corpus PROPERTIES TIMEOUT 600)
