@@ -90,6 +90,31 @@ struct Merge_check
   double unoptimized_candidate = std::numeric_limits<double>::quiet_NaN();
 };
 
+// the automatic choice's rule: kept is the least distorted candidate (the first on a tie) whose
+// output does not intersect itself, or the least distorted if all do; each one less distorted
+// was stitched and intersects
+template <typename Result>
+void check_choice(const Result& r)
+{
+  const auto& c = r.boundary_candidates;
+  const auto& kept = c[r.chosen_candidate];
+  BOOST_CHECK_EQUAL(kept.self_intersections, std::ptrdiff_t(r.seam.number_of_self_intersections));
+  auto before = [&](std::size_t i) {
+    return c[i].feature_mean_conformal < kept.feature_mean_conformal ||
+           (c[i].feature_mean_conformal == kept.feature_mean_conformal && i < r.chosen_candidate);
+  };
+  bool all_intersect = kept.self_intersections > 0;
+  for(std::size_t i = 0; i < c.size(); ++i) {
+    if(before(i)) BOOST_CHECK(c[i].self_intersections > 0);
+    else if(i != r.chosen_candidate) BOOST_CHECK(c[i].self_intersections != 0);
+    all_intersect = all_intersect && (c[i].self_intersections != 0);
+  }
+  if(kept.self_intersections > 0) { // then no candidate was clean and the least distorted is kept
+    BOOST_CHECK(all_intersect);
+    for(std::size_t i = 0; i < c.size(); ++i) BOOST_CHECK(!before(i));
+  }
+}
+
 // every check of the issue
 Merge_check check_merge(const Mesh& source, const std::vector<Mesh::Face_index>& roi,
                         const std::vector<Mesh::Face_index>& feature, const Mesh& target,
@@ -216,10 +241,7 @@ Merge_check check_merge(const Mesh& source, const std::vector<Mesh::Face_index>&
       BOOST_CHECK(in_feature.count(f) || f != face(hs[(i + 1) % hs.size()], source));
     }
     BOOST_CHECK(kept.feature_mean_conformal == r.feature_distortion.mean_conformal);
-    for(std::size_t i = 0; i < c.size(); ++i) {
-      if(i < r.chosen_candidate) BOOST_CHECK(c[i].feature_mean_conformal > kept.feature_mean_conformal);
-      else BOOST_CHECK(c[i].feature_mean_conformal >= kept.feature_mean_conformal);
-    }
+    check_choice(r);
     BOOST_TEST_MESSAGE("kept candidate " << r.chosen_candidate << " of " << c.size() << ": "
                        << (kept.unoptimized ? "the unoptimized boundary" : "feature proximity ")
                        << (kept.unoptimized ? 0. : kept.feature_proximity));
@@ -388,4 +410,151 @@ BOOST_AUTO_TEST_CASE(steep_regions_use_a_parameterization_fallback)
   check_optimal_beats_unoptimized(source, roi, feature, target, target_roi, &used);
   BOOST_TEST_MESSAGE("parameterizations: " << used);
   BOOST_CHECK(used.compare(0, 7, "LSCM | ") != 0); // the source chart is not plain LSCM
+}
+
+// ---------------------------------------------------------------------------------------------
+// The seam's figures (measure_seam) and the choice that avoids self-intersections
+
+namespace {
+
+/// the median dihedral angle (degrees) of the interior edges of a face set, computed here
+double median_dihedral(const Mesh& m, const std::vector<Mesh::Face_index>& fs)
+{
+  const std::set<Mesh::Face_index> in(fs.begin(), fs.end());
+  std::vector<double> a;
+  for(auto e : edges(m)) {
+    const auto h = halfedge(e, m);
+    if(is_border_edge(h, m) || !in.count(face(h, m)) || !in.count(face(opposite(h, m), m))) continue;
+    const K::Vector_3 n = PMP::compute_face_normal(face(h, m), m), o = PMP::compute_face_normal(face(opposite(h, m), m), m);
+    a.push_back(std::acos((std::max)(-1., (std::min)(1., CGAL::to_double(n * o)))) * 180. / CGAL_PI);
+  }
+  std::sort(a.begin(), a.end());
+  return a.empty() ? 0. : a[(a.size() + 1) / 2 - 1];
+}
+
+struct Cap_pair
+{
+  Mesh source = pmm_test::make_uv_sphere<Mesh>(1., 40, 60);
+  Mesh target;
+  std::vector<Mesh::Face_index> roi, feature, target_roi;
+  explicit Cap_pair(double target_radius) : target(pmm_test::make_uv_sphere<Mesh>(target_radius, 36, 54))
+  {
+    roi = disk(source, 0, 0.7);
+    feature = disk(source, 0, 0.35);
+    target_roi = disk(target, 0, 1.1 * target_radius);
+  }
+};
+
+} // namespace
+
+BOOST_AUTO_TEST_CASE(seam_of_a_cap_on_a_sphere_of_the_same_radius)
+{
+  // the cap fits the target exactly: the seam is as smooth as the spheres themselves
+  const Cap_pair c(1.);
+  Mesh out;
+  const auto r = PMM::merge_meshes(c.source, c.roi, c.feature, c.target, c.target_roi, out);
+  const PMM::Seam_statistics& s = r.seam;
+  BOOST_TEST_MESSAGE("cap on the same sphere: seam median " << s.median_dihedral << ", p90 " << s.p90_dihedral
+                     << ", max " << s.max_dihedral << ", pasted " << s.pasted_region_median_dihedral << ", target "
+                     << s.target_region_median_dihedral << ", smallest angle " << s.smallest_angle);
+  BOOST_CHECK_EQUAL(s.number_of_seam_edges, r.stitch.seam.size());
+  BOOST_CHECK_CLOSE_FRACTION(s.target_region_median_dihedral, median_dihedral(c.target, c.target_roi), 1e-9);
+  const double ref = (std::max)(s.pasted_region_median_dihedral, s.target_region_median_dihedral);
+  BOOST_CHECK(ref > 1. && ref < 10.); // a 36 x 54 sphere: about 5 to 7 degrees between neighbours
+  BOOST_CHECK(s.median_dihedral <= 2. * ref + 2.);
+  BOOST_CHECK(s.median_dihedral <= s.p90_dihedral && s.p90_dihedral <= s.max_dihedral);
+  BOOST_CHECK(s.max_dihedral < 30.);
+  BOOST_CHECK(s.smallest_angle > 0. && s.smallest_angle <= 60.);
+  BOOST_CHECK_EQUAL(s.number_of_self_intersections, 0u);
+}
+
+BOOST_AUTO_TEST_CASE(self_intersections_are_counted_exactly)
+{
+  // the merge of the cap, then a vertex of the feature pushed through the target to the other
+  // side of the sphere: the pairs that measure_seam() reports must be exactly the intersecting
+  // pairs (brute force, exact predicates) of a new face with any face sharing no vertex with it
+  const Cap_pair c(1.);
+  Mesh out;
+  const auto r = PMM::merge_meshes(c.source, c.roi, c.feature, c.target, c.target_roi, out);
+  BOOST_REQUIRE_EQUAL(r.seam.number_of_self_intersections, 0u);
+  const Mesh::Vertex_index pole(Mesh::size_type(r.stitch.source_to_output[0])); // the cap's top
+  out.point(pole) = K::Point_3(0.05, -0.02, -1.3);
+  const PMM::Seam_statistics s = PMM::measure_seam(out, r.stitch, c.target, c.target_roi);
+  BOOST_TEST_MESSAGE(s.number_of_self_intersections << " intersecting pairs after the move");
+  BOOST_CHECK(s.number_of_self_intersections > 0u);
+  // brute force
+  auto tri = [&](Mesh::Face_index f) {
+    std::vector<K::Point_3> p;
+    for(auto v : vertices_around_face(halfedge(f, out), out)) p.push_back(out.point(v));
+    return K::Triangle_3(p[0], p[1], p[2]);
+  };
+  auto share = [&](Mesh::Face_index f, Mesh::Face_index g) {
+    for(auto v : vertices_around_face(halfedge(f, out), out))
+      for(auto w : vertices_around_face(halfedge(g, out), out))
+        if(v == w) return true;
+    return false;
+  };
+  // the new faces: not a target face (through target_to_output)
+  std::set<std::array<std::ptrdiff_t, 3> > target_faces;
+  for(auto f : faces(c.target)) {
+    const auto t = pmm_test::face_triple(c.target, f, [&](Mesh::Vertex_index v) { return r.stitch.target_to_output[std::size_t(v)]; });
+    if(t[0] >= 0) target_faces.insert(t);
+  }
+  const auto id = [](Mesh::Vertex_index v) { return std::ptrdiff_t(v); };
+  std::set<std::pair<std::size_t, std::size_t> > brute;
+  for(auto f : faces(out)) {
+    if(target_faces.count(pmm_test::face_triple(out, f, id))) continue;
+    for(auto g : faces(out))
+      if(g != f && !share(f, g) && CGAL::do_intersect(tri(f), tri(g)))
+        brute.emplace((std::min)(std::size_t(f), std::size_t(g)), (std::max)(std::size_t(f), std::size_t(g)));
+  }
+  std::size_t reported_apart = 0;
+  for(const auto& p : s.self_intersecting_faces) {
+    const Mesh::Face_index f(Mesh::size_type(p.first)), g(Mesh::size_type(p.second));
+    if(share(f, g)) continue;
+    ++reported_apart;
+    BOOST_CHECK(brute.count({(std::min)(p.first, p.second), (std::max)(p.first, p.second)}));
+  }
+  if(s.number_of_self_intersections <= s.self_intersecting_faces.size()) // the whole list is there
+    BOOST_CHECK_EQUAL(reported_apart, brute.size());
+  BOOST_CHECK(!brute.empty());
+}
+
+BOOST_AUTO_TEST_CASE(tangent_continuity_lowers_the_crease)
+{
+  // a cap of a unit sphere onto a sphere of radius 2: with the positions only, the pasted cap
+  // keeps its curvature and meets the flatter target at a crease; seeing the target's surface
+  // across the seam (Seam_continuity::TANGENT) lowers it
+  const Cap_pair c(2.);
+  Mesh out_position, out_tangent;
+  const auto p = PMM::merge_meshes(c.source, c.roi, c.feature, c.target, c.target_roi, out_position);
+  const auto t = PMM::merge_meshes(c.source, c.roi, c.feature, c.target, c.target_roi, out_tangent,
+                                   PMM::parameters::seam_continuity(PMM::Seam_continuity::TANGENT));
+  BOOST_TEST_MESSAGE("cap onto a sphere twice its radius: seam median " << p.seam.median_dihedral << " (max "
+                     << p.seam.max_dihedral << ") with the positions, " << t.seam.median_dihedral << " (max "
+                     << t.seam.max_dihedral << ") with the tangent plane; feature " << p.feature_distortion.mean_conformal
+                     << " and " << t.feature_distortion.mean_conformal);
+  BOOST_CHECK(t.seam.median_dihedral < 0.7 * p.seam.median_dihedral);
+  BOOST_CHECK(t.seam.max_dihedral < p.seam.max_dihedral);
+  BOOST_CHECK(CGAL::is_valid_polygon_mesh(out_tangent) && CGAL::is_closed(out_tangent));
+}
+
+BOOST_AUTO_TEST_CASE(the_automatic_choice_avoids_self_intersections)
+{
+  // the bunny's ear onto a small sphere: the least distorted candidates fold the region through
+  // the target; the kept one must be the least distorted clean candidate
+  const Mesh source = pmm_test::read_cgal_mesh<Mesh>("bunny00.off");
+  const Mesh target = pmm_test::read_cgal_mesh<Mesh>("sphere.off");
+  const auto roi = disk(source, 17440, 0.2), feature = disk(source, 17440, 0.12);
+  const auto target_roi = disk(target, 0, 0.6);
+  Mesh out;
+  const auto r = PMM::merge_meshes(source, roi, feature, target, target_roi, out);
+  std::size_t intersecting = 0;
+  for(const auto& c : r.boundary_candidates) intersecting += c.self_intersections > 0;
+  BOOST_TEST_MESSAGE(intersecting << " of " << r.boundary_candidates.size() << " candidates intersect; kept "
+                     << r.chosen_candidate << " with " << r.seam.number_of_self_intersections);
+  BOOST_CHECK(intersecting > 0u); // the case exercises the choice
+  BOOST_CHECK_EQUAL(r.seam.number_of_self_intersections, 0u);
+  BOOST_CHECK(CGAL::is_valid_polygon_mesh(out) && CGAL::is_closed(out));
+  check_choice(r);
 }

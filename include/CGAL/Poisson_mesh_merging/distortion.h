@@ -286,6 +286,9 @@ Distortion_statistics measure_distortion(const TriangleMesh& tm,
 /// faces of the region; blue is 1 (no distortion), red the largest vertex value (or
 /// `heat_map_maximum`), through cyan, green and yellow. Values below 1 are blue; values above the
 /// maximum, and infinite values, are red.
+/// The values themselves are written too, as the PLY properties `quality` of the faces (the
+/// face's value) and of the vertices (the mean above), which MeshLab and f3d (`--scalars`) map to
+/// colours with a scale of their own.
 /// The region is copied into a `Surface_mesh` (`Face_filtered_graph` + `copy_face_graph`) and
 /// written with `CGAL::IO::write_polygon_mesh(..., parameters::vertex_color_map(...))`.
 ///
@@ -358,9 +361,17 @@ void write_distortion_ply(const std::string& filename,
   CGAL::Face_filtered_graph<TriangleMesh> ffg(tm, faces, np);
   Out_mesh out;
   std::vector<std::pair<vertex_descriptor, out_vertex> > v2v;
+  std::vector<std::pair<face_descriptor, typename boost::graph_traits<Out_mesh>::face_descriptor> > f2f;
   CGAL::copy_face_graph(ffg, out,
                         CGAL::parameters::vertex_point_map(boost::make_assoc_property_map(pts))
-                          .vertex_to_vertex_output_iterator(std::back_inserter(v2v)));
+                          .vertex_to_vertex_output_iterator(std::back_inserter(v2v))
+                          .face_to_face_output_iterator(std::back_inserter(f2f)));
+  // the values themselves, for viewers that map them to colours with a scale of their own
+  // (PLY properties `quality` of the faces and of the vertices: MeshLab, f3d's --scalars)
+  auto fquality = out.template add_property_map<typename boost::graph_traits<Out_mesh>::face_descriptor, double>("f:quality", 0.).first;
+  for(const auto& p : f2f) put(fquality, p.second, CGAL::to_double(get(face_value_map, p.first)));
+  auto vquality = out.template add_property_map<out_vertex, double>("v:quality", 0.).first;
+  for(const auto& p : v2v) put(vquality, p.second, acc.at(p.first).first / double(acc.at(p.first).second));
 
   auto cmap = out.template add_property_map<out_vertex, CGAL::IO::Color>("v:color", CGAL::IO::Color(0, 0, 255)).first;
   for(const auto& p : v2v) {

@@ -36,6 +36,7 @@
 #include <cmath>
 #include <cstddef>
 #include <iterator>
+#include <map>
 #include <string>
 #include <unordered_map>
 #include <unordered_set>
@@ -191,6 +192,17 @@ inline double dl_bbox_diagonal(const std::vector<Eigen::Vector3d>& x)
 ///     \cgalParamType{double, finite and positive}
 ///     \cgalParamDefault{1}
 ///   \cgalParamNEnd
+///   \cgalParamNBegin{Poisson_mesh_merging::parameters::border_neighbors}
+///     \cgalParamDescription{for border edges of the region, a point of the surface that goes on
+///       beyond the edge (e.g. the target just outside the seam): the dual Laplacian's slot across
+///       that edge is the point, fixed, instead of the edge's midpoint, and at rest the reflection of
+///       the face's centroid across the edge in the face's plane; so the region leaves its border
+///       tangent to that surface. Ignored by ARAP (its energy has no slot across the border: it
+///       keeps the positions only).}
+///     \cgalParamType{a range of `std::pair<halfedge_descriptor, Point_3>`, each halfedge a border
+///       halfedge of the region whose face is in the region}
+///     \cgalParamDefault{empty: the midpoints, positions only}
+///   \cgalParamNEnd
 ///   \cgalParamNBegin{Poisson_mesh_merging::parameters::deformation}
 ///     \cgalParamDescription{the deformer}
 ///     \cgalParamType{`Deformation`}
@@ -314,6 +326,25 @@ Deformation_result deform_dual_laplacian(const TriangleMesh& tm,
     }
   }
 
+  // ---- the surface beyond the border (border_neighbors): per border edge, as run by its face
+  std::map<std::pair<std::size_t, std::size_t>, Vec3> outside;
+  // a copy: get_parameter() returns a temporary, which a range-for over a reference to it outlives
+  const auto neighbors = choose_parameter(get_parameter(np, internal_np::border_neighbors),
+                                          std::vector<std::pair<halfedge_descriptor, Point_3> >());
+  for(const auto& n : neighbors) {
+    const halfedge_descriptor h = n.first;
+    const auto a = local.find(source(h, tm)), b = local.find(target(h, tm));
+    const auto g = face(opposite(h, tm), tm);
+    if(face_set.count(face(h, tm)) == 0 || a == local.end() || b == local.end() ||
+       (g != boost::graph_traits<TriangleMesh>::null_face() && face_set.count(g) != 0))
+      throw Invalid_input(Error_code::INVALID_PARAMETER, "border_neighbors: a halfedge is not a border halfedge "
+                          "of the region (its face in the region, the opposite face outside)");
+    const Vec3 p = internal::dl_to_eigen(n.second);
+    if(!p.allFinite())
+      throw Invalid_input(Error_code::INVALID_PARAMETER, "border_neighbors: a point is not finite");
+    outside[{a->second, b->second}] = p;
+  }
+
   Deformation_result result;
   const auto t0 = std::chrono::steady_clock::now();
 
@@ -324,7 +355,7 @@ Deformation_result deform_dual_laplacian(const TriangleMesh& tm,
       if(!is_border[i]) x[i] = T(rest[i]);
     const double diag = internal::dl_bbox_diagonal(x);
 
-    internal::Dual_laplacian_system system(tris, is_border, rest);
+    internal::Dual_laplacian_system system(tris, is_border, rest, outside);
     if(!system.factorization_ok())
       throw internal::Region_not_deformable("the dual Laplacian system of the region could not be factored");
     const internal::Dual_laplacian_iteration_report rep =

@@ -13,8 +13,13 @@
 #include <CGAL/Poisson_mesh_merging/distortion.h>
 #include <CGAL/Poisson_mesh_merging/dual_laplacian_deformation.h>
 #include <CGAL/Poisson_mesh_merging/optimal_boundary.h>
+#include <CGAL/Poisson_mesh_merging/seam_quality.h>
 #include <CGAL/Poisson_mesh_merging/stitch.h>
 
+#include <CGAL/Polygon_mesh_processing/compute_normal.h>
+#include <CGAL/AABB_face_graph_triangle_primitive.h>
+#include <CGAL/AABB_traits.h>
+#include <CGAL/AABB_tree.h>
 #include <CGAL/property_map.h>
 #include <boost/property_map/property_map.hpp>
 
@@ -37,10 +42,10 @@ namespace Poisson_mesh_merging {
 struct Merge_timings
 {
   double charts = 0., correspondence = 0., boundary = 0., deformation = 0., stitching = 0.,
-         distortion = 0.;
+         distortion = 0., seam = 0.;
   double total() const
   {
-    return charts + correspondence + boundary + deformation + stitching + distortion;
+    return charts + correspondence + boundary + deformation + stitching + distortion + seam;
   }
 };
 
@@ -65,6 +70,9 @@ struct Merge_result
     double energy;                   ///< the paper's energy of the loop
     std::size_t loop_size;           ///< the number of vertices of the loop
     double feature_mean_conformal;   ///< the feature's mean `σ1/σ2` after the deformation
+    /// the self-intersections of its stitched output (`Seam_statistics`), -1 if it was not
+    /// stitched (a less distorted candidate was free of them)
+    std::ptrdiff_t self_intersections = -1;
   };
   /// every boundary tried (each with a loop not tried before), and the index of the one kept
   std::vector<Boundary_candidate> boundary_candidates;
@@ -75,6 +83,8 @@ struct Merge_result
   Deformation_result deformation;
   /// where every target and source vertex went in the output (see `Stitch_result`)
   Stitch_result stitch;
+  /// the seam's dihedral angles, smallest angle and self-intersections (`measure_seam()`)
+  Seam_statistics seam;
   /// the distortion of the pasted region `Ω` and of the feature `Ωf`, relative to the scale of
   /// `boundary.loop_transform`, the one the deformation scales the Laplacian coordinates by
   Distortion_statistics region_distortion, feature_distortion;
@@ -115,8 +125,11 @@ public:
       m_build_start(std::chrono::steady_clock::now()),
       m_correspondence(source, m_roi, m_feature, target, m_target_roi),
       m_chart_ms(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() -
-                                                           m_build_start).count())
-  {}
+                                                           m_build_start).count()),
+      m_target_tree(m_target_roi.begin(), m_target_roi.end(), target)
+  {
+    m_target_tree.accelerate_distance_queries();
+  }
 
   Mesh_merger(const Mesh_merger&) = delete;
   Mesh_merger& operator=(const Mesh_merger&) = delete;
@@ -135,10 +148,12 @@ public:
   /// (of the boundary alternation, 50), `feature_proximity` (see `compute_optimal_boundary()`;
   /// by default, or when negative, automatic: the boundary is computed for each exponent of
   /// `automatic_feature_proximities()`, each loop and then `∂Ω0` itself are deformed, and the one
-  /// whose feature is the least distorted, mean `σ1/σ2`, is stitched, the first one on a tie;
-  /// `Merge_result::boundary_candidates` lists them, so that the feature is never more distorted
-  /// than with the user's boundary; the optimal loops are shortened across their ears,
-  /// `clip_loop_ears`),
+  /// are stitched in the order of their feature's distortion, mean `σ1/σ2` (the first one on a
+  /// tie), until one gives an output without self-intersections (`measure_seam()`); if none does,
+  /// the least distorted is kept; `Merge_result::boundary_candidates` lists them, so that the
+  /// feature is never more distorted than with the user's boundary unless that avoids a
+  /// self-intersection; the optimal loops are shortened across their ears, `clip_loop_ears`),
+  /// `seam_continuity` (`Seam_continuity::POSITION`),
   /// `deformation` (`Deformation::DUAL_LAPLACIAN`),
   /// `seam_triangulation` (`Seam_triangulation::REMESHED`) and `snap_tolerance` (0.1, for
   /// `Seam_triangulation::EMBEDDED`) and `relax_seam` (`true`), passed to `stitch_into_target()`
@@ -171,6 +186,8 @@ public:
       choose_parameter(get_parameter(np, internal_np::seam_triangulation), Seam_triangulation::REMESHED);
     const double snap_tolerance = choose_parameter(get_parameter(np, internal_np::snap_tolerance), 0.1);
     const bool relax_seam = choose_parameter(get_parameter(np, internal_np::relax_seam), true);
+    const Seam_continuity continuity =
+      choose_parameter(get_parameter(np, internal_np::seam_continuity), Seam_continuity::POSITION);
     const double proximity = choose_parameter(get_parameter(np, internal_np::feature_proximity), -1.);
     if(!(proximity <= max_feature_proximity)) // NaN or too large; negative: automatic
       throw Invalid_input(Error_code::INVALID_PARAMETER, "feature_proximity must be at most " +
@@ -194,8 +211,8 @@ public:
 
     // 2.-4. for each candidate: the boundary, the deformation of Ω with the loop pinned on its
     // target points (Laplacian scaled by s), the distortion of the pasted region and of the
-    // feature relative to s; the candidate whose feature is the least distorted is kept (all
-    // before stitching, the only step that writes `out`, so that `out` is untouched on failure)
+    // feature relative to s (all before stitching, which writes only to a local mesh, so that
+    // `out` is untouched on failure)
     struct Trial { bool unoptimized; double proximity; };
     std::vector<Trial> trials;
     if(choice == Boundary_choice::UNOPTIMIZED) trials.push_back({true, 0.});
@@ -205,6 +222,7 @@ public:
       trials.push_back({true, 0.});
     }
     std::vector<std::vector<source_vertex> > loops_tried;
+    std::vector<Result> candidates;
     for(const Trial& trial : trials) {
       Result candidate;
       try {
@@ -228,7 +246,9 @@ public:
         candidate.deformation = deform_dual_laplacian(
           m_source, candidate.boundary.enclosed_faces, constraints,
           boost::make_assoc_property_map(candidate.deformed_positions),
-          parameters::scale(s, parameters::deformation(deformer)));
+          parameters::scale(s, parameters::deformation(deformer, parameters::border_neighbors(
+            continuity == Seam_continuity::TANGENT ? border_neighbors(candidate.boundary, q, s)
+                                                   : decltype(border_neighbors(candidate.boundary, q, s))()))));
         result.timings_ms.deformation += ms_since(t);
 
         t = clock::now();
@@ -244,60 +264,127 @@ public:
         if(&trial == &trials.front()) throw;
         continue;
       }
-
       result.boundary_candidates.push_back({trial.unoptimized, trial.proximity, candidate.boundary.energy,
                                             candidate.boundary.vertices.size(),
-                                            candidate.feature_distortion.mean_conformal});
-      if(result.boundary_candidates.size() == 1 ||
-         candidate.feature_distortion.mean_conformal < result.feature_distortion.mean_conformal) {
-        result.chosen_candidate = result.boundary_candidates.size() - 1;
-        result.boundary = std::move(candidate.boundary);
-        result.deformation = candidate.deformation;
-        result.deformed_positions = std::move(candidate.deformed_positions);
-        result.region_distortion = candidate.region_distortion;
-        result.feature_distortion = candidate.feature_distortion;
-      }
+                                            candidate.feature_distortion.mean_conformal, -1});
+      candidates.push_back(std::move(candidate));
     }
-    const auto& loop = result.boundary.vertices;
 
-    // 5. stitching along the loop's points in the target chart
-    t = clock::now();
-    std::vector<typename Corr::Target_point_2> loop_chart;
-    for(source_vertex v : loop) loop_chart.push_back(chart_point.at(v));
-    std::unordered_set<source_vertex> feature_vertices;
-    for(source_face f : m_feature)
-      for(source_vertex v : vertices_around_face(halfedge(f, m_source), m_source)) feature_vertices.insert(v);
-    result.stitch = stitch_into_target(
-      m_source, result.boundary.enclosed_faces, boost::make_assoc_property_map(result.deformed_positions),
-      loop, loop_chart, m_target, m_target_roi, boost::make_assoc_property_map(corr.target_chart), out,
-      parameters::seam_triangulation(seam, parameters::snap_tolerance(snap_tolerance, parameters::relax_seam(
-        relax_seam, CGAL::parameters::vertex_is_constrained_map(CGAL::make_boolean_property_map(feature_vertices))))));
-    result.timings_ms.stitching = ms_since(t);
-
-    // the region's vertices where the output has them, if the seam relaxation moved some
-    if(result.stitch.number_of_relaxed_region_vertices > 0) {
+    // 5. the candidates from the least distorted feature on (the first on a tie), stitched until
+    // one does not intersect itself; if all do, the least distorted
+    std::vector<std::size_t> order(candidates.size());
+    for(std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+      return candidates[a].feature_distortion.mean_conformal < candidates[b].feature_distortion.mean_conformal;
+    });
+    OutputMesh best_out;
+    bool have_best = false;
+    for(std::size_t i : order) {
+      OutputMesh local;
+      Result& c = candidates[i];
       t = clock::now();
-      using out_vertex = typename boost::graph_traits<OutputMesh>::vertex_descriptor;
-      const std::vector<out_vertex> out_vertices(vertices(out).begin(), vertices(out).end());
-      const auto out_points = get(CGAL::vertex_point, out);
-      std::size_t i = 0;
-      for(source_vertex v : vertices(m_source)) {
-        const std::ptrdiff_t o = result.stitch.source_to_output[i++];
-        auto it = result.deformed_positions.find(v);
-        if(o < 0 || it == result.deformed_positions.end()) continue;
-        const auto& p = get(out_points, out_vertices[static_cast<std::size_t>(o)]);
-        it->second = typename Result::Point_3(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
+      stitch_candidate(c, corr, chart_point, local, seam, snap_tolerance, relax_seam);
+      result.timings_ms.stitching += ms_since(t);
+      t = clock::now();
+      c.seam = measure_seam(local, c.stitch, m_target, m_target_roi);
+      result.timings_ms.seam += ms_since(t);
+      result.boundary_candidates[i].self_intersections = std::ptrdiff_t(c.seam.number_of_self_intersections);
+      if(!have_best || c.seam.number_of_self_intersections == 0) {
+        result.chosen_candidate = i;
+        best_out = std::move(local);
+        have_best = true;
       }
-      result.region_distortion =
-        measure_distortion(m_source, result.boundary.enclosed_faces,
-                           boost::make_assoc_property_map(result.deformed_positions),
-                           result.boundary.loop_transform.scale());
-      result.timings_ms.distortion += ms_since(t);
+      if(c.seam.number_of_self_intersections == 0) break;
     }
+    const Result& chosen = candidates[result.chosen_candidate];
+    result.boundary = chosen.boundary;
+    result.deformation = chosen.deformation;
+    result.deformed_positions = chosen.deformed_positions;
+    result.region_distortion = chosen.region_distortion;
+    result.feature_distortion = chosen.feature_distortion;
+    result.stitch = chosen.stitch;
+    result.seam = chosen.seam;
+    out = std::move(best_out);
     return result;
   }
 
 private:
+  using Target_kernel = typename Corr::Target_traits;
+  using Target_tree = AABB_tree<AABB_traits<Target_kernel, AABB_face_graph_triangle_primitive<TargetMesh> > >;
+  using source_halfedge = typename boost::graph_traits<SourceMesh>::halfedge_descriptor;
+
+  /// For `Seam_continuity::TANGENT`: beyond each loop edge of the region, the point of the target
+  /// where the region's face would go on, flat, across the seam: from the edge's target points,
+  /// at the distance (times `s`) of the face's centroid from the edge in the source, along the
+  /// target's tangent plane away from the region, then on the target (closest point of `Ω1`).
+  template <typename PointMap>
+  std::vector<std::pair<source_halfedge, typename Kernel::Point_3> >
+  border_neighbors(const Optimal_boundary<SourceMesh, Kernel>& b, const PointMap& q, double s) const
+  {
+    using Vector = typename Target_kernel::Vector_3;
+    using TPoint = typename Target_kernel::Point_3;
+    const std::unordered_set<source_face> region(b.enclosed_faces.begin(), b.enclosed_faces.end());
+    const auto vpm = get(CGAL::vertex_point, m_source);
+    std::vector<std::pair<source_halfedge, typename Kernel::Point_3> > out;
+    for(source_halfedge h : b.halfedges) {
+      if(!region.count(face(h, m_source))) h = opposite(h, m_source); // the region on its left
+      const auto& pa = get(vpm, source(h, m_source));
+      const auto& pb = get(vpm, target(h, m_source));
+      const auto& pc = get(vpm, target(next(h, m_source), m_source));
+      const auto c = CGAL::centroid(pa, pb, pc);
+      const auto e = pb - pa;
+      const double l2 = CGAL::to_double(e.squared_length());
+      const double lambda = l2 > 0. ? CGAL::to_double((c - pa) * e) / l2 : 0.5;
+      const double d = std::sqrt(CGAL::to_double(CGAL::squared_distance(c, pa + lambda * e)));
+      const TPoint qa = q.at(source(h, m_source)), qb = q.at(target(h, m_source));
+      const TPoint m = qa + lambda * (qb - qa);
+      const auto hit = m_target_tree.closest_point_and_primitive(m);
+      const Vector n = Polygon_mesh_processing::compute_face_normal(hit.second, m_target);
+      Vector t = CGAL::cross_product(qb - qa, n);
+      const double tl = std::sqrt(CGAL::to_double(t.squared_length()));
+      if(!(tl > 0.)) continue; // a degenerate seam edge: its slot stays the midpoint
+      t = t / tl;
+      const TPoint beyond = m_target_tree.closest_point(m + (s * d) * t);
+      out.emplace_back(h, typename Kernel::Point_3(CGAL::to_double(beyond.x()), CGAL::to_double(beyond.y()),
+                                                   CGAL::to_double(beyond.z())));
+    }
+    return out;
+  }
+
+  /// stitches candidate `c` into `out` (remeshed or embedded seam, the feature's vertices
+  /// constrained) and, where the seam relaxation moved region vertices, takes their positions
+  /// from `out` and measures the region's distortion again
+  template <typename Correspondence_result, typename ChartPoints, typename OutputMesh>
+  void stitch_candidate(Result& c, const Correspondence_result& corr, const ChartPoints& chart_point, OutputMesh& out,
+                        Seam_triangulation seam, double snap_tolerance, bool relax_seam) const
+  {
+    std::vector<typename Corr::Target_point_2> loop_chart;
+    for(source_vertex v : c.boundary.vertices) loop_chart.push_back(chart_point.at(v));
+    std::unordered_set<source_vertex> feature_vertices;
+    for(source_face f : m_feature)
+      for(source_vertex v : vertices_around_face(halfedge(f, m_source), m_source)) feature_vertices.insert(v);
+    c.stitch = stitch_into_target(
+      m_source, c.boundary.enclosed_faces, boost::make_assoc_property_map(c.deformed_positions),
+      c.boundary.vertices, loop_chart, m_target, m_target_roi, boost::make_assoc_property_map(corr.target_chart), out,
+      parameters::seam_triangulation(seam, parameters::snap_tolerance(snap_tolerance, parameters::relax_seam(
+        relax_seam, CGAL::parameters::vertex_is_constrained_map(CGAL::make_boolean_property_map(feature_vertices))))));
+    if(c.stitch.number_of_relaxed_region_vertices == 0) return;
+    using out_vertex = typename boost::graph_traits<OutputMesh>::vertex_descriptor;
+    const std::vector<out_vertex> out_vertices(vertices(out).begin(), vertices(out).end());
+    const auto out_points = get(CGAL::vertex_point, out);
+    std::size_t i = 0;
+    for(source_vertex v : vertices(m_source)) {
+      const std::ptrdiff_t o = c.stitch.source_to_output[i++];
+      auto it = c.deformed_positions.find(v);
+      if(o < 0 || it == c.deformed_positions.end()) continue;
+      const auto& p = get(out_points, out_vertices[static_cast<std::size_t>(o)]);
+      it->second = typename Result::Point_3(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
+    }
+    c.region_distortion = measure_distortion(m_source, c.boundary.enclosed_faces,
+                                             boost::make_assoc_property_map(c.deformed_positions),
+                                             c.boundary.loop_transform.scale());
+  }
+
   const SourceMesh& m_source;
   const TargetMesh& m_target;
   std::vector<source_face> m_roi, m_feature;
@@ -305,6 +392,7 @@ private:
   std::chrono::steady_clock::time_point m_build_start;
   Corr m_correspondence;
   double m_chart_ms;
+  Target_tree m_target_tree; // the faces of Ω1, for the points beyond the seam
 };
 
 /// \ingroup PkgPoissonMeshMergingRef

@@ -47,6 +47,21 @@ enum class Deformation
 };
 
 /// \ingroup PkgPoissonMeshMergingRef
+/// What the deformation of `merge_meshes()` keeps continuous across the seam (named parameter
+/// `seam_continuity`).
+enum class Seam_continuity
+{
+  /// the positions only, as in the paper: the border vertices land on their target points (default)
+  POSITION,
+  /// the positions and the tangent plane: the region's border faces see, across the seam, the
+  /// target surface just beyond it (named parameter `border_neighbors` of `deform_dual_laplacian()`),
+  /// so that the pasted region leaves the seam in the target's tangent plane. It lowers the seam's
+  /// dihedral angles but, where the region must turn sharply to meet the target (a tube-like band),
+  /// it bends the feature and folds the region next to the seam through the target (see the manual)
+  TANGENT
+};
+
+/// \ingroup PkgPoissonMeshMergingRef
 /// How `stitch_into_target()` triangulates the target side of the seam (named parameter
 /// `seam_triangulation`).
 enum class Seam_triangulation
@@ -94,6 +109,8 @@ enum feature_proximity_t { feature_proximity };
 enum clip_loop_ears_t { clip_loop_ears };
 enum seam_triangulation_t { seam_triangulation };
 enum relax_seam_t { relax_seam };
+enum border_neighbors_t { border_neighbors };
+enum seam_continuity_t { seam_continuity };
 } // namespace internal_np
 
 namespace parameters {
@@ -143,6 +160,10 @@ CGAL_PMM_ADD_NAMED_PARAMETER(clip_loop_ears)
 CGAL_PMM_ADD_NAMED_PARAMETER(seam_triangulation)
 /// `relax_seam(bool)`: whether `stitch_into_target()` repairs the region's triangles at the seam
 CGAL_PMM_ADD_NAMED_PARAMETER(relax_seam)
+/// `border_neighbors(range)`: for border edges of a region to deform, fixed points of the surface beyond them
+CGAL_PMM_ADD_NAMED_PARAMETER(border_neighbors)
+/// `seam_continuity(Seam_continuity)`: what `merge_meshes()` keeps continuous across the seam
+CGAL_PMM_ADD_NAMED_PARAMETER(seam_continuity)
 
 #undef CGAL_PMM_ADD_NAMED_PARAMETER
 

@@ -24,6 +24,8 @@
 #include <cmath>
 #include <cstddef>
 #include <limits>
+#include <map>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
@@ -71,10 +73,12 @@ public:
   using SpMat = Eigen::SparseMatrix<double>;
 
   /// `faces`: vertex index triples (indices in [0, n)); `fixed[v]`: whether vertex v is constrained;
-  /// `rest[v]`: rest positions.
+  /// `rest[v]`: rest positions; `outside[{a, b}]`: for a border edge run from `a` to `b` by its
+  /// face, a fixed point of the surface that goes on beyond it (see the constructor's comments).
   Dual_laplacian_system(const std::vector<std::array<std::size_t, 3> >& faces,
                         const std::vector<bool>& fixed,
-                        const std::vector<Vec3>& rest)
+                        const std::vector<Vec3>& rest,
+                        const std::map<std::pair<std::size_t, std::size_t>, Vec3>& outside = {})
     : m_faces(faces), m_fixed(fixed)
   {
     const auto t0 = std::chrono::steady_clock::now();
@@ -115,14 +119,30 @@ public:
     // every triangle exactly once (e.g. the valence-4 vertices of a grid with alternating
     // diagonals) that translation is a primal motion which leaves the border in place: the system
     // would be singular. A slot is a linear combination of vertices.
+    // A border edge with a point `outside` it instead has a constant slot: that point when
+    // deforming, and at rest the reflection of the face's centroid across the edge, in the face's
+    // plane. So the rest coordinate says "the surface goes on flat across this edge", and the
+    // deformed face is pulled into the plane of its neighbours and of the surface beyond the edge:
+    // the region leaves its border tangent to that surface, not only through its positions.
     m_slots.resize(nf);
+    m_constant_rest.assign(nf, {Vec3::Zero(), Vec3::Zero(), Vec3::Zero()});
+    m_constant.assign(nf, {Vec3::Zero(), Vec3::Zero(), Vec3::Zero()});
     for(std::size_t f = 0; f < nf; ++f)
       for(std::size_t k = 0; k < 3; ++k) {
         const std::vector<std::size_t>& g = across[f][k];
         std::vector<std::pair<std::size_t, double> >& slot = m_slots[f][k];
-        if(g.empty()) {
-          slot.emplace_back(faces[f][k], 0.5);
-          slot.emplace_back(faces[f][(k + 1) % 3], 0.5);
+        const std::size_t a = faces[f][k], b = faces[f][(k + 1) % 3];
+        const auto out = g.empty() ? outside.find({a, b}) : outside.end();
+        if(out != outside.end()) {
+          const Vec3 c = (rest[faces[f][0]] + rest[faces[f][1]] + rest[faces[f][2]]) / 3.;
+          const Vec3 e = rest[b] - rest[a];
+          const double l2 = e.squaredNorm();
+          const Vec3 foot = rest[a] + (l2 > 0. ? (c - rest[a]).dot(e) / l2 : 0.5) * e;
+          m_constant_rest[f][k] = 2. * foot - c;
+          m_constant[f][k] = out->second;
+        } else if(g.empty()) {
+          slot.emplace_back(a, 0.5);
+          slot.emplace_back(b, 0.5);
         } else {
           const double w = 1. / (3. * double(g.size()));
           for(std::size_t h : g)
@@ -145,7 +165,7 @@ public:
         else tu.emplace_back(int(row), int(m_col[v]), w);
       };
       const Vec3 c = (rest[faces[f][0]] + rest[faces[f][1]] + rest[faces[f][2]]) / 3.;
-      std::array<Vec3, 3> p = slot_positions(rest, f);
+      std::array<Vec3, 3> p = slot_positions(rest, f, m_constant_rest);
       rest_delta2 += (c - (p[0] + p[1] + p[2]) / 3.).squaredNorm();
       const Vec3 cr = (p[1] - p[0]).cross(p[2] - p[0]);
       const double l2 = (std::max)({(p[1] - p[0]).squaredNorm(), (p[2] - p[1]).squaredNorm(),
@@ -163,6 +183,8 @@ public:
       for(int k = 0; k < 3; ++k) add(faces[f][k], 1. / 3.);
       for(std::size_t k = 0; k < 3; ++k)
         for(const auto& e : m_slots[f][k]) add(e.first, -w[k] * e.second);
+      // the constant slots move to the right-hand side: (D_f - sum_k w_k slot_k) x = s h n + sum_k w_k g_k
+      m_row_constant.push_back(w[0] * m_constant[f][0] + w[1] * m_constant[f][1] + w[2] * m_constant[f][2]);
     }
     m_rest_delta_norm = std::sqrt(rest_delta2);
     const int nr = int(nf);
@@ -172,7 +194,7 @@ public:
     m_MC.resize(nr, int(m_nc));
     m_MC.setFromTriplets(tc.begin(), tc.end());
     m_normal.resize(nf);
-    for(std::size_t f = 0; f < nf; ++f) m_normal[f] = current_normal(rest, f, Vec3::Zero());
+    for(std::size_t f = 0; f < nf; ++f) m_normal[f] = current_normal(rest, f, Vec3::Zero(), m_constant_rest);
 
     // normal matrix, factored once
     if(m_nu > 0) {
@@ -261,20 +283,23 @@ private:
     return m_MU * XU + m_MC * XC;
   }
 
-  std::array<Vec3, 3> slot_positions(const std::vector<Vec3>& x, std::size_t f) const
+  using Constants = std::vector<std::array<Vec3, 3> >;
+
+  // the slots of f at x, with the constants of the constant slots
+  std::array<Vec3, 3> slot_positions(const std::vector<Vec3>& x, std::size_t f, const Constants& constant) const
   {
     std::array<Vec3, 3> p;
     for(std::size_t k = 0; k < 3; ++k) {
-      p[k].setZero();
+      p[k] = constant[f][k];
       for(const auto& e : m_slots[f][k]) p[k] += e.second * x[e.first];
     }
     return p;
   }
 
   // unit normal of the plane of the slots of f at x; `fallback` if degenerate
-  Vec3 current_normal(const std::vector<Vec3>& x, std::size_t f, const Vec3& fallback) const
+  Vec3 current_normal(const std::vector<Vec3>& x, std::size_t f, const Vec3& fallback, const Constants& constant) const
   {
-    const std::array<Vec3, 3> p = slot_positions(x, f);
+    const std::array<Vec3, 3> p = slot_positions(x, f, constant);
     const Vec3 cr = (p[1] - p[0]).cross(p[2] - p[0]);
     const double l = cr.norm();
     return l > 0. ? Vec3(cr / l) : fallback;
@@ -284,8 +309,8 @@ private:
                       Eigen::MatrixXd& target) const
   {
     for(std::size_t f = 0; f < m_faces.size(); ++f) {
-      normal[f] = current_normal(x, f, normal[f]);
-      target.row(f) = (s * m_height[f] * normal[f]).transpose();
+      normal[f] = current_normal(x, f, normal[f], m_constant);
+      target.row(f) = (s * m_height[f] * normal[f] + m_row_constant[f]).transpose();
     }
   }
 
@@ -296,6 +321,8 @@ private:
   SpMat m_MU, m_MUt, m_MC;
   std::vector<std::array<std::vector<std::pair<std::size_t, double> >, 3> > m_slots;
   std::vector<double> m_height;    // h_f
+  Constants m_constant_rest, m_constant; // constant slots (zero elsewhere): at rest, when deforming
+  std::vector<Vec3> m_row_constant; // sum_k w_fk g_fk, the constant part of row f
   std::vector<Vec3> m_normal;      // rest normals n_f
   double m_rest_delta_norm = 0.;
   Eigen::SimplicialLDLT<SpMat> m_ldlt;
