@@ -48,7 +48,11 @@ check "merge bad seam" 2 "seam needs 'remeshed' or 'embedded'" -- "$pmm" merge -
 check "merge embedded seam" 0 "written to" -- "$pmm" merge --source "$src" --target "$tgt" --source-roi "$tmp/roi.txt" --feature "$tmp/feature.txt" --target-roi "$tmp/troi.txt" -o "$tmp/out3.off" --report "$tmp/M3.json" --seam embedded --feature-proximity 0
 check "merge embedded seam report" 0 "\"triangulation\": \"embedded\"" -- cat "$tmp/M3.json"
 check "merge remeshed seam report" 0 "\"triangulation\": \"remeshed\"" -- cat "$tmp/M.json"
-check "merge seam relaxation report" 0 "\"relaxed_strip_vertices\": [0-9]*, \"relaxed_region_vertices\": [0-9]*, \"region_flips\": [0-9]*}" -- cat "$tmp/M.json"
+check "merge seam relaxation report" 0 "\"relaxed_strip_vertices\": [0-9]*, \"relaxed_region_vertices\": [0-9]*, \"region_flips\": [0-9]*," -- cat "$tmp/M.json"
+check "merge seam figures report" 0 "\"dihedral_degrees\": \{\"median\": [0-9.e+-]+, \"p90\": [0-9.e+-]+, \"max\": [0-9.e+-]+, \"pasted_region_median\": [0-9.e+-]+, \"target_region_median\": [0-9.e+-]+\}, \"smallest_angle_degrees\": [0-9.e+-]+, \"self_intersections\": [0-9]+" -- cat "$tmp/M.json"
+check "merge candidates' self-intersections" 0 "\"self_intersections\": (null|[0-9]+)\}" -- cat "$tmp/M.json"
+check "merge tangent continuity" 0 "seam dihedral median" -- "$pmm" merge --source "$src" --target "$tgt" --source-roi "$tmp/roi.txt" --feature "$tmp/feature.txt" --target-roi "$tmp/troi.txt" -o "$tmp/out4.off" --seam-continuity tangent
+check "merge bad continuity" 2 "seam-continuity needs 'tangent' or 'position'" -- "$pmm" merge --source "$src" --target "$tgt" --source-roi "$tmp/roi.txt" --feature "$tmp/feature.txt" --target-roi "$tmp/troi.txt" -o "$tmp/out4.off" --seam-continuity g2
 check "merge bad proximity" 2 "feature-proximity needs a number >= 0" -- "$pmm" merge --source "$src" --target "$tgt" --source-roi "$tmp/roi.txt" --feature "$tmp/feature.txt" --target-roi "$tmp/troi.txt" -o "$tmp/out2.off" --feature-proximity -1
 check "boundary proximity" 0 "fixed point|cycle detected|iteration limit" -- "$pmm" boundary --mesh "$src" --source-roi "$tmp/roi.txt" --feature "$tmp/feature.txt" --correspondence "$tmp/C.txt" --report "$tmp/R4.json" --feature-proximity 2
 echo "$passed passed, $failed failed"

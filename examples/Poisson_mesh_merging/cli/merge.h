@@ -34,13 +34,16 @@ inline const char* merge_usage()
          "                            -o OUT [--report R.json] [--boundary optimal|unoptimized]\n"
          "                            [--loop-search exact|paper] [--max-iterations N] [--feature-proximity auto|A]\n"
          "                            [--alignment auto|TX,TY,ANGLE_DEG,SCALE] [--deformation dual-laplacian|arap]\n"
-         "                            [--seam remeshed|embedded] [--distortion-ply D.ply]\n"
+         "                            [--seam remeshed|embedded] [--seam-continuity position|tangent]\n"
+         "                            [--distortion-ply D.ply]\n"
          "  pastes the feature SEL(feature) of S, cut along the optimal boundary inside SEL(roi), onto\n"
          "  the region SEL(target-roi) of T, and writes the merged mesh OUT; with A >= 0 the loop search\n"
          "  weighs deviations near the feature ((1.1 / (t + 0.1))^A at relative position t across the\n"
          "  band); auto (default) tries A = 0, 0.5, 1, 2, 4, 8 and the unoptimized boundary, and keeps\n"
          "  the one whose feature is the least distorted;\n"
-         "  --seam embedded splits the target faces along the loop instead of remeshing the strip";
+         "  --seam embedded splits the target faces along the loop instead of remeshing the strip;\n"
+         "  --seam-continuity tangent also keeps the target's tangent plane across the seam (fewer creases,\n"
+         "  but folds where the region must turn sharply; default position: the paper's)";
 }
 
 inline const char* demo_usage()
@@ -60,6 +63,7 @@ struct Merge_options
   CGAL::Poisson_mesh_merging::Chart_alignment alignment;
   CGAL::Poisson_mesh_merging::Deformation deformation = CGAL::Poisson_mesh_merging::Deformation::DUAL_LAPLACIAN;
   CGAL::Poisson_mesh_merging::Seam_triangulation seam = CGAL::Poisson_mesh_merging::Seam_triangulation::REMESHED;
+  CGAL::Poisson_mesh_merging::Seam_continuity continuity = CGAL::Poisson_mesh_merging::Seam_continuity::POSITION;
 };
 
 using Merger = CGAL::Poisson_mesh_merging::Mesh_merger<Mesh, Mesh>;
@@ -85,16 +89,60 @@ inline std::string boundary_candidates_json(const Merger::Result& r)
     os << (i ? ", " : "") << "{\"boundary\": \"" << (c.unoptimized ? "unoptimized" : "optimal")
        << "\", \"feature_proximity\": " << json_number(c.feature_proximity)
        << ", \"energy\": " << json_number(c.energy) << ", \"loop_size\": " << c.loop_size
-       << ", \"feature_mean_conformal\": " << json_number(c.feature_mean_conformal) << "}";
+       << ", \"feature_mean_conformal\": " << json_number(c.feature_mean_conformal)
+       << ", \"self_intersections\": " << (c.self_intersections < 0 ? std::string("null") : std::to_string(c.self_intersections)) << "}";
   }
   return os.str();
+}
+
+inline std::string face_pairs_json(const std::vector<std::pair<std::size_t, std::size_t> >& pairs)
+{
+  std::ostringstream os;
+  os << '[';
+  for(std::size_t i = 0; i < pairs.size(); ++i)
+    os << (i ? ", " : "") << '[' << pairs[i].first << ", " << pairs[i].second << ']';
+  os << ']';
+  return os.str();
+}
+
+/// writes the pasted region at its deformed positions as a legacy VTK file with the face values
+/// (cell scalars `sigma1_over_sigma2`), which f3d colours with a scalar bar (the PLY heat map's
+/// `quality` properties are not read by VTK's PLY reader)
+template <typename Positions, typename Values>
+void write_heat_map_vtk(const std::string& file, const Mesh& source, const std::vector<Mesh::Face_index>& faces,
+                        const Positions& positions, const Values& values)
+{
+  std::ofstream os(file);
+  std::unordered_map<Mesh::Vertex_index, std::size_t> id;
+  std::vector<Mesh::Vertex_index> order;
+  for(auto f : faces)
+    for(auto v : vertices_around_face(halfedge(f, source), source))
+      if(id.emplace(v, order.size()).second) order.push_back(v);
+  os.precision(10);
+  os << "# vtk DataFile Version 3.0\nsigma1/sigma2 of the pasted region\nASCII\nDATASET POLYDATA\nPOINTS "
+     << order.size() << " double\n";
+  for(auto v : order) {
+    const auto& p = positions.at(v);
+    os << p.x() << ' ' << p.y() << ' ' << p.z() << '\n';
+  }
+  os << "POLYGONS " << faces.size() << ' ' << 4 * faces.size() << '\n';
+  for(auto f : faces) {
+    os << 3;
+    for(auto v : vertices_around_face(halfedge(f, source), source)) os << ' ' << id.at(v);
+    os << '\n';
+  }
+  os << "CELL_DATA " << faces.size() << "\nSCALARS sigma1_over_sigma2 double 1\nLOOKUP_TABLE default\n";
+  for(auto f : faces) os << json_number(values.at(f)) << '\n';
+  os.close();
+  if(!os) throw CGAL::Poisson_mesh_merging::Invalid_input(CGAL::Poisson_mesh_merging::Error_code::IO_ERROR,
+                                                         "cannot write '" + file + "'");
 }
 
 /// runs one merge and writes the mesh, and on request the report and the heat map (empty names:
 /// not written), to the files named (the temporary files of an `Output_files`)
 inline Merger::Result merge_and_write(const Merger& merger, const Mesh& source, const Merge_options& o,
                                       const std::string& out_file, const std::string& report_file,
-                                      const std::string& ply_file)
+                                      const std::string& ply_file, const std::string& vtk_file = "")
 {
   namespace PMM = CGAL::Poisson_mesh_merging;
   Mesh out;
@@ -104,9 +152,9 @@ inline Merger::Result merge_and_write(const Merger& merger, const Mesh& source, 
              PMM::parameters::deformation(o.deformation,
                PMM::parameters::parameterization_alignment(o.alignment,
                  PMM::parameters::feature_proximity(o.feature_proximity,
-                   PMM::parameters::seam_triangulation(o.seam,
-                    CGAL::parameters::number_of_iterations(o.max_iterations).visitor(Progress_printer()))))))));
-  if(!ply_file.empty()) {
+                   PMM::parameters::seam_triangulation(o.seam, PMM::parameters::seam_continuity(o.continuity,
+                    CGAL::parameters::number_of_iterations(o.max_iterations).visitor(Progress_printer())))))))));
+  if(!ply_file.empty() || !vtk_file.empty()) {
     std::unordered_map<Mesh::Face_index, PMM::Face_distortion> per_face;
     PMM::measure_face_distortions(source, r.boundary.enclosed_faces,
                                   boost::make_assoc_property_map(r.deformed_positions),
@@ -114,10 +162,12 @@ inline Merger::Result merge_and_write(const Merger& merger, const Mesh& source, 
     std::unordered_map<Mesh::Face_index, double> conformal;
     for(const auto& kv : per_face) conformal[kv.first] = kv.second.conformal;
     // red at sigma1/sigma2 = 1.5 in every heat map, so that two of them compare side by side
-    PMM::write_distortion_ply(ply_file, source, r.boundary.enclosed_faces,
-                              boost::make_assoc_property_map(r.deformed_positions),
-                              boost::make_assoc_property_map(conformal),
-                              PMM::parameters::heat_map_maximum(1.5));
+    if(!ply_file.empty())
+      PMM::write_distortion_ply(ply_file, source, r.boundary.enclosed_faces,
+                                boost::make_assoc_property_map(r.deformed_positions),
+                                boost::make_assoc_property_map(conformal),
+                                PMM::parameters::heat_map_maximum(1.5));
+    if(!vtk_file.empty()) write_heat_map_vtk(vtk_file, source, r.boundary.enclosed_faces, r.deformed_positions, conformal);
   }
   if(!report_file.empty()) {
     std::ofstream rep(report_file);
@@ -135,7 +185,17 @@ inline Merger::Result merge_and_write(const Merger& merger, const Mesh& source, 
         << ", \"removed_target_faces\": " << r.stitch.number_of_removed_target_faces
         << ", \"relaxed_strip_vertices\": " << r.stitch.number_of_relaxed_strip_vertices
         << ", \"relaxed_region_vertices\": " << r.stitch.number_of_relaxed_region_vertices
-        << ", \"region_flips\": " << r.stitch.number_of_region_flips << "},\n"
+        << ", \"region_flips\": " << r.stitch.number_of_region_flips
+        << ", \"edges\": " << r.seam.number_of_seam_edges
+        << ", \"dihedral_degrees\": {\"median\": " << json_number(r.seam.median_dihedral)
+        << ", \"p90\": " << json_number(r.seam.p90_dihedral) << ", \"max\": " << json_number(r.seam.max_dihedral)
+        << ", \"pasted_region_median\": " << json_number(r.seam.pasted_region_median_dihedral)
+        << ", \"target_region_median\": " << json_number(r.seam.target_region_median_dihedral) << "}"
+        << ", \"smallest_angle_degrees\": " << json_number(r.seam.smallest_angle)
+        << ", \"self_intersections\": " << r.seam.number_of_self_intersections
+        << ", \"self_intersection_location\": " << (r.seam.number_of_self_intersections ? json_array(r.seam.self_intersection_location) : std::string("null"))
+        << ", \"self_intersecting_faces\": " << face_pairs_json(r.seam.self_intersecting_faces)
+        << "},\n"
         << "  \"boundary_candidates\": [" << boundary_candidates_json(r) << "],\n"
         << "  \"chosen_candidate\": " << r.chosen_candidate << ",\n"
         << "  \"timings_ms\": {\"charts\": " << json_number(r.timings_ms.charts)
@@ -177,7 +237,22 @@ inline Merge_options parse_merge_options(const Arguments& args)
   const std::string seam = args.get("--seam", "remeshed");
   if(seam == "embedded") o.seam = PMM::Seam_triangulation::EMBEDDED;
   else if(seam != "remeshed") throw Usage_error("option --seam needs 'remeshed' or 'embedded', not '" + seam + "'");
+  const std::string continuity = args.get("--seam-continuity", "position");
+  if(continuity == "tangent") o.continuity = PMM::Seam_continuity::TANGENT;
+  else if(continuity != "position")
+    throw Usage_error("option --seam-continuity needs 'tangent' or 'position', not '" + continuity + "'");
   return o;
+}
+
+/// prints on stderr how many face pairs of the merged mesh intersect and where, if any do
+inline void warn_self_intersections(const Merger::Result& r)
+{
+  if(r.seam.number_of_self_intersections == 0) return;
+  const auto& p = r.seam.self_intersection_location;
+  std::cerr << "warning: the merged mesh intersects itself: " << r.seam.number_of_self_intersections
+            << " pairs of faces (the first near " << p[0] << ", " << p[1] << ", " << p[2]
+            << "); no boundary candidate was free of them (try a larger target region, another alignment or"
+               " --boundary unoptimized)\n";
 }
 
 inline int run_merge(const Arguments& args)
@@ -185,7 +260,7 @@ inline int run_merge(const Arguments& args)
   namespace PMM = CGAL::Poisson_mesh_merging;
   args.check_known({"--source", "--target", "--source-roi", "--feature", "--target-roi", "-o", "--report",
                     "--boundary", "--loop-search", "--max-iterations", "--feature-proximity", "--alignment", "--deformation",
-                    "--seam", "--distortion-ply"});
+                    "--seam", "--seam-continuity", "--distortion-ply"});
   const Merge_options o = parse_merge_options(args);
   const std::string out_file = args.get("-o"), report_file = args.get("--report", ""),
                     ply_file = args.get("--distortion-ply", "");
@@ -210,7 +285,9 @@ inline int run_merge(const Arguments& args)
     std::cerr << "merge: boundary of " << r.boundary.vertices.size() << " vertices, energy "
               << r.boundary.energy << "; feature distortion (conformal) mean "
               << r.feature_distortion.mean_conformal << ", max " << r.feature_distortion.max_conformal
-              << "; " << r.timings_ms.total() << " ms; written to " << out_file << "\n";
+              << "; seam dihedral median " << r.seam.median_dihedral << ", max " << r.seam.max_dihedral
+              << " degrees; " << r.timings_ms.total() << " ms; written to " << out_file << "\n";
+    warn_self_intersections(r);
   } // on an exception, `files` removes the temporary files: existing outputs stay as they were
   return 0;
 }
@@ -218,14 +295,17 @@ inline int run_merge(const Arguments& args)
 /// renders a mesh to PNG with f3d under xvfb, if both are installed; returns false otherwise (never
 /// throws). `camera`: f3d camera options (the demo case aims them at its pasted feature; the
 /// merged meshes and the heat maps, written at the deformed positions, share the view).
-/// `scalar_colors` shows the PLY's vertex colours as they are (`-s -y`).
+/// `scalar_colors` colours a heat map's faces by their `sigma1_over_sigma2` (1 to 1.5) with a
+/// scalar bar.
 inline bool render_png(const std::string& mesh_file, const std::string& png_file, bool scalar_colors,
                        const std::string& camera)
 {
   if(std::system("command -v f3d >/dev/null 2>&1 && command -v xvfb-run >/dev/null 2>&1") != 0) return false;
   const std::string cmd = "xvfb-run -a f3d " + shell_quoted(mesh_file) + " --output " + shell_quoted(png_file) +
                           " --resolution 900,700 -q " + camera +
-                          (scalar_colors ? " -s -y" : "") + " >/dev/null 2>&1";
+                          (scalar_colors ? " --scalars=sigma1_over_sigma2 --cells --bar --range=1,1.5"
+                                          " --colormap=0,0,0,1,0.25,0,1,1,0.5,0,1,0,0.75,1,1,0,1,1,0,0" : "") +
+                          " >/dev/null 2>&1";
   return std::system(cmd.c_str()) == 0;
 }
 
@@ -298,11 +378,11 @@ inline int run_demo(const Arguments& args)
       const std::string name = choice == PMM::Boundary_choice::OPTIMAL ? "optimal" : "unoptimized";
       std::cerr << "demo: merging with the " << name << " boundary\n";
       const std::string mesh = dir + "/merged_" + name + ".off", report = dir + "/report_" + name + ".json",
-                        ply = dir + "/distortion_" + name + ".ply";
-      Output_files files({}, {{"merged mesh", mesh}, {"report", report}, {"heat map", ply}});
+                        ply = dir + "/distortion_" + name + ".ply", vtk = dir + "/distortion_" + name + ".vtk";
+      Output_files files({}, {{"merged mesh", mesh}, {"report", report}, {"heat map", ply}, {"heat map", vtk}});
       rows.push_back({choice == PMM::Boundary_choice::OPTIMAL ? "optimal" : "unoptimized",
                       merge_and_write(merger, source, o, files.temporary(mesh), files.temporary(report),
-                                      files.temporary(ply))});
+                                      files.temporary(ply), files.temporary(vtk))});
       files.commit();
     }
     PMM::IO::Selection sel;
@@ -313,29 +393,31 @@ inline int run_demo(const Arguments& args)
     sel.faces = PMM::IO::face_indices(target, target_roi);
     PMM::IO::write_selection_file(dir + "/target_roi.selection.txt", sel);
 
-    std::printf("\n%-12s %6s %6s %12s %10s %10s %10s %9s %8s %8s %8s %9s %8s\n", "boundary", "loop", "iters",
-                "energy", "feat_conf", "feat_max", "feat_area", "charts_ms", "loc_ms", "bnd_ms", "def_ms",
-                "stitch_ms", "total_ms");
+    std::printf("\n%-12s %5s %5s %9s %9s %8s %9s %7s %7s %7s %7s %5s %9s %7s %7s %7s %9s %8s\n", "boundary", "loop",
+                "iters", "energy", "feat_conf", "feat_max", "feat_area", "sm_med", "sm_p90", "sm_max", "ref_med",
+                "selfx", "charts_ms", "loc_ms", "bnd_ms", "def_ms", "stitch_ms", "total_ms");
     for(const Row& row : rows) {
       const auto& r = row.r;
-      std::printf("%-12s %6zu %6zu %12.6g %10.4f %10.4f %10.4f %9.1f %8.1f %8.1f %8.1f %9.1f %8.1f\n", row.name,
-                  r.boundary.vertices.size(), r.boundary.iterations, r.boundary.energy,
+      std::printf("%-12s %5zu %5zu %9.4g %9.4f %8.4f %9.4f %7.1f %7.1f %7.1f %7.1f %5zu %9.1f %7.1f %7.1f %7.1f %9.1f %8.1f\n",
+                  row.name, r.boundary.vertices.size(), r.boundary.iterations, r.boundary.energy,
                   r.feature_distortion.mean_conformal, r.feature_distortion.max_conformal,
-                  r.feature_distortion.mean_area, r.timings_ms.charts, r.timings_ms.correspondence,
-                  r.timings_ms.boundary, r.timings_ms.deformation, r.timings_ms.stitching,
-                  r.timings_ms.total());
+                  r.feature_distortion.mean_area, r.seam.median_dihedral, r.seam.p90_dihedral, r.seam.max_dihedral,
+                  (std::max)(r.seam.pasted_region_median_dihedral, r.seam.target_region_median_dihedral),
+                  r.seam.number_of_self_intersections, r.timings_ms.charts, r.timings_ms.correspondence,
+                  r.timings_ms.boundary, r.timings_ms.deformation, r.timings_ms.stitching, r.timings_ms.total());
     }
     std::printf("(feat_*: distortion of the feature faces, sigma1/sigma2 and sigma1*sigma2 relative to the fitted scale;\n"
-                " charts_ms: the two LSCM charts, computed once for both merges)\n");
+                " sm_*: dihedral angles across the seam in degrees, ref_med: the larger median of the target region and\n"
+                " of the pasted region; selfx: intersecting face pairs; charts_ms: the two LSCM charts, once for both)\n");
     bool rendered = true;
     for(const char* name : {"unoptimized", "optimal"}) {
       rendered = render_png(dir + "/merged_" + std::string(name) + ".off", dir + "/merged_" + name + ".png", false, c.camera) && rendered;
-      rendered = render_png(dir + "/distortion_" + std::string(name) + ".ply", dir + "/distortion_" + name + ".png", true, c.camera) && rendered;
+      rendered = render_png(dir + "/distortion_" + std::string(name) + ".vtk", dir + "/distortion_" + name + ".png", true, c.camera) && rendered;
     }
     std::printf(rendered ? "pictures: %s/*.png\n"
                          : "notice: f3d or xvfb-run not available (or failed): no pictures written to %s\n",
                 dir.c_str());
-    std::printf("outputs: %s/merged_{optimal,unoptimized}.off, distortion_*.ply, report_*.json\n", dir.c_str());
+    std::printf("outputs: %s/merged_{optimal,unoptimized}.off, distortion_*.ply (and .vtk), report_*.json\n", dir.c_str());
   }
   return 0;
 }
