@@ -140,6 +140,9 @@ expect "--alignment far away" 1 "maps outside the target region" -- "$pmm" merge
 expect "--alignment scale 1e5" 1 "maps outside the target region" -- "$pmm" merge "${merge_args[@]}" --alignment 0,0,0,1e5 -o m.off
 expect "--feature-proximity 1e6" 2 "option --feature-proximity needs a number >= 0 and <= 64, not '1e6'" -- "$pmm" merge "${merge_args[@]}" --feature-proximity 1e6 -o m.off
 expect "--feature-proximity 1e6 (boundary)" 2 "option --feature-proximity needs a number" -- "$pmm" boundary "${bnd_args[@]}" --correspondence C.txt --report R.json --feature-proximity 1e6
+expect "--feature-stiffness 0" 2 "option --feature-stiffness needs a number > 0 and <= 1e\+?0?6, not '0'" -- "$pmm" merge "${merge_args[@]}" --feature-stiffness 0 -o m.off
+expect "--feature-stiffness nan" 2 "option --feature-stiffness" -- "$pmm" merge "${merge_args[@]}" --feature-stiffness nan -o m.off
+expect "--feature-stiffness 1e7" 2 "option --feature-stiffness" -- "$pmm" merge "${merge_args[@]}" --feature-stiffness 1e7 -o m.off
 expect "--max-iterations huge" 2 "option --max-iterations needs an integer from 0 to 10000" -- "$pmm" merge "${merge_args[@]}" --max-iterations 99999999999 -o m.off
 for r in 0 -1 nan inf 1e308 abc; do
   expect "--radius $r" 2 "option --radius needs a number > 0" -- "$pmm" select --mesh src.off --center 0 --radius "$r" -o s.txt

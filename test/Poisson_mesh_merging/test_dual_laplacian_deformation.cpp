@@ -7,6 +7,7 @@
 
 #define BOOST_TEST_MODULE test_dual_laplacian_deformation
 #include <boost/test/unit_test.hpp>
+#include <boost/property_map/function_property_map.hpp>
 
 #include <CGAL/Poisson_mesh_merging/dual_laplacian_deformation.h>
 
@@ -24,6 +25,7 @@
 #include <Eigen/Dense>
 
 #include <cmath>
+#include <limits>
 #include <map>
 #include <set>
 #include <unordered_map>
@@ -486,6 +488,59 @@ void regions_with_handles_and_holes()
   }
 }
 
+/// face_weight_map: a uniform weight changes nothing (the least squares' minimiser is the same);
+/// heavier inner faces keep their shape better when the border bends the region (saddle); bad
+/// weights are refused
+void face_weights_make_faces_stiffer()
+{
+  const SM m = pmm_test::make_flat_grid<SM>(20, 20, 1., 1., 0.25, 11);
+  const auto fs = disk_faces(m, 0.5, 0.5, 0.45);
+  const auto inner = disk_faces(m, 0.5, 0.5, 0.2);
+  const std::set<face_t<SM> > inner_set(inner.begin(), inner.end());
+  auto saddle = [](const Point& p) {
+    const double x = p.x() - 0.5, y = p.y() - 0.5;
+    return Point(p.x(), p.y(), 2. * (x * x - y * y));
+  };
+  auto weights = [&](double w_inner, double w_outer) {
+    return PMM::parameters::face_weight_map(boost::make_function_property_map<face_t<SM> >(
+      [=, &inner_set](face_t<SM> f) { return inner_set.count(f) ? w_inner : w_outer; }));
+  };
+  auto inner_distortion = [&](const Out<SM>& out) {
+    double sum = 0.;
+    for(auto f : inner) {
+      std::vector<Eigen::Vector3d> a, b;
+      for(auto v : CGAL::vertices_around_face(halfedge(f, m), m)) { a.push_back(E(pt(m, v))); b.push_back(E(out.at(v))); }
+      const Eigen::Vector2d sv = triangle_singular_values(a[0], a[1], a[2], b[0], b[1], b[2]);
+      sum += sv[0] / sv[1];
+    }
+    return sum / double(inner.size());
+  };
+  const auto plain = deform(m, fs, saddle);
+  const auto uniform = deform(m, fs, saddle, weights(7., 7.));
+  double diff = 0.;
+  for(const auto& p : plain.second) diff = (std::max)(diff, std::sqrt(CGAL::squared_distance(p.second, uniform.second.at(p.first))));
+  const auto stiff = deform(m, fs, saddle, weights(100., 1.));
+  const double d_plain = inner_distortion(plain.second), d_stiff = inner_distortion(stiff.second);
+  BOOST_TEST_MESSAGE("saddle border: uniform weights move the result by " << diff << "; inner faces' mean sigma1/sigma2 "
+                     << d_plain << " with weight 1, " << d_stiff << " with weight 100");
+  BOOST_TEST(diff < 1e-9);
+  BOOST_TEST(d_plain > 1.001); // the case bends the inner faces
+  BOOST_TEST(d_stiff - 1. < 0.5 * (d_plain - 1.));
+  for(double bad : {0., -1., std::numeric_limits<double>::quiet_NaN(), 1e7}) {
+    Out<SM> out;
+    std::vector<std::pair<vertex_t<SM>, Point> > cons;
+    for(auto v : region_border(m, fs)) cons.emplace_back(v, saddle(pt(m, v)));
+    try {
+      PMM::deform_dual_laplacian(m, fs, cons, boost::make_assoc_property_map(out), weights(bad, 1.));
+      BOOST_ERROR("weight " << bad << " accepted");
+    } catch(const PMM::Invalid_input& e) {
+      BOOST_CHECK(e.code() == PMM::Error_code::INVALID_PARAMETER);
+      BOOST_TEST(std::string(e.what()).find("face_weight_map") != std::string::npos);
+      BOOST_TEST(out.empty());
+    }
+  }
+}
+
 } // namespace
 
 BOOST_AUTO_TEST_CASE(flat_disk_similarity_sm) { similarity_reproduced_on_flat_disk<SM>(); }
@@ -507,6 +562,7 @@ BOOST_AUTO_TEST_CASE(handles_and_holes_sm) { regions_with_handles_and_holes<SM>(
 BOOST_AUTO_TEST_CASE(handles_and_holes_poly) { regions_with_handles_and_holes<Poly>(); }
 BOOST_AUTO_TEST_CASE(errors_sm) { errors_leave_inputs_unchanged<SM>(); }
 BOOST_AUTO_TEST_CASE(errors_poly) { errors_leave_inputs_unchanged<Poly>(); }
+BOOST_AUTO_TEST_CASE(face_weights) { face_weights_make_faces_stiffer(); }
 
 BOOST_AUTO_TEST_CASE(epick_similarity)
 {

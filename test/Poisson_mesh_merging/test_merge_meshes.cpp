@@ -306,6 +306,8 @@ BOOST_AUTO_TEST_CASE(bad_parameters_leave_the_output_untouched)
   for(double bad : {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity()})
     BOOST_CHECK_EXCEPTION(merger.merge(out, PMM::parameters::feature_proximity(bad)), PMM::Invalid_input, invalid);
   BOOST_CHECK_EXCEPTION(merger.merge(out, CGAL::parameters::number_of_iterations(-1)), PMM::Invalid_input, invalid);
+  for(double bad : {0., -2., 1e7, std::numeric_limits<double>::quiet_NaN()})
+    BOOST_CHECK_EXCEPTION(merger.merge(out, PMM::parameters::feature_stiffness(bad)), PMM::Invalid_input, invalid);
   BOOST_CHECK_EQUAL(num_vertices(out), nv);
   BOOST_CHECK_EQUAL(num_faces(out), nf);
   // a fixed exponent: one candidate, that exponent
@@ -537,6 +539,24 @@ BOOST_AUTO_TEST_CASE(tangent_continuity_lowers_the_crease)
   BOOST_CHECK(t.seam.median_dihedral < 0.7 * p.seam.median_dihedral);
   BOOST_CHECK(t.seam.max_dihedral < p.seam.max_dihedral);
   BOOST_CHECK(CGAL::is_valid_polygon_mesh(out_tangent) && CGAL::is_closed(out_tangent));
+}
+
+BOOST_AUTO_TEST_CASE(a_stiff_feature_keeps_its_shape)
+{
+  // the cap onto a sphere of twice its radius with the tangent plane kept: the region must bend;
+  // with the feature's faces weighted 100 times the band takes the bending, not the feature
+  const Cap_pair c(2.);
+  Mesh out_soft, out_stiff;
+  const auto tangent = PMM::parameters::seam_continuity(PMM::Seam_continuity::TANGENT);
+  const auto soft = PMM::merge_meshes(c.source, c.roi, c.feature, c.target, c.target_roi, out_soft, tangent);
+  const auto stiff = PMM::merge_meshes(c.source, c.roi, c.feature, c.target, c.target_roi, out_stiff,
+                                       PMM::parameters::feature_stiffness(100., tangent));
+  BOOST_TEST_MESSAGE("cap, tangent: feature mean sigma1/sigma2 " << soft.feature_distortion.mean_conformal
+                     << " with stiffness 1, " << stiff.feature_distortion.mean_conformal << " with 100; seam median "
+                     << soft.seam.median_dihedral << " and " << stiff.seam.median_dihedral);
+  BOOST_CHECK(soft.feature_distortion.mean_conformal > 1.002); // the case bends the feature
+  BOOST_CHECK(stiff.feature_distortion.mean_conformal - 1. < 0.5 * (soft.feature_distortion.mean_conformal - 1.));
+  BOOST_CHECK(CGAL::is_valid_polygon_mesh(out_stiff) && CGAL::is_closed(out_stiff));
 }
 
 BOOST_AUTO_TEST_CASE(the_automatic_choice_avoids_self_intersections)

@@ -35,15 +35,18 @@ inline const char* merge_usage()
          "                            [--loop-search exact|paper] [--max-iterations N] [--feature-proximity auto|A]\n"
          "                            [--alignment auto|TX,TY,ANGLE_DEG,SCALE] [--deformation dual-laplacian|arap]\n"
          "                            [--seam remeshed|embedded] [--seam-continuity position|tangent]\n"
-         "                            [--distortion-ply D.ply]\n"
+         "                            [--feature-stiffness W] [--distortion-ply D.ply]\n"
          "  pastes the feature SEL(feature) of S, cut along the optimal boundary inside SEL(roi), onto\n"
          "  the region SEL(target-roi) of T, and writes the merged mesh OUT; with A >= 0 the loop search\n"
          "  weighs deviations near the feature ((1.1 / (t + 0.1))^A at relative position t across the\n"
          "  band); auto (default) tries A = 0, 0.5, 1, 2, 4, 8 and the unoptimized boundary, and keeps\n"
-         "  the one whose feature is the least distorted;\n"
+         "  the one whose feature is the least distorted among those whose output does not intersect\n"
+         "  itself (if all do: the least distorted, with a warning);\n"
          "  --seam embedded splits the target faces along the loop instead of remeshing the strip;\n"
          "  --seam-continuity tangent also keeps the target's tangent plane across the seam (fewer creases,\n"
-         "  but folds where the region must turn sharply; default position: the paper's)";
+         "  but folds where the region must turn sharply; default position: the paper's);\n"
+         "  --feature-stiffness W (0 < W <= 1e6, default 1) weighs the feature's faces W times in the\n"
+         "  deformation: larger keeps the feature's shape and bends the rest of the region";
 }
 
 inline const char* demo_usage()
@@ -64,6 +67,7 @@ struct Merge_options
   CGAL::Poisson_mesh_merging::Deformation deformation = CGAL::Poisson_mesh_merging::Deformation::DUAL_LAPLACIAN;
   CGAL::Poisson_mesh_merging::Seam_triangulation seam = CGAL::Poisson_mesh_merging::Seam_triangulation::REMESHED;
   CGAL::Poisson_mesh_merging::Seam_continuity continuity = CGAL::Poisson_mesh_merging::Seam_continuity::POSITION;
+  double feature_stiffness = 1.;
 };
 
 using Merger = CGAL::Poisson_mesh_merging::Mesh_merger<Mesh, Mesh>;
@@ -153,7 +157,8 @@ inline Merger::Result merge_and_write(const Merger& merger, const Mesh& source, 
                PMM::parameters::parameterization_alignment(o.alignment,
                  PMM::parameters::feature_proximity(o.feature_proximity,
                    PMM::parameters::seam_triangulation(o.seam, PMM::parameters::seam_continuity(o.continuity,
-                    CGAL::parameters::number_of_iterations(o.max_iterations).visitor(Progress_printer())))))))));
+                    PMM::parameters::feature_stiffness(o.feature_stiffness,
+                     CGAL::parameters::number_of_iterations(o.max_iterations).visitor(Progress_printer()))))))))));
   if(!ply_file.empty() || !vtk_file.empty()) {
     std::unordered_map<Mesh::Face_index, PMM::Face_distortion> per_face;
     PMM::measure_face_distortions(source, r.boundary.enclosed_faces,
@@ -241,6 +246,7 @@ inline Merge_options parse_merge_options(const Arguments& args)
   if(continuity == "tangent") o.continuity = PMM::Seam_continuity::TANGENT;
   else if(continuity != "position")
     throw Usage_error("option --seam-continuity needs 'tangent' or 'position', not '" + continuity + "'");
+  o.feature_stiffness = args.get_number("--feature-stiffness", 1., 0., 1e6, true);
   return o;
 }
 
@@ -260,7 +266,7 @@ inline int run_merge(const Arguments& args)
   namespace PMM = CGAL::Poisson_mesh_merging;
   args.check_known({"--source", "--target", "--source-roi", "--feature", "--target-roi", "-o", "--report",
                     "--boundary", "--loop-search", "--max-iterations", "--feature-proximity", "--alignment", "--deformation",
-                    "--seam", "--seam-continuity", "--distortion-ply"});
+                    "--seam", "--seam-continuity", "--feature-stiffness", "--distortion-ply"});
   const Merge_options o = parse_merge_options(args);
   const std::string out_file = args.get("-o"), report_file = args.get("--report", ""),
                     ply_file = args.get("--distortion-ply", "");

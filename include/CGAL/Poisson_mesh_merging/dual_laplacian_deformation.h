@@ -203,6 +203,13 @@ inline double dl_bbox_diagonal(const std::vector<Eigen::Vector3d>& x)
 ///       halfedge of the region whose face is in the region}
 ///     \cgalParamDefault{empty: the midpoints, positions only}
 ///   \cgalParamNEnd
+///   \cgalParamNBegin{Poisson_mesh_merging::parameters::face_weight_map}
+///     \cgalParamDescription{a weight per face of the region: how strongly its dual Laplacian
+///       coordinate is kept in the least squares (e.g. larger on a feature that must keep its
+///       shape while the rest of the region bends). Ignored by ARAP.}
+///     \cgalParamType{a readable property map with `face_descriptor` keys and `double` values in (0, 1e6]}
+///     \cgalParamDefault{1 for every face}
+///   \cgalParamNEnd
 ///   \cgalParamNBegin{Poisson_mesh_merging::parameters::deformation}
 ///     \cgalParamDescription{the deformer}
 ///     \cgalParamType{`Deformation`}
@@ -231,6 +238,7 @@ Deformation_result deform_dual_laplacian(const TriangleMesh& tm,
 {
   using CGAL::parameters::choose_parameter;
   using CGAL::parameters::get_parameter;
+  using CGAL::parameters::is_default_parameter;
   using vertex_descriptor = typename boost::graph_traits<TriangleMesh>::vertex_descriptor;
   using face_descriptor = typename boost::graph_traits<TriangleMesh>::face_descriptor;
   using halfedge_descriptor = typename boost::graph_traits<TriangleMesh>::halfedge_descriptor;
@@ -345,6 +353,18 @@ Deformation_result deform_dual_laplacian(const TriangleMesh& tm,
     outside[{a->second, b->second}] = p;
   }
 
+  // ---- the faces' weights (face_weight_map): the stiffness of each face's coordinate
+  std::vector<double> row_weight;
+  if constexpr(!is_default_parameter<NamedParameters, internal_np::face_weight_map_t>::value) {
+    const auto fwm = get_parameter(np, internal_np::face_weight_map);
+    for(face_descriptor f : faces) {
+      const double w = double(get(fwm, f));
+      if(!std::isfinite(w) || !(w > 0.) || w > 1e6)
+        throw Invalid_input(Error_code::INVALID_PARAMETER, "face_weight_map: a weight is not in (0, 1e6]");
+      row_weight.push_back(w);
+    }
+  }
+
   Deformation_result result;
   const auto t0 = std::chrono::steady_clock::now();
 
@@ -355,7 +375,7 @@ Deformation_result deform_dual_laplacian(const TriangleMesh& tm,
       if(!is_border[i]) x[i] = T(rest[i]);
     const double diag = internal::dl_bbox_diagonal(x);
 
-    internal::Dual_laplacian_system system(tris, is_border, rest, outside);
+    internal::Dual_laplacian_system system(tris, is_border, rest, outside, row_weight);
     if(!system.factorization_ok())
       throw internal::Region_not_deformable("the dual Laplacian system of the region could not be factored");
     const internal::Dual_laplacian_iteration_report rep =

@@ -21,6 +21,7 @@
 #include <CGAL/AABB_traits.h>
 #include <CGAL/AABB_tree.h>
 #include <CGAL/property_map.h>
+#include <boost/property_map/function_property_map.hpp>
 #include <boost/property_map/property_map.hpp>
 
 #include <algorithm>
@@ -153,7 +154,10 @@ public:
   /// the least distorted is kept; `Merge_result::boundary_candidates` lists them, so that the
   /// feature is never more distorted than with the user's boundary unless that avoids a
   /// self-intersection; the optimal loops are shortened across their ears, `clip_loop_ears`),
-  /// `seam_continuity` (`Seam_continuity::POSITION`),
+  /// `seam_continuity` (`Seam_continuity::POSITION`), `feature_stiffness` (1: the weight of the
+  /// feature's faces in the dual Laplacian's least squares, `face_weight_map` of
+  /// `deform_dual_laplacian()`; larger keeps the feature's shape and leaves the bending to the
+  /// rest of the region, see the manual),
   /// `deformation` (`Deformation::DUAL_LAPLACIAN`),
   /// `seam_triangulation` (`Seam_triangulation::REMESHED`) and `snap_tolerance` (0.1, for
   /// `Seam_triangulation::EMBEDDED`) and `relax_seam` (`true`), passed to `stitch_into_target()`
@@ -221,6 +225,11 @@ public:
       for(double a : automatic_feature_proximities()) trials.push_back({false, a});
       trials.push_back({true, 0.});
     }
+    const std::unordered_set<source_face> feature_set(m_feature.begin(), m_feature.end());
+    const double feature_weight = choose_parameter(get_parameter(np, internal_np::feature_stiffness), 1.);
+    if(!(feature_weight > 0. && feature_weight <= 1e6)) // NaN too
+      throw Invalid_input(Error_code::INVALID_PARAMETER, "feature_stiffness must be in (0, 1e6], not " +
+                          std::to_string(feature_weight));
     std::vector<std::vector<source_vertex> > loops_tried;
     std::vector<Result> candidates;
     for(const Trial& trial : trials) {
@@ -248,7 +257,9 @@ public:
           boost::make_assoc_property_map(candidate.deformed_positions),
           parameters::scale(s, parameters::deformation(deformer, parameters::border_neighbors(
             continuity == Seam_continuity::TANGENT ? border_neighbors(candidate.boundary, q, s)
-                                                   : decltype(border_neighbors(candidate.boundary, q, s))()))));
+                                                   : decltype(border_neighbors(candidate.boundary, q, s))(),
+            parameters::face_weight_map(boost::make_function_property_map<source_face>(
+              [&](source_face f) { return feature_set.count(f) ? feature_weight : 1.; }))))));
         result.timings_ms.deformation += ms_since(t);
 
         t = clock::now();

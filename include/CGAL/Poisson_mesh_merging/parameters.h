@@ -111,6 +111,8 @@ enum seam_triangulation_t { seam_triangulation };
 enum relax_seam_t { relax_seam };
 enum border_neighbors_t { border_neighbors };
 enum seam_continuity_t { seam_continuity };
+enum face_weight_map_t { face_weight_map };
+enum feature_stiffness_t { feature_stiffness };
 } // namespace internal_np
 
 namespace parameters {
@@ -164,6 +166,10 @@ CGAL_PMM_ADD_NAMED_PARAMETER(relax_seam)
 CGAL_PMM_ADD_NAMED_PARAMETER(border_neighbors)
 /// `seam_continuity(Seam_continuity)`: what `merge_meshes()` keeps continuous across the seam
 CGAL_PMM_ADD_NAMED_PARAMETER(seam_continuity)
+/// `face_weight_map(pmap)`: a weight per face of a region to deform (its stiffness)
+CGAL_PMM_ADD_NAMED_PARAMETER(face_weight_map)
+/// `feature_stiffness(double)`: the weight of the feature's faces in `merge_meshes()`'s deformation
+CGAL_PMM_ADD_NAMED_PARAMETER(feature_stiffness)
 
 #undef CGAL_PMM_ADD_NAMED_PARAMETER
 

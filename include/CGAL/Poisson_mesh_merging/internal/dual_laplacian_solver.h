@@ -74,13 +74,16 @@ public:
 
   /// `faces`: vertex index triples (indices in [0, n)); `fixed[v]`: whether vertex v is constrained;
   /// `rest[v]`: rest positions; `outside[{a, b}]`: for a border edge run from `a` to `b` by its
-  /// face, a fixed point of the surface that goes on beyond it (see the constructor's comments).
+  /// face, a fixed point of the surface that goes on beyond it (see the constructor's comments);
+  /// `row_weight[f]` (empty: all 1): the weight of face f's coordinate in the least squares.
   Dual_laplacian_system(const std::vector<std::array<std::size_t, 3> >& faces,
                         const std::vector<bool>& fixed,
                         const std::vector<Vec3>& rest,
-                        const std::map<std::pair<std::size_t, std::size_t>, Vec3>& outside = {})
+                        const std::map<std::pair<std::size_t, std::size_t>, Vec3>& outside = {},
+                        const std::vector<double>& row_weight = {})
     : m_faces(faces), m_fixed(fixed)
   {
+    CGAL_precondition(row_weight.empty() || row_weight.size() == faces.size());
     const auto t0 = std::chrono::steady_clock::now();
     const std::size_t nv = rest.size(), nf = faces.size();
     m_col.assign(nv, 0);
@@ -158,15 +161,17 @@ public:
     std::vector<Eigen::Triplet<double> > tu, tc;
     m_height.assign(nf, 0.);
     double rest_delta2 = 0.;
+    m_row_weight = row_weight.empty() ? std::vector<double>(nf, 1.) : row_weight;
     for(std::size_t f = 0; f < nf; ++f) {
       const std::size_t row = f;
+      const double rw = m_row_weight[f]; // the row and its right-hand side are scaled by it
       auto add = [&](std::size_t v, double w) {
-        if(fixed[v]) tc.emplace_back(int(row), int(m_col[v]), w);
-        else tu.emplace_back(int(row), int(m_col[v]), w);
+        if(fixed[v]) tc.emplace_back(int(row), int(m_col[v]), rw * w);
+        else tu.emplace_back(int(row), int(m_col[v]), rw * w);
       };
       const Vec3 c = (rest[faces[f][0]] + rest[faces[f][1]] + rest[faces[f][2]]) / 3.;
       std::array<Vec3, 3> p = slot_positions(rest, f, m_constant_rest);
-      rest_delta2 += (c - (p[0] + p[1] + p[2]) / 3.).squaredNorm();
+      rest_delta2 += rw * rw * (c - (p[0] + p[1] + p[2]) / 3.).squaredNorm();
       const Vec3 cr = (p[1] - p[0]).cross(p[2] - p[0]);
       const double l2 = (std::max)({(p[1] - p[0]).squaredNorm(), (p[2] - p[1]).squaredNorm(),
                                     (p[0] - p[2]).squaredNorm()});
@@ -184,7 +189,7 @@ public:
       for(std::size_t k = 0; k < 3; ++k)
         for(const auto& e : m_slots[f][k]) add(e.first, -w[k] * e.second);
       // the constant slots move to the right-hand side: (D_f - sum_k w_k slot_k) x = s h n + sum_k w_k g_k
-      m_row_constant.push_back(w[0] * m_constant[f][0] + w[1] * m_constant[f][1] + w[2] * m_constant[f][2]);
+      m_row_constant.push_back(rw * (w[0] * m_constant[f][0] + w[1] * m_constant[f][1] + w[2] * m_constant[f][2]));
     }
     m_rest_delta_norm = std::sqrt(rest_delta2);
     const int nr = int(nf);
@@ -310,7 +315,7 @@ private:
   {
     for(std::size_t f = 0; f < m_faces.size(); ++f) {
       normal[f] = current_normal(x, f, normal[f], m_constant);
-      target.row(f) = (s * m_height[f] * normal[f] + m_row_constant[f]).transpose();
+      target.row(f) = (m_row_weight[f] * s * m_height[f] * normal[f] + m_row_constant[f]).transpose();
     }
   }
 
@@ -322,7 +327,8 @@ private:
   std::vector<std::array<std::vector<std::pair<std::size_t, double> >, 3> > m_slots;
   std::vector<double> m_height;    // h_f
   Constants m_constant_rest, m_constant; // constant slots (zero elsewhere): at rest, when deforming
-  std::vector<Vec3> m_row_constant; // sum_k w_fk g_fk, the constant part of row f
+  std::vector<Vec3> m_row_constant; // sum_k w_fk g_fk, the constant part of row f (times its weight)
+  std::vector<double> m_row_weight; // the weight of each face's row
   std::vector<Vec3> m_normal;      // rest normals n_f
   double m_rest_delta_norm = 0.;
   Eigen::SimplicialLDLT<SpMat> m_ldlt;
