@@ -7,7 +7,8 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
-# CGAL re-validates meshes inside PMP::construct_point when NDEBUG is missing (CGAL_NOTES.md).
+# Without NDEBUG, CGAL 5.5 re-validates the mesh in the preconditions of every
+# PMP::construct_point() call, i.e. once per point located on the target.
 set(CMAKE_CXX_FLAGS_RELEASE "-O2 -DNDEBUG")
 
 find_package(CGAL 5.5 REQUIRED)

@@ -136,7 +136,8 @@ struct Planar_setup_sizes
 };
 
 // The planar case: the map must be x -> c1 + (tx e1 + ty e2) + s R (x - c_f) with e1 = (0,1,0),
-// e2 = (-1,0,0) (DESIGN.md's basis for n = +z), c_f the area centroid of the filled hole,
+// e2 = (-1,0,0) (the canonical frame's basis for n = +z: e1 = n x a / |n x a|, e2 = n x e1 with
+// a = x, the world axis least aligned with n), c_f the area centroid of the filled hole,
 // c1 that of Ω1: all computed here independently of the implementation.
 template <typename Mesh>
 void check_planar(double tx, double ty, double angle_deg, double scale)

@@ -5,7 +5,8 @@
 //
 // A chart of a region of a triangle mesh: a Surface_mesh copy of the region (with the maps back
 // to the input), an LSCM parameterization of it with pin retries and a one-to-one check, and the
-// canonical frame of DESIGN.md ("Charts and alignment, exactly"). Used by correspondence.h.
+// canonical frame of the user manual's section "Correspondence" (best-fit plane, basis from the
+// world axis least aligned with the normal, centred at the area centroid). Used by correspondence.h.
 
 #ifndef CGAL_POISSON_MESH_MERGING_INTERNAL_CHART_H
 #define CGAL_POISSON_MESH_MERGING_INTERNAL_CHART_H
@@ -134,7 +135,7 @@ public:
     return 0.5 * CGAL::to_double((b.x() - a.x()) * (c.y() - a.y()) - (b.y() - a.y()) * (c.x() - a.x()));
   }
 
-  /// computes `area_3`, `normal` and the plane basis of DESIGN.md: e1 = n x a / |n x a|,
+  /// computes `area_3`, `normal` and the plane basis of the canonical frame: e1 = n x a / |n x a|,
   /// e2 = n x e1, a the world axis least aligned with n (x before y before z on ties)
   void compute_frame_basis(const std::string& region_name)
   {
