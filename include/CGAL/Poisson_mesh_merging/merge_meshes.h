@@ -226,6 +226,9 @@ public:
       trials.push_back({true, 0.});
     }
     const std::unordered_set<source_face> feature_set(m_feature.begin(), m_feature.end());
+    std::unordered_set<source_vertex> feature_vertices; // constrained in the stitching
+    for(source_face f : m_feature)
+      for(source_vertex v : vertices_around_face(halfedge(f, m_source), m_source)) feature_vertices.insert(v);
     const double feature_weight = choose_parameter(get_parameter(np, internal_np::feature_stiffness), 1.);
     if(!(feature_weight > 0. && feature_weight <= 1e6)) // NaN too
       throw Invalid_input(Error_code::INVALID_PARAMETER, "feature_stiffness must be in (0, 1e6], not " +
@@ -294,7 +297,7 @@ public:
       OutputMesh local;
       Result& c = candidates[i];
       t = clock::now();
-      stitch_candidate(c, corr, chart_point, local, seam, snap_tolerance, relax_seam);
+      stitch_candidate(c, corr, chart_point, feature_vertices, local, seam, snap_tolerance, relax_seam);
       result.timings_ms.stitching += ms_since(t);
       t = clock::now();
       c.seam = measure_seam(local, c.stitch, m_target, m_target_roi);
@@ -307,14 +310,14 @@ public:
       }
       if(c.seam.number_of_self_intersections == 0) break;
     }
-    const Result& chosen = candidates[result.chosen_candidate];
-    result.boundary = chosen.boundary;
+    Result& chosen = candidates[result.chosen_candidate];
+    result.boundary = std::move(chosen.boundary);
     result.deformation = chosen.deformation;
-    result.deformed_positions = chosen.deformed_positions;
+    result.deformed_positions = std::move(chosen.deformed_positions);
     result.region_distortion = chosen.region_distortion;
     result.feature_distortion = chosen.feature_distortion;
-    result.stitch = chosen.stitch;
-    result.seam = chosen.seam;
+    result.stitch = std::move(chosen.stitch);
+    result.seam = std::move(chosen.seam);
     out = std::move(best_out);
     return result;
   }
@@ -366,14 +369,12 @@ private:
   /// constrained) and, where the seam relaxation moved region vertices, takes their positions
   /// from `out` and measures the region's distortion again
   template <typename Correspondence_result, typename ChartPoints, typename OutputMesh>
-  void stitch_candidate(Result& c, const Correspondence_result& corr, const ChartPoints& chart_point, OutputMesh& out,
+  void stitch_candidate(Result& c, const Correspondence_result& corr, const ChartPoints& chart_point,
+                        const std::unordered_set<source_vertex>& feature_vertices, OutputMesh& out,
                         Seam_triangulation seam, double snap_tolerance, bool relax_seam) const
   {
     std::vector<typename Corr::Target_point_2> loop_chart;
     for(source_vertex v : c.boundary.vertices) loop_chart.push_back(chart_point.at(v));
-    std::unordered_set<source_vertex> feature_vertices;
-    for(source_face f : m_feature)
-      for(source_vertex v : vertices_around_face(halfedge(f, m_source), m_source)) feature_vertices.insert(v);
     c.stitch = stitch_into_target(
       m_source, c.boundary.enclosed_faces, boost::make_assoc_property_map(c.deformed_positions),
       c.boundary.vertices, loop_chart, m_target, m_target_roi, boost::make_assoc_property_map(corr.target_chart), out,

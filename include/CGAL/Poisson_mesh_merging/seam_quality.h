@@ -148,7 +148,8 @@ std::vector<double> dihedral_angles(const Mesh& m, const InFace& in, const SkipE
 /// whose three vertices are those of a face of `target`; the faces that are neither (the seam's
 /// strip, split target faces) count with the pasted region as new faces. Self-intersections are
 /// searched, with `Polygon_mesh_processing::self_intersections()`, among the new faces and the
-/// output faces whose bounding box meets theirs; a pair counts if one of its faces is new.
+/// output faces whose bounding box meets the bounding box of all new faces; a pair counts if one
+/// of its faces is new.
 ///
 /// \tparam OutputMesh, TargetMesh models of `FaceListGraph` (triangle meshes)
 template <typename OutputMesh, typename TargetMesh, typename FaceRange>
@@ -167,17 +168,6 @@ Seam_statistics measure_seam(const OutputMesh& out, const Stitch_result& stitch,
     std::size_t i = 0;
     for(out_face f : faces(out)) fid.emplace(f, i++);
   }
-  auto triple = [](std::size_t a, std::size_t b, std::size_t c) {
-    std::array<std::size_t, 3> t = {{a, b, c}};
-    std::sort(t.begin(), t.end());
-    return t;
-  };
-  auto face_triple = [&](out_face f) {
-    std::array<std::size_t, 3> t;
-    int i = 0;
-    for(out_vertex v : vertices_around_face(halfedge(f, out), out)) t[i++] = vid.at(v);
-    return triple(t[0], t[1], t[2]);
-  };
   // seam edges, as sorted output index pairs
   std::set<std::pair<std::size_t, std::size_t> > seam_edges;
   std::vector<char> on_seam(ov.size(), 0);
@@ -190,21 +180,32 @@ Seam_statistics measure_seam(const OutputMesh& out, const Stitch_result& stitch,
     const std::size_t a = vid.at(source(h, out)), b = vid.at(target(h, out));
     return seam_edges.count({(std::min)(a, b), (std::max)(a, b)}) != 0;
   };
-  // the target's faces, in output indices
-  std::set<std::array<std::size_t, 3> > target_faces;
+  // the target vertex of each output vertex that comes from the target; an output face is a
+  // target face when its three vertices come from the target and span a face there
+  using target_vertex = typename boost::graph_traits<TargetMesh>::vertex_descriptor;
+  const target_vertex no_vertex = boost::graph_traits<TargetMesh>::null_vertex();
+  std::vector<target_vertex> o2t(ov.size(), no_vertex);
   {
-    std::vector<std::ptrdiff_t> t2o = stitch.target_to_output;
-    std::unordered_map<typename boost::graph_traits<TargetMesh>::vertex_descriptor, std::size_t> tid;
     std::size_t i = 0;
-    for(auto v : vertices(tm)) tid.emplace(v, i++);
-    for(auto f : faces(tm)) {
-      std::array<std::ptrdiff_t, 3> t;
-      int k = 0;
-      for(auto v : vertices_around_face(halfedge(f, tm), tm)) t[k++] = t2o[tid.at(v)];
-      if(t[0] >= 0 && t[1] >= 0 && t[2] >= 0)
-        target_faces.insert(triple(std::size_t(t[0]), std::size_t(t[1]), std::size_t(t[2])));
+    for(target_vertex v : vertices(tm)) {
+      const std::ptrdiff_t o = stitch.target_to_output[i++];
+      if(o >= 0) o2t[std::size_t(o)] = v;
     }
   }
+  auto is_target_face = [&](out_face f) {
+    std::array<target_vertex, 3> t;
+    int k = 0;
+    for(out_vertex v : vertices_around_face(halfedge(f, out), out)) {
+      t[k] = o2t[vid.at(v)];
+      if(t[k++] == no_vertex) return false;
+    }
+    for(int j = 0; j < 2; ++j) { // either orientation
+      const auto h = halfedge(t[0], t[1], tm);
+      if(h.second && !is_border(h.first, tm) && target(next(h.first, tm), tm) == t[2]) return true;
+      std::swap(t[0], t[1]);
+    }
+    return false;
+  };
   // the pasted region: flood fill from the faces at region vertices off the seam
   std::vector<char> region_vertex(ov.size(), 0);
   for(std::ptrdiff_t o : stitch.source_to_output)
@@ -225,7 +226,7 @@ Seam_statistics measure_seam(const OutputMesh& out, const Stitch_result& stitch,
   }
   std::unordered_set<out_face> is_new;
   for(out_face f : faces(out))
-    if(region.count(f) || !target_faces.count(face_triple(f))) is_new.insert(f);
+    if(region.count(f) || !is_target_face(f)) is_new.insert(f);
 
   const auto vpm = get(CGAL::vertex_point, out);
   auto corners = [&](out_face f) {
