@@ -91,39 +91,54 @@ struct Merge_check
 };
 
 // the automatic choice's rule: kept is the least distorted candidate (the first on a tie) whose
-// output does not intersect itself, or the least distorted if all do; each one less distorted
-// was stitched and intersects
+// output neither intersects itself nor folds at the seam beyond max_seam_fold_degrees; each one
+// less distorted was stitched and is not; if none is fine, the one with the fewest intersections,
+// then the smallest fold
 template <typename Result>
 void check_choice(const Result& r)
 {
   const auto& c = r.boundary_candidates;
   const auto& kept = c[r.chosen_candidate];
+  const double fold = Merger::max_seam_fold_degrees;
   BOOST_CHECK_EQUAL(kept.self_intersections, std::ptrdiff_t(r.seam.number_of_self_intersections));
+  BOOST_CHECK_EQUAL(kept.max_seam_dihedral, r.seam.max_dihedral);
   auto before = [&](std::size_t i) {
     return c[i].feature_mean_conformal < kept.feature_mean_conformal ||
            (c[i].feature_mean_conformal == kept.feature_mean_conformal && i < r.chosen_candidate);
   };
-  bool all_intersect = kept.self_intersections > 0;
-  for(std::size_t i = 0; i < c.size(); ++i) {
-    if(before(i)) BOOST_CHECK(c[i].self_intersections > 0);
-    else if(i != r.chosen_candidate) BOOST_CHECK(c[i].self_intersections != 0);
-    all_intersect = all_intersect && (c[i].self_intersections != 0);
-  }
-  if(kept.self_intersections > 0) { // then no candidate was clean and the least distorted is kept
-    BOOST_CHECK(all_intersect);
-    for(std::size_t i = 0; i < c.size(); ++i) BOOST_CHECK(!before(i));
+  auto fine = [&](std::size_t i) { return c[i].self_intersections == 0 && c[i].max_seam_dihedral <= fold; };
+  if(fine(r.chosen_candidate)) { // the less distorted ones were stitched and not fine, the others not stitched
+    for(std::size_t i = 0; i < c.size(); ++i) {
+      if(before(i)) BOOST_CHECK(c[i].self_intersections >= 0 && !fine(i));
+      else if(i != r.chosen_candidate) BOOST_CHECK(c[i].self_intersections < 0 && c[i].max_seam_dihedral < 0.);
+    }
+  } else { // all were stitched, none fine, and the kept one has the fewest intersections, then the smallest fold
+    for(std::size_t i = 0; i < c.size(); ++i) {
+      BOOST_CHECK(c[i].self_intersections >= 0 && !fine(i));
+      BOOST_CHECK(c[i].self_intersections > kept.self_intersections ||
+                  (c[i].self_intersections == kept.self_intersections && c[i].max_seam_dihedral >= kept.max_seam_dihedral));
+    }
   }
 }
 
-// every check of the issue
+/// the paper's merge: the positions only across the seam, every face weighted alike, no fairing
+auto paper_parameters(PMM::Seam_continuity continuity = PMM::Seam_continuity::POSITION, double stiffness = 1.)
+{
+  return PMM::parameters::seam_continuity(continuity, PMM::parameters::feature_stiffness(stiffness,
+           PMM::parameters::seam_fairing(PMM::Seam_fairing::NONE)));
+}
+
+// every check of the issue, for a merge with the named parameters `np` (and `choice`)
+template <typename NamedParameters = PMM::parameters::Default_named_parameters>
 Merge_check check_merge(const Mesh& source, const std::vector<Mesh::Face_index>& roi,
                         const std::vector<Mesh::Face_index>& feature, const Mesh& target,
                         const std::vector<Mesh::Face_index>& target_roi, PMM::Boundary_choice choice,
-                        std::string* parameterizations = nullptr)
+                        std::string* parameterizations = nullptr,
+                        const NamedParameters& np = PMM::parameters::default_values())
 {
   Mesh out;
   auto r = PMM::merge_meshes(source, roi, feature, target, target_roi, out,
-                             PMM::parameters::boundary(choice));
+                             PMM::parameters::boundary(choice, np));
   BOOST_TEST_MESSAGE((choice == PMM::Boundary_choice::OPTIMAL ? "optimal" : "unoptimized")
                      << ": loop " << r.boundary.vertices.size() << ", energy " << r.boundary.energy
                      << ", feature conformal mean " << r.feature_distortion.mean_conformal << " max "
@@ -175,8 +190,8 @@ Merge_check check_merge(const Mesh& source, const std::vector<Mesh::Face_index>&
     if(on_loop > 0) BOOST_TEST_MESSAGE(on_loop << " feature faces with two vertices on the loop, all whole");
   }
   // the deformation's scale (loop_transform) is the Horn fit on the pinned loop itself, here on the
-  // loop's points in the output (for ∂Ω0: the reported T's)
-  {
+  // loop's points in the output (for ∂Ω0: the reported T's), unless the fairing moved the seam
+  if(r.fairing.max_seam_displacement == 0.) {
     std::vector<K::Point_3> p, q;
     for(auto v : r.boundary.vertices) {
       p.push_back(source.point(v));
@@ -218,8 +233,9 @@ Merge_check check_merge(const Mesh& source, const std::vector<Mesh::Face_index>&
     BOOST_CHECK(n_new > 0u);
     // the remeshed strip is Delaunay refined and flipped for 3D angles; a split region face keeps
     // the source's corner angles and can halve its apex angle (cow onto camel: one face of 3.2
-    // degrees where the inputs have 4.4), so that side is only reported
-    BOOST_CHECK_EQUAL(below_target_side, 0u);
+    // degrees where the inputs have 4.4), so that side is only reported; the fairing moves the
+    // strip off the target (cow onto camel: one face of 2.2 degrees), the faired side too
+    if(!r.fairing.faired) BOOST_CHECK_EQUAL(below_target_side, 0u);
   }
   // the automatic choice: the paper's optimum (exponent 0) first, the user's ∂Ω0 last unless its
   // loop was tried already, every loop once; the boundary kept is the first candidate whose
@@ -255,19 +271,23 @@ Merge_check check_merge(const Mesh& source, const std::vector<Mesh::Face_index>&
   return result;
 }
 
-// the optimal boundary lowers the feature's distortion, and the automatic choice's ∂Ω0 candidate
-// is exactly the unoptimized merge
+// the paper's claim, with the paper's merge: the optimal boundary lowers the feature's
+// distortion, and the automatic choice's ∂Ω0 candidate is exactly the unoptimized merge; then
+// the default merge passes every check and distorts the feature at most 5% more than the paper's
 void check_optimal_beats_unoptimized(const Mesh& source, const std::vector<Mesh::Face_index>& roi,
                                      const std::vector<Mesh::Face_index>& feature, const Mesh& target,
                                      const std::vector<Mesh::Face_index>& target_roi,
                                      std::string* parameterizations = nullptr)
 {
   const Merge_check opt = check_merge(source, roi, feature, target, target_roi, PMM::Boundary_choice::OPTIMAL,
-                                      parameterizations);
-  const Merge_check uno = check_merge(source, roi, feature, target, target_roi, PMM::Boundary_choice::UNOPTIMIZED);
+                                      parameterizations, paper_parameters());
+  const Merge_check uno = check_merge(source, roi, feature, target, target_roi, PMM::Boundary_choice::UNOPTIMIZED,
+                                      nullptr, paper_parameters());
   BOOST_CHECK(opt.feature_mean_conformal < uno.feature_mean_conformal);
   if(!std::isnan(opt.unoptimized_candidate))
     BOOST_CHECK_EQUAL(opt.unoptimized_candidate, uno.feature_mean_conformal);
+  const Merge_check by_default = check_merge(source, roi, feature, target, target_roi, PMM::Boundary_choice::OPTIMAL);
+  BOOST_CHECK(by_default.feature_mean_conformal <= 1.05 * opt.feature_mean_conformal);
 }
 
 Mesh bumpy_sphere()
@@ -373,8 +393,9 @@ BOOST_AUTO_TEST_CASE(seam_relaxation_on_a_wrinkled_band)
     return s;
   };
   Mesh relaxed, plain;
-  const auto r1 = merger.merge(relaxed);
-  const auto r0 = merger.merge(plain, PMM::parameters::relax_seam(false));
+  // without the fairing, which would move the region's side of the seam in both
+  const auto r1 = merger.merge(relaxed, paper_parameters());
+  const auto r0 = merger.merge(plain, PMM::parameters::relax_seam(false, paper_parameters()));
   BOOST_CHECK(CGAL::is_valid_polygon_mesh(relaxed) && CGAL::is_closed(relaxed));
   BOOST_CHECK_EQUAL(euler(relaxed), euler(target));
   BOOST_CHECK(r0.stitch.number_of_relaxed_region_vertices == 0u && r0.stitch.number_of_region_flips == 0u);
@@ -481,7 +502,7 @@ BOOST_AUTO_TEST_CASE(self_intersections_are_counted_exactly)
   BOOST_REQUIRE_EQUAL(r.seam.number_of_self_intersections, 0u);
   const Mesh::Vertex_index pole(Mesh::size_type(r.stitch.source_to_output[0])); // the cap's top
   out.point(pole) = K::Point_3(0.05, -0.02, -1.3);
-  const PMM::Seam_statistics s = PMM::measure_seam(out, r.stitch, c.target, c.target_roi);
+  const PMM::Seam_statistics s = PMM::measure_seam(out, r.stitch, c.source, c.target, c.target_roi);
   BOOST_TEST_MESSAGE(s.number_of_self_intersections << " intersecting pairs after the move");
   BOOST_CHECK(s.number_of_self_intersections > 0u);
   // brute force
@@ -524,18 +545,19 @@ BOOST_AUTO_TEST_CASE(self_intersections_are_counted_exactly)
 
 BOOST_AUTO_TEST_CASE(tangent_continuity_lowers_the_crease)
 {
-  // a cap of a unit sphere onto a sphere of radius 2: with the positions only, the pasted cap
-  // keeps its curvature and meets the flatter target at a crease; seeing the target's surface
-  // across the seam (Seam_continuity::TANGENT) lowers it
+  // a cap of a unit sphere onto a sphere of radius 2, without fairing: with the positions only,
+  // the pasted cap keeps its curvature and meets the flatter target at a crease; seeing the
+  // target's surface across the seam (Seam_continuity::TANGENT) lowers it
   const Cap_pair c(2.);
   Mesh out_position, out_tangent;
-  const auto p = PMM::merge_meshes(c.source, c.roi, c.feature, c.target, c.target_roi, out_position);
+  const auto p = PMM::merge_meshes(c.source, c.roi, c.feature, c.target, c.target_roi, out_position, paper_parameters());
   const auto t = PMM::merge_meshes(c.source, c.roi, c.feature, c.target, c.target_roi, out_tangent,
-                                   PMM::parameters::seam_continuity(PMM::Seam_continuity::TANGENT));
+                                   paper_parameters(PMM::Seam_continuity::TANGENT));
   BOOST_TEST_MESSAGE("cap onto a sphere twice its radius: seam median " << p.seam.median_dihedral << " (max "
                      << p.seam.max_dihedral << ") with the positions, " << t.seam.median_dihedral << " (max "
                      << t.seam.max_dihedral << ") with the tangent plane; feature " << p.feature_distortion.mean_conformal
                      << " and " << t.feature_distortion.mean_conformal);
+  BOOST_CHECK(!p.fairing.faired && !t.fairing.faired);
   BOOST_CHECK(t.seam.median_dihedral < 0.7 * p.seam.median_dihedral);
   BOOST_CHECK(t.seam.max_dihedral < p.seam.max_dihedral);
   BOOST_CHECK(CGAL::is_valid_polygon_mesh(out_tangent) && CGAL::is_closed(out_tangent));
@@ -547,10 +569,10 @@ BOOST_AUTO_TEST_CASE(a_stiff_feature_keeps_its_shape)
   // with the feature's faces weighted 100 times the band takes the bending, not the feature
   const Cap_pair c(2.);
   Mesh out_soft, out_stiff;
-  const auto tangent = PMM::parameters::seam_continuity(PMM::Seam_continuity::TANGENT);
-  const auto soft = PMM::merge_meshes(c.source, c.roi, c.feature, c.target, c.target_roi, out_soft, tangent);
+  const auto soft = PMM::merge_meshes(c.source, c.roi, c.feature, c.target, c.target_roi, out_soft,
+                                      paper_parameters(PMM::Seam_continuity::TANGENT, 1.));
   const auto stiff = PMM::merge_meshes(c.source, c.roi, c.feature, c.target, c.target_roi, out_stiff,
-                                       PMM::parameters::feature_stiffness(100., tangent));
+                                       paper_parameters(PMM::Seam_continuity::TANGENT, 100.));
   BOOST_TEST_MESSAGE("cap, tangent: feature mean sigma1/sigma2 " << soft.feature_distortion.mean_conformal
                      << " with stiffness 1, " << stiff.feature_distortion.mean_conformal << " with 100; seam median "
                      << soft.seam.median_dihedral << " and " << stiff.seam.median_dihedral);
@@ -559,16 +581,130 @@ BOOST_AUTO_TEST_CASE(a_stiff_feature_keeps_its_shape)
   BOOST_CHECK(CGAL::is_valid_polygon_mesh(out_stiff) && CGAL::is_closed(out_stiff));
 }
 
+BOOST_AUTO_TEST_CASE(fairing_blends_the_seam)
+{
+  // the cap onto a sphere of twice its radius, as merge_meshes() does by default (tangent plane,
+  // stiff feature) with the three fairings: the feature and the target do not move, the seam
+  // moves only across it, and the crease is gone: no seam angle beyond twice the regions' own
+  const Cap_pair c(2.);
+  Mesh out_none, out_region, out_across;
+  const auto none = PMM::merge_meshes(c.source, c.roi, c.feature, c.target, c.target_roi, out_none,
+                                      PMM::parameters::seam_fairing(PMM::Seam_fairing::NONE));
+  const auto region = PMM::merge_meshes(c.source, c.roi, c.feature, c.target, c.target_roi, out_region,
+                                        PMM::parameters::seam_fairing(PMM::Seam_fairing::REGION_SIDE));
+  const auto across = PMM::merge_meshes(c.source, c.roi, c.feature, c.target, c.target_roi, out_across);
+  BOOST_TEST_MESSAGE("cap onto a sphere twice its radius: seam median / max " << none.seam.median_dihedral << " / "
+                     << none.seam.max_dihedral << " unfaired, " << region.seam.median_dihedral << " / "
+                     << region.seam.max_dihedral << " faired on the region's side, " << across.seam.median_dihedral
+                     << " / " << across.seam.max_dihedral << " across (" << across.fairing.number_of_faired_vertices
+                     << " vertices, the seam moved by up to " << across.fairing.max_seam_displacement << " edges)");
+  BOOST_REQUIRE(region.fairing.faired && across.fairing.faired && !none.fairing.faired);
+  BOOST_REQUIRE_EQUAL(none.chosen_candidate, across.chosen_candidate);
+  BOOST_REQUIRE_EQUAL(none.chosen_candidate, region.chosen_candidate);
+  auto point = [](const Mesh& m, std::ptrdiff_t o) { return m.point(Mesh::Vertex_index(Mesh::size_type(o))); };
+  // the same output vertices, the target's and the feature's where they were
+  BOOST_REQUIRE_EQUAL(num_vertices(out_none), num_vertices(out_across));
+  for(std::ptrdiff_t o : across.stitch.target_to_output)
+    if(o >= 0) BOOST_CHECK(point(out_across, o) == point(out_none, o) && point(out_region, o) == point(out_none, o));
+  std::set<Mesh::Vertex_index> feature_vertices;
+  for(auto f : c.feature)
+    for(auto v : vertices_around_face(halfedge(f, c.source), c.source)) feature_vertices.insert(v);
+  std::size_t moved = 0;
+  for(auto v : vertices(c.source)) {
+    const std::ptrdiff_t o = across.stitch.source_to_output[std::size_t(v)];
+    if(o < 0) continue;
+    if(feature_vertices.count(v)) BOOST_CHECK(point(out_across, o) == point(out_none, o));
+    else moved += point(out_across, o) != point(out_none, o);
+  }
+  BOOST_CHECK(moved > 0u);
+  // the seam: fixed on the region's side, moved by the reported displacement across
+  double length = 0., largest = 0.;
+  const auto& seam = across.stitch.seam;
+  for(std::size_t i = 0; i < seam.size(); ++i) {
+    BOOST_CHECK(point(out_region, std::ptrdiff_t(seam[i])) == point(out_none, std::ptrdiff_t(seam[i])));
+    length += std::sqrt(CGAL::squared_distance(point(out_none, std::ptrdiff_t(seam[i])),
+                                               point(out_none, std::ptrdiff_t(seam[(i + 1) % seam.size()]))));
+    largest = (std::max)(largest, std::sqrt(CGAL::squared_distance(point(out_none, std::ptrdiff_t(seam[i])),
+                                                                    point(out_across, std::ptrdiff_t(seam[i])))));
+  }
+  BOOST_CHECK_EQUAL(region.fairing.max_seam_displacement, 0.);
+  BOOST_CHECK_CLOSE_FRACTION(across.fairing.max_seam_displacement, largest / (length / double(seam.size())), 1e-9);
+  // smoother than unfaired, and no crease beyond the spheres' own
+  const double ref = (std::max)(across.seam.pasted_region_median_dihedral, across.seam.target_region_median_dihedral);
+  BOOST_CHECK(across.seam.median_dihedral < none.seam.median_dihedral);
+  BOOST_CHECK(region.seam.median_dihedral < none.seam.median_dihedral);
+  BOOST_CHECK(across.seam.median_dihedral <= 2. * ref + 2.);
+  BOOST_CHECK(across.seam.max_dihedral < 30.);
+  BOOST_CHECK_EQUAL(across.seam.number_of_self_intersections, 0u);
+  // the feature's distortion is the deformation's (the fairing does not touch it)
+  BOOST_CHECK_EQUAL(across.feature_distortion.mean_conformal, none.feature_distortion.mean_conformal);
+  for(const Mesh* m : {&out_region, &out_across}) BOOST_CHECK(CGAL::is_valid_polygon_mesh(*m) && CGAL::is_closed(*m));
+}
+
+BOOST_AUTO_TEST_CASE(fairing_a_flat_merge_keeps_it_flat)
+{
+  // a disk of a jittered flat grid onto a flat grid: the bi-Laplacian of a planar configuration is
+  // planar, so the faired vertices stay in the plane (z = 0)
+  const Mesh source = pmm_test::make_flat_grid<Mesh>(24, 24, 1., 1., 0.2, 3);
+  const Mesh target = pmm_test::make_flat_grid<Mesh>(30, 30, 1.5, 1.5, 0.2, 5);
+  auto near = [](const Mesh& m, double x, double y) {
+    std::size_t best = 0;
+    double d = 1e300;
+    for(auto v : vertices(m)) {
+      const double e = CGAL::squared_distance(m.point(v), K::Point_3(x, y, 0.));
+      if(e < d) { d = e; best = std::size_t(v); }
+    }
+    return best;
+  };
+  const std::size_t sc = near(source, 0.5, 0.5), tc = near(target, 0.75, 0.75);
+  const auto roi = disk(source, sc, 0.35), feature = disk(source, sc, 0.15), target_roi = disk(target, tc, 0.6);
+  Mesh out;
+  const auto r = PMM::merge_meshes(source, roi, feature, target, target_roi, out,
+                                   PMM::parameters::boundary(PMM::Boundary_choice::UNOPTIMIZED)); // a wide band
+  BOOST_REQUIRE(r.fairing.faired);
+  BOOST_CHECK(r.fairing.number_of_faired_vertices > 30u);
+  double largest = 0.;
+  for(auto v : vertices(out)) largest = (std::max)(largest, std::abs(out.point(v).z()));
+  BOOST_TEST_MESSAGE("flat merge: " << r.fairing.number_of_faired_vertices << " faired vertices, largest |z| " << largest);
+  BOOST_CHECK(largest < 1e-9);
+  BOOST_CHECK(r.seam.max_dihedral < 1e-4);
+}
+
+BOOST_AUTO_TEST_CASE(self_intersections_of_the_source_are_inherited)
+{
+  // a vertex of the cap's third ring (at x = 0.23) pulled across the pole to x = -0.3, just
+  // outside the sphere: its faces cross the cap, the source intersects itself inside the feature
+  // and the merge keeps that (the feature is stiff); measure_seam() counts those pairs apart, as
+  // inherited, and only those: the clean cap has none
+  Cap_pair c(1.);
+  Mesh out_clean;
+  const auto clean = PMM::merge_meshes(c.source, c.roi, c.feature, c.target, c.target_roi, out_clean);
+  BOOST_CHECK_EQUAL(clean.seam.number_of_inherited_self_intersections, 0u);
+  c.source.point(Mesh::Vertex_index(1 + 2 * 60)) = K::Point_3(-0.3, 0., 0.975);
+  std::vector<std::pair<Mesh::Face_index, Mesh::Face_index> > in_source;
+  PMP::self_intersections(c.feature, c.source, std::back_inserter(in_source));
+  BOOST_REQUIRE(!in_source.empty());
+  Mesh out;
+  const auto r = PMM::merge_meshes(c.source, c.roi, c.feature, c.target, c.target_roi, out);
+  BOOST_TEST_MESSAGE(in_source.size() << " intersecting pairs in the source's feature; in the output "
+                     << r.seam.number_of_inherited_self_intersections << " inherited, "
+                     << r.seam.number_of_self_intersections << " new");
+  BOOST_CHECK(r.seam.number_of_inherited_self_intersections > 0u);
+  BOOST_CHECK(r.seam.number_of_inherited_self_intersections <= in_source.size());
+  BOOST_CHECK_EQUAL(r.seam.number_of_self_intersections, 0u);
+}
+
 BOOST_AUTO_TEST_CASE(the_automatic_choice_avoids_self_intersections)
 {
-  // the bunny's ear onto a small sphere: the least distorted candidates fold the region through
-  // the target; the kept one must be the least distorted clean candidate
+  // the bunny's ear onto a small sphere, merged as the paper does (no fairing, positions only,
+  // soft feature): the least distorted candidates fold the region through the target; the kept
+  // one must be the least distorted clean candidate. By default, the first candidate is clean.
   const Mesh source = pmm_test::read_cgal_mesh<Mesh>("bunny00.off");
   const Mesh target = pmm_test::read_cgal_mesh<Mesh>("sphere.off");
   const auto roi = disk(source, 17440, 0.2), feature = disk(source, 17440, 0.12);
   const auto target_roi = disk(target, 0, 0.6);
-  Mesh out;
-  const auto r = PMM::merge_meshes(source, roi, feature, target, target_roi, out);
+  Mesh out, out_default;
+  const auto r = PMM::merge_meshes(source, roi, feature, target, target_roi, out, paper_parameters());
   std::size_t intersecting = 0;
   for(const auto& c : r.boundary_candidates) intersecting += c.self_intersections > 0;
   BOOST_TEST_MESSAGE(intersecting << " of " << r.boundary_candidates.size() << " candidates intersect; kept "
@@ -577,4 +713,13 @@ BOOST_AUTO_TEST_CASE(the_automatic_choice_avoids_self_intersections)
   BOOST_CHECK_EQUAL(r.seam.number_of_self_intersections, 0u);
   BOOST_CHECK(CGAL::is_valid_polygon_mesh(out) && CGAL::is_closed(out));
   check_choice(r);
+  const auto d = PMM::merge_meshes(source, roi, feature, target, target_roi, out_default);
+  BOOST_TEST_MESSAGE("by default: seam median " << d.seam.median_dihedral << ", max " << d.seam.max_dihedral
+                     << ", feature " << d.feature_distortion.mean_conformal << " (paper's "
+                     << r.feature_distortion.mean_conformal << ")");
+  BOOST_CHECK_EQUAL(d.seam.number_of_self_intersections, 0u);
+  BOOST_CHECK(d.seam.max_dihedral <= Merger::max_seam_fold_degrees);
+  BOOST_CHECK(d.seam.median_dihedral < r.seam.median_dihedral);
+  BOOST_CHECK(d.feature_distortion.mean_conformal < r.feature_distortion.mean_conformal);
+  check_choice(d);
 }

@@ -35,18 +35,23 @@ inline const char* merge_usage()
          "                            [--loop-search exact|paper] [--max-iterations N] [--feature-proximity auto|A]\n"
          "                            [--alignment auto|TX,TY,ANGLE_DEG,SCALE] [--deformation dual-laplacian|arap]\n"
          "                            [--seam remeshed|embedded] [--seam-continuity position|tangent]\n"
-         "                            [--feature-stiffness W] [--distortion-ply D.ply]\n"
+         "                            [--feature-stiffness W] [--seam-fairing across|region|none]\n"
+         "                            [--distortion-ply D.ply]\n"
          "  pastes the feature SEL(feature) of S, cut along the optimal boundary inside SEL(roi), onto\n"
          "  the region SEL(target-roi) of T, and writes the merged mesh OUT; with A >= 0 the loop search\n"
          "  weighs deviations near the feature ((1.1 / (t + 0.1))^A at relative position t across the\n"
          "  band); auto (default) tries A = 0, 0.5, 1, 2, 4, 8 and the unoptimized boundary, and keeps\n"
-         "  the one whose feature is the least distorted among those whose output does not intersect\n"
-         "  itself (if all do: the least distorted, with a warning);\n"
+         "  the one whose feature is the least distorted among those whose output neither intersects\n"
+         "  itself nor folds beyond 120 degrees at the seam (if all do: the fewest intersections, with\n"
+         "  a warning);\n"
          "  --seam embedded splits the target faces along the loop instead of remeshing the strip;\n"
-         "  --seam-continuity tangent also keeps the target's tangent plane across the seam (fewer creases,\n"
-         "  but folds where the region must turn sharply; default position: the paper's);\n"
-         "  --feature-stiffness W (0 < W <= 1e6, default 1) weighs the feature's faces W times in the\n"
-         "  deformation: larger keeps the feature's shape and bends the rest of the region";
+         "  --seam-continuity tangent (default) keeps the target's tangent plane across the seam in the\n"
+         "  deformation, position only the positions (the paper's);\n"
+         "  --feature-stiffness W (0 < W <= 1e6, default 100) weighs the feature's faces W times in the\n"
+         "  deformation: larger keeps the feature's shape and bends the rest of the region (1: the paper's);\n"
+         "  --seam-fairing across (default) fairs the band between the feature and the target, the seam\n"
+         "  and its strip after stitching (C1 with the target and the feature), region the same but the\n"
+         "  seam stays on its target points, none leaves the deformed region as it is (the paper's)";
 }
 
 inline const char* demo_usage()
@@ -66,8 +71,9 @@ struct Merge_options
   CGAL::Poisson_mesh_merging::Chart_alignment alignment;
   CGAL::Poisson_mesh_merging::Deformation deformation = CGAL::Poisson_mesh_merging::Deformation::DUAL_LAPLACIAN;
   CGAL::Poisson_mesh_merging::Seam_triangulation seam = CGAL::Poisson_mesh_merging::Seam_triangulation::REMESHED;
-  CGAL::Poisson_mesh_merging::Seam_continuity continuity = CGAL::Poisson_mesh_merging::Seam_continuity::POSITION;
-  double feature_stiffness = 1.;
+  CGAL::Poisson_mesh_merging::Seam_continuity continuity = CGAL::Poisson_mesh_merging::Seam_continuity::TANGENT;
+  double feature_stiffness = 100.;
+  CGAL::Poisson_mesh_merging::Seam_fairing fairing = CGAL::Poisson_mesh_merging::Seam_fairing::ACROSS_SEAM;
 };
 
 using Merger = CGAL::Poisson_mesh_merging::Mesh_merger<Mesh, Mesh>;
@@ -93,10 +99,18 @@ inline std::string boundary_candidates_json(const Merger::Result& r)
     os << (i ? ", " : "") << "{\"boundary\": \"" << (c.unoptimized ? "unoptimized" : "optimal")
        << "\", \"feature_proximity\": " << json_number(c.feature_proximity)
        << ", \"energy\": " << json_number(c.energy) << ", \"loop_size\": " << c.loop_size
+       << ", \"feature_stiffness\": " << json_number(c.feature_stiffness)
        << ", \"feature_mean_conformal\": " << json_number(c.feature_mean_conformal)
-       << ", \"self_intersections\": " << (c.self_intersections < 0 ? std::string("null") : std::to_string(c.self_intersections)) << "}";
+       << ", \"self_intersections\": " << (c.self_intersections < 0 ? std::string("null") : std::to_string(c.self_intersections))
+       << ", \"max_seam_dihedral\": " << (c.max_seam_dihedral < 0. ? std::string("null") : json_number(c.max_seam_dihedral)) << "}";
   }
   return os.str();
+}
+
+inline const char* fairing_name(CGAL::Poisson_mesh_merging::Seam_fairing f)
+{
+  using F = CGAL::Poisson_mesh_merging::Seam_fairing;
+  return f == F::ACROSS_SEAM ? "across" : f == F::REGION_SIDE ? "region" : "none";
 }
 
 inline std::string face_pairs_json(const std::vector<std::pair<std::size_t, std::size_t> >& pairs)
@@ -157,8 +171,8 @@ inline Merger::Result merge_and_write(const Merger& merger, const Mesh& source, 
                PMM::parameters::parameterization_alignment(o.alignment,
                  PMM::parameters::feature_proximity(o.feature_proximity,
                    PMM::parameters::seam_triangulation(o.seam, PMM::parameters::seam_continuity(o.continuity,
-                    PMM::parameters::feature_stiffness(o.feature_stiffness,
-                     CGAL::parameters::number_of_iterations(o.max_iterations).visitor(Progress_printer()))))))))));
+                    PMM::parameters::feature_stiffness(o.feature_stiffness, PMM::parameters::seam_fairing(o.fairing,
+                     CGAL::parameters::number_of_iterations(o.max_iterations).visitor(Progress_printer())))))))))));
   if(!ply_file.empty() || !vtk_file.empty()) {
     std::unordered_map<Mesh::Face_index, PMM::Face_distortion> per_face;
     PMM::measure_face_distortions(source, r.boundary.enclosed_faces,
@@ -198,8 +212,12 @@ inline Merger::Result merge_and_write(const Merger& merger, const Mesh& source, 
         << ", \"target_region_median\": " << json_number(r.seam.target_region_median_dihedral) << "}"
         << ", \"smallest_angle_degrees\": " << json_number(r.seam.smallest_angle)
         << ", \"self_intersections\": " << r.seam.number_of_self_intersections
+        << ", \"inherited_self_intersections\": " << r.seam.number_of_inherited_self_intersections
         << ", \"self_intersection_location\": " << (r.seam.number_of_self_intersections ? json_array(r.seam.self_intersection_location) : std::string("null"))
         << ", \"self_intersecting_faces\": " << face_pairs_json(r.seam.self_intersecting_faces)
+        << ", \"fairing\": {\"mode\": \"" << fairing_name(o.fairing) << "\", \"faired\": "
+        << (r.fairing.faired ? "true" : "false") << ", \"vertices\": " << r.fairing.number_of_faired_vertices
+        << ", \"max_seam_displacement\": " << json_number(r.fairing.max_seam_displacement) << "}"
         << "},\n"
         << "  \"boundary_candidates\": [" << boundary_candidates_json(r) << "],\n"
         << "  \"chosen_candidate\": " << r.chosen_candidate << ",\n"
@@ -208,6 +226,8 @@ inline Merger::Result merge_and_write(const Merger& merger, const Mesh& source, 
         << ", \"boundary\": " << json_number(r.timings_ms.boundary)
         << ", \"deformation\": " << json_number(r.timings_ms.deformation)
         << ", \"stitching\": " << json_number(r.timings_ms.stitching)
+        << ", \"fairing\": " << json_number(r.timings_ms.fairing)
+        << ", \"seam\": " << json_number(r.timings_ms.seam)
         << ", \"distortion\": " << json_number(r.timings_ms.distortion) << "},\n"
         << "  \"deformation\": {\"iterations\": " << r.deformation.number_of_iterations
         << ", \"converged\": " << (r.deformation.converged ? "true" : "false") << "},\n"
@@ -242,23 +262,33 @@ inline Merge_options parse_merge_options(const Arguments& args)
   const std::string seam = args.get("--seam", "remeshed");
   if(seam == "embedded") o.seam = PMM::Seam_triangulation::EMBEDDED;
   else if(seam != "remeshed") throw Usage_error("option --seam needs 'remeshed' or 'embedded', not '" + seam + "'");
-  const std::string continuity = args.get("--seam-continuity", "position");
-  if(continuity == "tangent") o.continuity = PMM::Seam_continuity::TANGENT;
-  else if(continuity != "position")
+  const std::string continuity = args.get("--seam-continuity", "tangent");
+  if(continuity == "position") o.continuity = PMM::Seam_continuity::POSITION;
+  else if(continuity != "tangent")
     throw Usage_error("option --seam-continuity needs 'tangent' or 'position', not '" + continuity + "'");
-  o.feature_stiffness = args.get_number("--feature-stiffness", 1., 0., 1e6, true);
+  o.feature_stiffness = args.get_number("--feature-stiffness", 100., 0., 1e6, true);
+  const std::string fairing = args.get("--seam-fairing", "across");
+  if(fairing == "region") o.fairing = PMM::Seam_fairing::REGION_SIDE;
+  else if(fairing == "none") o.fairing = PMM::Seam_fairing::NONE;
+  else if(fairing != "across")
+    throw Usage_error("option --seam-fairing needs 'across', 'region' or 'none', not '" + fairing + "'");
   return o;
 }
 
-/// prints on stderr how many face pairs of the merged mesh intersect and where, if any do
-inline void warn_self_intersections(const Merger::Result& r)
+/// prints on stderr how many face pairs of the merged mesh intersect and where, if any do, and
+/// how far the seam folds, if it folds beyond `Merger::max_seam_fold_degrees`
+inline void warn_seam(const Merger::Result& r)
 {
-  if(r.seam.number_of_self_intersections == 0) return;
-  const auto& p = r.seam.self_intersection_location;
-  std::cerr << "warning: the merged mesh intersects itself: " << r.seam.number_of_self_intersections
-            << " pairs of faces (the first near " << p[0] << ", " << p[1] << ", " << p[2]
-            << "); no boundary candidate was free of them (try a larger target region, another alignment or"
-               " --boundary unoptimized)\n";
+  const char* advice = "try a larger target region, another alignment or --boundary unoptimized";
+  if(r.seam.number_of_self_intersections > 0) {
+    const auto& p = r.seam.self_intersection_location;
+    std::cerr << "warning: the merged mesh intersects itself: " << r.seam.number_of_self_intersections
+              << " pairs of faces (the first near " << p[0] << ", " << p[1] << ", " << p[2]
+              << "); no boundary candidate was free of them (" << advice << ")\n";
+  }
+  if(r.seam.max_dihedral > Merger::max_seam_fold_degrees)
+    std::cerr << "warning: the seam folds: " << r.seam.max_dihedral << " degrees between the faces of a seam edge"
+              << " (more than " << Merger::max_seam_fold_degrees << "; " << advice << ")\n";
 }
 
 inline int run_merge(const Arguments& args)
@@ -266,7 +296,7 @@ inline int run_merge(const Arguments& args)
   namespace PMM = CGAL::Poisson_mesh_merging;
   args.check_known({"--source", "--target", "--source-roi", "--feature", "--target-roi", "-o", "--report",
                     "--boundary", "--loop-search", "--max-iterations", "--feature-proximity", "--alignment", "--deformation",
-                    "--seam", "--seam-continuity", "--feature-stiffness", "--distortion-ply"});
+                    "--seam", "--seam-continuity", "--feature-stiffness", "--seam-fairing", "--distortion-ply"});
   const Merge_options o = parse_merge_options(args);
   const std::string out_file = args.get("-o"), report_file = args.get("--report", ""),
                     ply_file = args.get("--distortion-ply", "");
@@ -293,7 +323,7 @@ inline int run_merge(const Arguments& args)
               << r.feature_distortion.mean_conformal << ", max " << r.feature_distortion.max_conformal
               << "; seam dihedral median " << r.seam.median_dihedral << ", max " << r.seam.max_dihedral
               << " degrees; " << r.timings_ms.total() << " ms; written to " << out_file << "\n";
-    warn_self_intersections(r);
+    warn_seam(r);
   } // on an exception, `files` removes the temporary files: existing outputs stay as they were
   return 0;
 }

@@ -13,6 +13,7 @@
 #include <CGAL/Poisson_mesh_merging/distortion.h>
 #include <CGAL/Poisson_mesh_merging/dual_laplacian_deformation.h>
 #include <CGAL/Poisson_mesh_merging/optimal_boundary.h>
+#include <CGAL/Poisson_mesh_merging/seam_fairing.h>
 #include <CGAL/Poisson_mesh_merging/seam_quality.h>
 #include <CGAL/Poisson_mesh_merging/stitch.h>
 
@@ -43,10 +44,10 @@ namespace Poisson_mesh_merging {
 struct Merge_timings
 {
   double charts = 0., correspondence = 0., boundary = 0., deformation = 0., stitching = 0.,
-         distortion = 0., seam = 0.;
+         fairing = 0., distortion = 0., seam = 0.;
   double total() const
   {
-    return charts + correspondence + boundary + deformation + stitching + distortion + seam;
+    return charts + correspondence + boundary + deformation + stitching + fairing + distortion + seam;
   }
 };
 
@@ -70,10 +71,15 @@ struct Merge_result
     double feature_proximity;        ///< the exponent of its loop search (0 for `∂Ω0`)
     double energy;                   ///< the paper's energy of the loop
     std::size_t loop_size;           ///< the number of vertices of the loop
+    /// the weight of the feature's faces in its deformation (`feature_stiffness`, or less if the
+    /// deformation did not converge with it)
+    double feature_stiffness;
     double feature_mean_conformal;   ///< the feature's mean `σ1/σ2` after the deformation
     /// the self-intersections of its stitched output (`Seam_statistics`), -1 if it was not
-    /// stitched (a less distorted candidate was free of them)
+    /// stitched (a less distorted candidate was fine)
     std::ptrdiff_t self_intersections = -1;
+    /// the largest dihedral angle across its seam in degrees, -1 if it was not stitched
+    double max_seam_dihedral = -1.;
   };
   /// every boundary tried (each with a loop not tried before), and the index of the one kept
   std::vector<Boundary_candidate> boundary_candidates;
@@ -84,14 +90,17 @@ struct Merge_result
   Deformation_result deformation;
   /// where every target and source vertex went in the output (see `Stitch_result`)
   Stitch_result stitch;
+  /// what the fairing across the seam moved (`fair_seam()`)
+  Seam_fairing_result fairing;
   /// the seam's dihedral angles, smallest angle and self-intersections (`measure_seam()`)
   Seam_statistics seam;
   /// the distortion of the pasted region `Ω` and of the feature `Ωf`, relative to the scale of
   /// `boundary.loop_transform`, the one the deformation scales the Laplacian coordinates by
   Distortion_statistics region_distortion, feature_distortion;
   /// the position of every vertex of `Ω` in the output: the deformation's, but for the region
-  /// vertices next to the seam that the seam relaxation moved (`Stitch_result`); the loop
-  /// vertices are at their target points
+  /// vertices next to the seam that the seam relaxation moved (`Stitch_result`) and those of the
+  /// band that the fairing moved; the loop vertices are at their target points unless the fairing
+  /// moved the seam (`Seam_fairing::ACROSS_SEAM`)
   std::unordered_map<vertex_descriptor, Point_3> deformed_positions;
   Merge_timings timings_ms;
 };
@@ -135,6 +144,10 @@ public:
   Mesh_merger(const Mesh_merger&) = delete;
   Mesh_merger& operator=(const Mesh_merger&) = delete;
 
+  /// the fold (dihedral angle across a seam edge, in degrees) beyond which the automatic choice
+  /// tries the next candidate
+  static constexpr double max_seam_fold_degrees = 120.;
+
   /// the exponents tried by `feature_proximity = -1` (automatic): the paper's optimum (0) and
   /// loops kept further and further from the feature; `∂Ω0` is tried after them
   static std::vector<double> automatic_feature_proximities() { return {0., 0.5, 1., 2., 4., 8.}; }
@@ -148,16 +161,21 @@ public:
   /// (`Boundary_choice::OPTIMAL`), `loop_search` (`Loop_search::EXACT`), `number_of_iterations`
   /// (of the boundary alternation, 50), `feature_proximity` (see `compute_optimal_boundary()`;
   /// by default, or when negative, automatic: the boundary is computed for each exponent of
-  /// `automatic_feature_proximities()`, each loop and then `∂Ω0` itself are deformed, and the one
+  /// `automatic_feature_proximities()`, each loop and then `∂Ω0` itself are deformed, and they
   /// are stitched in the order of their feature's distortion, mean `σ1/σ2` (the first one on a
-  /// tie), until one gives an output without self-intersections (`measure_seam()`); if none does,
-  /// the least distorted is kept; `Merge_result::boundary_candidates` lists them, so that the
-  /// feature is never more distorted than with the user's boundary unless that avoids a
-  /// self-intersection; the optimal loops are shortened across their ears, `clip_loop_ears`),
-  /// `seam_continuity` (`Seam_continuity::POSITION`), `feature_stiffness` (1: the weight of the
+  /// tie), until one gives an output without self-intersections (`measure_seam()`, not counting
+  /// those the source already has) and without a seam edge folded beyond
+  /// `max_seam_fold_degrees`; if none does, the one with the fewest self-intersections, then the
+  /// smallest fold, is kept; `Merge_result::boundary_candidates` lists them; the optimal loops
+  /// are shortened across their ears, `clip_loop_ears`),
+  /// `seam_continuity` (`Seam_continuity::TANGENT`), `feature_stiffness` (100: the weight of the
   /// feature's faces in the dual Laplacian's least squares, `face_weight_map` of
   /// `deform_dual_laplacian()`; larger keeps the feature's shape and leaves the bending to the
-  /// rest of the region, see the manual),
+  /// rest of the region, 1 weighs all faces alike as the paper does, see the manual; while the
+  /// dual Laplacian iteration does not converge, it is divided by 10, down to 1:
+  /// `Boundary_candidate::feature_stiffness`),
+  /// `seam_fairing` (`Seam_fairing::ACROSS_SEAM`: `fair_seam()` after stitching, the feature's
+  /// vertices fixed),
   /// `deformation` (`Deformation::DUAL_LAPLACIAN`),
   /// `seam_triangulation` (`Seam_triangulation::REMESHED`) and `snap_tolerance` (0.1, for
   /// `Seam_triangulation::EMBEDDED`) and `relax_seam` (`true`), passed to `stitch_into_target()`
@@ -165,6 +183,9 @@ public:
   /// each of its faces is an output face; the exact embedding splits the feature faces whose loop
   /// edges cross target edges),
   /// `visitor` (progress of the boundary alternation).
+  ///
+  /// The paper's own merge is `seam_continuity(Seam_continuity::POSITION)`,
+  /// `feature_stiffness(1)`, `seam_fairing(Seam_fairing::NONE)`.
   template <typename OutputMesh, typename NamedParameters = parameters::Default_named_parameters>
   Result merge(OutputMesh& out, const NamedParameters& np = parameters::default_values()) const
   {
@@ -191,7 +212,9 @@ public:
     const double snap_tolerance = choose_parameter(get_parameter(np, internal_np::snap_tolerance), 0.1);
     const bool relax_seam = choose_parameter(get_parameter(np, internal_np::relax_seam), true);
     const Seam_continuity continuity =
-      choose_parameter(get_parameter(np, internal_np::seam_continuity), Seam_continuity::POSITION);
+      choose_parameter(get_parameter(np, internal_np::seam_continuity), Seam_continuity::TANGENT);
+    const Seam_fairing fairing =
+      choose_parameter(get_parameter(np, internal_np::seam_fairing), Seam_fairing::ACROSS_SEAM);
     const double proximity = choose_parameter(get_parameter(np, internal_np::feature_proximity), -1.);
     if(!(proximity <= max_feature_proximity)) // NaN or too large; negative: automatic
       throw Invalid_input(Error_code::INVALID_PARAMETER, "feature_proximity must be at most " +
@@ -229,7 +252,7 @@ public:
     std::unordered_set<source_vertex> feature_vertices; // constrained in the stitching
     for(source_face f : m_feature)
       for(source_vertex v : vertices_around_face(halfedge(f, m_source), m_source)) feature_vertices.insert(v);
-    const double feature_weight = choose_parameter(get_parameter(np, internal_np::feature_stiffness), 1.);
+    const double feature_weight = choose_parameter(get_parameter(np, internal_np::feature_stiffness), 100.);
     if(!(feature_weight > 0. && feature_weight <= 1e6)) // NaN too
       throw Invalid_input(Error_code::INVALID_PARAMETER, "feature_stiffness must be in (0, 1e6], not " +
                           std::to_string(feature_weight));
@@ -237,6 +260,7 @@ public:
     std::vector<Result> candidates;
     for(const Trial& trial : trials) {
       Result candidate;
+      double stiffness = feature_weight;
       try {
         t = clock::now();
         candidate.boundary = compute_optimal_boundary(
@@ -255,22 +279,37 @@ public:
         // the scale of the pinned loop's own fit (`transform` is fitted on `fitted_on`, the loop
         // before the alternation's last step; for ∂Ω0 they are the same)
         const double s = candidate.boundary.loop_transform.scale();
-        candidate.deformation = deform_dual_laplacian(
-          m_source, candidate.boundary.enclosed_faces, constraints,
-          boost::make_assoc_property_map(candidate.deformed_positions),
-          parameters::scale(s, parameters::deformation(deformer, parameters::border_neighbors(
-            continuity == Seam_continuity::TANGENT ? border_neighbors(candidate.boundary, q, s)
-                                                   : decltype(border_neighbors(candidate.boundary, q, s))(),
-            parameters::face_weight_map(boost::make_function_property_map<source_face>(
-              [&](source_face f) { return feature_set.count(f) ? feature_weight : 1.; }))))));
+        const auto neighbors = continuity == Seam_continuity::TANGENT ? border_neighbors(candidate.boundary, q, s)
+                                                                      : decltype(border_neighbors(candidate.boundary, q, s))();
+        // a stiff feature can keep the dual Laplacian iteration from converging (a region that
+        // must turn on a thin band, where it may crumple): while it does not converge, the
+        // deformation is redone with the stiffness divided by 10, down to 1, and the one that
+        // distorts the feature least is kept
+        Deformation_result deformation;
+        std::unordered_map<source_vertex, typename Kernel::Point_3> positions;
+        for(double w = feature_weight;; w = (std::max)(1., w / 10.)) {
+          positions.clear();
+          deformation = deform_dual_laplacian(
+            m_source, candidate.boundary.enclosed_faces, constraints, boost::make_assoc_property_map(positions),
+            parameters::scale(s, parameters::deformation(deformer, parameters::border_neighbors(neighbors,
+              parameters::face_weight_map(boost::make_function_property_map<source_face>(
+                [&](source_face f) { return feature_set.count(f) ? w : 1.; }))))));
+          const Distortion_statistics feature =
+            measure_distortion(m_source, m_feature, boost::make_assoc_property_map(positions), s);
+          if(w == feature_weight || feature.mean_conformal < candidate.feature_distortion.mean_conformal) {
+            stiffness = w;
+            candidate.deformation = deformation;
+            candidate.deformed_positions.swap(positions);
+            candidate.feature_distortion = feature;
+          }
+          if(deformation.converged || deformer != Deformation::DUAL_LAPLACIAN || w <= 1.) break;
+        }
         result.timings_ms.deformation += ms_since(t);
 
         t = clock::now();
         candidate.region_distortion =
           measure_distortion(m_source, candidate.boundary.enclosed_faces,
                              boost::make_assoc_property_map(candidate.deformed_positions), s);
-        candidate.feature_distortion = measure_distortion(
-          m_source, m_feature, boost::make_assoc_property_map(candidate.deformed_positions), s);
         result.timings_ms.distortion += ms_since(t);
       } catch(const internal::Region_not_deformable&) {
         // a candidate of the automatic choice whose region cannot be deformed is skipped; the
@@ -280,17 +319,26 @@ public:
       }
       result.boundary_candidates.push_back({trial.unoptimized, trial.proximity, candidate.boundary.energy,
                                             candidate.boundary.vertices.size(),
-                                            candidate.feature_distortion.mean_conformal, -1});
+                                            stiffness, candidate.feature_distortion.mean_conformal, -1, -1.});
       candidates.push_back(std::move(candidate));
     }
 
-    // 5. the candidates from the least distorted feature on (the first on a tie), stitched until
-    // one does not intersect itself; if all do, the least distorted
+    // 5. the candidates from the least distorted feature on (the first on a tie), stitched and
+    // faired until one neither intersects itself nor folds at the seam; if all do, the one with
+    // the fewest self-intersections, then the smallest fold
     std::vector<std::size_t> order(candidates.size());
     for(std::size_t i = 0; i < order.size(); ++i) order[i] = i;
     std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
       return candidates[a].feature_distortion.mean_conformal < candidates[b].feature_distortion.mean_conformal;
     });
+    auto is_fine = [](const Seam_statistics& st) {
+      return st.number_of_self_intersections == 0 && st.max_dihedral <= max_seam_fold_degrees;
+    };
+    auto is_better = [](const Seam_statistics& a, const Seam_statistics& b) {
+      return a.number_of_self_intersections != b.number_of_self_intersections
+               ? a.number_of_self_intersections < b.number_of_self_intersections
+               : a.max_dihedral < b.max_dihedral;
+    };
     OutputMesh best_out;
     bool have_best = false;
     for(std::size_t i : order) {
@@ -300,15 +348,19 @@ public:
       stitch_candidate(c, corr, chart_point, feature_vertices, local, seam, snap_tolerance, relax_seam);
       result.timings_ms.stitching += ms_since(t);
       t = clock::now();
-      c.seam = measure_seam(local, c.stitch, m_target, m_target_roi);
+      fair_candidate(c, feature_vertices, local, fairing);
+      result.timings_ms.fairing += ms_since(t);
+      t = clock::now();
+      c.seam = measure_seam(local, c.stitch, m_source, m_target, m_target_roi);
       result.timings_ms.seam += ms_since(t);
       result.boundary_candidates[i].self_intersections = std::ptrdiff_t(c.seam.number_of_self_intersections);
-      if(!have_best || c.seam.number_of_self_intersections == 0) {
+      result.boundary_candidates[i].max_seam_dihedral = c.seam.max_dihedral;
+      if(!have_best || is_better(c.seam, candidates[result.chosen_candidate].seam)) {
         result.chosen_candidate = i;
         best_out = std::move(local);
         have_best = true;
       }
-      if(c.seam.number_of_self_intersections == 0) break;
+      if(is_fine(c.seam)) break;
     }
     Result& chosen = candidates[result.chosen_candidate];
     result.boundary = std::move(chosen.boundary);
@@ -317,6 +369,7 @@ public:
     result.region_distortion = chosen.region_distortion;
     result.feature_distortion = chosen.feature_distortion;
     result.stitch = std::move(chosen.stitch);
+    result.fairing = chosen.fairing;
     result.seam = std::move(chosen.seam);
     out = std::move(best_out);
     return result;
@@ -380,7 +433,25 @@ private:
       c.boundary.vertices, loop_chart, m_target, m_target_roi, boost::make_assoc_property_map(corr.target_chart), out,
       parameters::seam_triangulation(seam, parameters::snap_tolerance(snap_tolerance, parameters::relax_seam(
         relax_seam, CGAL::parameters::vertex_is_constrained_map(CGAL::make_boolean_property_map(feature_vertices))))));
-    if(c.stitch.number_of_relaxed_region_vertices == 0) return;
+    if(c.stitch.number_of_relaxed_region_vertices > 0) take_region_positions(c, out);
+  }
+
+  /// fairs candidate `c`'s seam in `out` (`fair_seam()`, the feature's vertices fixed) and takes
+  /// the region's new positions
+  template <typename OutputMesh>
+  void fair_candidate(Result& c, const std::unordered_set<source_vertex>& feature_vertices, OutputMesh& out,
+                      Seam_fairing fairing) const
+  {
+    c.fairing = fair_seam(out, c.stitch, m_source, [&](source_vertex v) { return feature_vertices.count(v) != 0; },
+                          fairing);
+    if(c.fairing.faired) take_region_positions(c, out);
+  }
+
+  /// copies the output positions of the region's vertices into `c.deformed_positions` and
+  /// measures the region's distortion again
+  template <typename OutputMesh>
+  void take_region_positions(Result& c, const OutputMesh& out) const
+  {
     using out_vertex = typename boost::graph_traits<OutputMesh>::vertex_descriptor;
     const std::vector<out_vertex> out_vertices(vertices(out).begin(), vertices(out).end());
     const auto out_points = get(CGAL::vertex_point, out);

@@ -51,14 +51,27 @@ enum class Deformation
 /// `seam_continuity`).
 enum class Seam_continuity
 {
-  /// the positions only, as in the paper: the border vertices land on their target points (default)
+  /// the positions only, as in the paper: the border vertices land on their target points
   POSITION,
-  /// the positions and the tangent plane: the region's border faces see, across the seam, the
-  /// target surface just beyond it (named parameter `border_neighbors` of `deform_dual_laplacian()`),
-  /// so that the pasted region leaves the seam in the target's tangent plane. It lowers the seam's
-  /// dihedral angles but, where the region must turn sharply to meet the target (a tube-like band),
-  /// it bends the feature and folds the region next to the seam through the target (see the manual)
+  /// the positions and the tangent plane (default): the region's border faces see, across the
+  /// seam, the target surface just beyond it (named parameter `border_neighbors` of
+  /// `deform_dual_laplacian()`), so that the pasted region leaves the seam in the target's tangent
+  /// plane and the feature turns with it. Alone (a feature as soft as the rest of the region) it
+  /// bends the feature where the region must turn sharply; `merge_meshes()` keeps the feature
+  /// stiff (`feature_stiffness`) and fairs the band (`Seam_fairing`), see the manual
   TANGENT
+};
+
+/// \ingroup PkgPoissonMeshMergingRef
+/// What `merge_meshes()` (and `fair_seam()`) fairs after stitching (named parameter
+/// `seam_fairing`): the pasted region's vertices that are not the feature's (the band), the
+/// seam's strip and maybe the seam are moved to the smoothest surface that meets the target and
+/// the feature with their tangent planes (`Polygon_mesh_processing::fair()`).
+enum class Seam_fairing
+{
+  NONE,        ///< no fairing: the deformation's region, as in the paper
+  REGION_SIDE, ///< the band and the strip; the seam stays on its target points
+  ACROSS_SEAM  ///< the band, the strip and the seam itself (default): no crease is left at the seam
 };
 
 /// \ingroup PkgPoissonMeshMergingRef
@@ -113,6 +126,7 @@ enum border_neighbors_t { border_neighbors };
 enum seam_continuity_t { seam_continuity };
 enum face_weight_map_t { face_weight_map };
 enum feature_stiffness_t { feature_stiffness };
+enum seam_fairing_t { seam_fairing };
 } // namespace internal_np
 
 namespace parameters {
@@ -170,6 +184,8 @@ CGAL_PMM_ADD_NAMED_PARAMETER(seam_continuity)
 CGAL_PMM_ADD_NAMED_PARAMETER(face_weight_map)
 /// `feature_stiffness(double)`: the weight of the feature's faces in `merge_meshes()`'s deformation
 CGAL_PMM_ADD_NAMED_PARAMETER(feature_stiffness)
+/// `seam_fairing(Seam_fairing)`: what `merge_meshes()` fairs across the seam after stitching
+CGAL_PMM_ADD_NAMED_PARAMETER(seam_fairing)
 
 #undef CGAL_PMM_ADD_NAMED_PARAMETER
 

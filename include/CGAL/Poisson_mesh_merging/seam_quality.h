@@ -47,8 +47,13 @@ struct Seam_statistics
   /// the smallest angle of the faces with a vertex on the seam
   double smallest_angle = 0.;
   /// the pairs of intersecting output faces of which at least one is a face of the pasted region
-  /// or of the seam (a face that is not a target face)
+  /// or of the seam (a face that is not a target face), but for those of
+  /// `number_of_inherited_self_intersections`
   std::size_t number_of_self_intersections = 0;
+  /// the pairs of intersecting output faces that are two source faces of which one is, or shares a
+  /// vertex with, a source face that intersects the source already (a source mesh that intersects
+  /// itself inside the region: the merge moves those faces a little; not counted above)
+  std::size_t number_of_inherited_self_intersections = 0;
   /// the first of those pairs (output face indices, in the iteration order of `faces(out)`), at
   /// most 20
   std::vector<std::pair<std::size_t, std::size_t> > self_intersecting_faces;
@@ -151,10 +156,15 @@ std::vector<double> dihedral_angles(const Mesh& m, const InFace& in, const SkipE
 /// output faces whose bounding box meets the bounding box of all new faces; a pair counts if one
 /// of its faces is new.
 ///
-/// \tparam OutputMesh, TargetMesh models of `FaceListGraph` (triangle meshes)
-template <typename OutputMesh, typename TargetMesh, typename FaceRange>
-Seam_statistics measure_seam(const OutputMesh& out, const Stitch_result& stitch, const TargetMesh& tm,
-                             const FaceRange& target_roi)
+/// A pair of faces that are both faces of `sm` (their three vertices are the output vertices of a
+/// source face) is counted apart, as inherited, if one of them is, or shares a vertex with, a face
+/// of the pasted region that intersects `sm` already (`self_intersections()` on the source faces
+/// of the region).
+///
+/// \tparam OutputMesh, SourceMesh, TargetMesh models of `FaceListGraph` (triangle meshes)
+template <typename OutputMesh, typename SourceMesh, typename TargetMesh, typename FaceRange>
+Seam_statistics measure_seam(const OutputMesh& out, const Stitch_result& stitch, const SourceMesh& sm,
+                             const TargetMesh& tm, const FaceRange& target_roi)
 {
   using out_face = typename boost::graph_traits<OutputMesh>::face_descriptor;
   using out_vertex = typename boost::graph_traits<OutputMesh>::vertex_descriptor;
@@ -274,8 +284,52 @@ Seam_statistics measure_seam(const OutputMesh& out, const Stitch_result& stitch,
   }
   std::vector<std::pair<out_face, out_face> > pairs;
   Polygon_mesh_processing::self_intersections(candidates, out, std::back_inserter(pairs));
+  // the source face of an output face whose three vertices come from one
+  using source_vertex = typename boost::graph_traits<SourceMesh>::vertex_descriptor;
+  using source_face = typename boost::graph_traits<SourceMesh>::face_descriptor;
+  const source_vertex no_source_vertex = boost::graph_traits<SourceMesh>::null_vertex();
+  std::vector<source_vertex> o2s(ov.size(), no_source_vertex);
+  {
+    std::size_t i = 0;
+    for(source_vertex v : vertices(sm)) {
+      const std::ptrdiff_t o = stitch.source_to_output[i++];
+      if(o >= 0) o2s[std::size_t(o)] = v;
+    }
+  }
+  auto source_face_of = [&](out_face f, source_face& sf) {
+    std::array<source_vertex, 3> t;
+    int k = 0;
+    for(out_vertex v : vertices_around_face(halfedge(f, out), out))
+      if((t[k++] = o2s[vid.at(v)]) == no_source_vertex) return false;
+    const auto h = halfedge(t[0], t[1], sm);
+    if(!h.second || is_border(h.first, sm) || target(next(h.first, sm), sm) != t[2]) return false;
+    sf = face(h.first, sm);
+    return true;
+  };
+  // the source's vertices at its own self-intersections inside the pasted region
+  std::unordered_set<source_vertex> near_source_intersection;
+  {
+    std::vector<source_face> region_faces;
+    source_face sf;
+    for(out_face f : region)
+      if(source_face_of(f, sf)) region_faces.push_back(sf);
+    std::vector<std::pair<source_face, source_face> > in_source;
+    Polygon_mesh_processing::self_intersections(region_faces, sm, std::back_inserter(in_source));
+    for(const auto& p : in_source)
+      for(source_face g : {p.first, p.second})
+        for(source_vertex v : vertices_around_face(halfedge(g, sm), sm)) near_source_intersection.insert(v);
+  }
+  auto is_inherited = [&](out_face f, out_face g) {
+    source_face sf, sg;
+    if(near_source_intersection.empty() || !source_face_of(f, sf) || !source_face_of(g, sg)) return false;
+    for(source_face h : {sf, sg})
+      for(source_vertex v : vertices_around_face(halfedge(h, sm), sm))
+        if(near_source_intersection.count(v)) return true;
+    return false;
+  };
   for(const auto& p : pairs) {
     if(!is_new.count(p.first) && !is_new.count(p.second)) continue; // the target's own
+    if(is_inherited(p.first, p.second)) { ++st.number_of_inherited_self_intersections; continue; }
     if(st.number_of_self_intersections == 0) {
       const auto t = corners(p.first);
       for(int j = 0; j < 3; ++j) st.self_intersection_location[j] = (t[0][j] + t[1][j] + t[2][j]) / 3.;
