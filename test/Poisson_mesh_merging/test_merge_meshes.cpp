@@ -148,20 +148,23 @@ Merge_check check_merge(const Mesh& source, const std::vector<Mesh::Face_index>&
   BOOST_CHECK(CGAL::is_closed(out) == CGAL::is_closed(target));
   BOOST_CHECK_EQUAL(euler(out), euler(target));
   if(CGAL::is_closed(out)) BOOST_CHECK(PMP::is_outward_oriented(out));
-  // the target outside Ω1 is unchanged
+  // the target outside Ω1 is unchanged; inside, only the fairing moves target vertices
   std::set<Mesh::Vertex_index> omega1_vertices;
   for(auto f : target_roi)
     for(auto v : vertices_around_face(halfedge(f, target), target)) omega1_vertices.insert(v);
-  std::size_t kept = 0;
+  std::size_t kept = 0, moved = 0;
   for(auto v : vertices(target)) {
     const std::ptrdiff_t o = r.stitch.target_to_output[std::size_t(v)];
     if(!omega1_vertices.count(v)) BOOST_REQUIRE(o >= 0);
     if(o >= 0) {
-      BOOST_CHECK(out.point(Mesh::Vertex_index(Mesh::size_type(o))) == target.point(v));
+      const bool same = out.point(Mesh::Vertex_index(Mesh::size_type(o))) == target.point(v);
+      if(!omega1_vertices.count(v)) BOOST_CHECK(same);
+      moved += !same;
       ++kept;
     }
   }
   BOOST_CHECK(kept >= num_vertices(target) - omega1_vertices.size());
+  BOOST_CHECK(moved <= r.fairing.number_of_faired_target_vertices);
   // every vertex of the pasted region, in particular the whole feature, is in the output
   std::set<Mesh::Vertex_index> loop(r.boundary.vertices.begin(), r.boundary.vertices.end());
   for(auto f : r.boundary.enclosed_faces)
@@ -602,10 +605,23 @@ BOOST_AUTO_TEST_CASE(fairing_blends_the_seam)
   BOOST_REQUIRE_EQUAL(none.chosen_candidate, across.chosen_candidate);
   BOOST_REQUIRE_EQUAL(none.chosen_candidate, region.chosen_candidate);
   auto point = [](const Mesh& m, std::ptrdiff_t o) { return m.point(Mesh::Vertex_index(Mesh::size_type(o))); };
-  // the same output vertices, the target's and the feature's where they were
+  // the same output vertices, the feature's where they were, the target's too but for those of
+  // Ω1 next to the seam across it
   BOOST_REQUIRE_EQUAL(num_vertices(out_none), num_vertices(out_across));
-  for(std::ptrdiff_t o : across.stitch.target_to_output)
-    if(o >= 0) BOOST_CHECK(point(out_across, o) == point(out_none, o) && point(out_region, o) == point(out_none, o));
+  std::set<Mesh::Vertex_index> omega1;
+  for(auto f : c.target_roi)
+    for(auto v : vertices_around_face(halfedge(f, c.target), c.target)) omega1.insert(v);
+  std::size_t target_moved = 0;
+  for(auto v : vertices(c.target)) {
+    const std::ptrdiff_t o = across.stitch.target_to_output[std::size_t(v)];
+    if(o < 0) continue;
+    BOOST_CHECK(point(out_region, o) == point(out_none, o));
+    if(!omega1.count(v)) BOOST_CHECK(point(out_across, o) == point(out_none, o));
+    target_moved += point(out_across, o) != point(out_none, o);
+  }
+  BOOST_CHECK(target_moved > 0u);
+  BOOST_CHECK_EQUAL(target_moved, across.fairing.number_of_faired_target_vertices);
+  BOOST_CHECK_EQUAL(region.fairing.number_of_faired_target_vertices, 0u);
   std::set<Mesh::Vertex_index> feature_vertices;
   for(auto f : c.feature)
     for(auto v : vertices_around_face(halfedge(f, c.source), c.source)) feature_vertices.insert(v);

@@ -217,6 +217,7 @@ inline Merger::Result merge_and_write(const Merger& merger, const Mesh& source, 
         << ", \"self_intersecting_faces\": " << face_pairs_json(r.seam.self_intersecting_faces)
         << ", \"fairing\": {\"mode\": \"" << fairing_name(o.fairing) << "\", \"faired\": "
         << (r.fairing.faired ? "true" : "false") << ", \"vertices\": " << r.fairing.number_of_faired_vertices
+        << ", \"target_vertices\": " << r.fairing.number_of_faired_target_vertices
         << ", \"max_seam_displacement\": " << json_number(r.fairing.max_seam_displacement) << "}"
         << "},\n"
         << "  \"boundary_candidates\": [" << boundary_candidates_json(r) << "],\n"
@@ -286,6 +287,11 @@ inline void warn_seam(const Merger::Result& r)
               << " pairs of faces (the first near " << p[0] << ", " << p[1] << ", " << p[2]
               << "); no boundary candidate was free of them (" << advice << ")\n";
   }
+  if(r.seam.is_creased())
+    std::cerr << "warning: the seam is a crease: its median dihedral angle is " << r.seam.median_dihedral
+              << " degrees, the regions' own " << r.seam.pasted_region_median_dihedral << " (pasted) and "
+              << r.seam.target_region_median_dihedral << " (target); the band between the feature and the border"
+                 " of the source region is too thin for the feature to turn (grow --source-roi)\n";
   if(r.seam.max_dihedral > Merger::max_seam_fold_degrees)
     std::cerr << "warning: the seam folds: " << r.seam.max_dihedral << " degrees between the faces of a seam edge"
               << " (more than " << Merger::max_seam_fold_degrees << "; " << advice << ")\n";

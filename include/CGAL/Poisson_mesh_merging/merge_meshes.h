@@ -22,6 +22,7 @@
 #include <CGAL/AABB_traits.h>
 #include <CGAL/AABB_tree.h>
 #include <CGAL/property_map.h>
+#include <boost/function_output_iterator.hpp>
 #include <boost/property_map/function_property_map.hpp>
 #include <boost/property_map/property_map.hpp>
 
@@ -281,12 +282,16 @@ public:
         const double s = candidate.boundary.loop_transform.scale();
         const auto neighbors = continuity == Seam_continuity::TANGENT ? border_neighbors(candidate.boundary, q, s)
                                                                       : decltype(border_neighbors(candidate.boundary, q, s))();
-        // a stiff feature can keep the dual Laplacian iteration from converging (a region that
-        // must turn on a thin band, where it may crumple): while it does not converge, the
-        // deformation is redone with the stiffness divided by 10, down to 1, and the one that
-        // distorts the feature least is kept
+        // a stiff feature can keep the dual Laplacian iteration from converging or fold the band
+        // (a region that must turn on a thin band can crumple): while the deformation does not
+        // converge or the deformed region intersects itself more than the source's does, it is
+        // redone with the stiffness divided by 10, down to 1; the first that does neither is
+        // kept, else the one that distorts the feature least
+        const std::size_t source_crossings = count_self_intersections(candidate.boundary.enclosed_faces,
+                                                                      get(CGAL::vertex_point, m_source));
         Deformation_result deformation;
         std::unordered_map<source_vertex, typename Kernel::Point_3> positions;
+        bool kept_is_fine = false;
         for(double w = feature_weight;; w = (std::max)(1., w / 10.)) {
           positions.clear();
           deformation = deform_dual_laplacian(
@@ -296,13 +301,20 @@ public:
                 [&](source_face f) { return feature_set.count(f) ? w : 1.; }))))));
           const Distortion_statistics feature =
             measure_distortion(m_source, m_feature, boost::make_assoc_property_map(positions), s);
-          if(w == feature_weight || feature.mean_conformal < candidate.feature_distortion.mean_conformal) {
+          const bool fine = deformation.converged &&
+            count_self_intersections(candidate.boundary.enclosed_faces,
+                                     boost::make_function_property_map<source_vertex>(
+                                       [&](source_vertex v) -> const typename Kernel::Point_3& { return positions.at(v); }))
+              <= source_crossings;
+          if(w == feature_weight || (fine && !kept_is_fine) ||
+             (fine == kept_is_fine && feature.mean_conformal < candidate.feature_distortion.mean_conformal)) {
             stiffness = w;
+            kept_is_fine = fine;
             candidate.deformation = deformation;
             candidate.deformed_positions.swap(positions);
             candidate.feature_distortion = feature;
           }
-          if(deformation.converged || deformer != Deformation::DUAL_LAPLACIAN || w <= 1.) break;
+          if(fine || deformer != Deformation::DUAL_LAPLACIAN || w <= 1.) break;
         }
         result.timings_ms.deformation += ms_since(t);
 
@@ -436,14 +448,24 @@ private:
     if(c.stitch.number_of_relaxed_region_vertices > 0) take_region_positions(c, out);
   }
 
+  /// the number of pairs of intersecting faces among `faces` of the source with the points `vpm`
+  template <typename FaceRange, typename PointMap>
+  std::size_t count_self_intersections(const FaceRange& faces, const PointMap& vpm) const
+  {
+    std::size_t n = 0;
+    Polygon_mesh_processing::self_intersections(faces, m_source, boost::make_function_output_iterator(
+      [&n](const std::pair<source_face, source_face>&) { ++n; }), CGAL::parameters::vertex_point_map(vpm));
+    return n;
+  }
+
   /// fairs candidate `c`'s seam in `out` (`fair_seam()`, the feature's vertices fixed) and takes
   /// the region's new positions
   template <typename OutputMesh>
   void fair_candidate(Result& c, const std::unordered_set<source_vertex>& feature_vertices, OutputMesh& out,
                       Seam_fairing fairing) const
   {
-    c.fairing = fair_seam(out, c.stitch, m_source, [&](source_vertex v) { return feature_vertices.count(v) != 0; },
-                          fairing);
+    c.fairing = fair_seam(out, c.stitch, m_source, m_target, m_target_roi,
+                          [&](source_vertex v) { return feature_vertices.count(v) != 0; }, fairing);
     if(c.fairing.faired) take_region_positions(c, out);
   }
 

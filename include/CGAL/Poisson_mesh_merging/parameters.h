@@ -65,13 +65,16 @@ enum class Seam_continuity
 /// \ingroup PkgPoissonMeshMergingRef
 /// What `merge_meshes()` (and `fair_seam()`) fairs after stitching (named parameter
 /// `seam_fairing`): the pasted region's vertices that are not the feature's (the band), the
-/// seam's strip and maybe the seam are moved to the smoothest surface that meets the target and
-/// the feature with their tangent planes (`Polygon_mesh_processing::fair()`).
+/// seam's strip and maybe the seam and the target region next to it are moved to the smoothest
+/// surface that meets the target and the feature with their tangent planes
+/// (`Polygon_mesh_processing::fair()`).
 enum class Seam_fairing
 {
   NONE,        ///< no fairing: the deformation's region, as in the paper
   REGION_SIDE, ///< the band and the strip; the seam stays on its target points
-  ACROSS_SEAM  ///< the band, the strip and the seam itself (default): no crease is left at the seam
+  /// the band, the strip, the seam itself and the target region's vertices next to them (default):
+  /// no crease is left at the seam
+  ACROSS_SEAM
 };
 
 /// \ingroup PkgPoissonMeshMergingRef

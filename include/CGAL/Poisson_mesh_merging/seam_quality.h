@@ -59,6 +59,13 @@ struct Seam_statistics
   std::vector<std::pair<std::size_t, std::size_t> > self_intersecting_faces;
   /// a point where the first pair intersects (the centroid of its first face); unset without pairs
   std::array<double, 3> self_intersection_location = {{0., 0., 0.}};
+
+  /// `true` if the seam is a crease: its median dihedral angle is above twice the larger of the
+  /// two regions' medians plus 5 degrees (the regions' own roughness does not count as a crease)
+  bool is_creased() const
+  {
+    return median_dihedral > 2. * (std::max)(pasted_region_median_dihedral, target_region_median_dihedral) + 5.;
+  }
 };
 
 #ifndef DOXYGEN_RUNNING
