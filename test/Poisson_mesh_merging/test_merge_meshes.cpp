@@ -92,8 +92,25 @@ struct Merge_check
 
 // the automatic choice's rule: kept is the least distorted candidate (the first on a tie) whose
 // output neither intersects itself nor folds at the seam beyond max_seam_fold_degrees; each one
-// less distorted was stitched and is not; if none is fine, the one with the fewest intersections,
-// then the smallest fold
+// less distorted was stitched and is not; if none is fine, the same loops are tried again with a
+// softer feature (appended, each a copy of an earlier loop with a lower feature_stiffness) and
+// the first fine one is kept; if none is fine either, the first ones' with the fewest
+// intersections, then the smallest fold
+/// the number of boundary candidates of the first pass: those before the first copy of an earlier
+/// loop (a softer feature)
+template <typename Candidates>
+std::size_t first_pass_size(const Candidates& c)
+{
+  for(std::size_t i = 0; i < c.size(); ++i)
+    for(std::size_t j = 0; j < i; ++j)
+      if(c[i].energy == c[j].energy && c[i].loop_size == c[j].loop_size && c[i].unoptimized == c[j].unoptimized &&
+         c[i].feature_proximity == c[j].feature_proximity) {
+        BOOST_CHECK(c[i].feature_stiffness < c[j].feature_stiffness);
+        return i;
+      }
+  return c.size();
+}
+
 template <typename Result>
 void check_choice(const Result& r)
 {
@@ -102,22 +119,33 @@ void check_choice(const Result& r)
   const double fold = Merger::max_seam_fold_degrees;
   BOOST_CHECK_EQUAL(kept.self_intersections, std::ptrdiff_t(r.seam.number_of_self_intersections));
   BOOST_CHECK_EQUAL(kept.max_seam_dihedral, r.seam.max_dihedral);
-  auto before = [&](std::size_t i) {
-    return c[i].feature_mean_conformal < kept.feature_mean_conformal ||
-           (c[i].feature_mean_conformal == kept.feature_mean_conformal && i < r.chosen_candidate);
-  };
+  BOOST_CHECK_EQUAL(kept.feature_mean_conformal, r.feature_distortion.mean_conformal);
+  const std::size_t n = first_pass_size(c);
   auto fine = [&](std::size_t i) { return c[i].self_intersections == 0 && c[i].max_seam_dihedral <= fold; };
-  if(fine(r.chosen_candidate)) { // the less distorted ones were stitched and not fine, the others not stitched
-    for(std::size_t i = 0; i < c.size(); ++i) {
+  const std::size_t first_pass_kept = r.chosen_candidate < n ? r.chosen_candidate : n;
+  auto before = [&](std::size_t i) { // less distorted than the kept one, in the first pass
+    const auto& k = c[first_pass_kept < n ? first_pass_kept : 0];
+    return i < n && (c[i].feature_mean_conformal < k.feature_mean_conformal ||
+                     (c[i].feature_mean_conformal == k.feature_mean_conformal && i < first_pass_kept));
+  };
+  if(r.chosen_candidate < n && fine(r.chosen_candidate)) { // the less distorted ones stitched, not fine; the others not stitched
+    BOOST_CHECK_EQUAL(n, c.size());
+    for(std::size_t i = 0; i < n; ++i) {
       if(before(i)) BOOST_CHECK(c[i].self_intersections >= 0 && !fine(i));
       else if(i != r.chosen_candidate) BOOST_CHECK(c[i].self_intersections < 0 && c[i].max_seam_dihedral < 0.);
     }
-  } else { // all were stitched, none fine, and the kept one has the fewest intersections, then the smallest fold
-    for(std::size_t i = 0; i < c.size(); ++i) {
-      BOOST_CHECK(c[i].self_intersections >= 0 && !fine(i));
+    return;
+  }
+  for(std::size_t i = 0; i < n; ++i) BOOST_CHECK(c[i].self_intersections >= 0 && !fine(i)); // the first pass failed
+  if(r.chosen_candidate >= n) { // a softer one is fine, and the softer ones tried before it are not
+    BOOST_CHECK(fine(r.chosen_candidate));
+    for(std::size_t i = n; i < r.chosen_candidate; ++i) BOOST_CHECK(!fine(i));
+    for(std::size_t i = r.chosen_candidate + 1; i < c.size(); ++i) BOOST_CHECK(c[i].self_intersections < 0);
+  } else { // none fine: the first pass's fewest intersections, then the smallest fold
+    for(std::size_t i = n; i < c.size(); ++i) BOOST_CHECK(c[i].self_intersections >= 0 && !fine(i));
+    for(std::size_t i = 0; i < n; ++i)
       BOOST_CHECK(c[i].self_intersections > kept.self_intersections ||
                   (c[i].self_intersections == kept.self_intersections && c[i].max_seam_dihedral >= kept.max_seam_dihedral));
-    }
   }
 }
 
@@ -248,7 +276,7 @@ Merge_check check_merge(const Mesh& source, const std::vector<Mesh::Face_index>&
     BOOST_REQUIRE(!c.empty());
     BOOST_REQUIRE(r.chosen_candidate < c.size());
     BOOST_CHECK(!c.front().unoptimized && c.front().feature_proximity == 0.);
-    for(std::size_t i = 0; i + 1 < c.size(); ++i) BOOST_CHECK(!c[i].unoptimized);
+    for(std::size_t i = 0; i + 1 < first_pass_size(c); ++i) BOOST_CHECK(!c[i].unoptimized);
     const auto& kept = c[r.chosen_candidate];
     BOOST_CHECK(kept.energy == r.boundary.energy);
     BOOST_CHECK(kept.loop_size == r.boundary.vertices.size());
@@ -265,7 +293,8 @@ Merge_check check_merge(const Mesh& source, const std::vector<Mesh::Face_index>&
                        << (kept.unoptimized ? "the unoptimized boundary" : "feature proximity ")
                        << (kept.unoptimized ? 0. : kept.feature_proximity));
   } else {
-    BOOST_CHECK(r.boundary_candidates.size() == 1u && r.boundary_candidates.front().unoptimized);
+    BOOST_CHECK(first_pass_size(r.boundary_candidates) == 1u);
+    for(const auto& c : r.boundary_candidates) BOOST_CHECK(c.unoptimized);
   }
   if(parameterizations) *parameterizations = r.source_parameterization + " | " + r.target_parameterization;
   Merge_check result{r.feature_distortion.mean_conformal};
@@ -356,6 +385,33 @@ void real_pair(const char* source_name, std::size_t sc, double rf, double r0, co
 BOOST_AUTO_TEST_CASE(devil_horn_onto_sphere966) { real_pair("mannequin-devil.off", 11829, 0.1, 0.2, "sphere966.off", 848, 0.45); }
 BOOST_AUTO_TEST_CASE(devil_other_horn_onto_sphere966) { real_pair("mannequin-devil.off", 12457, 0.1, 0.18, "sphere966.off", 848, 0.45); }
 BOOST_AUTO_TEST_CASE(lion_nose_onto_bear) { real_pair("lion-head.off", 6353, 0.08, 0.16, "bear.off", 59, 0.25); }
+
+// The demo's case with the user's boundary ∂Ω0 forced: with the feature 100 times stiffer, the
+// band of the devil's head (which intersects itself next to it) folds into itself; the same loop
+// with a softer feature is tried and kept, free of new self-intersections
+BOOST_AUTO_TEST_CASE(a_softer_feature_when_the_stiff_one_folds)
+{
+  const Mesh source = pmm_test::read_cgal_mesh<Mesh>("mannequin-devil.off");
+  const Mesh target = pmm_test::read_cgal_mesh<Mesh>("sphere966.off");
+  const double ds = diagonal(source), dt = diagonal(target);
+  const auto roi = disk(source, 11829, 0.2 * ds), feature = disk(source, 11829, 0.1 * ds);
+  const auto target_roi = disk(target, 848, 0.45 * dt);
+  Mesh out;
+  const auto r = PMM::merge_meshes(source, roi, feature, target, target_roi, out,
+                                   PMM::parameters::boundary(PMM::Boundary_choice::UNOPTIMIZED));
+  const auto& c = r.boundary_candidates;
+  BOOST_TEST_MESSAGE(c.size() << " candidates; the first (stiffness " << c.front().feature_stiffness << "): "
+                     << c.front().self_intersections << " intersecting pairs; kept " << r.chosen_candidate
+                     << " (stiffness " << c[r.chosen_candidate].feature_stiffness << ", feature "
+                     << r.feature_distortion.mean_conformal << ")");
+  BOOST_REQUIRE(c.size() >= 2u);
+  BOOST_CHECK(c.front().self_intersections > 0);
+  BOOST_CHECK(r.chosen_candidate > 0u);
+  BOOST_CHECK(c[r.chosen_candidate].feature_stiffness < c.front().feature_stiffness);
+  BOOST_CHECK_EQUAL(r.seam.number_of_self_intersections, 0u);
+  BOOST_CHECK(CGAL::is_valid_polygon_mesh(out) && CGAL::is_closed(out));
+  check_choice(r);
+}
 
 // The seam relaxation where the deformation makes caps at the seam (the wrinkled mane of the lion
 // pasted on the smooth bunny: the chart shortens the wrinkles, so loop points land closer together

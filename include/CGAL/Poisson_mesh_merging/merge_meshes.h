@@ -22,7 +22,6 @@
 #include <CGAL/AABB_traits.h>
 #include <CGAL/AABB_tree.h>
 #include <CGAL/property_map.h>
-#include <boost/function_output_iterator.hpp>
 #include <boost/property_map/function_property_map.hpp>
 #include <boost/property_map/property_map.hpp>
 
@@ -257,6 +256,42 @@ public:
     if(!(feature_weight > 0. && feature_weight <= 1e6)) // NaN too
       throw Invalid_input(Error_code::INVALID_PARAMETER, "feature_stiffness must be in (0, 1e6], not " +
                           std::to_string(feature_weight));
+    // the deformation of a candidate's region with the loop pinned on its target points and the
+    // feature's faces weighted `w`: a stiff feature can keep the dual Laplacian iteration from
+    // converging (a region that must turn on a thin band, where it may crumple): while it does
+    // not converge, it is redone with the stiffness divided by 10, down to 1, and the one that
+    // distorts the feature least is kept. Returns the stiffness kept.
+    auto deform = [&](Result& candidate, double w0) {
+      std::vector<std::pair<source_vertex, typename Corr::Target_point_3> > constraints;
+      for(source_vertex v : candidate.boundary.vertices) constraints.emplace_back(v, q.at(v));
+      // the scale of the pinned loop's own fit (`transform` is fitted on `fitted_on`, the loop
+      // before the alternation's last step; for ∂Ω0 they are the same)
+      const double s = candidate.boundary.loop_transform.scale();
+      const auto neighbors = continuity == Seam_continuity::TANGENT ? border_neighbors(candidate.boundary, q, s)
+                                                                    : decltype(border_neighbors(candidate.boundary, q, s))();
+      double kept = w0;
+      std::unordered_map<source_vertex, typename Kernel::Point_3> positions;
+      for(double w = w0;; w = (std::max)(1., w / 10.)) {
+        positions.clear();
+        const Deformation_result deformation = deform_dual_laplacian(
+          m_source, candidate.boundary.enclosed_faces, constraints, boost::make_assoc_property_map(positions),
+          parameters::scale(s, parameters::deformation(deformer, parameters::border_neighbors(neighbors,
+            parameters::face_weight_map(boost::make_function_property_map<source_face>(
+              [&](source_face f) { return feature_set.count(f) ? w : 1.; }))))));
+        const Distortion_statistics feature =
+          measure_distortion(m_source, m_feature, boost::make_assoc_property_map(positions), s);
+        if(w == w0 || feature.mean_conformal < candidate.feature_distortion.mean_conformal) {
+          kept = w;
+          candidate.deformation = deformation;
+          candidate.deformed_positions.swap(positions);
+          candidate.feature_distortion = feature;
+        }
+        if(deformation.converged || deformer != Deformation::DUAL_LAPLACIAN || w <= 1.) break;
+      }
+      candidate.region_distortion = measure_distortion(m_source, candidate.boundary.enclosed_faces,
+                                                       boost::make_assoc_property_map(candidate.deformed_positions), s);
+      return kept;
+    };
     std::vector<std::vector<source_vertex> > loops_tried;
     std::vector<Result> candidates;
     for(const Trial& trial : trials) {
@@ -275,54 +310,8 @@ public:
         loops_tried.push_back(loop);
 
         t = clock::now();
-        std::vector<std::pair<source_vertex, typename Corr::Target_point_3> > constraints;
-        for(source_vertex v : loop) constraints.emplace_back(v, q.at(v));
-        // the scale of the pinned loop's own fit (`transform` is fitted on `fitted_on`, the loop
-        // before the alternation's last step; for ∂Ω0 they are the same)
-        const double s = candidate.boundary.loop_transform.scale();
-        const auto neighbors = continuity == Seam_continuity::TANGENT ? border_neighbors(candidate.boundary, q, s)
-                                                                      : decltype(border_neighbors(candidate.boundary, q, s))();
-        // a stiff feature can keep the dual Laplacian iteration from converging or fold the band
-        // (a region that must turn on a thin band can crumple): while the deformation does not
-        // converge or the deformed region intersects itself more than the source's does, it is
-        // redone with the stiffness divided by 10, down to 1; the first that does neither is
-        // kept, else the one that distorts the feature least
-        const std::size_t source_crossings = count_self_intersections(candidate.boundary.enclosed_faces,
-                                                                      get(CGAL::vertex_point, m_source));
-        Deformation_result deformation;
-        std::unordered_map<source_vertex, typename Kernel::Point_3> positions;
-        bool kept_is_fine = false;
-        for(double w = feature_weight;; w = (std::max)(1., w / 10.)) {
-          positions.clear();
-          deformation = deform_dual_laplacian(
-            m_source, candidate.boundary.enclosed_faces, constraints, boost::make_assoc_property_map(positions),
-            parameters::scale(s, parameters::deformation(deformer, parameters::border_neighbors(neighbors,
-              parameters::face_weight_map(boost::make_function_property_map<source_face>(
-                [&](source_face f) { return feature_set.count(f) ? w : 1.; }))))));
-          const Distortion_statistics feature =
-            measure_distortion(m_source, m_feature, boost::make_assoc_property_map(positions), s);
-          const bool fine = deformation.converged &&
-            count_self_intersections(candidate.boundary.enclosed_faces,
-                                     boost::make_function_property_map<source_vertex>(
-                                       [&](source_vertex v) -> const typename Kernel::Point_3& { return positions.at(v); }))
-              <= source_crossings;
-          if(w == feature_weight || (fine && !kept_is_fine) ||
-             (fine == kept_is_fine && feature.mean_conformal < candidate.feature_distortion.mean_conformal)) {
-            stiffness = w;
-            kept_is_fine = fine;
-            candidate.deformation = deformation;
-            candidate.deformed_positions.swap(positions);
-            candidate.feature_distortion = feature;
-          }
-          if(fine || deformer != Deformation::DUAL_LAPLACIAN || w <= 1.) break;
-        }
+        stiffness = deform(candidate, feature_weight);
         result.timings_ms.deformation += ms_since(t);
-
-        t = clock::now();
-        candidate.region_distortion =
-          measure_distortion(m_source, candidate.boundary.enclosed_faces,
-                             boost::make_assoc_property_map(candidate.deformed_positions), s);
-        result.timings_ms.distortion += ms_since(t);
       } catch(const internal::Region_not_deformable&) {
         // a candidate of the automatic choice whose region cannot be deformed is skipped; the
         // first one, the paper's optimum, must succeed
@@ -353,7 +342,9 @@ public:
     };
     OutputMesh best_out;
     bool have_best = false;
-    for(std::size_t i : order) {
+    // stitches, fairs and measures candidate i, keeps it if it is fine or, unless `only_fine`, the
+    // best so far; true if fine
+    auto try_candidate = [&](std::size_t i, bool only_fine) {
       OutputMesh local;
       Result& c = candidates[i];
       t = clock::now();
@@ -367,12 +358,38 @@ public:
       result.timings_ms.seam += ms_since(t);
       result.boundary_candidates[i].self_intersections = std::ptrdiff_t(c.seam.number_of_self_intersections);
       result.boundary_candidates[i].max_seam_dihedral = c.seam.max_dihedral;
-      if(!have_best || is_better(c.seam, candidates[result.chosen_candidate].seam)) {
+      const bool fine = is_fine(c.seam);
+      if(fine || (!only_fine && (!have_best || is_better(c.seam, candidates[result.chosen_candidate].seam)))) {
         result.chosen_candidate = i;
         best_out = std::move(local);
         have_best = true;
       }
-      if(is_fine(c.seam)) break;
+      return fine;
+    };
+    bool fine = false;
+    for(std::size_t i : order)
+      if((fine = try_candidate(i, false))) break;
+    // none fine: the same loops again with the feature softer (its stiffness divided by 10, down
+    // to 1), in the same order, appended to the candidates, until one is fine; if none is, the
+    // choice among the first ones stands
+    for(double w = feature_weight / 10.; !fine && deformer == Deformation::DUAL_LAPLACIAN && w * 10. > 1.;
+        w = w / 10.) {
+      for(std::size_t i : order) {
+        if(fine || !(result.boundary_candidates[i].feature_stiffness > (std::max)(1., w))) continue;
+        Result softer;
+        softer.boundary = candidates[i].boundary;
+        t = clock::now();
+        const double used = deform(softer, (std::max)(1., w));
+        result.timings_ms.deformation += ms_since(t);
+        typename Result::Boundary_candidate entry = result.boundary_candidates[i];
+        entry.feature_stiffness = used;
+        entry.feature_mean_conformal = softer.feature_distortion.mean_conformal;
+        entry.self_intersections = -1;
+        entry.max_seam_dihedral = -1.;
+        result.boundary_candidates.push_back(entry);
+        candidates.push_back(std::move(softer));
+        fine = try_candidate(candidates.size() - 1, true);
+      }
     }
     Result& chosen = candidates[result.chosen_candidate];
     result.boundary = std::move(chosen.boundary);
@@ -446,16 +463,6 @@ private:
       parameters::seam_triangulation(seam, parameters::snap_tolerance(snap_tolerance, parameters::relax_seam(
         relax_seam, CGAL::parameters::vertex_is_constrained_map(CGAL::make_boolean_property_map(feature_vertices))))));
     if(c.stitch.number_of_relaxed_region_vertices > 0) take_region_positions(c, out);
-  }
-
-  /// the number of pairs of intersecting faces among `faces` of the source with the points `vpm`
-  template <typename FaceRange, typename PointMap>
-  std::size_t count_self_intersections(const FaceRange& faces, const PointMap& vpm) const
-  {
-    std::size_t n = 0;
-    Polygon_mesh_processing::self_intersections(faces, m_source, boost::make_function_output_iterator(
-      [&n](const std::pair<source_face, source_face>&) { ++n; }), CGAL::parameters::vertex_point_map(vpm));
-    return n;
   }
 
   /// fairs candidate `c`'s seam in `out` (`fair_seam()`, the feature's vertices fixed) and takes
