@@ -165,8 +165,10 @@ public:
   /// are stitched in the order of their feature's distortion, mean `σ1/σ2` (the first one on a
   /// tie), until one gives an output without self-intersections (`measure_seam()`, not counting
   /// those the source already has) and without a seam edge folded beyond
-  /// `max_seam_fold_degrees`; if none does, the one with the fewest self-intersections, then the
-  /// smallest fold, is kept; `Merge_result::boundary_candidates` lists them; the optimal loops
+  /// `max_seam_fold_degrees`; if none does, the same loops are tried again in the same order with
+  /// the feature's stiffness divided by 10, then by 100 (not below 1), and the first of those
+  /// whose output is fine is kept; if none of those either, the first pass's with the fewest self-intersections, then
+  /// the smallest fold; `Merge_result::boundary_candidates` lists them all; the optimal loops
   /// are shortened across their ears, `clip_loop_ears`),
   /// `seam_continuity` (`Seam_continuity::TANGENT`), `feature_stiffness` (100: the weight of the
   /// feature's faces in the dual Laplacian's least squares, `face_weight_map` of
