@@ -386,9 +386,9 @@ BOOST_AUTO_TEST_CASE(devil_horn_onto_sphere966) { real_pair("mannequin-devil.off
 BOOST_AUTO_TEST_CASE(devil_other_horn_onto_sphere966) { real_pair("mannequin-devil.off", 12457, 0.1, 0.18, "sphere966.off", 848, 0.45); }
 BOOST_AUTO_TEST_CASE(lion_nose_onto_bear) { real_pair("lion-head.off", 6353, 0.08, 0.16, "bear.off", 59, 0.25); }
 
-// The demo's case with the user's boundary ∂Ω0 forced: with the feature 100 times stiffer, the
-// band of the devil's head (which intersects itself next to it) folds into itself; the same loop
-// with a softer feature is tried and kept, free of new self-intersections
+// The demo's case with the user's boundary ∂Ω0 forced and no fairing: with the feature 100 times
+// stiffer, the band of the devil's head (which intersects itself next to it) folds into itself;
+// the same loop with a softer feature is tried and kept, free of new self-intersections
 BOOST_AUTO_TEST_CASE(a_softer_feature_when_the_stiff_one_folds)
 {
   const Mesh source = pmm_test::read_cgal_mesh<Mesh>("mannequin-devil.off");
@@ -398,7 +398,8 @@ BOOST_AUTO_TEST_CASE(a_softer_feature_when_the_stiff_one_folds)
   const auto target_roi = disk(target, 848, 0.45 * dt);
   Mesh out;
   const auto r = PMM::merge_meshes(source, roi, feature, target, target_roi, out,
-                                   PMM::parameters::boundary(PMM::Boundary_choice::UNOPTIMIZED));
+                                   PMM::parameters::boundary(PMM::Boundary_choice::UNOPTIMIZED,
+                                     PMM::parameters::seam_fairing(PMM::Seam_fairing::NONE)));
   const auto& c = r.boundary_candidates;
   BOOST_TEST_MESSAGE(c.size() << " candidates; the first (stiffness " << c.front().feature_stiffness << "): "
                      << c.front().self_intersections << " intersecting pairs; kept " << r.chosen_candidate
@@ -734,6 +735,7 @@ BOOST_AUTO_TEST_CASE(fairing_a_flat_merge_keeps_it_flat)
   const auto r = PMM::merge_meshes(source, roi, feature, target, target_roi, out,
                                    PMM::parameters::boundary(PMM::Boundary_choice::UNOPTIMIZED)); // a wide band
   BOOST_REQUIRE(r.fairing.faired);
+  BOOST_CHECK(r.fairing.weights != PMM::Seam_fairing_weights::UNIFORM);
   BOOST_CHECK(r.fairing.number_of_faired_vertices > 30u);
   double largest = 0.;
   for(auto v : vertices(out)) largest = (std::max)(largest, std::abs(out.point(v).z()));

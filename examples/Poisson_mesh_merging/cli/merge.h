@@ -113,6 +113,12 @@ inline const char* fairing_name(CGAL::Poisson_mesh_merging::Seam_fairing f)
   return f == F::ACROSS_SEAM ? "across" : f == F::REGION_SIDE ? "region" : "none";
 }
 
+inline const char* fairing_weights_name(CGAL::Poisson_mesh_merging::Seam_fairing_weights w)
+{
+  using W = CGAL::Poisson_mesh_merging::Seam_fairing_weights;
+  return w == W::SOURCE ? "source" : w == W::OUTPUT ? "output" : "uniform";
+}
+
 inline std::string face_pairs_json(const std::vector<std::pair<std::size_t, std::size_t> >& pairs)
 {
   std::ostringstream os;
@@ -218,6 +224,7 @@ inline Merger::Result merge_and_write(const Merger& merger, const Mesh& source, 
         << ", \"fairing\": {\"mode\": \"" << fairing_name(o.fairing) << "\", \"faired\": "
         << (r.fairing.faired ? "true" : "false") << ", \"vertices\": " << r.fairing.number_of_faired_vertices
         << ", \"target_vertices\": " << r.fairing.number_of_faired_target_vertices
+        << ", \"weights\": \"" << fairing_weights_name(r.fairing.weights) << "\""
         << ", \"max_seam_displacement\": " << json_number(r.fairing.max_seam_displacement) << "}"
         << "},\n"
         << "  \"boundary_candidates\": [" << boundary_candidates_json(r) << "],\n"

@@ -352,12 +352,27 @@ public:
       t = clock::now();
       stitch_candidate(c, corr, chart_point, feature_vertices, local, seam, snap_tolerance, relax_seam);
       result.timings_ms.stitching += ms_since(t);
-      t = clock::now();
-      fair_candidate(c, feature_vertices, local, fairing);
-      result.timings_ms.fairing += ms_since(t);
-      t = clock::now();
-      c.seam = measure_seam(local, c.stitch, m_source, m_target, m_target_roi);
-      result.timings_ms.seam += ms_since(t);
+      // faired with the source's cotangent weights; if that output is not fine, again with the
+      // output's own (the better of the two is kept)
+      const OutputMesh stitched = fairing == Seam_fairing::NONE ? OutputMesh() : local;
+      for(Seam_fairing_weights w : {Seam_fairing_weights::SOURCE, Seam_fairing_weights::OUTPUT}) {
+        OutputMesh attempt = w == Seam_fairing_weights::SOURCE ? std::move(local) : stitched;
+        const Seam_fairing_result fairing_before = c.fairing;
+        t = clock::now();
+        fair_candidate(c, feature_vertices, attempt, fairing, w);
+        result.timings_ms.fairing += ms_since(t);
+        t = clock::now();
+        Seam_statistics st = measure_seam(attempt, c.stitch, m_source, m_target, m_target_roi);
+        result.timings_ms.seam += ms_since(t);
+        if(w == Seam_fairing_weights::SOURCE || is_better(st, c.seam)) {
+          c.seam = std::move(st);
+          local = std::move(attempt);
+        } else { // the first is kept: its fairing and positions
+          c.fairing = fairing_before;
+          take_region_positions(c, local);
+        }
+        if(fairing == Seam_fairing::NONE || is_fine(c.seam)) break;
+      }
       result.boundary_candidates[i].self_intersections = std::ptrdiff_t(c.seam.number_of_self_intersections);
       result.boundary_candidates[i].max_seam_dihedral = c.seam.max_dihedral;
       const bool fine = is_fine(c.seam);
@@ -471,10 +486,11 @@ private:
   /// the region's new positions
   template <typename OutputMesh>
   void fair_candidate(Result& c, const std::unordered_set<source_vertex>& feature_vertices, OutputMesh& out,
-                      Seam_fairing fairing) const
+                      Seam_fairing fairing, Seam_fairing_weights weights) const
   {
     c.fairing = fair_seam(out, c.stitch, m_source, m_target, m_target_roi,
-                          [&](source_vertex v) { return feature_vertices.count(v) != 0; }, fairing);
+                          [&](source_vertex v) { return feature_vertices.count(v) != 0; }, fairing,
+                          c.boundary.loop_transform.scale(), weights);
     if(c.fairing.faired) take_region_positions(c, out);
   }
 

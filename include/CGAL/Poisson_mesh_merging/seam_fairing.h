@@ -16,6 +16,7 @@
 #include <CGAL/Poisson_mesh_merging/stitch.h>
 
 #include <CGAL/Polygon_mesh_processing/fair.h>
+#include <CGAL/Polygon_mesh_processing/measure.h>
 #include <CGAL/boost/graph/iterator.h>
 
 #include <algorithm>
@@ -34,6 +35,112 @@ namespace Poisson_mesh_merging {
 constexpr int seam_fairing_target_rings = 2;
 
 /// \ingroup PkgPoissonMeshMergingRef
+/// The weights of the bi-Laplacian of `fair_seam()`.
+enum class Seam_fairing_weights
+{
+  /// cotangent weights of the undeformed shape: a face that is a source face has its source
+  /// triangle's angles and area (scaled), the others their output triangle's (default)
+  SOURCE,
+  /// CGAL's cotangent weights of the output as it is (`Polygon_mesh_processing::fair()`'s default)
+  OUTPUT,
+  /// uniform weights (the umbrella operator): the fallback when the others throw the surface out
+  UNIFORM
+};
+
+#ifndef DOXYGEN_RUNNING
+namespace internal {
+/// the uniform weights of `Polygon_mesh_processing::fair()` (the umbrella operator), written here
+/// because CGAL 5.5 has them only in a deprecated internal header
+template <typename Mesh>
+struct Uniform_fairing_weights
+{
+  double w_ij(typename boost::graph_traits<Mesh>::halfedge_descriptor) const { return 1.; }
+  double w_i(typename boost::graph_traits<Mesh>::vertex_descriptor) const { return 1.; }
+};
+
+/// cotangent weights of `Polygon_mesh_processing::fair()` taken on a reference shape: an output
+/// face that is a source face has the source's triangle (scaled by `scale`: angles and areas as
+/// the undeformed region's), the others their output triangle. The deformation can crumple a
+/// wide band before it is faired; the cotangents of its folded triangles would throw the faired
+/// surface out (blades), the source's do not. Cotangents are clamped to [0, 1e3] (CGAL's
+/// secure cotangent weights clamp them too); `w_i` is the inverse of a third of the reference
+/// area around the vertex. Written here because CGAL's weights read the mesh's own points.
+template <typename OutputMesh, typename SourceMesh>
+struct Reference_cotangent_weights
+{
+  using out_vertex = typename boost::graph_traits<OutputMesh>::vertex_descriptor;
+  using out_halfedge = typename boost::graph_traits<OutputMesh>::halfedge_descriptor;
+  using source_vertex = typename boost::graph_traits<SourceMesh>::vertex_descriptor;
+  const OutputMesh* out;
+  const SourceMesh* source;
+  const std::unordered_map<out_vertex, source_vertex>* to_source; // output vertices of source vertices
+  double scale;
+
+  std::array<double, 3> point(out_halfedge h, bool from_source) const
+  {
+    const out_vertex v = target(h, *out);
+    if(from_source) {
+      const auto& p = get(CGAL::vertex_point, *source, to_source->at(v));
+      return {{scale * CGAL::to_double(p.x()), scale * CGAL::to_double(p.y()), scale * CGAL::to_double(p.z())}};
+    }
+    const auto& p = get(CGAL::vertex_point, *out, v);
+    return {{CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())}};
+  }
+  // the corners of the face of `h` (h's target, then the next two), in the reference shape
+  std::array<std::array<double, 3>, 3> corners(out_halfedge h) const
+  {
+    const out_halfedge hs[3] = {h, next(h, *out), next(next(h, *out), *out)};
+    bool from_source = true;
+    source_vertex sv[3];
+    for(int k = 0; k < 3 && from_source; ++k) {
+      const auto it = to_source->find(target(hs[k], *out));
+      from_source = it != to_source->end();
+      if(from_source) sv[k] = it->second;
+    }
+    if(from_source) {
+      const auto e = halfedge(sv[0], sv[1], *source);
+      from_source = e.second && !is_border(e.first, *source) && target(next(e.first, *source), *source) == sv[2];
+    }
+    return {{point(hs[0], from_source), point(hs[1], from_source), point(hs[2], from_source)}};
+  }
+  static std::array<double, 3> minus(const std::array<double, 3>& a, const std::array<double, 3>& b)
+  {
+    return {{a[0] - b[0], a[1] - b[1], a[2] - b[2]}};
+  }
+  static std::array<double, 3> cross(const std::array<double, 3>& a, const std::array<double, 3>& b)
+  {
+    return {{a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]}};
+  }
+  static double norm(const std::array<double, 3>& a) { return std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]); }
+
+  double w_ij(out_halfedge h) const
+  {
+    double w = 0.;
+    for(out_halfedge k : {h, opposite(h, *out)}) {
+      if(is_border(k, *out)) continue;
+      // the corner opposite to k's edge: target(next(k)), between k's source and target
+      const auto c = corners(next(k, *out)); // c[0]: the opposite corner, c[1]: k's source, c[2]: k's target
+      const auto a = minus(c[1], c[0]), b = minus(c[2], c[0]);
+      const double sine = norm(cross(a, b)), cosine = a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+      w += sine > 0. ? (std::min)(1e3, (std::max)(0., cosine / sine)) : 1e3;
+    }
+    return w;
+  }
+  double w_i(out_vertex v) const
+  {
+    double area = 0.;
+    for(out_halfedge h : halfedges_around_target(halfedge(v, *out), *out)) {
+      if(is_border(h, *out)) continue;
+      const auto c = corners(h);
+      area += 0.5 * norm(cross(minus(c[1], c[0]), minus(c[2], c[0]))) / 3.;
+    }
+    return area > 0. ? 1. / area : 1.;
+  }
+};
+} // namespace internal
+#endif
+
+/// \ingroup PkgPoissonMeshMergingRef
 /// What `fair_seam()` did.
 struct Seam_fairing_result
 {
@@ -42,6 +149,10 @@ struct Seam_fairing_result
   bool faired = false;
   std::size_t number_of_faired_vertices = 0; ///< the vertices that moved
   std::size_t number_of_faired_target_vertices = 0; ///< of those, the target's (in `Ω1`)
+  /// the weights used: those asked for, or `Seam_fairing_weights::UNIFORM` if theirs gave a result
+  /// out of the faired zone's envelope (a vertex beyond its box grown by half its diagonal, or the
+  /// zone's area more than doubled)
+  Seam_fairing_weights weights = Seam_fairing_weights::SOURCE;
   /// the largest move of a seam vertex, relative to the mean length of the seam's edges (0 with
   /// `Seam_fairing::REGION_SIDE`: the seam stays on its target points)
   double max_seam_displacement = 0.;
@@ -61,7 +172,9 @@ struct Seam_fairing_result
 ///   towards the region where the band is too thin to turn alone; the target outside `Ω1` and
 ///   `Ω1`'s border never move.
 ///
-/// They are moved by `Polygon_mesh_processing::fair()` with `fairing_continuity` 1: the faired
+/// They are moved by `Polygon_mesh_processing::fair()` with `fairing_continuity` 1 and the
+/// cotangent weights `weights` (or, if their result is out of the faired zone's envelope, uniform
+/// weights, `Seam_fairing_result::weights`; if those fail too, nothing moves): the faired
 /// surface meets the fixed vertices with their tangent planes (it needs the fixed vertices'
 /// one-ring on both sides, the target's and the feature's). Nothing moves with
 /// `Seam_fairing::NONE`, when there is no free vertex or when the solver fails.
@@ -72,7 +185,8 @@ struct Seam_fairing_result
 template <typename OutputMesh, typename SourceMesh, typename TargetMesh, typename FaceRange, typename IsFixed>
 Seam_fairing_result fair_seam(OutputMesh& out, const Stitch_result& stitch, const SourceMesh& source,
                               const TargetMesh& target, const FaceRange& target_roi, const IsFixed& is_fixed,
-                              Seam_fairing mode = Seam_fairing::ACROSS_SEAM)
+                              Seam_fairing mode = Seam_fairing::ACROSS_SEAM, double source_scale = 1.,
+                              Seam_fairing_weights weights = Seam_fairing_weights::SOURCE)
 {
   using out_vertex = typename boost::graph_traits<OutputMesh>::vertex_descriptor;
   using target_face = typename boost::graph_traits<TargetMesh>::face_descriptor;
@@ -126,9 +240,66 @@ Seam_fairing_result fair_seam(OutputMesh& out, const Stitch_result& stitch, cons
 
   const auto vpm = get(CGAL::vertex_point, out);
   using Point = typename boost::property_traits<decltype(vpm)>::value_type;
-  std::vector<Point> seam_before;
+  std::vector<Point> seam_before, before;
   for(std::size_t o : stitch.seam) seam_before.push_back(get(vpm, ov[o]));
-  if(!Polygon_mesh_processing::fair(out, free_vertices)) return result;
+  for(out_vertex v : free_vertices) before.push_back(get(vpm, v));
+  // the envelope of a sound result: the box of the free vertices and their neighbours, grown by
+  // half its diagonal on each side, and the area of their faces at most doubled
+  Bbox_3 box;
+  std::vector<typename boost::graph_traits<OutputMesh>::face_descriptor> zone;
+  {
+    std::unordered_set<typename boost::graph_traits<OutputMesh>::face_descriptor> seen;
+    for(out_vertex v : free_vertices)
+      for(auto f : faces_around_target(halfedge(v, out), out))
+        if(f != boost::graph_traits<OutputMesh>::null_face() && seen.insert(f).second) zone.push_back(f);
+    for(auto f : zone)
+      for(out_vertex w : vertices_around_face(halfedge(f, out), out)) box += get(vpm, w).bbox();
+  }
+  auto zone_area = [&]() {
+    double a = 0.;
+    for(auto f : zone) a += CGAL::to_double(Polygon_mesh_processing::face_area(f, out));
+    return a;
+  };
+  const double area_before = zone_area();
+  const double grow = 0.5 * std::sqrt(CGAL::square(box.xmax() - box.xmin()) + CGAL::square(box.ymax() - box.ymin()) +
+                                      CGAL::square(box.zmax() - box.zmin()));
+  const Bbox_3 envelope(box.xmin() - grow, box.ymin() - grow, box.zmin() - grow,
+                        box.xmax() + grow, box.ymax() + grow, box.zmax() + grow);
+  // fairs with `fair_with()`; on a solver failure or a result out of the envelope, puts the
+  // vertices back and returns false
+  auto attempt = [&](auto fair_with) {
+    bool sound = fair_with();
+    for(std::size_t i = 0; sound && i < free_vertices.size(); ++i)
+      sound = CGAL::do_overlap(get(vpm, free_vertices[i]).bbox(), envelope);
+    sound = sound && zone_area() <= 2. * area_before;
+    if(!sound)
+      for(std::size_t i = 0; i < free_vertices.size(); ++i) put(vpm, free_vertices[i], before[i]);
+    return sound;
+  };
+  std::unordered_map<out_vertex, typename boost::graph_traits<SourceMesh>::vertex_descriptor> to_source;
+  {
+    std::size_t i = 0;
+    for(auto v : vertices(source)) {
+      const std::ptrdiff_t o = stitch.source_to_output[i++];
+      if(o >= 0) to_source.emplace(ov[std::size_t(o)], v);
+    }
+  }
+  const internal::Reference_cotangent_weights<OutputMesh, SourceMesh> reference{&out, &source, &to_source, source_scale};
+  result.weights = weights;
+  if(!attempt([&] {
+       return weights == Seam_fairing_weights::SOURCE
+                ? Polygon_mesh_processing::fair(out, free_vertices, CGAL::parameters::weight_calculator(reference))
+                : Polygon_mesh_processing::fair(out, free_vertices);
+     })) {
+    // the cotangent weights of folded or needle triangles (a source that intersects itself in
+    // the band) can throw the faired surface far out; the uniform (umbrella) weights cannot
+    if(!attempt([&] {
+         return Polygon_mesh_processing::fair(
+           out, free_vertices, CGAL::parameters::weight_calculator(internal::Uniform_fairing_weights<OutputMesh>()));
+       }))
+      return result;
+    result.weights = Seam_fairing_weights::UNIFORM;
+  }
   result.faired = true;
   result.number_of_faired_vertices = free_vertices.size();
   result.number_of_faired_target_vertices = free_target_vertices;
