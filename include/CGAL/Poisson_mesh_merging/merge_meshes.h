@@ -259,7 +259,7 @@ public:
       throw Invalid_input(Error_code::INVALID_PARAMETER, "feature_stiffness must be in (0, 1e6], not " +
                           std::to_string(feature_weight));
     // the deformation of a candidate's region with the loop pinned on its target points and the
-    // feature's faces weighted `w`: a stiff feature can keep the dual Laplacian iteration from
+    // feature's faces weighted `w0` (timed, with the distortion measures, into `result`): a stiff feature can keep the dual Laplacian iteration from
     // converging (a region that must turn on a thin band, where it may crumple): while it does
     // not converge, it is redone with the stiffness divided by 10, down to 1, and the one that
     // distorts the feature least is kept. Returns the stiffness kept.
@@ -275,13 +275,17 @@ public:
       std::unordered_map<source_vertex, typename Kernel::Point_3> positions;
       for(double w = w0;; w = (std::max)(1., w / 10.)) {
         positions.clear();
+        t = clock::now();
         const Deformation_result deformation = deform_dual_laplacian(
           m_source, candidate.boundary.enclosed_faces, constraints, boost::make_assoc_property_map(positions),
           parameters::scale(s, parameters::deformation(deformer, parameters::border_neighbors(neighbors,
             parameters::face_weight_map(boost::make_function_property_map<source_face>(
               [&](source_face f) { return feature_set.count(f) ? w : 1.; }))))));
+        result.timings_ms.deformation += ms_since(t);
+        t = clock::now();
         const Distortion_statistics feature =
           measure_distortion(m_source, m_feature, boost::make_assoc_property_map(positions), s);
+        result.timings_ms.distortion += ms_since(t);
         if(w == w0 || feature.mean_conformal < candidate.feature_distortion.mean_conformal) {
           kept = w;
           candidate.deformation = deformation;
@@ -290,8 +294,10 @@ public:
         }
         if(deformation.converged || deformer != Deformation::DUAL_LAPLACIAN || w <= 1.) break;
       }
+      t = clock::now();
       candidate.region_distortion = measure_distortion(m_source, candidate.boundary.enclosed_faces,
                                                        boost::make_assoc_property_map(candidate.deformed_positions), s);
+      result.timings_ms.distortion += ms_since(t);
       return kept;
     };
     std::vector<std::vector<source_vertex> > loops_tried;
@@ -311,9 +317,7 @@ public:
         if(std::find(loops_tried.begin(), loops_tried.end(), loop) != loops_tried.end()) continue;
         loops_tried.push_back(loop);
 
-        t = clock::now();
         stiffness = deform(candidate, feature_weight);
-        result.timings_ms.deformation += ms_since(t);
       } catch(const internal::Region_not_deformable&) {
         // a candidate of the automatic choice whose region cannot be deformed is skipped; the
         // first one, the paper's optimum, must succeed
@@ -395,9 +399,7 @@ public:
         if(fine || !(result.boundary_candidates[i].feature_stiffness > (std::max)(1., w))) continue;
         Result softer;
         softer.boundary = candidates[i].boundary;
-        t = clock::now();
         const double used = deform(softer, (std::max)(1., w));
-        result.timings_ms.deformation += ms_since(t);
         typename Result::Boundary_candidate entry = result.boundary_candidates[i];
         entry.feature_stiffness = used;
         entry.feature_mean_conformal = softer.feature_distortion.mean_conformal;
@@ -491,7 +493,7 @@ private:
     c.fairing = fair_seam(out, c.stitch, m_source, m_target, m_target_roi,
                           [&](source_vertex v) { return feature_vertices.count(v) != 0; }, fairing,
                           c.boundary.loop_transform.scale(), weights);
-    if(c.fairing.faired) take_region_positions(c, out);
+    take_region_positions(c, out); // also when nothing moved: `out` may be another copy than the last taken
   }
 
   /// copies the output positions of the region's vertices into `c.deformed_positions` and
