@@ -370,16 +370,29 @@ BOOST_AUTO_TEST_CASE(bad_parameters_leave_the_output_untouched)
 }
 
 // Real pairs of CGAL meshes (radii as fractions of the bounding-box diagonals).
+/// two CGAL meshes and geodesic disks around given vertices, radii as fractions of the meshes'
+/// bounding-box diagonals: the feature (rf) and Ω0 (r0) on the source, Ω1 (r1) on the target
+struct Real_pair
+{
+  Mesh source, target;
+  std::vector<Mesh::Face_index> roi, feature, target_roi;
+  Real_pair(const char* source_name, std::size_t sc, double rf, double r0, const char* target_name, std::size_t tc,
+            double r1)
+    : source(pmm_test::read_cgal_mesh<Mesh>(source_name)), target(pmm_test::read_cgal_mesh<Mesh>(target_name))
+  {
+    const double ds = diagonal(source), dt = diagonal(target);
+    roi = disk(source, sc, r0 * ds);
+    feature = disk(source, sc, rf * ds);
+    target_roi = disk(target, tc, r1 * dt);
+  }
+};
+
 void real_pair(const char* source_name, std::size_t sc, double rf, double r0, const char* target_name,
                std::size_t tc, double r1)
 {
   BOOST_TEST_MESSAGE(source_name << " onto " << target_name);
-  const Mesh source = pmm_test::read_cgal_mesh<Mesh>(source_name);
-  const Mesh target = pmm_test::read_cgal_mesh<Mesh>(target_name);
-  const double ds = diagonal(source), dt = diagonal(target);
-  const auto roi = disk(source, sc, r0 * ds), feature = disk(source, sc, rf * ds);
-  const auto target_roi = disk(target, tc, r1 * dt);
-  check_optimal_beats_unoptimized(source, roi, feature, target, target_roi);
+  const Real_pair p(source_name, sc, rf, r0, target_name, tc, r1);
+  check_optimal_beats_unoptimized(p.source, p.roi, p.feature, p.target, p.target_roi);
 }
 
 BOOST_AUTO_TEST_CASE(devil_horn_onto_sphere966) { real_pair("mannequin-devil.off", 11829, 0.1, 0.2, "sphere966.off", 848, 0.45); }
@@ -391,13 +404,9 @@ BOOST_AUTO_TEST_CASE(lion_nose_onto_bear) { real_pair("lion-head.off", 6353, 0.0
 // the same loop with a softer feature is tried and kept, free of new self-intersections
 BOOST_AUTO_TEST_CASE(a_softer_feature_when_the_stiff_one_folds)
 {
-  const Mesh source = pmm_test::read_cgal_mesh<Mesh>("mannequin-devil.off");
-  const Mesh target = pmm_test::read_cgal_mesh<Mesh>("sphere966.off");
-  const double ds = diagonal(source), dt = diagonal(target);
-  const auto roi = disk(source, 11829, 0.2 * ds), feature = disk(source, 11829, 0.1 * ds);
-  const auto target_roi = disk(target, 848, 0.45 * dt);
+  const Real_pair p("mannequin-devil.off", 11829, 0.1, 0.2, "sphere966.off", 848, 0.45); // the demo's
   Mesh out;
-  const auto r = PMM::merge_meshes(source, roi, feature, target, target_roi, out,
+  const auto r = PMM::merge_meshes(p.source, p.roi, p.feature, p.target, p.target_roi, out,
                                    PMM::parameters::boundary(PMM::Boundary_choice::UNOPTIMIZED,
                                      PMM::parameters::seam_fairing(PMM::Seam_fairing::NONE)));
   const auto& c = r.boundary_candidates;
@@ -421,11 +430,9 @@ BOOST_AUTO_TEST_CASE(a_softer_feature_when_the_stiff_one_folds)
 // region's triangles at the seam no thinner, with fewer of them below the inputs' smallest angle.
 BOOST_AUTO_TEST_CASE(seam_relaxation_on_a_wrinkled_band)
 {
-  const Mesh source = pmm_test::read_cgal_mesh<Mesh>("lion-head.off");
-  const Mesh target = pmm_test::read_cgal_mesh<Mesh>("bunny00.off");
-  const double ds = diagonal(source), dt = diagonal(target);
-  const auto roi = disk(source, 6353, 0.2 * ds), feature = disk(source, 6353, 0.1 * ds);
-  const auto target_roi = disk(target, 6350, 0.3 * dt);
+  const Real_pair p("lion-head.off", 6353, 0.1, 0.2, "bunny00.off", 6350, 0.3);
+  const Mesh &source = p.source, &target = p.target;
+  const auto &roi = p.roi, &feature = p.feature, &target_roi = p.target_roi;
   double inputs = 180;
   for(auto f : roi) inputs = (std::min)(inputs, min_angle_deg(source, f));
   for(auto f : target_roi) inputs = (std::min)(inputs, min_angle_deg(target, f));
@@ -717,7 +724,8 @@ BOOST_AUTO_TEST_CASE(fairing_blends_the_seam)
 BOOST_AUTO_TEST_CASE(fairing_a_flat_merge_keeps_it_flat)
 {
   // a disk of a jittered flat grid onto a flat grid: the bi-Laplacian of a planar configuration is
-  // planar, so the faired vertices stay in the plane (z = 0)
+  // planar, so the faired vertices stay in the plane (z = 0); inside it, no face may turn over
+  // (every normal still up) and no faired vertex may leave the target region's disk
   const Mesh source = pmm_test::make_flat_grid<Mesh>(24, 24, 1., 1., 0.2, 3);
   const Mesh target = pmm_test::make_flat_grid<Mesh>(30, 30, 1.5, 1.5, 0.2, 5);
   auto near = [](const Mesh& m, double x, double y) {
@@ -741,6 +749,14 @@ BOOST_AUTO_TEST_CASE(fairing_a_flat_merge_keeps_it_flat)
   for(auto v : vertices(out)) largest = (std::max)(largest, std::abs(out.point(v).z()));
   BOOST_TEST_MESSAGE("flat merge: " << r.fairing.number_of_faired_vertices << " faired vertices, largest |z| " << largest);
   BOOST_CHECK(largest < 1e-9);
+  std::size_t turned = 0;
+  for(auto f : faces(out)) turned += PMP::compute_face_normal(f, out).z() <= 0.;
+  BOOST_CHECK_EQUAL(turned, 0u);
+  const K::Point_3 centre = target.point(Mesh::Vertex_index(Mesh::size_type(tc)));
+  double farthest = 0., farthest_target = 0.;
+  for(auto v : vertices(out)) farthest = (std::max)(farthest, CGAL::squared_distance(out.point(v), centre));
+  for(auto v : vertices(target)) farthest_target = (std::max)(farthest_target, CGAL::squared_distance(target.point(v), centre));
+  BOOST_CHECK(farthest <= farthest_target); // the target's own corners: nothing thrown out
   BOOST_CHECK(r.seam.max_dihedral < 1e-4);
 }
 

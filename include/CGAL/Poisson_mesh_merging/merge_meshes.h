@@ -356,26 +356,49 @@ public:
       t = clock::now();
       stitch_candidate(c, corr, chart_point, feature_vertices, local, seam, snap_tolerance, relax_seam);
       result.timings_ms.stitching += ms_since(t);
-      // faired with the source's cotangent weights; if that output is not fine, again with the
-      // output's own (the better of the two is kept)
-      const OutputMesh stitched = fairing == Seam_fairing::NONE ? OutputMesh() : local;
-      for(Seam_fairing_weights w : {Seam_fairing_weights::SOURCE, Seam_fairing_weights::OUTPUT}) {
-        OutputMesh attempt = w == Seam_fairing_weights::SOURCE ? std::move(local) : stitched;
-        const Seam_fairing_result fairing_before = c.fairing;
+      // faired with the source's cotangent weights; if that output is not fine, again from the
+      // unfaired points with the output's own weights, and the better of the two is kept (only
+      // the points change: they are saved, not the mesh)
+      const auto vpm = get(CGAL::vertex_point, local);
+      using Out_point = typename boost::property_traits<decltype(vpm)>::value_type;
+      auto points = [&] {
+        std::vector<Out_point> p;
+        for(auto v : vertices(local)) p.push_back(get(vpm, v));
+        return p;
+      };
+      auto set_points = [&](const std::vector<Out_point>& p) {
+        std::size_t k = 0;
+        for(auto v : vertices(local)) put(vpm, v, p[k++]);
+      };
+      auto fair_and_measure = [&](Seam_fairing_weights w) {
         t = clock::now();
-        fair_candidate(c, feature_vertices, attempt, fairing, w);
+        fair_candidate(c, feature_vertices, local, fairing, w);
         result.timings_ms.fairing += ms_since(t);
         t = clock::now();
-        Seam_statistics st = measure_seam(attempt, c.stitch, m_source, m_target, m_target_roi);
+        Seam_statistics st = measure_seam(local, c.stitch, m_source, m_target, m_target_roi);
         result.timings_ms.seam += ms_since(t);
-        if(w == Seam_fairing_weights::SOURCE || is_better(st, c.seam)) {
-          c.seam = std::move(st);
-          local = std::move(attempt);
-        } else { // the first is kept: its fairing and positions
-          c.fairing = fairing_before;
-          take_region_positions(c, local);
+        return st;
+      };
+      if(fairing == Seam_fairing::NONE) {
+        t = clock::now();
+        c.seam = measure_seam(local, c.stitch, m_source, m_target, m_target_roi);
+        result.timings_ms.seam += ms_since(t);
+      } else {
+        const std::vector<Out_point> unfaired = points();
+        c.seam = fair_and_measure(Seam_fairing_weights::SOURCE);
+        if(!is_fine(c.seam)) {
+          const std::vector<Out_point> first = points();
+          const Seam_fairing_result first_fairing = c.fairing;
+          set_points(unfaired);
+          Seam_statistics st = fair_and_measure(Seam_fairing_weights::OUTPUT);
+          if(is_better(st, c.seam)) {
+            c.seam = std::move(st);
+          } else { // the first is kept: its points, fairing and positions
+            set_points(first);
+            c.fairing = first_fairing;
+            take_region_positions(c, local);
+          }
         }
-        if(fairing == Seam_fairing::NONE || is_fine(c.seam)) break;
       }
       result.boundary_candidates[i].self_intersections = std::ptrdiff_t(c.seam.number_of_self_intersections);
       result.boundary_candidates[i].max_seam_dihedral = c.seam.max_dihedral;
@@ -493,7 +516,7 @@ private:
     c.fairing = fair_seam(out, c.stitch, m_source, m_target, m_target_roi,
                           [&](source_vertex v) { return feature_vertices.count(v) != 0; }, fairing,
                           c.boundary.loop_transform.scale(), weights);
-    take_region_positions(c, out); // also when nothing moved: `out` may be another copy than the last taken
+    take_region_positions(c, out); // also when nothing moved: `out` may have other points than the last taken
   }
 
   /// copies the output positions of the region's vertices into `c.deformed_positions` and

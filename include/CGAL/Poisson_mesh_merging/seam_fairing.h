@@ -90,17 +90,13 @@ struct Reference_cotangent_weights
   std::array<std::array<double, 3>, 3> corners(out_halfedge h) const
   {
     const out_halfedge hs[3] = {h, next(h, *out), next(next(h, *out), *out)};
-    bool from_source = true;
     source_vertex sv[3];
-    for(int k = 0; k < 3 && from_source; ++k) {
+    for(int k = 0; k < 3; ++k) {
       const auto it = to_source->find(target(hs[k], *out));
-      from_source = it != to_source->end();
-      if(from_source) sv[k] = it->second;
+      sv[k] = it == to_source->end() ? boost::graph_traits<SourceMesh>::null_vertex() : it->second;
     }
-    if(from_source) {
-      const auto e = halfedge(sv[0], sv[1], *source);
-      from_source = e.second && !is_border(e.first, *source) && target(next(e.first, *source), *source) == sv[2];
-    }
+    typename boost::graph_traits<SourceMesh>::face_descriptor f;
+    const bool from_source = spans_face(*source, sv[0], sv[1], sv[2], f);
     return {{point(hs[0], from_source), point(hs[1], from_source), point(hs[2], from_source)}};
   }
   static std::array<double, 3> minus(const std::array<double, 3>& a, const std::array<double, 3>& b)

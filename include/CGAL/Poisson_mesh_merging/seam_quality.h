@@ -199,29 +199,13 @@ Seam_statistics measure_seam(const OutputMesh& out, const Stitch_result& stitch,
   };
   // the target vertex of each output vertex that comes from the target; an output face is a
   // target face when its three vertices come from the target and span a face there
-  using target_vertex = typename boost::graph_traits<TargetMesh>::vertex_descriptor;
-  const target_vertex no_vertex = boost::graph_traits<TargetMesh>::null_vertex();
-  std::vector<target_vertex> o2t(ov.size(), no_vertex);
-  {
-    std::size_t i = 0;
-    for(target_vertex v : vertices(tm)) {
-      const std::ptrdiff_t o = stitch.target_to_output[i++];
-      if(o >= 0) o2t[std::size_t(o)] = v;
-    }
-  }
+  const auto o2t = internal::output_origins(stitch.target_to_output, tm, ov.size());
   auto is_target_face = [&](out_face f) {
-    std::array<target_vertex, 3> t;
+    std::array<typename boost::graph_traits<TargetMesh>::vertex_descriptor, 3> t;
     int k = 0;
-    for(out_vertex v : vertices_around_face(halfedge(f, out), out)) {
-      t[k] = o2t[vid.at(v)];
-      if(t[k++] == no_vertex) return false;
-    }
-    for(int j = 0; j < 2; ++j) { // either orientation
-      const auto h = halfedge(t[0], t[1], tm);
-      if(h.second && !is_border(h.first, tm) && target(next(h.first, tm), tm) == t[2]) return true;
-      std::swap(t[0], t[1]);
-    }
-    return false;
+    for(out_vertex v : vertices_around_face(halfedge(f, out), out)) t[k++] = o2t[vid.at(v)];
+    typename boost::graph_traits<TargetMesh>::face_descriptor g;
+    return internal::spans_face(tm, t[0], t[1], t[2], g) || internal::spans_face(tm, t[1], t[0], t[2], g); // either orientation
   };
   // the pasted region: flood fill from the faces at region vertices off the seam
   std::vector<char> region_vertex(ov.size(), 0);
@@ -294,24 +278,12 @@ Seam_statistics measure_seam(const OutputMesh& out, const Stitch_result& stitch,
   // the source face of an output face whose three vertices come from one
   using source_vertex = typename boost::graph_traits<SourceMesh>::vertex_descriptor;
   using source_face = typename boost::graph_traits<SourceMesh>::face_descriptor;
-  const source_vertex no_source_vertex = boost::graph_traits<SourceMesh>::null_vertex();
-  std::vector<source_vertex> o2s(ov.size(), no_source_vertex);
-  {
-    std::size_t i = 0;
-    for(source_vertex v : vertices(sm)) {
-      const std::ptrdiff_t o = stitch.source_to_output[i++];
-      if(o >= 0) o2s[std::size_t(o)] = v;
-    }
-  }
+  const auto o2s = internal::output_origins(stitch.source_to_output, sm, ov.size());
   auto source_face_of = [&](out_face f, source_face& sf) {
     std::array<source_vertex, 3> t;
     int k = 0;
-    for(out_vertex v : vertices_around_face(halfedge(f, out), out))
-      if((t[k++] = o2s[vid.at(v)]) == no_source_vertex) return false;
-    const auto h = halfedge(t[0], t[1], sm);
-    if(!h.second || is_border(h.first, sm) || target(next(h.first, sm), sm) != t[2]) return false;
-    sf = face(h.first, sm);
-    return true;
+    for(out_vertex v : vertices_around_face(halfedge(f, out), out)) t[k++] = o2s[vid.at(v)];
+    return internal::spans_face(sm, t[0], t[1], t[2], sf);
   };
   // the source's vertices at its own self-intersections inside the pasted region
   std::unordered_set<source_vertex> near_source_intersection;

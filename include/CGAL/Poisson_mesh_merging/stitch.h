@@ -95,6 +95,33 @@ inline bool is_finite3(const std::array<double, 3>& p)
   return std::isfinite(p[0]) && std::isfinite(p[1]) && std::isfinite(p[2]);
 }
 
+/// per output index (`n` output vertices), the vertex of `m` it comes from, or `m`'s null vertex;
+/// `to_output` is a map of `Stitch_result` (`source_to_output` or `target_to_output`) for `m`
+template <typename Mesh>
+std::vector<typename boost::graph_traits<Mesh>::vertex_descriptor>
+output_origins(const std::vector<std::ptrdiff_t>& to_output, const Mesh& m, std::size_t n)
+{
+  std::vector<typename boost::graph_traits<Mesh>::vertex_descriptor> origin(n, boost::graph_traits<Mesh>::null_vertex());
+  std::size_t i = 0;
+  for(auto v : vertices(m)) {
+    const std::ptrdiff_t o = to_output[i++];
+    if(o >= 0) origin[std::size_t(o)] = v;
+  }
+  return origin;
+}
+
+/// the face of `m` whose vertices are `a`, `b`, `c` in this order around it, if any
+template <typename Mesh, typename Vertex>
+bool spans_face(const Mesh& m, Vertex a, Vertex b, Vertex c, typename boost::graph_traits<Mesh>::face_descriptor& f)
+{
+  const Vertex none = boost::graph_traits<Mesh>::null_vertex();
+  if(a == none || b == none || c == none) return false;
+  const auto h = halfedge(a, b, m);
+  if(!h.second || is_border(h.first, m) || target(next(h.first, m), m) != c) return false;
+  f = face(h.first, m);
+  return true;
+}
+
 } // namespace internal
 #endif
 
