@@ -297,14 +297,16 @@ public:
 
     std::vector<std::pair<vertex_descriptor, vertex_descriptor> > tried;
     lscm_attempts = 0;
-    for(std::size_t k = 0;; ++k) {
+    // first the border's diameter: LSCM's chart depends on its two pins, and these two depend
+    // only on the region's shape (CGAL's default pins are extremes along a world axis), so that
+    // the chart, and the merge, do not depend on where the mesh sits in space; then CGAL's
+    // default and the others
+    Two_pins diameter_pins;
+    for(std::size_t k : {1, 0, 2, 3, 4, 5}) {
       std::pair<vertex_descriptor, vertex_descriptor> p;
       Two_pins border_param;
       if(k > 0) {
-        if(!pins(k, border, p)) {
-          if(k > 5) break;
-          continue;
-        }
+        if(!pins(k, border, p)) continue;
         bool seen = false;
         for(const auto& q : tried)
           if((q.first == p.first && q.second == p.second) || (q.first == p.second && q.second == p.first))
@@ -312,13 +314,14 @@ public:
         if(seen) continue;
         tried.push_back(p);
         border_param = Two_pins(p.first, p.second);
+        if(k == 1) diameter_pins = border_param;
       }
       reset();
       ++lscm_attempts;
       if(accept(LSCM(border_param).parameterize(mesh, bh, uv, vimap, pinned))) return done("LSCM");
     }
     reset();
-    if(LSCM().parameterize(mesh, bh, uv, vimap, pinned) == SMP::OK &&
+    if(LSCM(diameter_pins).parameterize(mesh, bh, uv, vimap, pinned) == SMP::OK &&
        accept(SMP::MVC_post_processor_3<Mesh>().parameterize(mesh, bh, uv, vimap)))
       return done("LSCM with MVC post-processing");
     reset();
@@ -401,6 +404,36 @@ public:
       const auto& p = x[static_cast<std::size_t>(v)];
       put(uv, v, Point_2(p[0] - c[0], p[1] - c[1]));
     }
+  }
+
+  /// the direction, in degrees within (-90, 90], of the principal axis of `uv` (the eigenvector
+  /// of the largest eigenvalue of the area-weighted second moments of the face centroids about
+  /// their centre): it turns with the chart, so it does not depend on where the region sits in
+  /// space; 0 for a chart without a preferred direction
+  double principal_axis_degrees() const
+  {
+    double a = 0., mx = 0., my = 0.;
+    std::vector<std::array<double, 3> > centroids; // x, y, area
+    for(face_descriptor f : faces(mesh)) {
+      const auto v = face_vertices(f);
+      double cx = 0., cy = 0.;
+      for(int k = 0; k < 3; ++k) {
+        cx += CGAL::to_double(get(uv, v[k]).x()) / 3.;
+        cy += CGAL::to_double(get(uv, v[k]).y()) / 3.;
+      }
+      const double fa = std::abs(signed_uv_area(f));
+      centroids.push_back({{cx, cy, fa}});
+      a += fa; mx += fa * cx; my += fa * cy;
+    }
+    if(!(a > 0.)) return 0.;
+    mx /= a; my /= a;
+    double sxx = 0., syy = 0., sxy = 0.;
+    for(const auto& c : centroids) {
+      sxx += c[2] * (c[0] - mx) * (c[0] - mx);
+      syy += c[2] * (c[1] - my) * (c[1] - my);
+      sxy += c[2] * (c[0] - mx) * (c[1] - my);
+    }
+    return (sxy == 0. && sxx == syy) ? 0. : 0.5 * std::atan2(2. * sxy, sxx - syy) * 180. / std::acos(-1.);
   }
 };
 
