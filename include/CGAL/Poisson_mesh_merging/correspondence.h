@@ -16,6 +16,7 @@
 #include <CGAL/Poisson_mesh_merging/internal/chart.h>
 #include <CGAL/Poisson_mesh_merging/internal/face_set.h>
 #include <CGAL/Poisson_mesh_merging/min_area_hole_filling.h>
+#include <CGAL/Poisson_mesh_merging/optimal_boundary.h>
 #include <CGAL/Poisson_mesh_merging/regions.h>
 
 #include <CGAL/AABB_face_graph_triangle_primitive.h>
@@ -28,10 +29,12 @@
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/named_params_helper.h>
 #include <CGAL/property_map.h>
+#include <boost/property_map/property_map.hpp>
 
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <string>
 #include <unordered_map>
 #include <unordered_set>
@@ -69,8 +72,10 @@ struct Correspondence_result
 
   /// one entry per band vertex (the vertices of Ω0 \ Ωf, including ∂Ω0 and ∂Ωf)
   std::vector<Entry> vertices;
-  /// the alignment that was used (the resolved one when the requested one was automatic)
+  /// the alignment that was used, every part resolved (`Correspondence::search_alignment()`)
   Chart_alignment alignment;
+  /// the angles the automatic rotation tried (empty when the angle was given)
+  std::vector<Alignment_trial> alignment_trials;
   /// the canonical source chart of band ∪ filled hole (its vertices are the band vertices)
   std::unordered_map<Source_vertex, SourcePoint_2> source_chart;
   /// the canonical target chart of Ω1
@@ -166,72 +171,211 @@ public:
   Correspondence(const Correspondence&) = delete;
   Correspondence& operator=(const Correspondence&) = delete;
 
-  /// returns the alignment used for `alignment`: itself if not automatic, else
-  /// `automatic_alignment()`.
-  Chart_alignment resolve_alignment(const Chart_alignment& alignment) const
+  /// The result of `search_alignment()`: the alignment resolved (every part set, `chart_scale`
+  /// too, the `automatic_*` flags as requested) and the angles tried.
+  struct Alignment_search
   {
-    if(!alignment.automatic) return alignment;
-    return automatic_alignment();
+    Chart_alignment alignment;
+    /// every angle tried, in the order tried (empty when the angle was given)
+    std::vector<Alignment_trial> trials;
+  };
+
+  /// the margin kept between `∂Ω0`'s image and `∂Ω1` by the automatic scale and angle, in rings
+  /// of Ω1's faces: `∂Ω0`'s image must lie in faces none of whose vertices is closer than this
+  /// many edges to `∂Ω1` (the seam's strip and the fairing take a few rings of Ω1 outside the
+  /// loop; a topological margin, since the chart's distortion varies); fewer when Ω1 has no
+  /// such face around its centre
+  static constexpr int fill_margin_rings = 2;
+  /// the step of the automatic rotation's coarse sweep, and the finest step of its refinement,
+  /// in degrees
+  static constexpr double sweep_step_degrees = 30., finest_step_degrees = 1.;
+
+  /// resolves the automatic parts of `requested`:
+  /// A chart similarity (`Chart_alignment::chart_similarity()`) is returned as it is.
+  /// - translation: the feature's centre on Ω1's centre (`tx = ty = 0`);
+  /// - scale: `Ω0` fills `Ω1`: the chart scale is the smaller of the largest at which `∂Ω0`'s
+  ///   image fits inside Ω1's chart with a margin (`fill_margin_rings`; bisection at each angle; the source
+  ///   chart is one-to-one, so the band lies inside its border's image) and the ratio
+  ///   `sqrt(area(Ω1) / area(Ω0))` (band and filled hole); a given 3D scale is turned into the
+  ///   chart scale that gives it (fixed-point iteration on the band's length ratio, to 1e-6);
+  /// - angle: a sweep every `sweep_step_degrees` from the angle that aligns the charts'
+  ///   principal axes (area-weighted second moments; so that the angles tried, and the result,
+  ///   do not depend on how the meshes sit in space), then a pattern search around the best
+  ///   angle with steps halved from half the sweep step down to `finest_step_degrees`. Each
+  ///   angle is scored by one loop search: the paper's energy of the cheapest loop for the Horn
+  ///   fit on `∂Ω0` (`compute_optimal_boundary()` with one iteration), divided by that fit's
+  ///   scale; angles at which `∂Ω0` does not fit in Ω1 with the margin (for a given scale) are
+  ///   skipped.
+  ///
+  /// \throws Invalid_input `INVALID_PARAMETER` for values out of the ranges of
+  ///         `check_alignment()`; `OUTSIDE_TARGET_REGION` when the band fits at no angle tried,
+  ///         saying how much larger Ω1's radius would have to be.
+  Alignment_search search_alignment(const Chart_alignment& requested) const
+  {
+    check_alignment(requested);
+    Chart_alignment al = requested;
+    if(al.automatic_translation) al.tx = al.ty = 0.;
+    Alignment_search out;
+    out.alignment = al;
+    if(!al.is_automatic() && al.chart_scale > 0.) return out; // the chart similarity itself
+    double best_energy = (std::numeric_limits<double>::infinity)();
+    double worst_fit = (std::numeric_limits<double>::infinity)(); // smallest radius factor needed
+    Placement best;
+    auto consider = [&](double angle) {
+      angle = std::remainder(angle, 360.);
+      for(const auto& t : out.trials)
+        if(std::abs(std::remainder(t.angle_degrees - angle, 360.)) < 1e-9) return;
+      const Placement p = place(al, angle, al.automatic_angle);
+      Alignment_trial t;
+      t.angle_degrees = angle;
+      t.chart_scale = p.chart_scale;
+      t.scale = p.scale;
+      t.fits = p.fits;
+      t.energy = p.fits ? p.energy : (std::numeric_limits<double>::infinity)();
+      if(al.automatic_angle) out.trials.push_back(t);
+      if(!p.fits) worst_fit = (std::min)(worst_fit, p.radius_factor);
+      else if(!(best.fits) || t.energy < best_energy) { best = p; best_energy = t.energy; }
+    };
+    if(!al.automatic_angle) consider(al.angle_degrees);
+    else {
+      const double base = m_target_axis_degrees - m_source_axis_degrees;
+      for(double a = 0.; a < 360. - 1e-9; a += sweep_step_degrees) consider(base + a);
+      for(double h = sweep_step_degrees / 2.; best.fits && h >= finest_step_degrees - 1e-9; h /= 2.) {
+        const double centre = best.angle_degrees;
+        consider(centre - h);
+        consider(centre + h);
+      }
+    }
+    if(!best.fits) {
+      if(al.automatic_scale || !std::isfinite(worst_fit))
+        throw Invalid_input(Error_code::OUTSIDE_TARGET_REGION,
+                            "the feature's centre does not fall inside the target region (Omega1) in its chart; "
+                            "select a target region around the place where the feature should go");
+      throw Invalid_input(Error_code::OUTSIDE_TARGET_REGION,
+                          "the band does not fit in the target region at this scale (" +
+                            internal::number_to_string(al.scale) + (al.automatic_angle ? ") at any angle tried" : ")") +
+                            ": Omega1 would need a radius about " + internal::number_to_string(std::ceil(100. * worst_fit) / 100.) +
+                            "x larger; enlarge the target region or give a smaller SCALE (or 'auto')");
+    }
+    al.angle_degrees = best.angle_degrees;
+    al.chart_scale = best.chart_scale;
+    al.scale = best.scale;
+    out.alignment = al;
+    return out;
   }
 
-  /// returns the automatic alignment of the two canonical charts: the identity (the charts are in
-  /// the regions' own 3D units, centred on the feature and on Ω1) if the source chart lies inside
-  /// the target chart; otherwise the source chart shrunk about the feature's centre to 0.95 of
-  /// the largest scale at which its border `∂Ω0` lies inside the target chart (bisection). The
-  /// border decides: the source chart is one-to-one, so the band lies inside its border's image.
-  /// The rotation is the canonical frames' (no search).
-  Chart_alignment automatic_alignment() const { return Chart_alignment::fixed(0., 0., 0., m_automatic_scale); }
+  /// the margin of the automatic placement in rings (`fill_margin_rings` or fewer, see there)
+  int fill_margin() const { return m_fill_margin; }
 
-  /// locates every band vertex in the target chart under `alignment` and evaluates its 3D point
-  /// on the target.
+  /// `search_alignment(requested).alignment`
+  Chart_alignment resolve_alignment(const Chart_alignment& requested) const
+  {
+    return search_alignment(requested).alignment;
+  }
+
+  /// the fully automatic alignment, `resolve_alignment(Chart_alignment::automatic())`
+  Chart_alignment automatic_alignment() const { return resolve_alignment(Chart_alignment::automatic()); }
+
+  /// locates every band vertex in the target chart under `requested` (resolved by
+  /// `search_alignment()`) and evaluates its 3D point on the target.
   /// \throws Invalid_input `OUTSIDE_TARGET_REGION` (index: the source vertex, in `vertices(source)`
   ///         order) when a band vertex falls outside Ω1; `INVALID_PARAMETER` for an alignment out of
-  ///         the ranges of `check_alignment()`.
+  ///         the ranges of `check_alignment()`; as `search_alignment()`.
   Result locate(const Chart_alignment& requested) const
   {
-    namespace PMP = CGAL::Polygon_mesh_processing;
-    const Chart_alignment al = resolve_alignment(requested);
-    if(requested.automatic && al.scale < internal::min_correspondence_scale)
-      throw Invalid_input(Error_code::OUTSIDE_TARGET_REGION,
-                          "the band fits in the target region only when shrunk to " +
-                            internal::number_to_string(al.scale) + " of its size; enlarge the target region");
-    check_alignment(al);
-    const double pi = std::acos(-1.);
-    internal::Similarity_2 sim;
-    sim.c = al.scale * std::cos(al.angle_degrees * pi / 180.);
-    sim.s = al.scale * std::sin(al.angle_degrees * pi / 180.);
-    sim.tx = al.tx;
-    sim.ty = al.ty;
-
+    Alignment_search search = search_alignment(requested);
     Result r;
+    const Chart_alignment& al = search.alignment;
+    std::size_t bad = 0;
+    double distance = 0.;
+    if(!locate_band(similarity(al, al.chart_scale), r.vertices, bad, distance)) {
+      if(!std::isfinite(distance))
+        throw Invalid_input(Error_code::INVALID_PARAMETER,
+                            "the alignment puts source vertex " + std::to_string(bad) +
+                              " beyond the accepted coordinates in the target chart; use a smaller TX, TY or SCALE", bad);
+      throw Invalid_input(Error_code::OUTSIDE_TARGET_REGION,
+                          "source vertex " + std::to_string(bad) + " maps outside the target region (distance " +
+                            std::to_string(distance) +
+                            " in the target chart); enlarge the target region or change the alignment", bad);
+    }
     r.alignment = al;
+    r.alignment.scale = band_scale(r.vertices);
+    r.alignment_trials = std::move(search.trials);
     r.source_chart = m_source_chart_map;
     r.source_parameterization = m_src.method;
     r.target_parameterization = m_tgt.method;
     r.target_chart = m_target_chart_map;
     r.filled_triangles = m_filled_triangles;
-    r.vertices.reserve(num_vertices(m_src.mesh));
+    return r;
+  }
+
+  /// \throws Invalid_input with `INVALID_PARAMETER` unless TX, TY are finite within 1e50, ANGLE_DEG
+  ///         within [-360, 360], and SCALE (and `chart_scale` when positive) within [1e-6, 1e6]
+  ///         (beyond, the band's chart would be a million times smaller or larger than its region)
+  static void check_alignment(const Chart_alignment& al)
+  {
+    auto in = [](double x, double lo, double hi) { return x >= lo && x <= hi; }; // false for NaN
+    const double m = internal::max_abs_coordinate;
+    if(!al.automatic_translation && (!in(al.tx, -m, m) || !in(al.ty, -m, m)))
+      throw Invalid_input(Error_code::INVALID_PARAMETER, "the alignment's TX and TY must be finite numbers within " +
+                          internal::number_to_string(m) + ", not " + internal::number_to_string(al.tx) + ", " +
+                          internal::number_to_string(al.ty));
+    if(!al.automatic_angle && !in(al.angle_degrees, -360., 360.))
+      throw Invalid_input(Error_code::INVALID_PARAMETER, "the alignment's ANGLE_DEG must be from -360 to 360, not " +
+                          internal::number_to_string(al.angle_degrees));
+    auto check_scale = [&](double s) {
+      if(!in(s, internal::min_correspondence_scale, internal::max_correspondence_scale))
+        throw Invalid_input(Error_code::INVALID_PARAMETER, "the alignment's SCALE must be from " +
+                            internal::number_to_string(internal::min_correspondence_scale) + " to " +
+                            internal::number_to_string(internal::max_correspondence_scale) + ", not " +
+                            internal::number_to_string(s));
+    };
+    if(al.automatic_scale) return;
+    check_scale(al.scale);
+    if(al.chart_scale != 0.) check_scale(al.chart_scale); // 0: derived from `scale`
+  }
+
+private:
+  // the chart similarity of `al` with chart scale `c`
+  static internal::Similarity_2 similarity(const Chart_alignment& al, double c)
+  {
+    const double pi = std::acos(-1.);
+    internal::Similarity_2 sim;
+    sim.c = c * std::cos(al.angle_degrees * pi / 180.);
+    sim.s = c * std::sin(al.angle_degrees * pi / 180.);
+    sim.tx = al.tx;
+    sim.ty = al.ty;
+    return sim;
+  }
+
+  // locates every band vertex (chart vertex order) under `sim` into `entries`; false if one falls
+  // outside Ω1's chart (`bad`: its index in `vertices(source)`, `distance`: how far, infinite
+  // when its image is beyond the accepted coordinates)
+  bool locate_band(const internal::Similarity_2& sim, std::vector<typename Result::Entry>& entries,
+                   std::size_t& bad, double& distance) const
+  {
+    namespace PMP = CGAL::Polygon_mesh_processing;
+    entries.clear();
+    entries.reserve(num_vertices(m_src.mesh));
     const auto& cm = m_tgt.mesh;
     const auto uv3_params = CGAL::parameters::vertex_point_map(m_uv3);
     for(auto cv : vertices(m_src.mesh)) {
       const Source_vertex sv = m_src.to_input_vertex[static_cast<std::size_t>(cv)];
       const auto& p = get(m_src.uv, cv);
       const std::array<double, 2> x = sim(CGAL::to_double(p.x()), CGAL::to_double(p.y()));
-      if(!(std::abs(x[0]) <= internal::max_abs_coordinate && std::abs(x[1]) <= internal::max_abs_coordinate))
-        throw Invalid_input(Error_code::INVALID_PARAMETER,
-                            "the alignment puts source vertex " + std::to_string(source_index(sv)) + " at (" +
-                              internal::number_to_string(x[0]) + ", " + internal::number_to_string(x[1]) +
-                              ") in the target chart, beyond the accepted coordinates; use a smaller TX, TY or SCALE",
-                            source_index(sv));
+      if(!(std::abs(x[0]) <= internal::max_abs_coordinate && std::abs(x[1]) <= internal::max_abs_coordinate)) {
+        bad = source_index(sv);
+        distance = (std::numeric_limits<double>::infinity)();
+        return false;
+      }
       const typename Target_traits::Point_3 q(x[0], x[1], 0);
       const auto loc = PMP::locate_with_AABB_tree(q, m_tree, cm, uv3_params);
       const double d = distance_to_target_chart(q, loc);
-      if(!(d <= m_inside_tolerance))
-        throw Invalid_input(Error_code::OUTSIDE_TARGET_REGION,
-                            "source vertex " + std::to_string(source_index(sv)) +
-                              " maps outside the target region (distance " + std::to_string(d) +
-                              " in the target chart); enlarge the target region or change the alignment",
-                            source_index(sv));
+      if(!(d <= m_inside_tolerance)) {
+        bad = source_index(sv);
+        distance = d;
+        return false;
+      }
       // from the chart copy's face and vertex order to the target's
       const Chart_face_2 cf = loc.first;
       const Target_face tf = m_tgt.to_input_face[static_cast<std::size_t>(cf)];
@@ -251,53 +395,114 @@ public:
       e.barycentric = {{CGAL::to_double(b[0]), CGAL::to_double(b[1]), CGAL::to_double(b[2])}};
       e.point = PMP::construct_point(std::make_pair(tf, b), m_target, CGAL::parameters::vertex_point_map(m_vpm2));
       e.chart_point = Target_point_2(x[0], x[1]);
-      r.vertices.push_back(e);
+      entries.push_back(e);
     }
-    return r;
+    return true;
   }
 
-  /// \throws Invalid_input with `INVALID_PARAMETER` unless TX, TY are finite within 1e50, ANGLE_DEG
-  ///         within [-360, 360] and SCALE within [1e-6, 1e6] (beyond, the band's chart would be a
-  ///         million times smaller or larger than its region)
-  static void check_alignment(const Chart_alignment& al)
+  // the 3D scale of a location (see `Chart_alignment::scale`): the length of the band's edges'
+  // images over their length
+  double band_scale(const std::vector<typename Result::Entry>& entries) const
   {
-    auto in = [](double x, double lo, double hi) { return x >= lo && x <= hi; }; // false for NaN
-    const double m = internal::max_abs_coordinate;
-    if(!in(al.tx, -m, m) || !in(al.ty, -m, m))
-      throw Invalid_input(Error_code::INVALID_PARAMETER, "the alignment's TX and TY must be finite numbers within " +
-                          internal::number_to_string(m) + ", not " + internal::number_to_string(al.tx) + ", " +
-                          internal::number_to_string(al.ty));
-    if(!in(al.angle_degrees, -360., 360.))
-      throw Invalid_input(Error_code::INVALID_PARAMETER, "the alignment's ANGLE_DEG must be from -360 to 360, not " +
-                          internal::number_to_string(al.angle_degrees));
-    if(!in(al.scale, internal::min_correspondence_scale, internal::max_correspondence_scale))
-      throw Invalid_input(Error_code::INVALID_PARAMETER, "the alignment's SCALE must be from " +
-                          internal::number_to_string(internal::min_correspondence_scale) + " to " +
-                          internal::number_to_string(internal::max_correspondence_scale) + ", not " +
-                          internal::number_to_string(al.scale));
+    double l = 0.;
+    for(const auto& e : m_band_edges)
+      l += std::sqrt(CGAL::to_double(CGAL::squared_distance(entries[e.first].point, entries[e.second].point)));
+    return l / m_band_length;
   }
 
-  // the scale of automatic_alignment(), see there
-  double largest_fitting_scale() const
+  // true if the image of `∂Ω0` under `sim` lies in the inner faces of Ω1's chart (see
+  // `fill_margin_rings`)
+  bool border_fits(const internal::Similarity_2& sim) const
   {
-    auto fits = [&](double scale) {
-      for(auto h : halfedges(m_src.mesh)) {
-        if(!is_border(h, m_src.mesh)) continue;
-        const auto& p = get(m_src.uv, target(h, m_src.mesh));
-        const typename Target_traits::Point_3 q(scale * CGAL::to_double(p.x()), scale * CGAL::to_double(p.y()), 0);
-        if(!inside_target_chart(q)) return false;
-      }
-      return true;
-    };
-    if(fits(1.)) return 1.;
-    double lo = 0., hi = 1.;
-    for(int i = 0; i < 30; ++i) {
+    for(auto v : m_outer_border) {
+      const auto& p = get(m_src.uv, v);
+      const std::array<double, 2> x = sim(CGAL::to_double(p.x()), CGAL::to_double(p.y()));
+      if(!inner(typename Target_traits::Point_3(x[0], x[1], 0))) return false;
+    }
+    return true;
+  }
+  bool inner(const typename Target_traits::Point_3& q) const
+  {
+    const auto loc = Polygon_mesh_processing::locate_with_AABB_tree(q, m_tree, m_tgt.mesh,
+                                                                    CGAL::parameters::vertex_point_map(m_uv3));
+    return distance_to_target_chart(q, loc) <= m_inside_tolerance && m_inner_face[static_cast<std::size_t>(loc.first)];
+  }
+
+  // the largest chart scale up to `hi` at which `∂Ω0`'s image fits with the margin (bisection
+  // to 1e-6 of `hi`; 0 if none does: the feature's centre maps outside or near the border)
+  double largest_fitting_chart_scale(const Chart_alignment& al, double hi) const
+  {
+    if(border_fits(similarity(al, hi))) return hi;
+    double lo = 0.;
+    for(int i = 0; i < 20; ++i) {
       const double mid = 0.5 * (lo + hi);
-      (fits(mid) ? lo : hi) = mid;
+      (border_fits(similarity(al, mid)) ? lo : hi) = mid;
     }
-    return lo > 0. ? 0.95 * lo : 1.; // nothing fits (the feature's centre is outside): locate() reports it
+    return lo;
   }
 
+  // the chart scale, 3D scale and (with `score`) energy of `al` at the angle `angle`; or
+  // `fits = false` with the factor by which Ω1's radius falls short
+  struct Placement
+  {
+    double angle_degrees = 0., chart_scale = 0., scale = 0., energy = 0., radius_factor = 0.;
+    bool fits = false;
+  };
+  Placement place(Chart_alignment al, double angle, bool searching) const
+  {
+    Placement p;
+    al.angle_degrees = p.angle_degrees = angle;
+    std::vector<typename Result::Entry> entries;
+    std::size_t bad;
+    double distance;
+    auto located = [&](double c) { return locate_band(similarity(al, c), entries, bad, distance); };
+    // not placed: the factor by which Ω1's radius falls short, the 3D scale asked for over the
+    // one that fits (infinite if none does)
+    auto short_by = [&](double c) {
+      const double fit = largest_fitting_chart_scale(al, c);
+      p.radius_factor = (fit > 0. && located(fit)) ? (std::max)(al.scale / band_scale(entries), 1.01)
+                                                   : (std::numeric_limits<double>::infinity)();
+      return p;
+    };
+    if(al.automatic_scale) {
+      p.chart_scale = largest_fitting_chart_scale(al, std::sqrt(m_tgt.area_3 / m_src.area_3));
+      if(!(p.chart_scale > 0.) || !located(p.chart_scale)) {
+        p.radius_factor = (std::numeric_limits<double>::infinity)();
+        return p;
+      }
+    } else if(al.chart_scale > 0.) {
+      p.chart_scale = al.chart_scale;
+      if(!located(p.chart_scale)) {
+        const double fit = largest_fitting_chart_scale(al, p.chart_scale);
+        p.radius_factor = fit > 0. ? p.chart_scale / fit : (std::numeric_limits<double>::infinity)();
+        return p;
+      }
+    } else {
+      // the chart scale c whose 3D scale is al.scale: c <- c * scale / band_scale(c), from the
+      // ratio of the charts' normalisations (1: both charts are in 3D units); when searching the
+      // angle, `∂Ω0` must also fit with the margin
+      double c = al.scale;
+      for(int i = 0;; ++i) {
+        if(!located(c) || (searching && !border_fits(similarity(al, c)))) return short_by(c);
+        const double ratio = al.scale / band_scale(entries);
+        if(std::abs(ratio - 1.) <= 1e-6 || i == 20) break;
+        c *= ratio;
+      }
+      p.chart_scale = c;
+    }
+    p.fits = true;
+    p.scale = band_scale(entries);
+    if(searching) {
+      std::unordered_map<Source_vertex, Target_point_3> q;
+      for(const auto& e : entries) q.emplace(e.source_vertex, e.point);
+      const auto b = compute_optimal_boundary(m_source, m_roi, m_feature, boost::make_assoc_property_map(q),
+                                              CGAL::parameters::vertex_point_map(m_vpm1).number_of_iterations(1));
+      p.energy = b.energy / b.transform.scale();
+    }
+    return p;
+  }
+
+public:
   /// the distance in the chart plane from `q` to its location `loc` in the target chart
   template <typename Location>
   double distance_to_target_chart(const typename Target_traits::Point_3& q, const Location& loc) const
@@ -337,6 +542,8 @@ private:
       for(Source_vertex v : vertices(m_source)) m_source_index.emplace(v, i++);
     }
     const std::vector<Target_face> troi = validate_target_region(target_roi_faces);
+    m_roi.assign(std::begin(roi_faces), std::end(roi_faces));
+    m_feature.assign(std::begin(feature_faces), std::end(feature_faces));
 
     // band, copied, with its inner hole filled
     auto t0 = clock::now();
@@ -401,7 +608,52 @@ private:
     Polygon_mesh_processing::build_AABB_tree(m_tgt.mesh, m_tree, CGAL::parameters::vertex_point_map(m_uv3));
     m_inside_tolerance = 1e-9 * std::sqrt(m_tgt.area_3);
     m_timings.aabb = seconds(t4, clock::now());
-    m_automatic_scale = largest_fitting_scale();
+
+    // what the alignment search needs: ∂Ω0 and the band's edges in the chart, the principal axes
+    for(auto h : halfedges(m_src.mesh))
+      if(is_border(h, m_src.mesh)) m_outer_border.push_back(target(h, m_src.mesh));
+    for(auto e : edges(m_src.mesh)) {
+      const auto h = halfedge(e, m_src.mesh);
+      bool in_band = false; // an edge of a region face, not only of filled faces
+      for(auto g : {h, opposite(h, m_src.mesh)})
+        if(!is_border(g, m_src.mesh) && !m_src.is_filled(face(g, m_src.mesh))) in_band = true;
+      if(!in_band) continue;
+      m_band_edges.emplace_back(static_cast<std::size_t>(source(h, m_src.mesh)), static_cast<std::size_t>(target(h, m_src.mesh)));
+      m_band_length += std::sqrt(CGAL::to_double(CGAL::squared_distance(m_src.mesh.point(source(h, m_src.mesh)),
+                                                                      m_src.mesh.point(target(h, m_src.mesh)))));
+    }
+    if(!(m_band_length > 0.))
+      throw Invalid_input(Error_code::DEGENERATE_INPUT, "the band's edges have zero length; select faces of positive area");
+    // the faces of Ω1's chart `fill_margin_rings` rings from its border, or fewer rings if the
+    // chart's origin (where the feature's centre goes) is in none (a breadth-first search)
+    {
+      const auto& cm = m_tgt.mesh;
+      std::vector<int> depth(num_vertices(cm), -1);
+      std::vector<typename Target_chart::vertex_descriptor> queue;
+      for(auto h : halfedges(cm))
+        if(is_border(h, cm) && depth[static_cast<std::size_t>(target(h, cm))] < 0) {
+          depth[static_cast<std::size_t>(target(h, cm))] = 0;
+          queue.push_back(target(h, cm));
+        }
+      for(std::size_t i = 0; i < queue.size(); ++i)
+        for(auto w : vertices_around_target(halfedge(queue[i], cm), cm))
+          if(depth[static_cast<std::size_t>(w)] < 0) {
+            depth[static_cast<std::size_t>(w)] = depth[static_cast<std::size_t>(queue[i])] + 1;
+            queue.push_back(w);
+          }
+      m_inner_face.assign(num_faces(cm), true);
+      for(m_fill_margin = fill_margin_rings; m_fill_margin > 0; --m_fill_margin) {
+        for(auto f : faces(cm)) {
+          bool in = true;
+          for(auto w : m_tgt.face_vertices(f)) in = in && depth[static_cast<std::size_t>(w)] >= m_fill_margin;
+          m_inner_face[static_cast<std::size_t>(f)] = in;
+        }
+        if(inner(typename Target_traits::Point_3(0, 0, 0))) break;
+      }
+      if(m_fill_margin == 0) m_inner_face.assign(num_faces(cm), true);
+    }
+    m_source_axis_degrees = m_src.principal_axis_degrees();
+    m_target_axis_degrees = m_tgt.principal_axis_degrees();
   }
 
   template <typename FaceRange>
@@ -459,7 +711,13 @@ private:
   UV3_map m_uv3;
   AABB_tree m_tree;
   double m_inside_tolerance = 0.;
-  double m_automatic_scale = 1.; // see automatic_alignment()
+  std::vector<Source_face> m_roi, m_feature;
+  std::vector<typename Source_chart::vertex_descriptor> m_outer_border; // ∂Ω0 in the source chart
+  std::vector<std::pair<std::size_t, std::size_t> > m_band_edges;       // chart vertex indices
+  double m_band_length = 0.;                                            // their 3D length
+  double m_source_axis_degrees = 0., m_target_axis_degrees = 0.;        // see search_alignment()
+  std::vector<bool> m_inner_face;                                       // by chart face, see fill_margin_rings
+  int m_fill_margin = 0;
   Timings m_timings;
 };
 

@@ -28,6 +28,7 @@
 #include <algorithm>
 #include <chrono>
 #include <limits>
+#include <memory>
 #include <string>
 #include <unordered_map>
 #include <unordered_set>
@@ -62,8 +63,15 @@ struct Merge_result
   /// the merging boundary `∂Ω`, the similarity `T`, the energies (see `Optimal_boundary`); with
   /// `Boundary_choice::UNOPTIMIZED`, `∂Ω0` and the `T` fitted on it
   Optimal_boundary<SourceMesh, Kernel> boundary;
-  /// the alignment of the charts that was used
+  /// the alignment of the charts that was used, every part resolved
+  /// (`Correspondence::search_alignment()`; `alignment.scale` is the band's 3D scale)
   Chart_alignment alignment;
+  /// the angles the automatic rotation tried (empty when the angle was given)
+  std::vector<Alignment_trial> alignment_trials;
+  /// the scale the region was deformed at, the size of the pasted feature relative to the
+  /// source's: the given 3D scale (`Chart_alignment::has_given_size()`), else the scale of the
+  /// chosen loop's own fit, `boundary.loop_transform`
+  double feature_scale = 1.;
   /// one boundary tried by the automatic `feature_proximity`
   struct Boundary_candidate
   {
@@ -94,8 +102,8 @@ struct Merge_result
   Seam_fairing_result fairing;
   /// the seam's dihedral angles, smallest angle and self-intersections (`measure_seam()`)
   Seam_statistics seam;
-  /// the distortion of the pasted region `Ω` and of the feature `Ωf`, relative to the scale of
-  /// `boundary.loop_transform`, the one the deformation scales the Laplacian coordinates by
+  /// the distortion of the pasted region `Ω` and of the feature `Ωf`, relative to
+  /// `feature_scale`, the one the deformation scales the Laplacian coordinates by
   Distortion_statistics region_distortion, feature_distortion;
   /// the position of every vertex of `Ω` in the output: the deformation's, but for the region
   /// vertices next to the seam that the seam relaxation moved (`Stitch_result`) and those of the
@@ -157,7 +165,8 @@ public:
 
   /// merges into `out` (its content is replaced on success, untouched on failure).
   ///
-  /// Named parameters: `parameterization_alignment` (default automatic), `boundary`
+  /// Named parameters: `parameterization_alignment` (default automatic: see
+  /// `Correspondence::search_alignment()`; a given 3D scale is also the deformation's), `boundary`
   /// (`Boundary_choice::OPTIMAL`), `loop_search` (`Loop_search::EXACT`), `number_of_iterations`
   /// (of the boundary alternation, 50), `feature_proximity` (see `compute_optimal_boundary()`;
   /// by default, or when negative, automatic: the boundary is computed for each exponent of
@@ -168,7 +177,8 @@ public:
   /// `max_seam_fold_degrees`; if none does, the same loops are tried again in the same order with
   /// the feature's stiffness divided by 10, then by 100 (not below 1), and the first of those
   /// whose output is fine is kept; if none of those either, the first pass's with the fewest self-intersections, then
-  /// the smallest fold; `Merge_result::boundary_candidates` lists them all; the optimal loops
+  /// the smallest fold (a candidate whose loop the stitching cannot trace inside Ω1 is skipped);
+  /// `Merge_result::boundary_candidates` lists them all; the optimal loops
   /// are shortened across their ears, `clip_loop_ears`),
   /// `seam_continuity` (`Seam_continuity::TANGENT`), `feature_stiffness` (100: the weight of the
   /// feature's faces in the dual Laplacian's least squares, `face_weight_map` of
@@ -227,6 +237,7 @@ public:
     clock::time_point t = clock::now();
     const typename Corr::Result corr = m_correspondence.locate(alignment);
     result.alignment = corr.alignment;
+    result.alignment_trials = corr.alignment_trials;
     result.source_parameterization = corr.source_parameterization;
     result.target_parameterization = corr.target_parameterization;
     std::unordered_map<source_vertex, typename Corr::Target_point_3> q;
@@ -266,9 +277,10 @@ public:
     auto deform = [&](Result& candidate, double w0) {
       std::vector<std::pair<source_vertex, typename Corr::Target_point_3> > constraints;
       for(source_vertex v : candidate.boundary.vertices) constraints.emplace_back(v, q.at(v));
-      // the scale of the pinned loop's own fit (`transform` is fitted on `fitted_on`, the loop
-      // before the alternation's last step; for ∂Ω0 they are the same)
-      const double s = candidate.boundary.loop_transform.scale();
+      // the size asked for, else the scale of the pinned loop's own fit (`transform` is fitted
+      // on `fitted_on`, the loop before the alternation's last step; for ∂Ω0 they are the same)
+      const double s = alignment.has_given_size() ? alignment.scale : candidate.boundary.loop_transform.scale();
+      candidate.feature_scale = s;
       const auto neighbors = continuity == Seam_continuity::TANGENT ? border_neighbors(candidate.boundary, q, s)
                                                                     : decltype(border_neighbors(candidate.boundary, q, s))();
       double kept = w0;
@@ -350,11 +362,21 @@ public:
     bool have_best = false;
     // stitches, fairs and measures candidate i, keeps it if it is fine or, unless `only_fine`, the
     // best so far; true if fine
+    // a candidate whose loop the stitching cannot trace inside Ω1 (a loop next to `∂Ω1`) is
+    // skipped; if every candidate is, the first such error is thrown
+    std::unique_ptr<Invalid_input> stitch_error;
     auto try_candidate = [&](std::size_t i, bool only_fine) {
       OutputMesh local;
       Result& c = candidates[i];
       t = clock::now();
-      stitch_candidate(c, corr, chart_point, feature_vertices, local, seam, snap_tolerance, relax_seam);
+      try {
+        stitch_candidate(c, corr, chart_point, feature_vertices, local, seam, snap_tolerance, relax_seam);
+      } catch(const Invalid_input& e) {
+        result.timings_ms.stitching += ms_since(t);
+        if(e.code() != Error_code::OUTSIDE_TARGET_REGION) throw;
+        if(!stitch_error) stitch_error.reset(new Invalid_input(e));
+        return false;
+      }
       result.timings_ms.stitching += ms_since(t);
       // faired with the source's cotangent weights; if that output is not fine, again from the
       // unfaired points with the output's own weights, and the better of the two is kept (only
@@ -433,12 +455,14 @@ public:
         fine = try_candidate(candidates.size() - 1, true);
       }
     }
+    if(!have_best) throw *stitch_error;
     Result& chosen = candidates[result.chosen_candidate];
     result.boundary = std::move(chosen.boundary);
     result.deformation = chosen.deformation;
     result.deformed_positions = std::move(chosen.deformed_positions);
     result.region_distortion = chosen.region_distortion;
     result.feature_distortion = chosen.feature_distortion;
+    result.feature_scale = chosen.feature_scale;
     result.stitch = std::move(chosen.stitch);
     result.fairing = chosen.fairing;
     result.seam = std::move(chosen.seam);
@@ -515,7 +539,7 @@ private:
   {
     c.fairing = fair_seam(out, c.stitch, m_source, m_target, m_target_roi,
                           [&](source_vertex v) { return feature_vertices.count(v) != 0; }, fairing,
-                          c.boundary.loop_transform.scale(), weights);
+                          c.feature_scale, weights);
     take_region_positions(c, out); // also when nothing moved: `out` may have other points than the last taken
   }
 
@@ -537,7 +561,7 @@ private:
     }
     c.region_distortion = measure_distortion(m_source, c.boundary.enclosed_faces,
                                              boost::make_assoc_property_map(c.deformed_positions),
-                                             c.boundary.loop_transform.scale());
+                                             c.feature_scale);
   }
 
   const SourceMesh& m_source;

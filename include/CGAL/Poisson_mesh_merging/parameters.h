@@ -92,23 +92,79 @@ enum class Seam_triangulation
 };
 
 /// \ingroup PkgPoissonMeshMergingRef
-/// A 2D similarity from source chart coordinates to target chart coordinates:
-/// `x -> scale * R(angle_degrees) * x + (tx, ty)` (named parameter `parameterization_alignment`).
+/// Where the source chart goes on the target chart: the 2D similarity
+/// `x -> c * R(angle_degrees) * x + (tx, ty)` from source chart to target chart coordinates
+/// (named parameter `parameterization_alignment`), each part given or automatic.
+///
+/// The charts are in the canonical frames of the user manual (each scaled to its region's 3D
+/// area, the source's origin at the feature's centre, the target's at Ω1's centre). The size is
+/// given in 3D terms: `scale` is the length of the band's image on the target per length of the
+/// band (`Σ |q_a - q_b| / Σ |a - b|` over the band's edges, `q` the corresponding points), so
+/// that 2 doubles the pasted feature whatever the charts' distortion; `Correspondence` finds the
+/// chart scale `c` that gives it. Automatic parts are found by
+/// `Correspondence::search_alignment()`: the translation puts the feature's centre on Ω1's
+/// centre, the scale makes `Ω0` fill `Ω1`, the angle is searched.
 struct Chart_alignment
 {
-  double tx = 0., ty = 0., angle_degrees = 0., scale = 1.;
-  /// `true` for the automatic alignment (`Correspondence::automatic_alignment()`: the identity,
-  /// or the source shrunk to fit in Ω1)
-  bool automatic = true;
+  /// the translation, in target chart coordinates (target length units, from Ω1's centre)
+  double tx = 0., ty = 0.;
+  /// the rotation from the source's canonical frame to the target's, in degrees
+  double angle_degrees = 0.;
+  /// the 3D scale (target length per source length over the band), see above
+  double scale = 1.;
+  /// the chart similarity's scale `c`; 0 to derive it from `scale`. A resolved alignment has it,
+  /// so that merging again with it is exact; `identity()` and `chart_similarity()` set it.
+  double chart_scale = 0.;
+  /// which parts are found automatically (`tx`, `ty` together)
+  bool automatic_translation = true, automatic_angle = true, automatic_scale = true;
 
-  /// the identity `0, 0, 0, 1` (not automatic)
-  static Chart_alignment identity() { return fixed(0., 0., 0., 1.); }
+  /// `true` if any part is automatic
+  bool is_automatic() const { return automatic_translation || automatic_angle || automatic_scale; }
+  /// `true` if the 3D `scale` was given (not automatic, not a chart scale): the merge then also
+  /// deforms the region at that scale, so that the feature has exactly the size asked for
+  bool has_given_size() const { return !automatic_scale && !(chart_scale > 0.); }
+
+  /// everything automatic (the default)
+  static Chart_alignment automatic() { return Chart_alignment(); }
+  /// the source's own size (3D scale 1); rotation and translation automatic
+  static Chart_alignment keep_size()
+  {
+    Chart_alignment a;
+    a.scale = 1.;
+    a.automatic_scale = false;
+    return a;
+  }
+  /// all parts given, `scale` in 3D terms
   static Chart_alignment fixed(double tx, double ty, double angle_degrees, double scale)
   {
     Chart_alignment a;
-    a.tx = tx; a.ty = ty; a.angle_degrees = angle_degrees; a.scale = scale; a.automatic = false;
+    a.tx = tx; a.ty = ty; a.angle_degrees = angle_degrees; a.scale = scale;
+    a.automatic_translation = a.automatic_angle = a.automatic_scale = false;
     return a;
   }
+  /// the chart similarity itself, `chart_scale` the scale `c` (low level: exact, no search)
+  static Chart_alignment chart_similarity(double tx, double ty, double angle_degrees, double chart_scale)
+  {
+    Chart_alignment a = fixed(tx, ty, angle_degrees, chart_scale); // `scale`: measured when resolved
+    a.chart_scale = chart_scale;
+    return a;
+  }
+  /// the identity of the charts, `chart_similarity(0, 0, 0, 1)`
+  static Chart_alignment identity() { return chart_similarity(0., 0., 0., 1.); }
+};
+
+/// \ingroup PkgPoissonMeshMergingRef
+/// One angle tried by the automatic rotation search (`Correspondence::search_alignment()`).
+struct Alignment_trial
+{
+  double angle_degrees = 0.;
+  /// the chart scale `c` and the 3D scale (see `Chart_alignment`) at this angle
+  double chart_scale = 0., scale = 0.;
+  /// the paper's energy `E(L, T)` of one loop search (`T` fitted on `∂Ω0`, `L` the cheapest
+  /// loop for it), divided by the scale of `T` (so that angles of different scales compare);
+  /// infinite when the band does not fit in Ω1 at this angle
+  double energy = 0.;
+  bool fits = false;
 };
 
 namespace internal_np {
