@@ -17,6 +17,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -26,12 +27,14 @@ namespace pmm_cli {
 /// times smaller or larger than its region, degenerate or far outside Ω1
 constexpr double min_alignment_scale = 1e-6, max_alignment_scale = 1e6;
 
-/// parses `auto` or `TX,TY,ANGLE_DEG,SCALE` (TX, TY finite within the coordinate bound, ANGLE_DEG
-/// from -360 to 360, SCALE from 1e-6 to 1e6); throws `Usage_error` otherwise
+/// parses `auto`, `keep` or `TX,TY,ANGLE_DEG,SCALE`, each of the four a number or `auto` (TX,
+/// TY both or neither; finite within the coordinate bound, ANGLE_DEG from -360 to 360, SCALE
+/// from 1e-6 to 1e6, a 3D scale); throws `Usage_error` otherwise
 inline CGAL::Poisson_mesh_merging::Chart_alignment parse_alignment(const std::string& s)
 {
   using CGAL::Poisson_mesh_merging::Chart_alignment;
-  if(s == "auto") return Chart_alignment();
+  if(s == "auto") return Chart_alignment::automatic();
+  if(s == "keep") return Chart_alignment::keep_size();
   std::vector<std::string> items;
   for(std::string::size_type start = 0;;) {
     const std::string::size_type comma = s.find(',', start);
@@ -40,25 +43,48 @@ inline CGAL::Poisson_mesh_merging::Chart_alignment parse_alignment(const std::st
     start = comma + 1;
   }
   if(items.size() != 4)
-    throw Usage_error("--alignment needs 'auto' or TX,TY,ANGLE_DEG,SCALE (four numbers), not '" + s + "'");
-  const double tx = Arguments::parse_number(items[0], "--alignment's TX", -max_option_magnitude, max_option_magnitude);
-  const double ty = Arguments::parse_number(items[1], "--alignment's TY", -max_option_magnitude, max_option_magnitude);
-  const double angle = Arguments::parse_number(items[2], "--alignment's ANGLE_DEG", -360., 360.);
-  const double scale = Arguments::parse_number(items[3], "--alignment's SCALE", min_alignment_scale, max_alignment_scale);
-  return Chart_alignment::fixed(tx, ty, angle, scale);
+    throw Usage_error("--alignment needs 'auto', 'keep' or TX,TY,ANGLE_DEG,SCALE (four numbers, each may be "
+                      "'auto'), not '" + s + "'");
+  if((items[0] == "auto") != (items[1] == "auto"))
+    throw Usage_error("--alignment's TX and TY are both given or both 'auto', not '" + s + "'");
+  Chart_alignment a;
+  a.automatic_translation = items[0] == "auto";
+  a.automatic_angle = items[2] == "auto";
+  a.automatic_scale = items[3] == "auto";
+  if(!a.automatic_translation) {
+    a.tx = Arguments::parse_number(items[0], "--alignment's TX", -max_option_magnitude, max_option_magnitude);
+    a.ty = Arguments::parse_number(items[1], "--alignment's TY", -max_option_magnitude, max_option_magnitude);
+  }
+  if(!a.automatic_angle) a.angle_degrees = Arguments::parse_number(items[2], "--alignment's ANGLE_DEG", -360., 360.);
+  if(!a.automatic_scale)
+    a.scale = Arguments::parse_number(items[3], "--alignment's SCALE", min_alignment_scale, max_alignment_scale);
+  return a;
+}
+
+/// `TX,TY,ANGLE_DEG,SCALE` of a resolved alignment, each part followed by ` (auto)` if it was
+/// found automatically, for the success lines
+inline std::string describe_alignment(const CGAL::Poisson_mesh_merging::Chart_alignment& a)
+{
+  std::ostringstream os;
+  auto part = [&](double x, bool automatic) { os << x << (automatic ? " (auto)" : ""); };
+  os << "translation " << a.tx << "," << a.ty << (a.automatic_translation ? " (auto)" : "") << ", angle ";
+  part(a.angle_degrees, a.automatic_angle);
+  os << " degrees, 3D scale ";
+  part(a.scale, a.automatic_scale);
+  return os.str();
 }
 
 inline const char* correspondence_usage()
 {
   return "poisson_mesh_merge correspondence --source S --source-roi SEL --feature SEL --target T\n"
-         "                            --target-roi SEL [--alignment auto|TX,TY,ANGLE_DEG,SCALE] -o C.txt\n"
+         "                            --target-roi SEL [--alignment auto|keep|TX,TY,ANGLE_DEG,SCALE] -o C.txt\n"
          "  the point on the target region of every vertex of the band SEL(roi) minus SEL(feature),\n"
          "  through LSCM charts of the band (its hole filled) and of the target region; writes one\n"
          "  'vertex_index x y z' line per band vertex";
 }
 
 /// `poisson_mesh_merge correspondence --source S --source-roi SEL --feature SEL --target T
-/// --target-roi SEL [--alignment auto|TX,TY,ANGLE_DEG,SCALE] -o C.txt`.
+/// --target-roi SEL [--alignment auto|keep|TX,TY,ANGLE_DEG,SCALE] -o C.txt`.
 /// Returns 0 on success; throws `Usage_error` or `Invalid_input` (exit 2 or 1 in `main()`).
 inline int run_correspondence(const Arguments& args)
 {
@@ -97,9 +123,7 @@ inline int run_correspondence(const Arguments& args)
     auto t2 = clock::now();
     const auto r = c.locate(alignment);
     auto t3 = clock::now();
-    std::cerr << "correspondence: alignment " << r.alignment.tx << "," << r.alignment.ty << ","
-              << r.alignment.angle_degrees << "," << r.alignment.scale
-              << (alignment.automatic ? " (auto)" : "") << "; located " << r.vertices.size()
+    std::cerr << "correspondence: alignment " << describe_alignment(r.alignment) << "; located " << r.vertices.size()
               << " band vertices in " << ms(t2, t3) << " ms\n";
 
     std::ofstream out(files.temporary(out_file));

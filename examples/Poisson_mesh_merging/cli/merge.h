@@ -33,12 +33,16 @@ inline const char* merge_usage()
   return "poisson_mesh_merge merge    --source S --target T --source-roi SEL --feature SEL --target-roi SEL\n"
          "                            -o OUT [--report R.json] [--boundary optimal|unoptimized]\n"
          "                            [--loop-search exact|paper] [--max-iterations N] [--feature-proximity auto|A]\n"
-         "                            [--alignment auto|TX,TY,ANGLE_DEG,SCALE] [--deformation dual-laplacian|arap]\n"
+         "                            [--alignment auto|keep|TX,TY,ANGLE_DEG,SCALE] [--deformation dual-laplacian|arap]\n"
          "                            [--seam remeshed|embedded] [--seam-continuity position|tangent]\n"
          "                            [--feature-stiffness W] [--seam-fairing across|region|none]\n"
          "                            [--distortion-ply D.ply]\n"
          "  pastes the feature SEL(feature) of S, cut along the optimal boundary inside SEL(roi), onto\n"
-         "  the region SEL(target-roi) of T, and writes the merged mesh OUT; with A >= 0 the loop search\n"
+         "  the region SEL(target-roi) of T, and writes the merged mesh OUT;\n"
+         "  --alignment auto (default) centres the feature on the target region, scales the source region\n"
+         "  to fill it and searches the rotation; keep keeps the source's size; TX,TY (target units from\n"
+         "  the target region's centre), ANGLE_DEG and SCALE (3D: 2 doubles the feature) may each be auto;\n"
+         "  with A >= 0 the loop search\n"
          "  weighs deviations near the feature ((1.1 / (t + 0.1))^A at relative position t across the\n"
          "  band); auto (default) tries A = 0, 0.5, 1, 2, 4, 8 and the unoptimized boundary, and keeps\n"
          "  the one whose feature is the least distorted among those whose output neither intersects\n"
@@ -104,6 +108,26 @@ inline std::string boundary_candidates_json(const Merger::Result& r)
        << ", \"self_intersections\": " << (c.self_intersections < 0 ? std::string("null") : std::to_string(c.self_intersections))
        << ", \"max_seam_dihedral\": " << (c.max_seam_dihedral < 0. ? std::string("null") : json_number(c.max_seam_dihedral)) << "}";
   }
+  return os.str();
+}
+
+/// the resolved alignment's parts that were automatic, its chart scale, the feature's scale and
+/// the angles tried: `{"automatic": {...}, "chart_scale": c, "feature_scale": s, "trials": [...]}`
+inline std::string alignment_search_json(const Merger::Result& r)
+{
+  auto flag = [](bool b) { return b ? "true" : "false"; };
+  const auto& a = r.alignment;
+  std::ostringstream os;
+  os << "{\"automatic\": {\"translation\": " << flag(a.automatic_translation) << ", \"angle\": "
+     << flag(a.automatic_angle) << ", \"scale\": " << flag(a.automatic_scale) << "}, \"chart_scale\": "
+     << json_number(a.chart_scale) << ", \"feature_scale\": " << json_number(r.feature_scale) << ", \"trials\": [";
+  for(std::size_t i = 0; i < r.alignment_trials.size(); ++i) {
+    const auto& t = r.alignment_trials[i];
+    os << (i ? ", " : "") << "{\"angle\": " << json_number(t.angle_degrees) << ", \"scale\": "
+       << (t.fits ? json_number(t.scale) : std::string("null")) << ", \"energy\": "
+       << (t.fits ? json_number(t.energy) : std::string("null")) << "}";
+  }
+  os << "]}";
   return os.str();
 }
 
@@ -183,7 +207,7 @@ inline Merger::Result merge_and_write(const Merger& merger, const Mesh& source, 
     std::unordered_map<Mesh::Face_index, PMM::Face_distortion> per_face;
     PMM::measure_face_distortions(source, r.boundary.enclosed_faces,
                                   boost::make_assoc_property_map(r.deformed_positions),
-                                  r.boundary.loop_transform.scale(), boost::make_assoc_property_map(per_face));
+                                  r.feature_scale, boost::make_assoc_property_map(per_face));
     std::unordered_map<Mesh::Face_index, double> conformal;
     for(const auto& kv : per_face) conformal[kv.first] = kv.second.conformal;
     // red at sigma1/sigma2 = 1.5 in every heat map, so that two of them compare side by side
@@ -201,6 +225,7 @@ inline Merger::Result merge_and_write(const Merger& merger, const Mesh& source, 
         << (o.boundary == PMM::Boundary_choice::OPTIMAL ? "optimal" : "unoptimized") << "\",\n"
         << "  \"alignment\": [" << json_number(r.alignment.tx) << ", " << json_number(r.alignment.ty)
         << ", " << json_number(r.alignment.angle_degrees) << ", " << json_number(r.alignment.scale) << "],\n"
+        << "  \"alignment_search\": " << alignment_search_json(r) << ",\n"
         << "  \"parameterization\": {\"source\": \"" << r.source_parameterization << "\", \"target\": \""
         << r.target_parameterization << "\"},\n"
         << "  \"seam\": {\"triangulation\": \""
@@ -332,7 +357,8 @@ inline int run_merge(const Arguments& args)
                                              temporary(ply_file));
     files.commit();
     std::cerr << "merge: boundary of " << r.boundary.vertices.size() << " vertices, energy "
-              << r.boundary.energy << "; feature distortion (conformal) mean "
+              << r.boundary.energy << "; alignment " << describe_alignment(r.alignment) << ", feature scale "
+              << r.feature_scale << "; feature distortion (conformal) mean "
               << r.feature_distortion.mean_conformal << ", max " << r.feature_distortion.max_conformal
               << "; seam dihedral median " << r.seam.median_dihedral << ", max " << r.seam.max_dihedral
               << " degrees; " << r.timings_ms.total() << " ms; written to " << out_file << "\n";

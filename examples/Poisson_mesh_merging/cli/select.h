@@ -1,8 +1,9 @@
 // Copyright (c) 2026 Poisson_mesh_merging contributors.
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
-// `poisson_mesh_merge select --mesh S --center VERTEX --radius R -o SEL`: writes the geodesic disk
-// of radius R around vertex VERTEX (file-order index) of mesh S as a CGAL selection file
+// `poisson_mesh_merge select --mesh S (--center VERTEX | --point X,Y,Z) --radius R -o SEL`: writes
+// the geodesic disk of radius R around vertex VERTEX (file-order index), or around the vertex
+// nearest the point X,Y,Z, of mesh S as a CGAL selection file
 // (line 1: the vertices of the selected faces, line 2: the faces, line 3: empty).
 
 #ifndef PMM_CLI_SELECT_H
@@ -14,6 +15,7 @@
 #include <CGAL/Poisson_mesh_merging/regions.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <iostream>
 #include <limits>
@@ -25,9 +27,10 @@ namespace pmm_cli {
 
 inline const char* select_usage()
 {
-  return "poisson_mesh_merge select --mesh S --center VERTEX --radius R -o SEL\n"
+  return "poisson_mesh_merge select --mesh S (--center VERTEX | --point X,Y,Z) --radius R -o SEL\n"
          "  writes the faces within geodesic distance R (mesh units) of vertex VERTEX (0-based\n"
-         "  file-order index) of mesh S, holes filled, as a CGAL selection file SEL\n"
+         "  file-order index) of mesh S, or of the vertex nearest the point X,Y,Z (coordinates as a\n"
+         "  viewer shows them), holes filled, as a CGAL selection file SEL\n"
          "  (line 1: vertices of the faces, line 2: faces, line 3: empty)";
 }
 
@@ -35,17 +38,47 @@ inline const char* select_usage()
 inline int run_select(const Arguments& args)
 {
   namespace PMM = CGAL::Poisson_mesh_merging;
-  args.check_known({"--mesh", "--center", "--radius", "-o"});
+  args.check_known({"--mesh", "--center", "--point", "--radius", "-o"});
   const std::string mesh_file = args.get("--mesh");
   const std::string output = args.get("-o");
-  if(!args.has("--center")) throw Usage_error("missing required option --center");
+  if(args.has("--center") == args.has("--point"))
+    throw Usage_error("give the centre of the disk with --center VERTEX or with --point X,Y,Z (one of them)");
   if(!args.has("--radius")) throw Usage_error("missing required option --radius");
-  const long center_index = args.get_integer("--center", 0, 0, std::numeric_limits<long>::max());
+  long center_index = args.has("--center") ? args.get_integer("--center", 0, 0, std::numeric_limits<long>::max()) : 0;
+  std::array<double, 3> point = {{0., 0., 0.}};
+  if(args.has("--point")) {
+    const std::string p = args.get("--point");
+    std::vector<std::string> items;
+    for(std::string::size_type start = 0;;) {
+      const std::string::size_type comma = p.find(',', start);
+      items.push_back(p.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
+      if(comma == std::string::npos) break;
+      start = comma + 1;
+    }
+    if(items.size() != 3) throw Usage_error("--point needs X,Y,Z (three numbers), not '" + p + "'");
+    for(int i = 0; i < 3; ++i)
+      point[i] = Arguments::parse_number(items[i], std::string("--point's ") + "XYZ"[i], -max_option_magnitude,
+                                         max_option_magnitude);
+  }
   const double radius = args.get_number("--radius", 0., 0., max_option_magnitude, true);
   Output_files files({{"--mesh", mesh_file}}, {{"-o", output}});
 
   {
     const Mesh mesh = read_mesh(mesh_file);
+    if(args.has("--point")) { // the nearest vertex, by a scan (once, linear in the mesh)
+      double best = std::numeric_limits<double>::infinity();
+      long i = 0;
+      for(Mesh::Vertex_index v : vertices(mesh)) {
+        const auto& q = mesh.point(v);
+        const double d = CGAL::square(q.x() - point[0]) + CGAL::square(q.y() - point[1]) + CGAL::square(q.z() - point[2]);
+        if(d < best) { best = d; center_index = i; }
+        ++i;
+      }
+      if(!std::isfinite(best))
+        throw PMM::Invalid_input(PMM::Error_code::INVALID_PARAMETER, "--point: mesh '" + mesh_file + "' has no vertex");
+      std::cerr << "select: vertex " << center_index << " is the nearest to " << point[0] << "," << point[1] << ","
+                << point[2] << " (at distance " << std::sqrt(best) << ")\n";
+    }
     if(static_cast<std::size_t>(center_index) >= num_vertices(mesh))
       throw PMM::Invalid_input(PMM::Error_code::INVALID_PARAMETER,
                                "--center " + std::to_string(center_index) + ": mesh '" + mesh_file +

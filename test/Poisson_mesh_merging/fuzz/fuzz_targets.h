@@ -148,7 +148,7 @@ inline int fuzz_options(const std::uint8_t* data, std::size_t size)
     }
     case 1: {
       const PMM::Chart_alignment a = pmm_cli::parse_alignment(args.get("--alignment", "auto"));
-      if(!a.automatic) PMM::Correspondence<pmm_cli::Mesh, pmm_cli::Mesh>::check_alignment(a);
+      PMM::Correspondence<pmm_cli::Mesh, pmm_cli::Mesh>::check_alignment(a);
       break;
     }
     case 2: {
@@ -160,7 +160,7 @@ inline int fuzz_options(const std::uint8_t* data, std::size_t size)
     }
     default: {
       const pmm_cli::Merge_options o = pmm_cli::parse_merge_options(args);
-      if(!o.alignment.automatic) PMM::Correspondence<pmm_cli::Mesh, pmm_cli::Mesh>::check_alignment(o.alignment);
+      PMM::Correspondence<pmm_cli::Mesh, pmm_cli::Mesh>::check_alignment(o.alignment);
       if(args.has("-o")) pmm_cli::check_mesh_extension("-o", args.get("-o"), {"off", "obj", "ply"});
     }
     }
