@@ -85,7 +85,7 @@ static int run(const Mesh& mesh, const std::vector<face_descriptor>& roi,
     for(;; scale *= 0.9) {
       try {
         const auto t1 = clock::now();
-        r = c.locate(PMM::Chart_alignment::fixed(0, 0, 0, scale));
+        r = c.locate(PMM::Chart_alignment::chart_similarity(0, 0, 0, scale));
         const double loc = std::chrono::duration<double>(clock::now() - t1).count();
         const auto& tm = c.timings();
         const double total = std::chrono::duration<double>(clock::now() - t0).count();

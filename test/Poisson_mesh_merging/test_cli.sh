@@ -59,5 +59,24 @@ check "merge bad fairing" 2 "seam-fairing needs 'across', 'region' or 'none'" --
 check "merge bad continuity" 2 "seam-continuity needs 'tangent' or 'position'" -- "$pmm" merge --source "$src" --target "$tgt" --source-roi "$tmp/roi.txt" --feature "$tmp/feature.txt" --target-roi "$tmp/troi.txt" -o "$tmp/out4.off" --seam-continuity g2
 check "merge bad proximity" 2 "feature-proximity needs a number >= 0" -- "$pmm" merge --source "$src" --target "$tgt" --source-roi "$tmp/roi.txt" --feature "$tmp/feature.txt" --target-roi "$tmp/troi.txt" -o "$tmp/out2.off" --feature-proximity -1
 check "boundary proximity" 0 "fixed point|cycle detected|iteration limit" -- "$pmm" boundary --mesh "$src" --source-roi "$tmp/roi.txt" --feature "$tmp/feature.txt" --correspondence "$tmp/C.txt" --report "$tmp/R4.json" --feature-proximity 2
+# placement: keep, partly given alignments, the report of the search, the error of a band too large
+m_args=(--source "$src" --target "$tgt" --source-roi "$tmp/roi.txt" --feature "$tmp/feature.txt" --target-roi "$tmp/troi.txt")
+check "merge alignment report" 0 "\"alignment_search\": \{\"automatic\": \{\"translation\": true, \"angle\": true, \"scale\": true\}, \"chart_scale\": [0-9.e+-]+, \"feature_scale\": [0-9.e+-]+, \"trials\": \[\{\"angle\": [0-9.e+-]+, \"scale\": [0-9.e+-]+, \"energy\": [0-9.e+-]+\}" -- cat "$tmp/M.json"
+check "merge success line alignment" 0 "alignment translation 0,0 \(auto\), angle [0-9.e+-]+ \(auto\) degrees, 3D scale [0-9.e+-]+ \(auto\), feature scale" -- "$pmm" merge "${m_args[@]}" -o "$tmp/out5.off" --boundary unoptimized
+check "select on the sphere" 0 "topological disk" -- "$pmm" select --mesh "$data/sphere.off" --center 0 --radius 0.8 -o "$tmp/troi_sphere.txt"
+check "merge keep" 0 "3D scale 1, feature scale 1;" -- "$pmm" merge --source "$src" --target "$data/sphere.off" --source-roi "$tmp/roi.txt" --feature "$tmp/feature.txt" --target-roi "$tmp/troi_sphere.txt" -o "$tmp/out5.off" --report "$tmp/M5.json" --alignment keep --boundary unoptimized
+check "merge keep report" 0 "\"automatic\": \{\"translation\": true, \"angle\": true, \"scale\": false\}" -- cat "$tmp/M5.json"
+check "merge given angle" 0 "angle 90 degrees, 3D scale [0-9.e+-]+ \(auto\)" -- "$pmm" merge "${m_args[@]}" -o "$tmp/out5.off" --report "$tmp/M6.json" --alignment auto,auto,90,auto --boundary unoptimized
+check "merge given angle report" 0 "\"automatic\": \{\"translation\": true, \"angle\": false, \"scale\": true\}, \"chart_scale\": [0-9.e+-]+, \"feature_scale\": [0-9.e+-]+, \"trials\": \[\]" -- cat "$tmp/M6.json"
+check "merge given scale" 0 "3D scale 0.5, feature scale 0.5;" -- "$pmm" merge "${m_args[@]}" -o "$tmp/out5.off" --alignment auto,auto,auto,0.5 --boundary unoptimized
+check "merge TX without TY" 2 "TX and TY are both given or both 'auto'" -- "$pmm" merge "${m_args[@]}" -o "$tmp/out5.off" --alignment 0,auto,0,1
+check "merge band too large" 1 "would need a radius about [0-9.]+x larger" -- "$pmm" merge "${m_args[@]}" -o "$tmp/out5.off" --alignment auto,auto,auto,20
+# select --point: the vertex nearest a point, here vertex 97's own coordinates
+p97=$(awk 'NF > 0 && ++n == 100 { printf "%s,%s,%s", $1, $2, $3 }' "$src")
+check "select point" 0 "vertex 97 is the nearest" -- "$pmm" select --mesh "$src" --point "$p97" --radius 0.15 -o "$tmp/roi_p.txt"
+check "select point same selection" 0 "same" -- sh -c "cmp \"$tmp/roi.txt\" \"$tmp/roi_p.txt\" && echo same"
+check "select point and center" 2 "--center VERTEX or with --point X,Y,Z \(one of them\)" -- "$pmm" select --mesh "$src" --point "$p97" --center 97 --radius 0.15 -o "$tmp/a.txt"
+check "select bad point" 2 "--point needs X,Y,Z" -- "$pmm" select --mesh "$src" --point 1,2 --radius 0.15 -o "$tmp/a.txt"
+check "select non-finite point" 2 "--point's Y" -- "$pmm" select --mesh "$src" --point 1,nan,2 --radius 0.15 -o "$tmp/a.txt"
 echo "$passed passed, $failed failed"
 [ "$failed" -eq 0 ]

@@ -25,8 +25,12 @@
 
 #include <boost/property_map/property_map.hpp>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
+#include <limits>
 #include <map>
+#include <string>
 #include <set>
 #include <unordered_set>
 #include <vector>
@@ -152,7 +156,7 @@ void check_planar(double tx, double ty, double angle_deg, double scale)
   std::map<vertex_t<Mesh>, Point> cmap;
   const auto r = PMM::compute_correspondence(
     source, roi, feature, target, troi, boost::make_assoc_property_map(cmap),
-    PMM::parameters::parameterization_alignment(PMM::Chart_alignment::fixed(tx, ty, angle_deg, scale)));
+    PMM::parameters::parameterization_alignment(PMM::Chart_alignment::chart_similarity(tx, ty, angle_deg, scale)));
 
   const auto band = band_vertices(source, roi, feature);
   BOOST_TEST(r.vertices.size() == band.size());
@@ -386,15 +390,19 @@ BOOST_AUTO_TEST_CASE(epick_planar)
   const auto feature = grid_cells(source, 12, [](int i, int j) { return std::abs(i - 6) <= 1 && std::abs(j - 6) <= 1; });
   const auto troi = grid_cells(target, 20, [](int, int) { return true; });
   std::map<vertex_t<EMesh>, KE::Point_3> cmap;
-  const auto r = PMM::compute_correspondence(source, roi, feature, target, troi, boost::make_assoc_property_map(cmap));
+  const auto r = PMM::compute_correspondence(source, roi, feature, target, troi, boost::make_assoc_property_map(cmap),
+                                             PMM::parameters::parameterization_alignment(PMM::Chart_alignment::fixed(0, 0, 0, 1)));
   const auto& e0 = r.vertices.front();
   const KE::Vector_3 t0 = e0.point - source.point(e0.source_vertex);
   double err = 0;
   for(const auto& e : r.vertices)
     err = (std::max)(err, std::sqrt(CGAL::to_double(((e.point - source.point(e.source_vertex)) - t0).squared_length())));
   BOOST_TEST(err < 1e-6);
-  BOOST_TEST(r.alignment.automatic == false); // the resolved alignment is reported
-  BOOST_TEST(r.alignment.scale == 1.);
+  // the resolved alignment is reported: given parts, chart scale and measured 3D scale
+  BOOST_TEST(!r.alignment.is_automatic());
+  BOOST_TEST(std::abs(r.alignment.chart_scale - 1.) < 1e-9); // flat charts are in 3D units
+  BOOST_TEST(std::abs(r.alignment.scale - 1.) < 1e-9);
+  BOOST_TEST(r.alignment_trials.empty());
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -434,7 +442,7 @@ BOOST_AUTO_TEST_CASE(class_relocates_cheaply)
   Error_setup s;
   PMM::Correspondence<SMesh, SMesh> c(s.source, s.roi, s.feature, s.target, s.troi);
   const auto r1 = c.locate(PMM::Chart_alignment::identity());
-  const auto r2 = c.locate(PMM::Chart_alignment::fixed(0.05, 0.02, -15, 0.9));
+  const auto r2 = c.locate(PMM::Chart_alignment::chart_similarity(0.05, 0.02, -15, 0.9));
   BOOST_TEST(r1.vertices.size() == r2.vertices.size());
   // the second alignment composed with the first: chart points differ by the similarity
   const double pi = std::acos(-1.), co = 0.9 * std::cos(-15 * pi / 180), si = 0.9 * std::sin(-15 * pi / 180);
@@ -450,21 +458,21 @@ BOOST_AUTO_TEST_CASE(class_relocates_cheaply)
   }
   BOOST_TEST(err < 1e-12);
   // an alignment that fails leaves the object usable
-  BOOST_TEST(error_of([&] { c.locate(PMM::Chart_alignment::fixed(5, 0, 0, 1)); }) ==
+  BOOST_TEST(error_of([&] { c.locate(PMM::Chart_alignment::chart_similarity(5, 0, 0, 1)); }) ==
              PMM::Error_code::OUTSIDE_TARGET_REGION);
   const auto r3 = c.locate(PMM::Chart_alignment::identity());
   for(std::size_t i = 0; i < r1.vertices.size(); ++i) BOOST_TEST(r3.vertices[i].point == r1.vertices[i].point);
-  BOOST_TEST(error_of([&] { c.locate(PMM::Chart_alignment::fixed(0, 0, 0, 0)); }) == PMM::Error_code::INVALID_PARAMETER);
-  BOOST_TEST(error_of([&] { c.locate(PMM::Chart_alignment::fixed(std::nan(""), 0, 0, 1)); }) ==
+  BOOST_TEST(error_of([&] { c.locate(PMM::Chart_alignment::chart_similarity(0, 0, 0, 0)); }) == PMM::Error_code::INVALID_PARAMETER);
+  BOOST_TEST(error_of([&] { c.locate(PMM::Chart_alignment::chart_similarity(std::nan(""), 0, 0, 1)); }) ==
              PMM::Error_code::INVALID_PARAMETER);
   // out of the ranges: a scale that overflows the chart (it used to crash in GMP), that makes it
   // degenerate, an angle or a translation beyond the bounds
-  for(const auto& al : {PMM::Chart_alignment::fixed(0, 0, 0, 1e308), PMM::Chart_alignment::fixed(0, 0, 0, 1e-300),
-                        PMM::Chart_alignment::fixed(0, 0, 0, 2e6), PMM::Chart_alignment::fixed(0, 0, 1e308, 1),
-                        PMM::Chart_alignment::fixed(0, 0, 361, 1), PMM::Chart_alignment::fixed(1e51, 0, 0, 1)})
+  for(const auto& al : {PMM::Chart_alignment::chart_similarity(0, 0, 0, 1e308), PMM::Chart_alignment::chart_similarity(0, 0, 0, 1e-300),
+                        PMM::Chart_alignment::chart_similarity(0, 0, 0, 2e6), PMM::Chart_alignment::chart_similarity(0, 0, 1e308, 1),
+                        PMM::Chart_alignment::chart_similarity(0, 0, 361, 1), PMM::Chart_alignment::chart_similarity(1e51, 0, 0, 1)})
     BOOST_TEST(error_of([&] { c.locate(al); }) == PMM::Error_code::INVALID_PARAMETER);
   // within the ranges but far outside the target: reported as such, without a crash
-  BOOST_TEST(error_of([&] { c.locate(PMM::Chart_alignment::fixed(1e50, -1e50, 360, 1e6)); }) ==
+  BOOST_TEST(error_of([&] { c.locate(PMM::Chart_alignment::chart_similarity(1e50, -1e50, 360, 1e6)); }) ==
              PMM::Error_code::OUTSIDE_TARGET_REGION);
 }
 
@@ -474,8 +482,8 @@ BOOST_AUTO_TEST_CASE(outside_target_region)
   const auto src_before = all_points(s.source);
   const auto tgt_before = all_points(s.target);
   // a large shift along +e1 = +y pushes the band out of Ω1
-  for(const auto& al : {PMM::Chart_alignment::fixed(0.5, 0, 0, 1), PMM::Chart_alignment::fixed(0, 0, 0, 3.),
-                        PMM::Chart_alignment::fixed(0, -0.45, 45, 1)}) {
+  for(const auto& al : {PMM::Chart_alignment::chart_similarity(0.5, 0, 0, 1), PMM::Chart_alignment::chart_similarity(0, 0, 0, 3.),
+                        PMM::Chart_alignment::chart_similarity(0, -0.45, 45, 1)}) {
     std::map<vertex_t<SMesh>, Point> cmap;
     std::size_t index = 0;
     std::string what;
@@ -581,32 +589,188 @@ BOOST_AUTO_TEST_CASE(nearly_closed_target_is_one_to_one)
   }
 }
 
-// The automatic alignment is the identity when the source chart fits in Ω1, and shrinks the
-// source to 0.95 of the largest fitting scale when it does not: a target 0.3 times as large.
-BOOST_AUTO_TEST_CASE(automatic_alignment_shrinks_to_fit)
+// The automatic scale makes Ω0 fill Ω1: the chart scale is the largest at which ∂Ω0's image
+// lies in faces of Ω1 `fill_margin()` rings from ∂Ω1 (2% more reaches a face closer), or the area
+// ratio; on a target 0.3 times as large and on a larger one. The rings are counted here by a
+// breadth-first search on the target. Every band vertex lands inside Ω1.
+BOOST_AUTO_TEST_CASE(automatic_scale_fills_the_target_region)
 {
   Error_setup s;
-  {
-    PMM::Correspondence<SMesh, SMesh> c(s.source, s.roi, s.feature, s.target, s.troi);
-    BOOST_TEST(c.automatic_alignment().scale == 1.);
-    BOOST_TEST(c.locate(PMM::Chart_alignment()).alignment.scale == 1.);
-  }
   SMesh small = s.target;
   for(auto v : vertices(small)) small.point(v) = Point(0.3 * small.point(v).x(), 0.3 * small.point(v).y(), 0.);
-  PMM::Correspondence<SMesh, SMesh> c(s.source, s.roi, s.feature, small, s.troi);
-  BOOST_TEST(error_of([&] { c.locate(PMM::Chart_alignment::identity()); }) == PMM::Error_code::OUTSIDE_TARGET_REGION);
-  const auto r = c.locate(PMM::Chart_alignment());
-  BOOST_TEST_MESSAGE("automatic scale " << r.alignment.scale);
-  BOOST_TEST(r.alignment.scale > 0.5);
-  BOOST_TEST(r.alignment.scale < 0.95);
-  BOOST_TEST(r.vertices.size() == band_vertices(s.source, s.roi, s.feature).size());
-  for(const auto& e : r.vertices) { // inside the small square [0, 0.45]^2
-    BOOST_TEST(e.point.x() >= -1e-12);
-    BOOST_TEST(e.point.x() <= 0.45 + 1e-12);
-    BOOST_TEST(e.point.y() >= -1e-12);
-    BOOST_TEST(e.point.y() <= 0.45 + 1e-12);
+  const auto band = band_vertices(s.source, s.roi, s.feature);
+  // ∂Ω0: the band vertices on a border edge of Ω0
+  std::set<vertex_t<SMesh> > outer;
+  {
+    const std::set<face_t<SMesh> > roi(s.roi.begin(), s.roi.end());
+    for(auto h : halfedges(s.source))
+      if(!is_border(h, s.source) && roi.count(face(h, s.source)) &&
+         (is_border(opposite(h, s.source), s.source) || !roi.count(face(opposite(h, s.source), s.source))))
+        outer.insert(target(h, s.source));
   }
-  // nearly the largest: 10% more than the fitting scale does not fit
-  BOOST_TEST(error_of([&] { c.locate(PMM::Chart_alignment::fixed(0, 0, 0, 1.1 * r.alignment.scale / 0.95)); }) ==
+  // the ring depth of every target vertex from the border (Ω1 is the whole grid)
+  std::map<vertex_t<SMesh>, int> depth;
+  {
+    std::vector<vertex_t<SMesh> > queue;
+    for(auto h : halfedges(s.target))
+      if(is_border(h, s.target) && depth.emplace(target(h, s.target), 0).second) queue.push_back(target(h, s.target));
+    for(std::size_t i = 0; i < queue.size(); ++i)
+      for(auto w : vertices_around_target(halfedge(queue[i], s.target), s.target))
+        if(depth.emplace(w, depth[queue[i]] + 1).second) queue.push_back(w);
+  }
+  for(const SMesh* tm : {&s.target, &small}) {
+    PMM::Correspondence<SMesh, SMesh> c(s.source, s.roi, s.feature, *tm, s.troi);
+    // the smallest ring depth of a vertex of a face where a vertex of ∂Ω0 lands
+    auto clearance = [&](const PMM::Correspondence<SMesh, SMesh>::Result& r) {
+      int d = std::numeric_limits<int>::max();
+      for(const auto& e : r.vertices)
+        if(outer.count(e.source_vertex))
+          for(auto w : vertices_around_face(halfedge(e.target_face, *tm), *tm)) d = (std::min)(d, depth.at(w));
+      return d;
+    };
+    const auto r = c.locate(PMM::Chart_alignment::automatic());
+    const auto& al = r.alignment;
+    BOOST_TEST_MESSAGE("automatic: angle " << al.angle_degrees << ", chart scale " << al.chart_scale
+                       << ", 3D scale " << al.scale << ", " << r.alignment_trials.size() << " angles tried, margin "
+                       << c.fill_margin() << ", clearance " << clearance(r));
+    BOOST_TEST(al.is_automatic());
+    BOOST_TEST(r.vertices.size() == band.size());
+    BOOST_TEST(r.alignment_trials.size() >= 12u);
+    const double area_ratio = std::sqrt(c.target_chart().area_3 / c.source_chart().area_3);
+    BOOST_TEST(al.chart_scale <= area_ratio * (1. + 1e-12));
+    // both charts are flat and in 3D units: the 3D scale is the chart scale
+    BOOST_TEST(std::abs(al.scale - al.chart_scale) < 1e-9 * al.chart_scale);
+    BOOST_TEST((c.fill_margin() == PMM::Correspondence<SMesh, SMesh>::fill_margin_rings));
+    BOOST_TEST(clearance(r) >= c.fill_margin());
+    if(al.chart_scale < area_ratio * (1. - 1e-9)) {
+      const auto larger = c.locate(PMM::Chart_alignment::chart_similarity(0, 0, al.angle_degrees, 1.02 * al.chart_scale));
+      BOOST_TEST(clearance(larger) < c.fill_margin());
+    }
+    const double big = tm == &small ? 0.3 : 1.;
+    for(const auto& e : r.vertices) { // inside the square [0, 1.5 big]^2
+      BOOST_TEST(e.point.x() >= -1e-12);
+      BOOST_TEST(e.point.x() <= 1.5 * big + 1e-12);
+      BOOST_TEST(e.point.y() >= -1e-12);
+      BOOST_TEST(e.point.y() <= 1.5 * big + 1e-12);
+    }
+  }
+}
+
+// A 3D scale (`fixed()`, `keep_size()`) is the band's length ratio, computed here from the band's
+// edges, on a curved target whose chart is not in 3D units near its centre (a sphere's cap): the
+// chart scale differs from it, the 3D scale does not. Too large a scale is refused with the
+// factor by which Ω1 falls short.
+BOOST_AUTO_TEST_CASE(a_given_scale_is_in_3d_units)
+{
+  Error_setup s;
+  const SMesh sphere = pmm_test::read_cgal_mesh<SMesh>("sphere.off");
+  std::vector<face_t<SMesh> > cap;
+  for(auto f : faces(sphere)) {
+    double z = 0.;
+    for(auto v : vertices_around_face(halfedge(f, sphere), sphere)) z += sphere.point(v).z() / 3.;
+    if(z > 0.2) cap.push_back(f);
+  }
+  PMM::Correspondence<SMesh, SMesh> c(s.source, s.roi, s.feature, sphere, cap);
+  for(double scale : {0.5, 0.8, 1.}) {
+    const auto r = c.locate(PMM::Chart_alignment::fixed(0, 0, 20, scale));
+    std::map<vertex_t<SMesh>, Point> q;
+    for(const auto& e : r.vertices) q.emplace(e.source_vertex, e.point);
+    double image = 0., band = 0.;
+    const std::set<face_t<SMesh> > feature(s.feature.begin(), s.feature.end());
+    for(auto e : edges(s.source)) {
+      const auto h = halfedge(e, s.source);
+      const auto a = source(h, s.source), b = target(h, s.source);
+      bool in_band = false;
+      for(auto g : {h, opposite(h, s.source)})
+        if(!is_border(g, s.source) && std::count(s.roi.begin(), s.roi.end(), face(g, s.source)) &&
+           !feature.count(face(g, s.source)))
+          in_band = true;
+      if(!in_band) continue;
+      image += std::sqrt(CGAL::squared_distance(q.at(a), q.at(b)));
+      band += std::sqrt(CGAL::squared_distance(s.source.point(a), s.source.point(b)));
+    }
+    BOOST_TEST_MESSAGE("3D scale " << scale << ": chart scale " << r.alignment.chart_scale << ", length ratio "
+                       << image / band);
+    BOOST_TEST(std::abs(image / band - scale) < 1e-5 * scale);
+    BOOST_TEST(std::abs(r.alignment.scale - scale) < 1e-5 * scale);
+    BOOST_TEST(std::abs(r.alignment.chart_scale - scale) > 0.01 * scale); // the chart is not in 3D units
+    BOOST_TEST(r.alignment.angle_degrees == 20.);
+  }
+  std::string what;
+  BOOST_TEST(error_of([&] { c.locate(PMM::Chart_alignment::fixed(0, 0, 20, 10.)); }, nullptr, &what) ==
              PMM::Error_code::OUTSIDE_TARGET_REGION);
+  BOOST_TEST_MESSAGE(what);
+  BOOST_TEST(what.find("would need a radius about") != std::string::npos);
+  const double factor = std::stod(what.substr(what.find("about") + 6));
+  const double fits = c.locate(PMM::Chart_alignment::automatic()).alignment.scale; // the largest, at its angle
+  BOOST_TEST(factor > 1.);
+  BOOST_TEST(factor < 10. / fits * 1.3); // about the ratio of the scales
+}
+
+// The automatic rotation finds the rotation of a rotated copy: a height field with an elongated
+// ridge on one side of the feature (a single best angle), rotated by 37 degrees about the vertical
+// and moved; the target is the unmoved mesh with a larger region. At the source's own size
+// (`keep_size()`), every band vertex must land back on itself, up to the sweep's resolution. A
+// brute-force sweep of every degree, done here with the chart similarity and
+// `compute_optimal_boundary()`, finds its smallest energy within a degree and a half of it.
+BOOST_AUTO_TEST_CASE(the_rotation_of_a_rotated_copy_is_recovered)
+{
+  auto ridge = [](double x, double y) {
+    return 0.08 * std::exp(-((x - 0.62) * (x - 0.62) / 0.002 + (y - 0.5) * (y - 0.5) / 0.02));
+  };
+  const SMesh target = pmm_test::make_grid<SMesh>(30, 30, 1., 1., ridge, 0.2, 3);
+  SMesh source = target;
+  const double pi = std::acos(-1.), a = 37. * pi / 180.;
+  for(auto v : vertices(source)) {
+    const Point p = target.point(v);
+    source.point(v) = Point(std::cos(a) * p.x() - std::sin(a) * p.y() + 3., std::sin(a) * p.x() + std::cos(a) * p.y() - 1.,
+                            p.z() + 0.5);
+  }
+  const auto roi = grid_cells(source, 30, [](int i, int j) { return std::hypot(i - 14.5, j - 14.5) <= 8; });
+  const auto feature = grid_cells(source, 30, [](int i, int j) { return std::hypot(i - 14.5, j - 14.5) <= 2.5; });
+  const auto troi = grid_cells(target, 30, [](int i, int j) { return std::hypot(i - 14.5, j - 14.5) <= 13.5; });
+  PMM::Correspondence<SMesh, SMesh> c(source, roi, feature, target, troi);
+  const auto r = c.locate(PMM::Chart_alignment::keep_size());
+  // the angle between the charts: 2D Procrustes of each band vertex's source chart point onto
+  // the target chart point of the same vertex of the unmoved copy
+  std::array<double, 2> xm = {{0., 0.}}, ym = {{0., 0.}};
+  for(const auto& e : r.vertices)
+    for(int k = 0; k < 2; ++k) {
+      xm[k] += r.source_chart.at(e.source_vertex)[k] / r.vertices.size();
+      ym[k] += r.target_chart.at(e.source_vertex)[k] / r.vertices.size();
+    }
+  double dot = 0., cross = 0.;
+  for(const auto& e : r.vertices) {
+    const auto &x = r.source_chart.at(e.source_vertex), &y = r.target_chart.at(e.source_vertex);
+    dot += (x[0] - xm[0]) * (y[0] - ym[0]) + (x[1] - xm[1]) * (y[1] - ym[1]);
+    cross += (x[0] - xm[0]) * (y[1] - ym[1]) - (x[1] - xm[1]) * (y[0] - ym[0]);
+  }
+  const double expected = std::atan2(cross, dot) * 180. / pi;
+  double err = 0.;
+  for(const auto& e : r.vertices) err = (std::max)(err, std::sqrt(CGAL::squared_distance(e.point, target.point(e.source_vertex))));
+  BOOST_TEST_MESSAGE("angle " << r.alignment.angle_degrees << " (the charts' " << expected << "), scale "
+                     << r.alignment.scale << ": largest distance of a band vertex from itself " << err);
+  BOOST_TEST(std::abs(std::remainder(r.alignment.angle_degrees - expected, 360.)) <= 1.);
+  BOOST_TEST(std::abs(r.alignment.scale - 1.) < 1e-5);
+  BOOST_TEST(err < 0.02); // the band's radius is 0.27; the two charts are of different regions
+
+  // brute force: the same energy (one loop search) at every degree
+  double best = std::numeric_limits<double>::infinity(), best_angle = 0.;
+  for(int d = -180; d < 180; ++d) {
+    PMM::Chart_alignment al = PMM::Chart_alignment::chart_similarity(0, 0, d, r.alignment.chart_scale);
+    std::map<vertex_t<SMesh>, Point> q;
+    try {
+      for(const auto& e : c.locate(al).vertices) q.emplace(e.source_vertex, e.point);
+    } catch(const PMM::Invalid_input&) { continue; }
+    const auto b = PMM::compute_optimal_boundary(source, roi, feature, boost::make_assoc_property_map(q),
+                                                 CGAL::parameters::number_of_iterations(1));
+    if(b.energy / b.transform.scale() < best) { best = b.energy / b.transform.scale(); best_angle = d; }
+  }
+  double chosen = std::numeric_limits<double>::infinity();
+  for(const auto& t : r.alignment_trials)
+    if(t.angle_degrees == r.alignment.angle_degrees) chosen = t.energy;
+  BOOST_TEST_MESSAGE("brute force: smallest energy " << best << " at " << best_angle << " degrees; the search's "
+                     << chosen);
+  BOOST_TEST(std::abs(std::remainder(best_angle - r.alignment.angle_degrees, 360.)) <= 1.5);
+  BOOST_TEST(chosen <= 1.5 * best + 1e-12); // within a degree of the same minimum
 }
