@@ -78,5 +78,10 @@ check "select point same selection" 0 "same" -- sh -c "cmp \"$tmp/roi.txt\" \"$t
 check "select point and center" 2 "--center VERTEX or with --point X,Y,Z \(one of them\)" -- "$pmm" select --mesh "$src" --point "$p97" --center 97 --radius 0.15 -o "$tmp/a.txt"
 check "select bad point" 2 "--point needs X,Y,Z" -- "$pmm" select --mesh "$src" --point 1,2 --radius 0.15 -o "$tmp/a.txt"
 check "select non-finite point" 2 "--point's Y" -- "$pmm" select --mesh "$src" --point 1,nan,2 --radius 0.15 -o "$tmp/a.txt"
+# the manual's quick start on meshes of different sizes (the devil is 36 times the bunny), no alignment option
+check "quick start ear" 0 "topological disk" -- "$pmm" select --mesh "$data/bunny00.off" --center 17440 --radius 0.12 -o "$tmp/ear.txt"
+check "quick start ear roi" 0 "topological disk" -- "$pmm" select --mesh "$data/bunny00.off" --center 17440 --radius 0.2 -o "$tmp/ear_roi.txt"
+check "quick start cheek" 0 "vertex 848 is the nearest" -- "$pmm" select --mesh "$data/mannequin-devil.off" --point -5,-11.3,4.4 --radius 9 -o "$tmp/cheek.txt"
+check "quick start merge" 0 "3D scale 3[0-9.]+ \(auto\).*written to" -- "$pmm" merge --source "$data/bunny00.off" --target "$data/mannequin-devil.off" --source-roi "$tmp/ear_roi.txt" --feature "$tmp/ear.txt" --target-roi "$tmp/cheek.txt" -o "$tmp/ear_on_devil.off"
 echo "$passed passed, $failed failed"
 [ "$failed" -eq 0 ]

@@ -754,7 +754,7 @@ BOOST_AUTO_TEST_CASE(the_rotation_of_a_rotated_copy_is_recovered)
   BOOST_TEST(std::abs(r.alignment.scale - 1.) < 1e-5);
   BOOST_TEST(err < 0.02); // the band's radius is 0.27; the two charts are of different regions
 
-  // brute force: the same energy (one loop search) at every degree
+  // brute force: the same score (the optimal boundary's energy over its scale) at every degree
   double best = std::numeric_limits<double>::infinity(), best_angle = 0.;
   for(int d = -180; d < 180; ++d) {
     PMM::Chart_alignment al = PMM::Chart_alignment::chart_similarity(0, 0, d, r.alignment.chart_scale);
@@ -762,8 +762,7 @@ BOOST_AUTO_TEST_CASE(the_rotation_of_a_rotated_copy_is_recovered)
     try {
       for(const auto& e : c.locate(al).vertices) q.emplace(e.source_vertex, e.point);
     } catch(const PMM::Invalid_input&) { continue; }
-    const auto b = PMM::compute_optimal_boundary(source, roi, feature, boost::make_assoc_property_map(q),
-                                                 CGAL::parameters::number_of_iterations(1));
+    const auto b = PMM::compute_optimal_boundary(source, roi, feature, boost::make_assoc_property_map(q));
     if(b.energy / b.transform.scale() < best) { best = b.energy / b.transform.scale(); best_angle = d; }
   }
   double chosen = std::numeric_limits<double>::infinity();

@@ -89,6 +89,7 @@ struct Merge_check
 {
   double feature_mean_conformal;
   double unoptimized_candidate = std::numeric_limits<double>::quiet_NaN();
+  double angle = 0.; // the alignment's angle (another sweep angle when none was fine at the first)
 };
 
 // the automatic choice's rule: kept is the least distorted candidate (the first on a tie) whose
@@ -303,6 +304,7 @@ Merge_check check_merge(const Mesh& source, const std::vector<Mesh::Face_index>&
   }
   if(parameterizations) *parameterizations = r.source_parameterization + " | " + r.target_parameterization;
   Merge_check result{r.feature_distortion.mean_conformal};
+  result.angle = r.alignment.angle_degrees;
   for(const auto& c : r.boundary_candidates)
     if(c.unoptimized && choice == PMM::Boundary_choice::OPTIMAL) result.unoptimized_candidate = c.feature_mean_conformal;
   return result;
@@ -322,7 +324,7 @@ void check_optimal_beats_unoptimized(const Mesh& source, const std::vector<Mesh:
   const Merge_check uno = check_merge(source, roi, feature, target, target_roi, PMM::Boundary_choice::UNOPTIMIZED,
                                       nullptr, paper_parameters());
   BOOST_CHECK(opt.feature_mean_conformal < uno.feature_mean_conformal);
-  if(!std::isnan(opt.unoptimized_candidate))
+  if(!std::isnan(opt.unoptimized_candidate) && opt.angle == uno.angle) // the same alignment
     BOOST_CHECK_EQUAL(opt.unoptimized_candidate, uno.feature_mean_conformal);
   const Merge_check by_default = check_merge(source, roi, feature, target, target_roi, PMM::Boundary_choice::OPTIMAL);
   BOOST_TEST_MESSAGE("feature by default " << by_default.feature_mean_conformal << ", the paper's merge "

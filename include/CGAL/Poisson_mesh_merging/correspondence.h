@@ -190,22 +190,23 @@ public:
   /// in degrees
   static constexpr double sweep_step_degrees = 30., finest_step_degrees = 1.;
 
-  /// resolves the automatic parts of `requested`:
-  /// A chart similarity (`Chart_alignment::chart_similarity()`) is returned as it is.
+  /// resolves the automatic parts of `requested` (a chart similarity,
+  /// `Chart_alignment::chart_similarity()`, is returned as it is):
   /// - translation: the feature's centre on Ω1's centre (`tx = ty = 0`);
   /// - scale: `Ω0` fills `Ω1`: the chart scale is the smaller of the largest at which `∂Ω0`'s
-  ///   image fits inside Ω1's chart with a margin (`fill_margin_rings`; bisection at each angle; the source
-  ///   chart is one-to-one, so the band lies inside its border's image) and the ratio
+  ///   image fits inside Ω1's chart with a margin (`fill_margin_rings`; bisection at each angle;
+  ///   the source chart is one-to-one, so the band lies inside its border's image) and the ratio
   ///   `sqrt(area(Ω1) / area(Ω0))` (band and filled hole); a given 3D scale is turned into the
   ///   chart scale that gives it (fixed-point iteration on the band's length ratio, to 1e-6);
   /// - angle: a sweep every `sweep_step_degrees` from the angle that aligns the charts'
   ///   principal axes (area-weighted second moments; so that the angles tried, and the result,
   ///   do not depend on how the meshes sit in space), then a pattern search around the best
   ///   angle with steps halved from half the sweep step down to `finest_step_degrees`. Each
-  ///   angle is scored by one loop search: the paper's energy of the cheapest loop for the Horn
-  ///   fit on `∂Ω0` (`compute_optimal_boundary()` with one iteration), divided by that fit's
-  ///   scale; angles at which `∂Ω0` does not fit in Ω1 with the margin (for a given scale) are
-  ///   skipped.
+  ///   angle is scored by the energy of its optimal boundary (`compute_optimal_boundary()`, the
+  ///   paper's alternation, `feature_proximity` 0), divided by the scale of its similarity so
+  ///   that angles at different scales compare (one loop search, a cheaper score, ranked the
+  ///   angles differently: see `bench_alignment_search`); angles at which `∂Ω0` does not fit in
+  ///   Ω1 with the margin (for a given scale) are skipped.
   ///
   /// \throws Invalid_input `INVALID_PARAMETER` for values out of the ranges of
   ///         `check_alignment()`; `OUTSIDE_TARGET_REGION` when the band fits at no angle tried,
@@ -441,8 +442,8 @@ private:
     return lo;
   }
 
-  // the chart scale, 3D scale and (with `score`) energy of `al` at the angle `angle`; or
-  // `fits = false` with the factor by which Ω1's radius falls short
+  // the chart scale, 3D scale and (when `searching` the angle) energy of `al` at the angle
+  // `angle`; or `fits = false` with the factor by which Ω1's radius falls short
   struct Placement
   {
     double angle_degrees = 0., chart_scale = 0., scale = 0., energy = 0., radius_factor = 0.;
@@ -496,7 +497,7 @@ private:
       std::unordered_map<Source_vertex, Target_point_3> q;
       for(const auto& e : entries) q.emplace(e.source_vertex, e.point);
       const auto b = compute_optimal_boundary(m_source, m_roi, m_feature, boost::make_assoc_property_map(q),
-                                              CGAL::parameters::vertex_point_map(m_vpm1).number_of_iterations(1));
+                                              CGAL::parameters::vertex_point_map(m_vpm1));
       p.energy = b.energy / b.transform.scale();
     }
     return p;

@@ -50,6 +50,13 @@ struct Merge_timings
   {
     return charts + correspondence + boundary + deformation + stitching + fairing + distortion + seam;
   }
+  /// adds the stages' times of another merge but `charts` (built once)
+  Merge_timings& operator+=(const Merge_timings& o)
+  {
+    correspondence += o.correspondence; boundary += o.boundary; deformation += o.deformation;
+    stitching += o.stitching; fairing += o.fairing; distortion += o.distortion; seam += o.seam;
+    return *this;
+  }
 };
 
 /// \ingroup PkgPoissonMeshMergingRef
@@ -177,7 +184,9 @@ public:
   /// `max_seam_fold_degrees`; if none does, the same loops are tried again in the same order with
   /// the feature's stiffness divided by 10, then by 100 (not below 1), and the first of those
   /// whose output is fine is kept; if none of those either, the first pass's with the fewest self-intersections, then
-  /// the smallest fold (a candidate whose loop the stitching cannot trace inside Ω1 is skipped);
+  /// the smallest fold (a candidate whose loop the stitching cannot trace inside Ω1 is skipped;
+  /// when none is fine and the angle was automatic, the merge is redone at the best angles of up
+  /// to `other_angles` other basins of the sweep, a sweep step apart, the better output kept);
   /// `Merge_result::boundary_candidates` lists them all; the optimal loops
   /// are shortened across their ears, `clip_loop_ears`),
   /// `seam_continuity` (`Seam_continuity::TANGENT`), `feature_stiffness` (100: the weight of the
@@ -201,14 +210,72 @@ public:
   template <typename OutputMesh, typename NamedParameters = parameters::Default_named_parameters>
   Result merge(OutputMesh& out, const NamedParameters& np = parameters::default_values()) const
   {
+    const Chart_alignment alignment = parameters::choose_parameter(
+      parameters::get_parameter(np, internal_np::parameterization_alignment), Chart_alignment());
+    Result result = merge_with(out, np, alignment);
+    if(is_fine(result.seam) || !alignment.automatic_angle) return result;
+    // no candidate is fine at the angle of the lowest energy: the best angles of up to
+    // `other_angles` other basins of the sweep (a sweep step from every angle merged), the
+    // better output kept
+    std::vector<Alignment_trial> others;
+    for(const Alignment_trial& t : result.alignment_trials)
+      if(t.fits) others.push_back(t);
+    std::stable_sort(others.begin(), others.end(),
+                     [](const Alignment_trial& a, const Alignment_trial& b) { return a.energy < b.energy; });
+    std::vector<double> merged{result.alignment.angle_degrees};
+    for(const Alignment_trial& t : others) {
+      if(merged.size() > other_angles || is_fine(result.seam)) break;
+      bool near = false;
+      for(double a : merged)
+        near = near || std::abs(std::remainder(t.angle_degrees - a, 360.)) < Corr::sweep_step_degrees - 1e-9;
+      if(near) continue;
+      merged.push_back(t.angle_degrees);
+      Chart_alignment al = alignment;
+      al.automatic_angle = false;
+      al.angle_degrees = t.angle_degrees;
+      OutputMesh other;
+      Result r;
+      try {
+        r = merge_with(other, np, al);
+      } catch(const Invalid_input&) {
+        continue;
+      }
+      if(is_better(r.seam, result.seam)) {
+        r.alignment.automatic_angle = true;
+        r.alignment_trials = std::move(result.alignment_trials);
+        std::swap(r, result);
+        out = std::move(other);
+      }
+      result.timings_ms += r.timings_ms;
+    }
+    return result;
+  }
+
+  /// how many other angles of the sweep `merge()` tries when no candidate is fine
+  static constexpr std::size_t other_angles = 2;
+
+private:
+  static bool is_fine(const Seam_statistics& st)
+  {
+    return st.number_of_self_intersections == 0 && st.max_dihedral <= max_seam_fold_degrees;
+  }
+  static bool is_better(const Seam_statistics& a, const Seam_statistics& b)
+  {
+    return a.number_of_self_intersections != b.number_of_self_intersections
+             ? a.number_of_self_intersections < b.number_of_self_intersections
+             : a.max_dihedral < b.max_dihedral;
+  }
+
+  // `merge()` at the alignment `alignment` (the one of `np` is not read)
+  template <typename OutputMesh, typename NamedParameters>
+  Result merge_with(OutputMesh& out, const NamedParameters& np, const Chart_alignment& alignment) const
+  {
     using parameters::choose_parameter;
     using parameters::get_parameter;
     using clock = std::chrono::steady_clock;
     auto ms_since = [](clock::time_point t) {
       return std::chrono::duration<double, std::milli>(clock::now() - t).count();
     };
-    const Chart_alignment alignment =
-      choose_parameter(get_parameter(np, internal_np::parameterization_alignment), Chart_alignment());
     const Boundary_choice choice =
       choose_parameter(get_parameter(np, internal_np::boundary), Boundary_choice::OPTIMAL);
     const Loop_search mode =
@@ -350,14 +417,6 @@ public:
     std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
       return candidates[a].feature_distortion.mean_conformal < candidates[b].feature_distortion.mean_conformal;
     });
-    auto is_fine = [](const Seam_statistics& st) {
-      return st.number_of_self_intersections == 0 && st.max_dihedral <= max_seam_fold_degrees;
-    };
-    auto is_better = [](const Seam_statistics& a, const Seam_statistics& b) {
-      return a.number_of_self_intersections != b.number_of_self_intersections
-               ? a.number_of_self_intersections < b.number_of_self_intersections
-               : a.max_dihedral < b.max_dihedral;
-    };
     OutputMesh best_out;
     bool have_best = false;
     // stitches, fairs and measures candidate i, keeps it if it is fine or, unless `only_fine`, the
@@ -470,7 +529,6 @@ public:
     return result;
   }
 
-private:
   using Target_kernel = typename Corr::Target_traits;
   using Target_tree = AABB_tree<AABB_traits<Target_kernel, AABB_face_graph_triangle_primitive<TargetMesh> > >;
   using source_halfedge = typename boost::graph_traits<SourceMesh>::halfedge_descriptor;

@@ -160,9 +160,9 @@ struct Alignment_trial
   double angle_degrees = 0.;
   /// the chart scale `c` and the 3D scale (see `Chart_alignment`) at this angle
   double chart_scale = 0., scale = 0.;
-  /// the paper's energy `E(L, T)` of one loop search (`T` fitted on `∂Ω0`, `L` the cheapest
-  /// loop for it), divided by the scale of `T` (so that angles of different scales compare);
-  /// infinite when the band does not fit in Ω1 at this angle
+  /// the energy of the optimal boundary at this angle (`Optimal_boundary::energy`, the paper's
+  /// alternation), divided by the scale of its similarity (so that angles of different scales
+  /// compare); infinite when the band does not fit in Ω1 at this angle
   double energy = 0.;
   bool fits = false;
 };
