@@ -473,9 +473,16 @@ BOOST_AUTO_TEST_CASE(seam_relaxation_on_a_wrinkled_band)
     return s;
   };
   Mesh relaxed, plain;
-  // without the fairing, which would move the region's side of the seam in both
-  const auto r1 = merger.merge(relaxed, paper_parameters());
-  const auto r0 = merger.merge(plain, PMM::parameters::relax_seam(false, paper_parameters()));
+  // without the fairing, which would move the region's side of the seam in both; at a given
+  // angle (no rotation search, no retry at other angles: the case is the seam's)
+  // and the loop the automatic choice keeps there (exponent 0.5), alone: the choice would stitch
+  // and measure up to seven
+  PMM::Chart_alignment angle0;
+  angle0.automatic_angle = false;
+  const auto r1 = merger.merge(relaxed, PMM::parameters::parameterization_alignment(angle0,
+                                          PMM::parameters::feature_proximity(0.5, paper_parameters())));
+  const auto r0 = merger.merge(plain, PMM::parameters::relax_seam(false, PMM::parameters::parameterization_alignment(
+                                        angle0, PMM::parameters::feature_proximity(0.5, paper_parameters()))));
   BOOST_CHECK(CGAL::is_valid_polygon_mesh(relaxed) && CGAL::is_closed(relaxed));
   BOOST_CHECK_EQUAL(euler(relaxed), euler(target));
   BOOST_CHECK(r0.stitch.number_of_relaxed_region_vertices == 0u && r0.stitch.number_of_region_flips == 0u);
@@ -807,7 +814,11 @@ BOOST_AUTO_TEST_CASE(the_automatic_choice_avoids_self_intersections)
   const auto roi = disk(source, 17440, 0.2), feature = disk(source, 17440, 0.12);
   const auto target_roi = disk(target, 0, 0.6);
   Mesh out, out_default;
-  const auto r = PMM::merge_meshes(source, roi, feature, target, target_roi, out, paper_parameters());
+  // at a given angle: the rotation search and its retries at other angles are not the case here
+  PMM::Chart_alignment angle0;
+  angle0.automatic_angle = false;
+  const auto r = PMM::merge_meshes(source, roi, feature, target, target_roi, out,
+                                   PMM::parameters::parameterization_alignment(angle0, paper_parameters()));
   std::size_t intersecting = 0;
   for(const auto& c : r.boundary_candidates) intersecting += c.self_intersections > 0;
   BOOST_TEST_MESSAGE(intersecting << " of " << r.boundary_candidates.size() << " candidates intersect; kept "
@@ -816,7 +827,8 @@ BOOST_AUTO_TEST_CASE(the_automatic_choice_avoids_self_intersections)
   BOOST_CHECK_EQUAL(r.seam.number_of_self_intersections, 0u);
   BOOST_CHECK(CGAL::is_valid_polygon_mesh(out) && CGAL::is_closed(out));
   check_choice(r);
-  const auto d = PMM::merge_meshes(source, roi, feature, target, target_roi, out_default);
+  const auto d = PMM::merge_meshes(source, roi, feature, target, target_roi, out_default,
+                                   PMM::parameters::parameterization_alignment(angle0));
   BOOST_TEST_MESSAGE("by default: seam median " << d.seam.median_dihedral << ", max " << d.seam.max_dihedral
                      << ", feature " << d.feature_distortion.mean_conformal << " (paper's "
                      << r.feature_distortion.mean_conformal << ")");
@@ -869,8 +881,9 @@ std::vector<K::Point_3> feature_points(const Mesh& source, const std::vector<Mes
 BOOST_AUTO_TEST_CASE(automatic_placement_is_invariant_under_similarities_of_the_source)
 {
   const Real_pair p("mannequin-devil.off", 11829, 0.1, 0.2, "sphere966.off", 848, 0.45);
-  Mesh out0;
-  const auto r0 = PMM::merge_meshes(p.source, p.roi, p.feature, p.target, p.target_roi, out0);
+  Mesh out0; // the paper's optimal loop only: the automatic choice of loops is the same for all
+  const auto r0 = PMM::merge_meshes(p.source, p.roi, p.feature, p.target, p.target_roi, out0,
+                                    PMM::parameters::feature_proximity(0.));
   const std::vector<K::Point_3> f0 = feature_points(p.source, p.feature, r0, out0);
   const double radius = region_radius(p.target, p.target_roi);
   BOOST_TEST_MESSAGE("unmoved: angle " << r0.alignment.angle_degrees << ", band scale " << r0.alignment.scale
@@ -881,7 +894,8 @@ BOOST_AUTO_TEST_CASE(automatic_placement_is_invariant_under_similarities_of_the_
                        Move{0.1, 29., K::Vector_3(0.3, -1, 0.2), K::Vector_3(0.5, 0.5, -8)}}) {
     const Mesh source = moved(p.source, m.s, m.degrees, m.axis, m.t);
     Mesh out;
-    const auto r = PMM::merge_meshes(source, p.roi, p.feature, p.target, p.target_roi, out);
+    const auto r = PMM::merge_meshes(source, p.roi, p.feature, p.target, p.target_roi, out,
+                                     PMM::parameters::feature_proximity(0.));
     const std::vector<K::Point_3> f = feature_points(source, p.feature, r, out);
     double err = 0.;
     for(std::size_t i = 0; i < f.size(); ++i) err = (std::max)(err, std::sqrt(CGAL::squared_distance(f[i], f0[i])));

@@ -758,10 +758,10 @@ private:
 ///     \cgalParamDefault{a \cgal Kernel deduced from the point type, using `CGAL::Kernel_traits`}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{parameterization_alignment (np1 only)}
-///     \cgalParamDescription{the 2D similarity from source chart to target chart coordinates,
-///       `PMM::parameters::parameterization_alignment(a)`}
+///     \cgalParamDescription{where the source chart goes on the target chart, each part given or
+///       automatic, `PMM::parameters::parameterization_alignment(a)`}
 ///     \cgalParamType{`Chart_alignment`}
-///     \cgalParamDefault{`Chart_alignment()`, automatic (for now the identity)}
+///     \cgalParamDefault{`Chart_alignment()`, automatic: see `Correspondence::search_alignment()`}
 ///   \cgalParamNEnd
 /// \cgalNamedParamsEnd
 ///
