@@ -8,6 +8,8 @@ foreach(src ${pmm_test_sources})
   add_test(NAME ${name} COMMAND ${name} --log_level=test_suite --report_level=short)
   set_tests_properties(${name} PROPERTIES TIMEOUT 600)
 endforeach()
+# the whole pipeline on real meshes: about 14 s natively, some 50 times that under the sanitizers
+set_tests_properties(test_merge_meshes PROPERTIES TIMEOUT 1500)
 
 # the command-line program, end to end (exit codes, messages, the select -> merge chain)
 add_test(NAME test_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_cli.sh
