@@ -140,6 +140,18 @@ constexpr long max_iterations_bound = 10000;
 
 /// reads a triangle mesh (OFF, OBJ, PLY) with the package's checks; vertex and face indices are
 /// file order
+/// the comma-separated items of `s` (empty items kept: "1,,2" has three)
+inline std::vector<std::string> split_commas(const std::string& s)
+{
+  std::vector<std::string> items;
+  for(std::string::size_type start = 0;;) {
+    const std::string::size_type comma = s.find(',', start);
+    items.push_back(s.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
+    if(comma == std::string::npos) return items;
+    start = comma + 1;
+  }
+}
+
 inline Mesh read_mesh(const std::string& filename)
 {
   Mesh m;

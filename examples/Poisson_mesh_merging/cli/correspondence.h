@@ -35,13 +35,7 @@ inline CGAL::Poisson_mesh_merging::Chart_alignment parse_alignment(const std::st
   using CGAL::Poisson_mesh_merging::Chart_alignment;
   if(s == "auto") return Chart_alignment::automatic();
   if(s == "keep") return Chart_alignment::keep_size();
-  std::vector<std::string> items;
-  for(std::string::size_type start = 0;;) {
-    const std::string::size_type comma = s.find(',', start);
-    items.push_back(s.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
-    if(comma == std::string::npos) break;
-    start = comma + 1;
-  }
+  const std::vector<std::string> items = split_commas(s);
   if(items.size() != 4)
     throw Usage_error("--alignment needs 'auto', 'keep' or TX,TY,ANGLE_DEG,SCALE (four numbers, each may be "
                       "'auto'), not '" + s + "'");

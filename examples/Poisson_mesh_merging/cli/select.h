@@ -48,13 +48,7 @@ inline int run_select(const Arguments& args)
   std::array<double, 3> point = {{0., 0., 0.}};
   if(args.has("--point")) {
     const std::string p = args.get("--point");
-    std::vector<std::string> items;
-    for(std::string::size_type start = 0;;) {
-      const std::string::size_type comma = p.find(',', start);
-      items.push_back(p.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
-      if(comma == std::string::npos) break;
-      start = comma + 1;
-    }
+    const std::vector<std::string> items = split_commas(p);
     if(items.size() != 3) throw Usage_error("--point needs X,Y,Z (three numbers), not '" + p + "'");
     for(int i = 0; i < 3; ++i)
       point[i] = Arguments::parse_number(items[i], std::string("--point's ") + "XYZ"[i], -max_option_magnitude,
