@@ -4,7 +4,7 @@
 # uses to render its pictures (it prints a notice and goes on without them).
 set -euo pipefail
 packages=(build-essential cmake libcgal-dev libeigen3-dev libboost-graph-dev libboost-test-dev
-          libgmp-dev libmpfr-dev libcgal-demo)
+          libgmp-dev libmpfr-dev libcgal-demo libsuitesparse-dev libopenblas0-pthread)
 optional=()
 [ "${PMM_WITH_RENDERER:-0}" = 1 ] && optional=(f3d xvfb xauth)
 missing=()

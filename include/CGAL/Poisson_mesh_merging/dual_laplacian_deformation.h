@@ -131,7 +131,8 @@ inline double dl_bbox_diagonal(const std::vector<Eigen::Vector3d>& x)
 /// `min ‖(D − W S) x − s h n‖²` for the free vertices directly in least squares, the border
 /// vertices being hard constraints eliminated from the unknowns; the iteration stops when the
 /// largest vertex displacement is small. The sparse normal matrix does not change: it is factored
-/// once (`Eigen::SimplicialLDLT`, used directly) and each iteration is a back-substitution. The
+/// once (CHOLMOD's supernodal Cholesky when the package is built with it, else Eigen's
+/// `SimplicialLDLT`) and each iteration is a back-substitution. The
 /// initial guess is the region moved by the least-squares similarity of its border onto the
 /// targets. When the border moves by a similarity of scale `s` and `scale(s)` is given, the result
 /// is that similarity's image of the region (to rounding). A planar region with planar targets is

@@ -9,14 +9,16 @@
 // small absolute-orientation fit (Horn 1987 / Umeyama 1991) used for the initial guess.
 //
 // Written by hand because no library has it: CGAL's Surface_mesh_deformation is a primal
-// (SR-)ARAP deformer; Eigen supplies the sparse algebra (Eigen::SimplicialLDLT, used directly).
+// (SR-)ARAP deformer; Eigen supplies the sparse algebra, `Spd_factorization` (CHOLMOD or Eigen)
+// the factorisation.
 
 #ifndef CGAL_POISSON_MESH_MERGING_INTERNAL_DUAL_LAPLACIAN_SOLVER_H
 #define CGAL_POISSON_MESH_MERGING_INTERNAL_DUAL_LAPLACIAN_SOLVER_H
 
+#include <CGAL/Poisson_mesh_merging/internal/sparse_solver.h>
+
 #include <Eigen/Dense>
 #include <Eigen/Sparse>
-#include <Eigen/SparseCholesky>
 
 #include <algorithm>
 #include <array>
@@ -61,7 +63,7 @@ struct Dual_laplacian_iteration_report
 /// matrix; each iteration recomputes the normals `n_f` from the current surface (so the coordinates
 /// rotate with it, and only their normal part is scaled by `s`) and solves the least-squares system.
 /// For a similarity of scale `s` the image of the rest surface is an exact fixed point.
-/// The normal matrix `A = M_U^T M_U` is factored once (Eigen::SimplicialLDLT, used directly); each
+/// The normal matrix `A = M_U^T M_U` is factored once (`Spd_factorization`: CHOLMOD or Eigen); each
 /// iteration is a back-substitution with three right-hand sides. If `A` is numerically singular
 /// (connectivity that leaves some free vertex undetermined), a proximal term `mu ||x - x_prev||^2`
 /// with a tiny `mu` is added: the fixed points are the same least-squares solutions, and the
@@ -207,20 +209,16 @@ public:
       A.makeCompressed();
       double max_diag = 0.;
       for(int i = 0; i < A.rows(); ++i) max_diag = (std::max)(max_diag, A.coeff(i, i));
-      m_ldlt.compute(A);
-      bool ok = (m_ldlt.info() == Eigen::Success) && max_diag > 0.;
-      if(ok) {
-        const Eigen::VectorXd d = m_ldlt.vectorD();
-        ok = d.minCoeff() > 1e-10 * d.maxCoeff();
-      }
+      bool ok = m_factorization.compute(A) && max_diag > 0. &&
+                m_factorization.reciprocal_condition() > 1e-10;
       if(!ok) {
         m_mu = 1e-6 * (max_diag > 0. ? max_diag : 1.);
         SpMat I(A.rows(), A.cols());
         I.setIdentity();
         SpMat Ar = A + m_mu * I;
-        m_ldlt.compute(Ar);
+        m_factorization.compute(Ar);
       }
-      m_factorization_ok = (m_ldlt.info() == Eigen::Success);
+      m_factorization_ok = m_factorization.ok();
     }
     m_factorization_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -257,7 +255,7 @@ public:
       normal_targets(x, s, normal, target);
       Eigen::MatrixXd rhs = m_MUt * (target - fixed_part);
       if(m_mu > 0.) rhs += m_mu * XU;
-      Eigen::MatrixXd XN = m_ldlt.solve(rhs);
+      Eigen::MatrixXd XN = m_factorization.solve(rhs);
       if(!XN.allFinite()) break;
       rep.last_step = std::sqrt((XN - XU).rowwise().squaredNorm().maxCoeff());
       XU = XN;
@@ -331,7 +329,7 @@ private:
   std::vector<double> m_row_weight; // the weight of each face's row
   std::vector<Vec3> m_normal;      // rest normals n_f
   double m_rest_delta_norm = 0.;
-  Eigen::SimplicialLDLT<SpMat> m_ldlt;
+  Spd_factorization m_factorization;
   double m_mu = 0.;
   bool m_factorization_ok = true;
   double m_factorization_seconds = 0.;

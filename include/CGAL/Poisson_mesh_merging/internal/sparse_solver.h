@@ -1,0 +1,92 @@
+// Copyright (c) 2026 Poisson_mesh_merging contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Author(s): Poisson_mesh_merging contributors
+//
+// The sparse symmetric positive definite factorisation that the package's linear systems use (the
+// dual Laplacian's normal matrix, the LSCM normal equations): CHOLMOD's supernodal Cholesky
+// (SuiteSparse, through Eigen's CholmodSupport) when CGAL_POISSON_MESH_MERGING_USE_CHOLMOD is
+// defined (the CMake target defines it when it finds CHOLMOD), else Eigen's SimplicialLDLT. Both
+// order the unknowns to reduce fill-in. With an optimised BLAS (OpenBLAS) CHOLMOD factors a
+// 100K-unknown mesh system about 2 to 4 times faster and solves it about 3 times faster.
+
+#ifndef CGAL_POISSON_MESH_MERGING_INTERNAL_SPARSE_SOLVER_H
+#define CGAL_POISSON_MESH_MERGING_INTERNAL_SPARSE_SOLVER_H
+
+#include <Eigen/Sparse>
+#ifdef CGAL_POISSON_MESH_MERGING_USE_CHOLMOD
+#include <Eigen/CholmodSupport>
+#endif
+
+#include <algorithm>
+
+namespace CGAL {
+namespace Poisson_mesh_merging {
+namespace internal {
+
+/// A factorisation of a sparse symmetric positive definite matrix (see the file's comment for which
+/// one). `compute()` analyses and factors; `reciprocal_condition()` is the rough estimate
+/// `min(d)/max(d)` of the diagonal `d` of the factorisation's `D` (LDLT) or of `L`'s diagonal
+/// squared (LLT): the same number in both, 0 if the factorisation failed.
+class Spd_factorization
+{
+public:
+  using Matrix = Eigen::SparseMatrix<double>;
+
+  /// factors `A` (its lower triangle is read); false if it is not numerically positive definite
+  bool compute(const Matrix& A)
+  {
+    m_solver.compute(A);
+    m_ok = m_solver.info() == Eigen::Success;
+    return m_ok;
+  }
+
+  bool ok() const { return m_ok; }
+
+  double reciprocal_condition() const
+  {
+    if(!m_ok) return 0.;
+#ifdef CGAL_POISSON_MESH_MERGING_USE_CHOLMOD
+    return m_solver.reciprocal_condition();
+#else
+    const Eigen::VectorXd d = m_solver.vectorD();
+    if(d.size() == 0) return 1.;
+    const double lo = d.minCoeff(), hi = d.maxCoeff();
+    return hi > 0. ? (std::max)(lo, 0.) / hi : 0.;
+#endif
+  }
+
+  template <typename Rhs>
+  Eigen::MatrixXd solve(const Rhs& b) const
+  {
+    return m_solver.solve(b);
+  }
+
+  static const char* name()
+  {
+#ifdef CGAL_POISSON_MESH_MERGING_USE_CHOLMOD
+    return "CHOLMOD supernodal LLT";
+#else
+    return "Eigen SimplicialLDLT";
+#endif
+  }
+
+private:
+#ifdef CGAL_POISSON_MESH_MERGING_USE_CHOLMOD
+  struct Cholmod : Eigen::CholmodSupernodalLLT<Matrix>
+  {
+    // cholmod_rcond: (min diag(L) / max diag(L))^2 for an LLT factor
+    double reciprocal_condition() const { return cholmod_rcond(this->m_cholmodFactor, &this->m_cholmod); }
+  };
+  Cholmod m_solver;
+#else
+  Eigen::SimplicialLDLT<Matrix> m_solver;
+#endif
+  bool m_ok = false;
+};
+
+} // namespace internal
+} // namespace Poisson_mesh_merging
+} // namespace CGAL
+
+#endif // CGAL_POISSON_MESH_MERGING_INTERNAL_SPARSE_SOLVER_H
