@@ -2,8 +2,10 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
 // Stage timings of merge_meshes() on a bumpy sphere pasted onto a larger sphere, for regions of
-// increasing size (about 3K, 27K and 100K vertices in Ω0), optimal and unoptimized.
-// Usage: bench_merge_meshes [max_roi_vertices (default 150000)]
+// increasing size (about 3K, 27K, 100K, 400K and 1M vertices in Ω0), optimal and unoptimized, with
+// the ratio of the whole merge (charts included) to one Laplace solve of Ω0 in the same run
+// (laplace_baseline.h) and the process's peak memory per input vertex (source + target).
+// Usage: bench_merge_meshes [max_roi_vertices (default 150000)] [threads (default 0: all cores)]
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
@@ -11,6 +13,9 @@
 #include <CGAL/Poisson_mesh_merging/merge_meshes.h>
 
 #include "../../test/Poisson_mesh_merging/pmm_test_meshes.h"
+#include "laplace_baseline.h"
+
+#include <sys/resource.h>
 
 #include <cmath>
 #include <cstdio>
@@ -24,10 +29,11 @@ using Mesh = CGAL::Surface_mesh<K::Point_3>;
 int main(int argc, char** argv)
 {
   const double max_roi = argc > 1 ? std::atof(argv[1]) : 150000;
-  std::printf("%8s %9s %9s %-12s %8s %9s %9s %9s %9s %9s %9s %10s\n", "roi_vtx", "band_vtx", "loop",
+  const unsigned threads = argc > 2 ? unsigned(std::atoi(argv[2])) : 0u;
+  std::printf("%8s %9s %9s %-12s %8s %9s %9s %9s %9s %9s %9s %10s %9s %8s %9s\n", "roi_vtx", "band_vtx", "loop",
               "boundary", "charts_s", "locate_s", "bound_s", "deform_s", "stitch_s", "total_s",
-              "def_iter", "feat_conf");
-  for(int n : {100, 320, 610}) {
+              "def_iter", "feat_conf", "laplace_s", "ratio", "B_per_vtx");
+  for(int n : {100, 320, 610, 1220, 1930}) {
     const int n_lat = n, n_lon = (3 * n) / 2;
     // Ω0 (geodesic radius 1) covers about (1 - cos 1) / 2 = 23% of the sphere
     if(0.23 * n_lat * n_lon > max_roi) break;
@@ -51,16 +57,21 @@ int main(int argc, char** argv)
       CGAL::Poisson_mesh_merging::internal::Face_set<Mesh> fs(source, roi);
       roi_vertices = fs.vertices().size();
     }
+    const double laplace = pmm_bench::laplace_solve_seconds(source, roi);
     for(auto choice : {PMM::Boundary_choice::UNOPTIMIZED, PMM::Boundary_choice::OPTIMAL}) {
       Mesh out;
-      const auto r = merger.merge(out, PMM::parameters::boundary(choice));
+      const auto r = merger.merge(out, PMM::parameters::boundary(choice, PMM::parameters::number_of_threads(threads)));
       const auto& t = r.timings_ms;
-      std::printf("%8zu %9zu %9zu %-12s %8.2f %9.3f %9.3f %9.3f %9.3f %9.2f %9zu %10.4f\n", roi_vertices,
+      rusage usage;
+      getrusage(RUSAGE_SELF, &usage);
+      const double bytes_per_vertex = 1024. * double(usage.ru_maxrss) / double(num_vertices(source) + num_vertices(target));
+      std::printf("%8zu %9zu %9zu %-12s %8.2f %9.3f %9.3f %9.3f %9.3f %9.2f %9zu %10.4f %9.3f %8.1f %9.0f\n", roi_vertices,
                   band.vertices.size(), r.boundary.vertices.size(),
                   choice == PMM::Boundary_choice::OPTIMAL ? "optimal" : "unoptimized", t.charts / 1e3,
                   t.correspondence / 1e3, t.boundary / 1e3, t.deformation / 1e3, t.stitching / 1e3,
                   t.total() / 1e3,
-                  r.deformation.number_of_iterations, r.feature_distortion.mean_conformal);
+                  r.deformation.number_of_iterations, r.feature_distortion.mean_conformal, laplace,
+                  t.total() / 1e3 / laplace, bytes_per_vertex);
       std::fflush(stdout);
     }
   }

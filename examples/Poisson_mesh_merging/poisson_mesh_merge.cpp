@@ -27,11 +27,11 @@ struct Subcommand
 };
 
 const Subcommand subcommands[] = {
-  {"boundary", pmm_cli::run_boundary, pmm_cli::boundary_usage, {}},
-  {"correspondence", pmm_cli::run_correspondence, pmm_cli::correspondence_usage, {}},
-  {"demo", pmm_cli::run_demo, pmm_cli::demo_usage, {}},
-  {"merge", pmm_cli::run_merge, pmm_cli::merge_usage, {}},
-  {"select", pmm_cli::run_select, pmm_cli::select_usage, {}},
+  {"boundary", pmm_cli::run_boundary, pmm_cli::boundary_usage, {"--quiet"}},
+  {"correspondence", pmm_cli::run_correspondence, pmm_cli::correspondence_usage, {"--quiet"}},
+  {"demo", pmm_cli::run_demo, pmm_cli::demo_usage, {"--quiet"}},
+  {"merge", pmm_cli::run_merge, pmm_cli::merge_usage, {"--quiet"}},
+  {"select", pmm_cli::run_select, pmm_cli::select_usage, {"--quiet"}},
 };
 
 void print_usage(std::ostream& os)
@@ -56,6 +56,7 @@ int main(int argc, char** argv)
         std::cout << "usage: " << s.usage() << "\n";
         return 0;
       }
+      pmm_cli::Progress_log::instance().set_quiet(args.has("--quiet"));
       return s.run(args);
     } catch(const pmm_cli::Usage_error& e) {
       std::cerr << "poisson_mesh_merge " << s.name << ": " << e.what() << "\nusage: " << s.usage() << "\n";

@@ -947,3 +947,34 @@ BOOST_AUTO_TEST_CASE(a_source_ten_times_smaller_merges_with_auto_and_keep)
     }
   }
 }
+
+// The rotation search's angles and the automatic choice's boundaries and deformations run on
+// several threads: the result is the sequential run's, bit for bit (3 threads on any machine:
+// more jobs run at once than the candidates' order would allow sequentially).
+BOOST_AUTO_TEST_CASE(the_parallel_merge_is_the_sequential_one)
+{
+  const Real_pair p("lion-head.off", 6353, 0.08, 0.16, "bear.off", 59, 0.25);
+  Mesh out1, out3;
+  const auto r1 = PMM::merge_meshes(p.source, p.roi, p.feature, p.target, p.target_roi, out1,
+                                    PMM::parameters::number_of_threads(1u));
+  const auto r3 = PMM::merge_meshes(p.source, p.roi, p.feature, p.target, p.target_roi, out3,
+                                    PMM::parameters::number_of_threads(3u));
+  BOOST_TEST(r1.alignment.angle_degrees == r3.alignment.angle_degrees);
+  BOOST_TEST_REQUIRE(r1.alignment_trials.size() == r3.alignment_trials.size());
+  for(std::size_t i = 0; i < r1.alignment_trials.size(); ++i) {
+    BOOST_TEST(r1.alignment_trials[i].angle_degrees == r3.alignment_trials[i].angle_degrees);
+    BOOST_TEST(r1.alignment_trials[i].energy == r3.alignment_trials[i].energy);
+  }
+  BOOST_TEST_REQUIRE(r1.boundary_candidates.size() == r3.boundary_candidates.size());
+  BOOST_TEST(r1.boundary_candidates.size() > 2u);
+  for(std::size_t i = 0; i < r1.boundary_candidates.size(); ++i) {
+    BOOST_TEST(r1.boundary_candidates[i].energy == r3.boundary_candidates[i].energy);
+    BOOST_TEST(r1.boundary_candidates[i].loop_size == r3.boundary_candidates[i].loop_size);
+    BOOST_TEST(r1.boundary_candidates[i].feature_mean_conformal == r3.boundary_candidates[i].feature_mean_conformal);
+  }
+  BOOST_TEST(r1.chosen_candidate == r3.chosen_candidate);
+  BOOST_TEST_REQUIRE(num_vertices(out1) == num_vertices(out3));
+  std::size_t different = 0;
+  for(auto v : vertices(out1)) different += out1.point(v) != out3.point(v);
+  BOOST_TEST(different == 0u);
+}

@@ -142,7 +142,8 @@ struct Progress_printer
 {
   void operator()(std::size_t iteration, double energy) const
   {
-    std::cerr << "boundary: iteration " << iteration << ": energy " << json_number(energy) << "\n";
+    Progress_log::instance().step("boundary: iteration " + std::to_string(iteration) + ": energy " +
+                                  json_number(energy));
   }
 };
 

@@ -19,8 +19,10 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <chrono>
 #include <cmath>
 #include <csignal>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
@@ -97,11 +99,11 @@ public:
     return parse_number(get(key), "option " + key, lo, hi, open_lo);
   }
 
-  /// throws if an option outside `known` was given
+  /// throws if an option outside `known` (and `--help`, `-h`, `--quiet`) was given
   void check_known(const std::set<std::string>& known) const
   {
     for(const auto& kv : m_values)
-      if(!known.count(kv.first) && kv.first != "--help" && kv.first != "-h")
+      if(!known.count(kv.first) && kv.first != "--help" && kv.first != "-h" && kv.first != "--quiet")
         throw Usage_error("unknown option " + kv.first);
   }
 
@@ -152,8 +154,49 @@ inline std::vector<std::string> split_commas(const std::string& s)
   }
 }
 
+/// The progress of a run on stderr: the steps that can take more than a second, with the time
+/// since the program started ("[   12.3 s] deformations 3/7"); nothing with `--quiet`.
+class Progress_log
+{
+public:
+  static Progress_log& instance()
+  {
+    static Progress_log log;
+    return log;
+  }
+  void set_quiet(bool quiet) { m_quiet = quiet; }
+  bool quiet() const { return m_quiet; }
+  void step(const std::string& what) const
+  {
+    if(m_quiet) return;
+    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - m_start).count();
+    char stamp[32];
+    std::snprintf(stamp, sizeof stamp, "[%8.1f s] ", s);
+    std::cerr << stamp << what << "\n";
+  }
+  /// the `progress` of `merge_meshes()`: `step done/total`
+  void operator()(const char* step, std::size_t done, std::size_t total) const
+  {
+    this->step(std::string(step) + " " + std::to_string(done) + "/" + std::to_string(total));
+  }
+
+private:
+  std::chrono::steady_clock::time_point m_start = std::chrono::steady_clock::now();
+  bool m_quiet = false;
+};
+
+/// a `progress` callable that forwards to `Progress_log::instance()`
+struct Progress_to_log
+{
+  void operator()(const char* step, std::size_t done, std::size_t total) const
+  {
+    Progress_log::instance()(step, done, total);
+  }
+};
+
 inline Mesh read_mesh(const std::string& filename)
 {
+  Progress_log::instance().step("reading " + filename);
   Mesh m;
   CGAL::Poisson_mesh_merging::IO::read_triangle_mesh(filename, m);
   return m;

@@ -36,7 +36,7 @@ inline const char* merge_usage()
          "                            [--alignment auto|keep|TX,TY,ANGLE_DEG,SCALE] [--deformation dual-laplacian|arap]\n"
          "                            [--seam remeshed|embedded] [--seam-continuity position|tangent]\n"
          "                            [--feature-stiffness W] [--seam-fairing across|region|none]\n"
-         "                            [--distortion-ply D.ply]\n"
+         "                            [--distortion-ply D.ply] [--threads N] [--quiet]\n"
          "  pastes the feature SEL(feature) of S, cut along the optimal boundary inside SEL(roi), onto\n"
          "  the region SEL(target-roi) of T, and writes the merged mesh OUT;\n"
          "  --alignment auto (default) centres the feature on the target region, scales the source region\n"
@@ -55,7 +55,9 @@ inline const char* merge_usage()
          "  deformation: larger keeps the feature's shape and bends the rest of the region (1: the paper's);\n"
          "  --seam-fairing across (default) fairs the band between the feature and the target, the seam\n"
          "  and its strip after stitching (C1 with the target and the feature), region the same but the\n"
-         "  seam stays on its target points, none leaves the deformed region as it is (the paper's)";
+         "  seam stays on its target points, none leaves the deformed region as it is (the paper's);\n"
+         "  --threads N (default 0: all cores) runs the rotation search and the candidates in parallel\n"
+         "  (same result); the steps that take long are shown on stderr with the time, unless --quiet";
 }
 
 inline const char* demo_usage()
@@ -78,6 +80,7 @@ struct Merge_options
   CGAL::Poisson_mesh_merging::Seam_continuity continuity = CGAL::Poisson_mesh_merging::Seam_continuity::TANGENT;
   double feature_stiffness = 100.;
   CGAL::Poisson_mesh_merging::Seam_fairing fairing = CGAL::Poisson_mesh_merging::Seam_fairing::ACROSS_SEAM;
+  unsigned threads = 0; // all cores
 };
 
 using Merger = CGAL::Poisson_mesh_merging::Mesh_merger<Mesh, Mesh>;
@@ -202,7 +205,9 @@ inline Merger::Result merge_and_write(const Merger& merger, const Mesh& source, 
                  PMM::parameters::feature_proximity(o.feature_proximity,
                    PMM::parameters::seam_triangulation(o.seam, PMM::parameters::seam_continuity(o.continuity,
                     PMM::parameters::feature_stiffness(o.feature_stiffness, PMM::parameters::seam_fairing(o.fairing,
-                     CGAL::parameters::number_of_iterations(o.max_iterations).visitor(Progress_printer())))))))))));
+                     PMM::parameters::number_of_threads(o.threads, PMM::parameters::progress(Progress_to_log(),
+                      CGAL::parameters::number_of_iterations(o.max_iterations)))))))))))));
+  Progress_log::instance().step("writing " + out_file);
   if(!ply_file.empty() || !vtk_file.empty()) {
     std::unordered_map<Mesh::Face_index, PMM::Face_distortion> per_face;
     PMM::measure_face_distortions(source, r.boundary.enclosed_faces,
@@ -305,6 +310,7 @@ inline Merge_options parse_merge_options(const Arguments& args)
   else if(fairing == "none") o.fairing = PMM::Seam_fairing::NONE;
   else if(fairing != "across")
     throw Usage_error("option --seam-fairing needs 'across', 'region' or 'none', not '" + fairing + "'");
+  o.threads = unsigned(args.get_integer("--threads", 0, 0, 1024));
   return o;
 }
 
@@ -334,7 +340,8 @@ inline int run_merge(const Arguments& args)
   namespace PMM = CGAL::Poisson_mesh_merging;
   args.check_known({"--source", "--target", "--source-roi", "--feature", "--target-roi", "-o", "--report",
                     "--boundary", "--loop-search", "--max-iterations", "--feature-proximity", "--alignment", "--deformation",
-                    "--seam", "--seam-continuity", "--feature-stiffness", "--seam-fairing", "--distortion-ply"});
+                    "--seam", "--seam-continuity", "--feature-stiffness", "--seam-fairing", "--distortion-ply",
+                    "--threads"});
   const Merge_options o = parse_merge_options(args);
   const std::string out_file = args.get("-o"), report_file = args.get("--report", ""),
                     ply_file = args.get("--distortion-ply", "");
@@ -351,6 +358,7 @@ inline int run_merge(const Arguments& args)
     const auto feature = PMM::IO::faces_from_indices(source, PMM::IO::read_selection_file(args.get("--feature")).faces);
     const auto target_roi =
       PMM::IO::faces_from_indices(target, PMM::IO::read_selection_file(args.get("--target-roi")).faces);
+    Progress_log::instance().step("charts of the band and of the target region");
     const Merger merger(source, roi, feature, target, target_roi);
     auto temporary = [&files](const std::string& f) { return f.empty() ? f : files.temporary(f); };
     const Merger::Result r = merge_and_write(merger, source, o, files.temporary(out_file), temporary(report_file),

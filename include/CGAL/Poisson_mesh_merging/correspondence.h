@@ -15,6 +15,7 @@
 #include <CGAL/Poisson_mesh_merging/parameters.h>
 #include <CGAL/Poisson_mesh_merging/internal/chart.h>
 #include <CGAL/Poisson_mesh_merging/internal/face_set.h>
+#include <CGAL/Poisson_mesh_merging/internal/parallel.h>
 #include <CGAL/Poisson_mesh_merging/min_area_hole_filling.h>
 #include <CGAL/Poisson_mesh_merging/optimal_boundary.h>
 #include <CGAL/Poisson_mesh_merging/regions.h>
@@ -34,6 +35,7 @@
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <string>
 #include <unordered_map>
@@ -208,10 +210,15 @@ public:
   ///   angles differently: see `bench_alignment_search`); angles at which `∂Ω0` does not fit in
   ///   Ω1 with the margin (for a given scale) are skipped.
   ///
+  /// The angles of the sweep, and the two of each refinement step, are placed on up to `threads`
+  /// threads (0: all cores); the result does not depend on their number. `progress(done, total)`,
+  /// if given, is called after each of them with the number of angles placed and expected.
+  ///
   /// \throws Invalid_input `INVALID_PARAMETER` for values out of the ranges of
   ///         `check_alignment()`; `OUTSIDE_TARGET_REGION` when the band fits at no angle tried,
   ///         saying how much larger Ω1's radius would have to be.
-  Alignment_search search_alignment(const Chart_alignment& requested) const
+  Alignment_search search_alignment(const Chart_alignment& requested, unsigned threads = 0,
+                                    const std::function<void(std::size_t, std::size_t)>& progress = {}) const
   {
     check_alignment(requested);
     Chart_alignment al = requested;
@@ -222,29 +229,50 @@ public:
     double best_energy = (std::numeric_limits<double>::infinity)();
     double worst_fit = (std::numeric_limits<double>::infinity)(); // smallest radius factor needed
     Placement best;
-    auto consider = [&](double angle) {
-      angle = std::remainder(angle, 360.);
-      for(const auto& t : out.trials)
-        if(std::abs(std::remainder(t.angle_degrees - angle, 360.)) < 1e-9) return;
-      const Placement p = place(al, angle, al.automatic_angle);
-      Alignment_trial t;
-      t.angle_degrees = angle;
-      t.chart_scale = p.chart_scale;
-      t.scale = p.scale;
-      t.fits = p.fits;
-      t.energy = p.fits ? p.energy : (std::numeric_limits<double>::infinity)();
-      if(al.automatic_angle) out.trials.push_back(t);
-      if(!p.fits) worst_fit = (std::min)(worst_fit, p.radius_factor);
-      else if(!(best.fits) || t.energy < best_energy) { best = p; best_energy = t.energy; }
+    std::size_t expected = 1; // angles: the sweep's and two per refinement step
+    if(al.automatic_angle) {
+      expected = 0;
+      for(double a = 0.; a < 360. - 1e-9; a += sweep_step_degrees) ++expected;
+      for(double h = sweep_step_degrees / 2.; h >= finest_step_degrees - 1e-9; h /= 2.) expected += 2;
+    }
+    // the placements at `angles` (on up to `threads` threads), recorded in their order
+    auto consider = [&](const std::vector<double>& angles) {
+      std::vector<double> todo;
+      auto seen = [&](double angle) {
+        for(const auto& t : out.trials)
+          if(std::abs(std::remainder(t.angle_degrees - angle, 360.)) < 1e-9) return true;
+        for(double a : todo)
+          if(std::abs(std::remainder(a - angle, 360.)) < 1e-9) return true;
+        return false;
+      };
+      for(double angle : angles)
+        if(!seen(std::remainder(angle, 360.))) todo.push_back(std::remainder(angle, 360.));
+      std::vector<Placement> placed(todo.size());
+      internal::rethrow_first(internal::run_jobs(todo.size(), threads, [&](std::size_t i) {
+        placed[i] = place(al, todo[i], al.automatic_angle);
+      }));
+      if(progress) progress(out.trials.size() + placed.size(), expected);
+      for(const Placement& p : placed) {
+        Alignment_trial t;
+        t.angle_degrees = p.angle_degrees;
+        t.chart_scale = p.chart_scale;
+        t.scale = p.scale;
+        t.fits = p.fits;
+        t.energy = p.fits ? p.energy : (std::numeric_limits<double>::infinity)();
+        if(al.automatic_angle) out.trials.push_back(t);
+        if(!p.fits) worst_fit = (std::min)(worst_fit, p.radius_factor);
+        else if(!(best.fits) || t.energy < best_energy) { best = p; best_energy = t.energy; }
+      }
     };
-    if(!al.automatic_angle) consider(al.angle_degrees);
+    if(!al.automatic_angle) consider({al.angle_degrees});
     else {
       const double base = m_target_axis_degrees - m_source_axis_degrees;
-      for(double a = 0.; a < 360. - 1e-9; a += sweep_step_degrees) consider(base + a);
+      std::vector<double> sweep;
+      for(double a = 0.; a < 360. - 1e-9; a += sweep_step_degrees) sweep.push_back(base + a);
+      consider(sweep);
       for(double h = sweep_step_degrees / 2.; best.fits && h >= finest_step_degrees - 1e-9; h /= 2.) {
         const double centre = best.angle_degrees;
-        consider(centre - h);
-        consider(centre + h);
+        consider({centre - h, centre + h});
       }
     }
     if(!best.fits) {
@@ -278,13 +306,14 @@ public:
   Chart_alignment automatic_alignment() const { return resolve_alignment(Chart_alignment::automatic()); }
 
   /// locates every band vertex in the target chart under `requested` (resolved by
-  /// `search_alignment()`) and evaluates its 3D point on the target.
+  /// `search_alignment()` on up to `threads` threads) and evaluates its 3D point on the target.
   /// \throws Invalid_input `OUTSIDE_TARGET_REGION` (index: the source vertex, in `vertices(source)`
   ///         order) when a band vertex falls outside Ω1; `INVALID_PARAMETER` for an alignment out of
   ///         the ranges of `check_alignment()`; as `search_alignment()`.
-  Result locate(const Chart_alignment& requested) const
+  Result locate(const Chart_alignment& requested, unsigned threads = 0,
+                const std::function<void(std::size_t, std::size_t)>& progress = {}) const
   {
-    Alignment_search search = search_alignment(requested);
+    Alignment_search search = search_alignment(requested, threads, progress);
     Result r;
     const Chart_alignment& al = search.alignment;
     std::size_t bad = 0;
@@ -496,8 +525,9 @@ private:
     if(searching) {
       std::unordered_map<Source_vertex, Target_point_3> q;
       for(const auto& e : entries) q.emplace(e.source_vertex, e.point);
-      const auto b = compute_optimal_boundary(m_source, m_roi, m_feature, boost::make_assoc_property_map(q),
-                                              CGAL::parameters::vertex_point_map(m_vpm1));
+      const auto b = internal::compute_optimal_boundary_of_band(m_source, m_band, m_roi, m_feature,
+                                                                boost::make_assoc_property_map(q),
+                                                                CGAL::parameters::vertex_point_map(m_vpm1));
       p.energy = b.energy / b.transform.scale();
     }
     return p;
@@ -522,6 +552,13 @@ public:
   const Source_chart& source_chart() const { return m_src; }
   /// the canonical target chart (Ω1) and its maps back to the target
   const Target_chart& target_chart() const { return m_tgt; }
+  /// the band `Ω0 \ Ωf` (`extract_band()`)
+  const Band<SourceMesh>& band() const { return m_band; }
+
+  /// the faces of `Ω0` and of `Ωf`, as given to the constructor
+  const std::vector<Source_face>& roi_faces() const { return m_roi; }
+  const std::vector<Source_face>& feature_faces() const { return m_feature; }
+
   /// the index of `v` in `vertices(source)` order (file order for meshes read from a file)
   std::size_t source_index(Source_vertex v) const { return m_source_index.at(v); }
 
@@ -548,8 +585,8 @@ private:
 
     // band, copied, with its inner hole filled
     auto t0 = clock::now();
-    const auto band = extract_band(m_source, roi_faces, feature_faces,
-                                   CGAL::parameters::vertex_point_map(m_vpm1));
+    m_band = extract_band(m_source, roi_faces, feature_faces, CGAL::parameters::vertex_point_map(m_vpm1));
+    const Band<SourceMesh>& band = m_band;
     m_src.copy_region(m_source, band.faces, m_vpm1, Error_code::BAND_NOT_ANNULUS, "the band (region of interest minus feature)");
     std::size_t n_border = 0;
     for(auto h : halfedges(m_src.mesh))
@@ -713,6 +750,7 @@ private:
   AABB_tree m_tree;
   double m_inside_tolerance = 0.;
   std::vector<Source_face> m_roi, m_feature;
+  Band<SourceMesh> m_band;
   std::vector<typename Source_chart::vertex_descriptor> m_outer_border; // ∂Ω0 in the source chart
   std::vector<std::pair<std::size_t, std::size_t> > m_band_edges;       // chart vertex indices
   double m_band_length = 0.;                                            // their 3D length

@@ -16,6 +16,7 @@
 #include <CGAL/Poisson_mesh_merging/seam_fairing.h>
 #include <CGAL/Poisson_mesh_merging/seam_quality.h>
 #include <CGAL/Poisson_mesh_merging/stitch.h>
+#include <CGAL/Poisson_mesh_merging/internal/parallel.h>
 
 #include <CGAL/Polygon_mesh_processing/compute_normal.h>
 #include <CGAL/AABB_face_graph_triangle_primitive.h>
@@ -26,7 +27,10 @@
 #include <boost/property_map/property_map.hpp>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
+#include <exception>
+#include <functional>
 #include <limits>
 #include <memory>
 #include <string>
@@ -203,7 +207,11 @@ public:
   /// with the feature's vertices constrained (the feature is output whole with the remeshed seam:
   /// each of its faces is an output face; the exact embedding splits the feature faces whose loop
   /// edges cross target edges),
-  /// `visitor` (progress of the boundary alternation).
+  /// `visitor` (progress of the boundary alternation; called from several threads, one at a
+  /// time), `number_of_threads` (0: all cores; the rotation search's angles and the candidates'
+  /// boundaries and deformations run in parallel, the result does not depend on it), `progress`
+  /// (a callable `f(const char* step, std::size_t done, std::size_t total)`, called one at a time
+  /// as the rotation search, the boundaries, the deformations and the stitching advance).
   ///
   /// The paper's own merge is `seam_continuity(Seam_continuity::POSITION)`,
   /// `feature_stiffness(1)`, `seam_fairing(Seam_fairing::NONE)`.
@@ -284,8 +292,14 @@ private:
       choose_parameter(get_parameter(np, CGAL::internal_np::number_of_iterations), 50);
     const Deformation deformer =
       choose_parameter(get_parameter(np, internal_np::deformation), Deformation::DUAL_LAPLACIAN);
-    const auto visitor = choose_parameter(get_parameter(np, CGAL::internal_np::visitor),
-                                          internal::No_progress_visitor());
+    // called by the candidates' boundary searches, on several threads
+    const internal::Serialized<decltype(choose_parameter(get_parameter(np, CGAL::internal_np::visitor),
+                                                         internal::No_progress_visitor()))>
+      visitor(choose_parameter(get_parameter(np, CGAL::internal_np::visitor), internal::No_progress_visitor()));
+    const unsigned threads = choose_parameter(get_parameter(np, internal_np::number_of_threads), 0u);
+    const internal::Serialized<std::function<void(const char*, std::size_t, std::size_t)> > progress(
+      std::function<void(const char*, std::size_t, std::size_t)>(
+        choose_parameter(get_parameter(np, internal_np::progress), internal::No_progress())));
     const Seam_triangulation seam =
       choose_parameter(get_parameter(np, internal_np::seam_triangulation), Seam_triangulation::REMESHED);
     const double snap_tolerance = choose_parameter(get_parameter(np, internal_np::snap_tolerance), 0.1);
@@ -302,7 +316,8 @@ private:
     Result result;
     // 1. correspondence of every band vertex
     clock::time_point t = clock::now();
-    const typename Corr::Result corr = m_correspondence.locate(alignment);
+    const typename Corr::Result corr = m_correspondence.locate(
+      alignment, threads, [&](std::size_t done, std::size_t total) { progress("rotation search", done, total); });
     result.alignment = corr.alignment;
     result.alignment_trials = corr.alignment_trials;
     result.source_parameterization = corr.source_parameterization;
@@ -340,8 +355,9 @@ private:
     // feature's faces weighted `w0` (timed, with the distortion measures, into `result`): a stiff feature can keep the dual Laplacian iteration from
     // converging (a region that must turn on a thin band, where it may crumple): while it does
     // not converge, it is redone with the stiffness divided by 10, down to 1, and the one that
-    // distorts the feature least is kept. Returns the stiffness kept.
-    auto deform = [&](Result& candidate, double w0) {
+    // distorts the feature least is kept. Returns the stiffness kept. It writes only to
+    // `candidate` and `timings`: candidates are deformed on several threads.
+    auto deform = [&](Result& candidate, double w0, Merge_timings& timings) {
       std::vector<std::pair<source_vertex, typename Corr::Target_point_3> > constraints;
       for(source_vertex v : candidate.boundary.vertices) constraints.emplace_back(v, q.at(v));
       // the size asked for, else the scale of the pinned loop's own fit (`transform` is fitted
@@ -354,17 +370,17 @@ private:
       std::unordered_map<source_vertex, typename Kernel::Point_3> positions;
       for(double w = w0;; w = (std::max)(1., w / 10.)) {
         positions.clear();
-        t = clock::now();
+        clock::time_point start = clock::now();
         const Deformation_result deformation = deform_dual_laplacian(
           m_source, candidate.boundary.enclosed_faces, constraints, boost::make_assoc_property_map(positions),
           parameters::scale(s, parameters::deformation(deformer, parameters::border_neighbors(neighbors,
             parameters::face_weight_map(boost::make_function_property_map<source_face>(
               [&](source_face f) { return feature_set.count(f) ? w : 1.; }))))));
-        result.timings_ms.deformation += ms_since(t);
-        t = clock::now();
+        timings.deformation += ms_since(start);
+        start = clock::now();
         const Distortion_statistics feature =
           measure_distortion(m_source, m_feature, boost::make_assoc_property_map(positions), s);
-        result.timings_ms.distortion += ms_since(t);
+        timings.distortion += ms_since(start);
         if(w == w0 || feature.mean_conformal < candidate.feature_distortion.mean_conformal) {
           kept = w;
           candidate.deformation = deformation;
@@ -373,40 +389,79 @@ private:
         }
         if(deformation.converged || deformer != Deformation::DUAL_LAPLACIAN || w <= 1.) break;
       }
-      t = clock::now();
+      const clock::time_point start = clock::now();
       candidate.region_distortion = measure_distortion(m_source, candidate.boundary.enclosed_faces,
                                                        boost::make_assoc_property_map(candidate.deformed_positions), s);
-      result.timings_ms.distortion += ms_since(t);
+      timings.distortion += ms_since(start);
       return kept;
     };
-    std::vector<std::vector<source_vertex> > loops_tried;
+    // the candidates' boundaries, then the deformations of those whose loop was not found before,
+    // each on up to `threads` threads; the results are then read in the trials' order, as the
+    // sequential loop did (a candidate whose region cannot be deformed is skipped, but the first
+    // one, the paper's optimum, must succeed). Each phase's wall time is split between the
+    // stages in proportion to their times summed over the jobs.
+    const std::size_t n_trials = trials.size();
+    std::vector<Result> tried(n_trials);
+    const auto& cq = q;
+    // reports a finished job to `progress` (also when it throws)
+    struct Job_done
+    {
+      const decltype(progress)& report;
+      const char* step;
+      std::atomic<std::size_t>& n;
+      std::size_t total;
+      ~Job_done() { report(step, ++n, total); }
+    };
+    std::atomic<std::size_t> done(0);
+    t = clock::now();
+    const std::vector<std::exception_ptr> boundary_errors =
+      internal::run_jobs(n_trials, threads, [&](std::size_t i) {
+        const Job_done count{progress, "boundaries", done, n_trials};
+        tried[i].boundary = internal::compute_optimal_boundary_of_band(
+          m_source, m_correspondence.band(), m_roi, m_feature, boost::make_assoc_property_map(cq),
+          parameters::loop_search(mode, parameters::feature_proximity(trials[i].proximity, parameters::clip_loop_ears(true,
+            CGAL::parameters::number_of_iterations(trials[i].unoptimized ? 0 : iterations).visitor(visitor)))));
+      });
+    result.timings_ms.boundary += ms_since(t);
+    std::vector<std::size_t> to_deform; // the trials whose loop is new
+    for(std::size_t i = 0; i < n_trials; ++i) {
+      if(boundary_errors[i]) break; // rethrown below, in order
+      bool seen = false;
+      for(std::size_t j : to_deform) seen = seen || tried[j].boundary.vertices == tried[i].boundary.vertices;
+      if(!seen) to_deform.push_back(i);
+    }
+    std::vector<double> stiffness(n_trials, feature_weight);
+    std::vector<Merge_timings> job_ms(to_deform.size());
+    done = 0;
+    t = clock::now();
+    const std::vector<std::exception_ptr> deform_errors =
+      internal::run_jobs(to_deform.size(), threads, [&](std::size_t k) {
+        const Job_done count{progress, "deformations", done, to_deform.size()};
+        stiffness[to_deform[k]] = deform(tried[to_deform[k]], feature_weight, job_ms[k]);
+      });
+    {
+      Merge_timings sum;
+      for(const Merge_timings& m : job_ms) sum += m;
+      const double wall = ms_since(t), total = sum.deformation + sum.distortion;
+      result.timings_ms.deformation += total > 0. ? wall * sum.deformation / total : wall;
+      result.timings_ms.distortion += total > 0. ? wall * sum.distortion / total : 0.;
+    }
     std::vector<Result> candidates;
-    for(const Trial& trial : trials) {
-      Result candidate;
-      double stiffness = feature_weight;
-      try {
-        t = clock::now();
-        candidate.boundary = compute_optimal_boundary(
-          m_source, m_roi, m_feature, boost::make_assoc_property_map(q),
-          parameters::loop_search(mode, parameters::feature_proximity(trial.proximity, parameters::clip_loop_ears(true,
-            CGAL::parameters::number_of_iterations(trial.unoptimized ? 0 : iterations)
-              .visitor(visitor)))));
-        result.timings_ms.boundary += ms_since(t);
-        const auto& loop = candidate.boundary.vertices;
-        if(std::find(loops_tried.begin(), loops_tried.end(), loop) != loops_tried.end()) continue;
-        loops_tried.push_back(loop);
-
-        stiffness = deform(candidate, feature_weight);
-      } catch(const internal::Region_not_deformable&) {
-        // a candidate of the automatic choice whose region cannot be deformed is skipped; the
-        // first one, the paper's optimum, must succeed
-        if(&trial == &trials.front()) throw;
-        continue;
+    for(std::size_t i = 0, k = 0; i < n_trials; ++i) {
+      if(boundary_errors[i]) std::rethrow_exception(boundary_errors[i]);
+      if(k == to_deform.size() || to_deform[k] != i) continue; // a loop found before
+      if(const std::exception_ptr e = deform_errors[k++]) {
+        try {
+          std::rethrow_exception(e);
+        } catch(const internal::Region_not_deformable&) {
+          if(i == 0) throw;
+          continue;
+        }
       }
-      result.boundary_candidates.push_back({trial.unoptimized, trial.proximity, candidate.boundary.energy,
-                                            candidate.boundary.vertices.size(),
-                                            stiffness, candidate.feature_distortion.mean_conformal, -1, -1.});
-      candidates.push_back(std::move(candidate));
+      result.boundary_candidates.push_back({trials[i].unoptimized, trials[i].proximity, tried[i].boundary.energy,
+                                            tried[i].boundary.vertices.size(), stiffness[i],
+                                            tried[i].feature_distortion.mean_conformal, -1, -1.});
+      candidates.push_back(std::move(tried[i]));
     }
 
     // 5. the candidates from the least distorted feature on (the first on a tie), stitched and
@@ -424,7 +479,9 @@ private:
     // a candidate whose loop the stitching cannot trace inside Ω1 (a loop next to `∂Ω1`) is
     // skipped; if every candidate is, the first such error is thrown
     std::unique_ptr<Invalid_input> stitch_error;
+    std::size_t stitched = 0;
     auto try_candidate = [&](std::size_t i, bool only_fine) {
+      progress("stitching", ++stitched, candidates.size());
       OutputMesh local;
       Result& c = candidates[i];
       t = clock::now();
@@ -503,7 +560,7 @@ private:
         if(fine || !(result.boundary_candidates[i].feature_stiffness > (std::max)(1., w))) continue;
         Result softer;
         softer.boundary = candidates[i].boundary;
-        const double used = deform(softer, (std::max)(1., w));
+        const double used = deform(softer, (std::max)(1., w), result.timings_ms);
         typename Result::Boundary_candidate entry = result.boundary_candidates[i];
         entry.feature_stiffness = used;
         entry.feature_mean_conformal = softer.feature_distortion.mean_conformal;

@@ -183,6 +183,183 @@ std::vector<double> feature_proximity_factors(const TriangleMesh& tm, const Band
   return factor;
 }
 
+// compute_optimal_boundary() on `band`, the band of `roi_faces` and `feature_faces` that
+// extract_band() returned: callers that search many boundaries of the same band (the rotation
+// search, the automatic choice's candidates) extract it once
+template <typename TriangleMesh, typename FaceRange1, typename FaceRange2, typename CorrespondenceMap,
+          typename NamedParameters>
+Optimal_boundary<TriangleMesh, typename GetGeomTraits<TriangleMesh, NamedParameters>::type>
+compute_optimal_boundary_of_band(const TriangleMesh& tm, const Band<TriangleMesh>& band,
+                                 const FaceRange1& roi_faces, const FaceRange2& feature_faces,
+                                 CorrespondenceMap correspondence, const NamedParameters& np)
+{
+  using parameters::choose_parameter;
+  using parameters::get_parameter;
+  using GT = boost::graph_traits<TriangleMesh>;
+  using K = typename GetGeomTraits<TriangleMesh, NamedParameters>::type;
+  using Vector_3 = typename K::Vector_3;
+  using Point_3 = typename K::Point_3;
+  using halfedge_descriptor = typename GT::halfedge_descriptor;
+  using vertex_descriptor = typename GT::vertex_descriptor;
+  using face_descriptor = typename GT::face_descriptor;
+  using Result = Optimal_boundary<TriangleMesh, K>;
+
+  const auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
+                                    get_const_property_map(CGAL::vertex_point, tm));
+  const long long requested_iterations =
+    choose_parameter(get_parameter(np, CGAL::internal_np::number_of_iterations), 50);
+  if(requested_iterations < 0)
+    throw Invalid_input(Error_code::INVALID_PARAMETER, "number_of_iterations must be >= 0");
+  const std::size_t max_iterations = static_cast<std::size_t>(requested_iterations);
+  const Loop_search mode =
+    choose_parameter(get_parameter(np, internal_np::loop_search), Loop_search::EXACT);
+  const auto visitor = choose_parameter(get_parameter(np, CGAL::internal_np::visitor),
+                                        No_progress_visitor());
+
+  const bool clip_ears = choose_parameter(get_parameter(np, internal_np::clip_loop_ears), false);
+  const double alpha = choose_parameter(get_parameter(np, internal_np::feature_proximity), 0.);
+  if(!(alpha >= 0. && alpha <= max_feature_proximity))
+    throw Invalid_input(Error_code::INVALID_PARAMETER, "feature_proximity must be from 0 to " +
+                        number_to_string(max_feature_proximity) + ", not " +
+                        number_to_string(alpha));
+
+  auto point = [&](vertex_descriptor v) -> Point_3 {
+    const auto& p = get(vpm, v);
+    return Point_3(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
+  };
+  check_correspondence(tm, band, correspondence, np);
+  Annulus_loop_searcher<TriangleMesh> searcher(tm, band.faces, band.inner_border.front());
+  auto corresponding = [&](vertex_descriptor v) -> Point_3 {
+    const auto& q = get(correspondence, v);
+    return Point_3(CGAL::to_double(q.x()), CGAL::to_double(q.y()), CGAL::to_double(q.z()));
+  };
+  // the edge vectors e, e* and lengths |e| of every band edge, once
+  const std::size_t m = searcher.number_of_edges();
+  std::vector<Vector_3> e_src(m), e_tgt(m);
+  std::vector<double> length(m);
+  for(std::size_t i = 0; i < m; ++i) {
+    const halfedge_descriptor h = halfedge(searcher.edges()[i], tm);
+    e_src[i] = point(target(h, tm)) - point(source(h, tm));
+    e_tgt[i] = corresponding(target(h, tm)) - corresponding(source(h, tm));
+    length[i] = std::sqrt(CGAL::to_double(e_src[i].squared_length()));
+  }
+  auto fit = [&](const std::vector<vertex_descriptor>& loop) {
+    std::vector<Point_3> p, q;
+    double loop_length = 0.;
+    for(vertex_descriptor v : loop) { p.push_back(point(v)); q.push_back(corresponding(v)); }
+    for(std::size_t i = 0; i < p.size(); ++i) loop_length += std::sqrt(CGAL::squared_distance(p[i], p[(i + 1) % p.size()]));
+    if(!(loop_length > 0.))
+      throw Invalid_input(Error_code::DEGENERATE_INPUT, "a loop of the band (" + std::to_string(loop.size()) +
+                          " vertices) has zero length: its vertices coincide; the band's geometry is degenerate");
+    return fit_similarity_transformation(p, q, parameters::geom_traits(K()));
+  };
+  const std::vector<double> factor = feature_proximity_factors(tm, band, searcher, alpha, point);
+  // w: the weighted edge costs the search minimises (the paper's with alpha = 0)
+  std::vector<double> w(m);
+  auto set_weights = [&](const Similarity_transformation_3<K>& T) {
+    for(std::size_t i = 0; i < m; ++i) w[i] = T.edge_deviation(e_src[i], e_tgt[i]) * length[i] * factor[i];
+  };
+  auto energy_of = [&](const std::vector<halfedge_descriptor>& hs) {
+    double E = 0.;
+    for(halfedge_descriptor h : hs) E += w[searcher.edge_id(edge(h, tm))];
+    return E;
+  };
+  double weighted_energy = (std::numeric_limits<double>::infinity)(); // of the reported pair
+  const std::vector<double> cut_lengths =
+    mode == Loop_search::PAPER ? length : std::vector<double>();
+
+  Result result;
+  std::vector<halfedge_descriptor> loop = band.outer_border; // Ω0 on their left
+  std::vector<vertex_descriptor> loop_vertices;
+  for(halfedge_descriptor h : loop) loop_vertices.push_back(source(h, tm));
+  std::map<std::vector<int>, std::size_t> seen;
+  seen.emplace(loop_key(searcher, tm, loop), 0);
+
+  if(max_iterations == 0) { // the unoptimized boundary: ∂Ω0 with the T fitted on it
+    result.transform = fit(loop_vertices);
+    set_weights(result.transform);
+    result.halfedges = loop;
+    result.vertices = loop_vertices;
+    result.fitted_on = loop_vertices;
+    weighted_energy = energy_of(loop);
+  }
+  for(std::size_t it = 1; it <= max_iterations; ++it) {
+    const Similarity_transformation_3<K> T = fit(loop_vertices);
+    set_weights(T);
+    std::vector<halfedge_descriptor> next_loop;
+    if(mode == Loop_search::EXACT) {
+      // The current loop is feasible: only a strictly cheaper one may replace it, which also
+      // keeps the alternation from jumping between loops of equal energy.
+      Enclosing_loop<TriangleMesh> found = searcher.search(w, w, energy_of(loop));
+      next_loop = found.halfedges.empty() ? loop : std::move(found.halfedges);
+    } else {
+      next_loop = searcher.search(w, cut_lengths).halfedges;
+    }
+    const double E = energy_of(next_loop);
+    result.energy_history.push_back(E);
+    result.iterations = it;
+    visitor(it, E);
+    if(E < weighted_energy) {
+      weighted_energy = E;
+      result.transform = T;
+      result.halfedges = next_loop;
+      result.fitted_on = loop_vertices;
+      result.vertices.clear();
+      for(halfedge_descriptor h : next_loop) result.vertices.push_back(source(h, tm));
+    }
+    const std::vector<int> key = loop_key(searcher, tm, next_loop);
+    auto previous = seen.find(key);
+    if(previous != seen.end()) {
+      if(previous->second + 1 == it) result.converged = true; // same loop as the one fitted on
+      else result.cycle_detected = true;
+      break;
+    }
+    seen.emplace(key, it);
+    loop = std::move(next_loop);
+    loop_vertices.clear();
+    for(halfedge_descriptor h : loop) loop_vertices.push_back(source(h, tm));
+  }
+
+  if(clip_ears && max_iterations > 0) {
+    // An ear: a band face with two consecutive loop edges a -> b -> c on its side (Ω is on the
+    // left of the loop). Its three corners are pinned, so it takes the shape of their target
+    // points, however thin; the loop is shortened to a -> c (b leaves Ω: the face was its only
+    // one inside), until no ear is left.
+    const Face_set<TriangleMesh> feature(tm, feature_faces);
+    auto& hs = result.halfedges;
+    for(bool clipped = true; clipped && hs.size() > 3;) {
+      clipped = false;
+      for(std::size_t i = 0; i < hs.size() && hs.size() > 3; ++i) {
+        const std::size_t j = (i + 1) % hs.size();
+        const face_descriptor f = face(hs[i], tm);
+        if(f != face(hs[j], tm) || feature.contains(f)) continue;
+        hs[i] = opposite(next(hs[j], tm), tm); // a -> c
+        hs.erase(hs.begin() + static_cast<std::ptrdiff_t>(j));
+        clipped = true;
+      }
+    }
+    result.vertices.clear();
+    for(halfedge_descriptor h : hs) result.vertices.push_back(source(h, tm));
+  }
+  result.loop_transform = result.fitted_on == result.vertices ? result.transform : fit(result.vertices);
+  result.energy = 0.; // the paper's energy, unweighted
+  for(halfedge_descriptor h : result.halfedges) {
+    const std::size_t i = searcher.edge_id(edge(h, tm));
+    result.energy += result.transform.edge_deviation(e_src[i], e_tgt[i]) * length[i];
+  }
+
+  // Ω: the feature and the band faces reached from it without crossing the loop
+  Face_set<TriangleMesh> roi(tm, roi_faces), enclosed(tm, feature_faces);
+  std::unordered_set<typename GT::edge_descriptor> wall;
+  for(halfedge_descriptor h : result.halfedges) wall.insert(edge(h, tm));
+  flood_fill(tm, enclosed, enclosed.faces(), [&](halfedge_descriptor h, face_descriptor g) {
+    return !wall.count(edge(h, tm)) && roi.contains(g);
+  });
+  result.enclosed_faces = enclosed.faces();
+  return result;
+}
+
+
 } // namespace internal
 
 /// \ingroup PkgPoissonMeshMergingRef
@@ -269,171 +446,8 @@ compute_optimal_boundary(const TriangleMesh& tm, const FaceRange1& roi_faces,
                          const FaceRange2& feature_faces, CorrespondenceMap correspondence,
                          const NamedParameters& np = parameters::default_values())
 {
-  using parameters::choose_parameter;
-  using parameters::get_parameter;
-  using GT = boost::graph_traits<TriangleMesh>;
-  using K = typename GetGeomTraits<TriangleMesh, NamedParameters>::type;
-  using Vector_3 = typename K::Vector_3;
-  using Point_3 = typename K::Point_3;
-  using halfedge_descriptor = typename GT::halfedge_descriptor;
-  using vertex_descriptor = typename GT::vertex_descriptor;
-  using face_descriptor = typename GT::face_descriptor;
-  using Result = Optimal_boundary<TriangleMesh, K>;
-
-  const auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
-                                    get_const_property_map(CGAL::vertex_point, tm));
-  const long long requested_iterations =
-    choose_parameter(get_parameter(np, CGAL::internal_np::number_of_iterations), 50);
-  if(requested_iterations < 0)
-    throw Invalid_input(Error_code::INVALID_PARAMETER, "number_of_iterations must be >= 0");
-  const std::size_t max_iterations = static_cast<std::size_t>(requested_iterations);
-  const Loop_search mode =
-    choose_parameter(get_parameter(np, internal_np::loop_search), Loop_search::EXACT);
-  const auto visitor = choose_parameter(get_parameter(np, CGAL::internal_np::visitor),
-                                        internal::No_progress_visitor());
-
-  const bool clip_ears = choose_parameter(get_parameter(np, internal_np::clip_loop_ears), false);
-  const double alpha = choose_parameter(get_parameter(np, internal_np::feature_proximity), 0.);
-  if(!(alpha >= 0. && alpha <= max_feature_proximity))
-    throw Invalid_input(Error_code::INVALID_PARAMETER, "feature_proximity must be from 0 to " +
-                        internal::number_to_string(max_feature_proximity) + ", not " +
-                        internal::number_to_string(alpha));
-
-  auto point = [&](vertex_descriptor v) -> Point_3 {
-    const auto& p = get(vpm, v);
-    return Point_3(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
-  };
   const Band<TriangleMesh> band = extract_band(tm, roi_faces, feature_faces, np);
-  check_correspondence(tm, band, correspondence, np);
-  internal::Annulus_loop_searcher<TriangleMesh> searcher(tm, band.faces, band.inner_border.front());
-  auto corresponding = [&](vertex_descriptor v) -> Point_3 {
-    const auto& q = get(correspondence, v);
-    return Point_3(CGAL::to_double(q.x()), CGAL::to_double(q.y()), CGAL::to_double(q.z()));
-  };
-  // the edge vectors e, e* and lengths |e| of every band edge, once
-  const std::size_t m = searcher.number_of_edges();
-  std::vector<Vector_3> e_src(m), e_tgt(m);
-  std::vector<double> length(m);
-  for(std::size_t i = 0; i < m; ++i) {
-    const halfedge_descriptor h = halfedge(searcher.edges()[i], tm);
-    e_src[i] = point(target(h, tm)) - point(source(h, tm));
-    e_tgt[i] = corresponding(target(h, tm)) - corresponding(source(h, tm));
-    length[i] = std::sqrt(CGAL::to_double(e_src[i].squared_length()));
-  }
-  auto fit = [&](const std::vector<vertex_descriptor>& loop) {
-    std::vector<Point_3> p, q;
-    double loop_length = 0.;
-    for(vertex_descriptor v : loop) { p.push_back(point(v)); q.push_back(corresponding(v)); }
-    for(std::size_t i = 0; i < p.size(); ++i) loop_length += std::sqrt(CGAL::squared_distance(p[i], p[(i + 1) % p.size()]));
-    if(!(loop_length > 0.))
-      throw Invalid_input(Error_code::DEGENERATE_INPUT, "a loop of the band (" + std::to_string(loop.size()) +
-                          " vertices) has zero length: its vertices coincide; the band's geometry is degenerate");
-    return fit_similarity_transformation(p, q, parameters::geom_traits(K()));
-  };
-  const std::vector<double> factor = internal::feature_proximity_factors(tm, band, searcher, alpha, point);
-  // w: the weighted edge costs the search minimises (the paper's with alpha = 0)
-  std::vector<double> w(m);
-  auto set_weights = [&](const Similarity_transformation_3<K>& T) {
-    for(std::size_t i = 0; i < m; ++i) w[i] = T.edge_deviation(e_src[i], e_tgt[i]) * length[i] * factor[i];
-  };
-  auto energy_of = [&](const std::vector<halfedge_descriptor>& hs) {
-    double E = 0.;
-    for(halfedge_descriptor h : hs) E += w[searcher.edge_id(edge(h, tm))];
-    return E;
-  };
-  double weighted_energy = (std::numeric_limits<double>::infinity)(); // of the reported pair
-  const std::vector<double> cut_lengths =
-    mode == Loop_search::PAPER ? length : std::vector<double>();
-
-  Result result;
-  std::vector<halfedge_descriptor> loop = band.outer_border; // Ω0 on their left
-  std::vector<vertex_descriptor> loop_vertices;
-  for(halfedge_descriptor h : loop) loop_vertices.push_back(source(h, tm));
-  std::map<std::vector<int>, std::size_t> seen;
-  seen.emplace(internal::loop_key(searcher, tm, loop), 0);
-
-  if(max_iterations == 0) { // the unoptimized boundary: ∂Ω0 with the T fitted on it
-    result.transform = fit(loop_vertices);
-    set_weights(result.transform);
-    result.halfedges = loop;
-    result.vertices = loop_vertices;
-    result.fitted_on = loop_vertices;
-    weighted_energy = energy_of(loop);
-  }
-  for(std::size_t it = 1; it <= max_iterations; ++it) {
-    const Similarity_transformation_3<K> T = fit(loop_vertices);
-    set_weights(T);
-    std::vector<halfedge_descriptor> next_loop;
-    if(mode == Loop_search::EXACT) {
-      // The current loop is feasible: only a strictly cheaper one may replace it, which also
-      // keeps the alternation from jumping between loops of equal energy.
-      Enclosing_loop<TriangleMesh> found = searcher.search(w, w, energy_of(loop));
-      next_loop = found.halfedges.empty() ? loop : std::move(found.halfedges);
-    } else {
-      next_loop = searcher.search(w, cut_lengths).halfedges;
-    }
-    const double E = energy_of(next_loop);
-    result.energy_history.push_back(E);
-    result.iterations = it;
-    visitor(it, E);
-    if(E < weighted_energy) {
-      weighted_energy = E;
-      result.transform = T;
-      result.halfedges = next_loop;
-      result.fitted_on = loop_vertices;
-      result.vertices.clear();
-      for(halfedge_descriptor h : next_loop) result.vertices.push_back(source(h, tm));
-    }
-    const std::vector<int> key = internal::loop_key(searcher, tm, next_loop);
-    auto previous = seen.find(key);
-    if(previous != seen.end()) {
-      if(previous->second + 1 == it) result.converged = true; // same loop as the one fitted on
-      else result.cycle_detected = true;
-      break;
-    }
-    seen.emplace(key, it);
-    loop = std::move(next_loop);
-    loop_vertices.clear();
-    for(halfedge_descriptor h : loop) loop_vertices.push_back(source(h, tm));
-  }
-
-  if(clip_ears && max_iterations > 0) {
-    // An ear: a band face with two consecutive loop edges a -> b -> c on its side (Ω is on the
-    // left of the loop). Its three corners are pinned, so it takes the shape of their target
-    // points, however thin; the loop is shortened to a -> c (b leaves Ω: the face was its only
-    // one inside), until no ear is left.
-    const internal::Face_set<TriangleMesh> feature(tm, feature_faces);
-    auto& hs = result.halfedges;
-    for(bool clipped = true; clipped && hs.size() > 3;) {
-      clipped = false;
-      for(std::size_t i = 0; i < hs.size() && hs.size() > 3; ++i) {
-        const std::size_t j = (i + 1) % hs.size();
-        const face_descriptor f = face(hs[i], tm);
-        if(f != face(hs[j], tm) || feature.contains(f)) continue;
-        hs[i] = opposite(next(hs[j], tm), tm); // a -> c
-        hs.erase(hs.begin() + static_cast<std::ptrdiff_t>(j));
-        clipped = true;
-      }
-    }
-    result.vertices.clear();
-    for(halfedge_descriptor h : hs) result.vertices.push_back(source(h, tm));
-  }
-  result.loop_transform = result.fitted_on == result.vertices ? result.transform : fit(result.vertices);
-  result.energy = 0.; // the paper's energy, unweighted
-  for(halfedge_descriptor h : result.halfedges) {
-    const std::size_t i = searcher.edge_id(edge(h, tm));
-    result.energy += result.transform.edge_deviation(e_src[i], e_tgt[i]) * length[i];
-  }
-
-  // Ω: the feature and the band faces reached from it without crossing the loop
-  internal::Face_set<TriangleMesh> roi(tm, roi_faces), enclosed(tm, feature_faces);
-  std::unordered_set<typename GT::edge_descriptor> wall;
-  for(halfedge_descriptor h : result.halfedges) wall.insert(edge(h, tm));
-  internal::flood_fill(tm, enclosed, enclosed.faces(), [&](halfedge_descriptor h, face_descriptor g) {
-    return !wall.count(edge(h, tm)) && roi.contains(g);
-  });
-  result.enclosed_faces = enclosed.faces();
-  return result;
+  return internal::compute_optimal_boundary_of_band(tm, band, roi_faces, feature_faces, correspondence, np);
 }
 
 } // namespace Poisson_mesh_merging

@@ -186,6 +186,8 @@ enum seam_continuity_t { seam_continuity };
 enum face_weight_map_t { face_weight_map };
 enum feature_stiffness_t { feature_stiffness };
 enum seam_fairing_t { seam_fairing };
+enum number_of_threads_t { number_of_threads };
+enum progress_t { progress };
 } // namespace internal_np
 
 namespace parameters {
@@ -245,6 +247,10 @@ CGAL_PMM_ADD_NAMED_PARAMETER(face_weight_map)
 CGAL_PMM_ADD_NAMED_PARAMETER(feature_stiffness)
 /// `seam_fairing(Seam_fairing)`: what `merge_meshes()` fairs across the seam after stitching
 CGAL_PMM_ADD_NAMED_PARAMETER(seam_fairing)
+/// `number_of_threads(unsigned)`: how many threads `merge_meshes()` may use (0, the default: all cores)
+CGAL_PMM_ADD_NAMED_PARAMETER(number_of_threads)
+/// `progress(f)`: `merge_meshes()` calls `f(step, done, total)` as its long steps advance
+CGAL_PMM_ADD_NAMED_PARAMETER(progress)
 
 #undef CGAL_PMM_ADD_NAMED_PARAMETER
 

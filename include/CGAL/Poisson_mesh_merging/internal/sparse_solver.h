@@ -38,6 +38,9 @@ public:
   {
     m_solver.compute(A);
     m_ok = m_solver.info() == Eigen::Success;
+#ifdef CGAL_POISSON_MESH_MERGING_USE_CHOLMOD
+    m_rcond = m_ok ? m_solver.reciprocal_condition() : 0.;
+#endif
     return m_ok;
   }
 
@@ -47,7 +50,7 @@ public:
   {
     if(!m_ok) return 0.;
 #ifdef CGAL_POISSON_MESH_MERGING_USE_CHOLMOD
-    return m_solver.reciprocal_condition();
+    return m_rcond;
 #else
     const Eigen::VectorXd d = m_solver.vectorD();
     if(d.size() == 0) return 1.;
@@ -76,9 +79,10 @@ private:
   struct Cholmod : Eigen::CholmodSupernodalLLT<Matrix>
   {
     // cholmod_rcond: (min diag(L) / max diag(L))^2 for an LLT factor
-    double reciprocal_condition() const { return cholmod_rcond(this->m_cholmodFactor, &this->m_cholmod); }
+    double reciprocal_condition() { return cholmod_rcond(this->m_cholmodFactor, &this->cholmod()); }
   };
   Cholmod m_solver;
+  double m_rcond = 0.;
 #else
   Eigen::SimplicialLDLT<Matrix> m_solver;
 #endif
