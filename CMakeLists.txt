@@ -40,19 +40,22 @@ target_link_libraries(Poisson_mesh_merging INTERFACE CGAL::CGAL CGAL::Eigen3_sup
 target_compile_definitions(Poisson_mesh_merging INTERFACE
                            "CGAL_DATA_DIR=\"${CGAL_DATA_DIR}\"")
 
-# CHOLMOD (Debian: libsuitesparse-dev; with libopenblas0-pthread as the BLAS) factors the
-# package's sparse systems several times faster than Eigen's SimplicialLDLT, the fallback.
-option(PMM_WITH_CHOLMOD "Use CHOLMOD (SuiteSparse) for the sparse factorisations when found" ON)
-if(PMM_WITH_CHOLMOD)
-  find_path(PMM_CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse)
+# SuiteSparse (Debian: libsuitesparse-dev, with libopenblas0-pthread as the BLAS): CHOLMOD and
+# UMFPACK factor the package's sparse systems several times faster than Eigen's SimplicialLDLT and
+# SparseLU, the fallbacks.
+option(PMM_WITH_SUITESPARSE "Use CHOLMOD and UMFPACK (SuiteSparse) for the sparse factorisations when found" ON)
+if(PMM_WITH_SUITESPARSE)
+  find_path(PMM_SUITESPARSE_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse)
   find_library(PMM_CHOLMOD_LIBRARY cholmod)
-  if(PMM_CHOLMOD_INCLUDE_DIR AND PMM_CHOLMOD_LIBRARY)
-    message(STATUS "Poisson_mesh_merging: CHOLMOD found (${PMM_CHOLMOD_LIBRARY})")
-    target_include_directories(Poisson_mesh_merging INTERFACE "${PMM_CHOLMOD_INCLUDE_DIR}")
-    target_link_libraries(Poisson_mesh_merging INTERFACE "${PMM_CHOLMOD_LIBRARY}")
-    target_compile_definitions(Poisson_mesh_merging INTERFACE CGAL_POISSON_MESH_MERGING_USE_CHOLMOD)
+  find_library(PMM_UMFPACK_LIBRARY umfpack)
+  if(PMM_SUITESPARSE_INCLUDE_DIR AND EXISTS "${PMM_SUITESPARSE_INCLUDE_DIR}/umfpack.h"
+     AND PMM_CHOLMOD_LIBRARY AND PMM_UMFPACK_LIBRARY)
+    message(STATUS "Poisson_mesh_merging: SuiteSparse found (${PMM_CHOLMOD_LIBRARY}, ${PMM_UMFPACK_LIBRARY})")
+    target_include_directories(Poisson_mesh_merging INTERFACE "${PMM_SUITESPARSE_INCLUDE_DIR}")
+    target_link_libraries(Poisson_mesh_merging INTERFACE "${PMM_UMFPACK_LIBRARY}" "${PMM_CHOLMOD_LIBRARY}")
+    target_compile_definitions(Poisson_mesh_merging INTERFACE CGAL_POISSON_MESH_MERGING_USE_SUITESPARSE)
   else()
-    message(STATUS "Poisson_mesh_merging: CHOLMOD not found, Eigen's SimplicialLDLT is used")
+    message(STATUS "Poisson_mesh_merging: SuiteSparse not found, Eigen's solvers are used")
   endif()
 endif()
 find_package(Threads REQUIRED)

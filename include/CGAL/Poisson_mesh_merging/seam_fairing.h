@@ -14,6 +14,7 @@
 
 #include <CGAL/Poisson_mesh_merging/parameters.h>
 #include <CGAL/Poisson_mesh_merging/stitch.h>
+#include <CGAL/Poisson_mesh_merging/internal/sparse_solver.h>
 
 #include <CGAL/Polygon_mesh_processing/fair.h>
 #include <CGAL/Polygon_mesh_processing/measure.h>
@@ -284,14 +285,17 @@ Seam_fairing_result fair_seam(OutputMesh& out, const Stitch_result& stitch, cons
   result.weights = weights;
   if(!attempt([&] {
        return weights == Seam_fairing_weights::SOURCE
-                ? Polygon_mesh_processing::fair(out, free_vertices, CGAL::parameters::weight_calculator(reference))
-                : Polygon_mesh_processing::fair(out, free_vertices);
+                ? Polygon_mesh_processing::fair(out, free_vertices, CGAL::parameters::weight_calculator(reference)
+                                                                      .sparse_linear_solver(internal::Sparse_lu_traits()))
+                : Polygon_mesh_processing::fair(out, free_vertices,
+                                                CGAL::parameters::sparse_linear_solver(internal::Sparse_lu_traits()));
      })) {
     // the cotangent weights of folded or needle triangles (a source that intersects itself in
     // the band) can throw the faired surface far out; the uniform (umbrella) weights cannot
     if(!attempt([&] {
          return Polygon_mesh_processing::fair(
-           out, free_vertices, CGAL::parameters::weight_calculator(internal::Uniform_fairing_weights<OutputMesh>()));
+           out, free_vertices, CGAL::parameters::weight_calculator(internal::Uniform_fairing_weights<OutputMesh>())
+                                 .sparse_linear_solver(internal::Sparse_lu_traits()));
        }))
       return result;
     result.weights = Seam_fairing_weights::UNIFORM;

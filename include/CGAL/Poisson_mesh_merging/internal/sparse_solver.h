@@ -3,19 +3,25 @@
 //
 // Author(s): Poisson_mesh_merging contributors
 //
-// The sparse symmetric positive definite factorisation that the package's linear systems use (the
-// dual Laplacian's normal matrix, the LSCM normal equations): CHOLMOD's supernodal Cholesky
-// (SuiteSparse, through Eigen's CholmodSupport) when CGAL_POISSON_MESH_MERGING_USE_CHOLMOD is
-// defined (the CMake target defines it when it finds CHOLMOD), else Eigen's SimplicialLDLT. Both
-// order the unknowns to reduce fill-in. With an optimised BLAS (OpenBLAS) CHOLMOD factors a
-// 100K-unknown mesh system about 2 to 4 times faster and solves it about 3 times faster.
+// The sparse factorisations that the package's linear systems use. Symmetric positive definite
+// ones (the dual Laplacian's normal matrix, the LSCM normal equations): CHOLMOD's supernodal
+// Cholesky (SuiteSparse, through Eigen's CholmodSupport) when
+// CGAL_POISSON_MESH_MERGING_USE_SUITESPARSE is defined (the CMake target defines it when it finds
+// SuiteSparse), else Eigen's SimplicialLDLT; general ones (the fairing's bi-Laplacian, through
+// `Polygon_mesh_processing::fair()`): UMFPACK, else Eigen's SparseLU (CGAL's default). With an
+// optimised BLAS (OpenBLAS) CHOLMOD factors a 100K-unknown mesh system 2 to 4 times faster and
+// solves it 3 times faster; UMFPACK factors a 60K-unknown bi-Laplacian 4 times faster.
 
 #ifndef CGAL_POISSON_MESH_MERGING_INTERNAL_SPARSE_SOLVER_H
 #define CGAL_POISSON_MESH_MERGING_INTERNAL_SPARSE_SOLVER_H
 
 #include <Eigen/Sparse>
-#ifdef CGAL_POISSON_MESH_MERGING_USE_CHOLMOD
+#include <CGAL/Eigen_solver_traits.h>
+
+#include <Eigen/SparseLU>
+#ifdef CGAL_POISSON_MESH_MERGING_USE_SUITESPARSE
 #include <Eigen/CholmodSupport>
+#include <Eigen/UmfPackSupport>
 #endif
 
 #include <algorithm>
@@ -38,7 +44,7 @@ public:
   {
     m_solver.compute(A);
     m_ok = m_solver.info() == Eigen::Success;
-#ifdef CGAL_POISSON_MESH_MERGING_USE_CHOLMOD
+#ifdef CGAL_POISSON_MESH_MERGING_USE_SUITESPARSE
     m_rcond = m_ok ? m_solver.reciprocal_condition() : 0.;
 #endif
     return m_ok;
@@ -49,7 +55,7 @@ public:
   double reciprocal_condition() const
   {
     if(!m_ok) return 0.;
-#ifdef CGAL_POISSON_MESH_MERGING_USE_CHOLMOD
+#ifdef CGAL_POISSON_MESH_MERGING_USE_SUITESPARSE
     return m_rcond;
 #else
     const Eigen::VectorXd d = m_solver.vectorD();
@@ -67,7 +73,7 @@ public:
 
   static const char* name()
   {
-#ifdef CGAL_POISSON_MESH_MERGING_USE_CHOLMOD
+#ifdef CGAL_POISSON_MESH_MERGING_USE_SUITESPARSE
     return "CHOLMOD supernodal LLT";
 #else
     return "Eigen SimplicialLDLT";
@@ -75,7 +81,7 @@ public:
   }
 
 private:
-#ifdef CGAL_POISSON_MESH_MERGING_USE_CHOLMOD
+#ifdef CGAL_POISSON_MESH_MERGING_USE_SUITESPARSE
   struct Cholmod : Eigen::CholmodSupernodalLLT<Matrix>
   {
     // cholmod_rcond: (min diag(L) / max diag(L))^2 for an LLT factor
@@ -88,6 +94,14 @@ private:
 #endif
   bool m_ok = false;
 };
+
+/// the solver traits for `Polygon_mesh_processing::fair()` (`sparse_linear_solver`)
+#ifdef CGAL_POISSON_MESH_MERGING_USE_SUITESPARSE
+using Sparse_lu_traits = CGAL::Eigen_solver_traits<Eigen::UmfPackLU<Eigen::SparseMatrix<double> > >;
+#else
+using Sparse_lu_traits =
+  CGAL::Eigen_solver_traits<Eigen::SparseLU<Eigen::SparseMatrix<double>, Eigen::COLAMDOrdering<int> > >;
+#endif
 
 } // namespace internal
 } // namespace Poisson_mesh_merging
