@@ -268,7 +268,10 @@ inline Merger::Result merge_and_write(const Merger& merger, const Mesh& source, 
         << ", \"seam\": " << json_number(r.timings_ms.seam)
         << ", \"distortion\": " << json_number(r.timings_ms.distortion) << "},\n"
         << "  \"deformation\": {\"iterations\": " << r.deformation.number_of_iterations
-        << ", \"converged\": " << (r.deformation.converged ? "true" : "false") << "},\n"
+        << ", \"converged\": " << (r.deformation.converged ? "true" : "false")
+        << ", \"last_step\": " << json_number(r.deformation.last_step)
+        << ", \"factorization_s\": " << json_number(r.deformation.preprocessing_seconds)
+        << ", \"iterations_s\": " << json_number(r.deformation.iteration_seconds) << "},\n"
         << "  \"source_to_output\": " << json_array(r.stitch.source_to_output) << ",\n"
         << "  \"target_to_output\": " << json_array(r.stitch.target_to_output) << ",\n"
         << "  \"distortion\": " << distortion_json(r.region_distortion) << ",\n"
