@@ -33,6 +33,8 @@
 #include <limits>
 #include <map>
 #include <set>
+#include <unordered_map>
+#include <unordered_set>
 
 namespace PMM = CGAL::Poisson_mesh_merging;
 using K = CGAL::Simple_cartesian<double>;
@@ -722,4 +724,178 @@ BOOST_AUTO_TEST_CASE(epick_mesh)
   std::vector<face_t<SM_epick> > sel;
   PMM::select_geodesic_disk(m, vertex_at(m, 10 * 21 + 10), 5., std::back_inserter(sel));
   BOOST_CHECK(PMM::is_topological_disk(m, sel));
+}
+
+// --------------------------------------------------------------------------------------------
+// the geodesic disk against the heat method on the whole mesh
+
+namespace {
+
+/// the heat method's distances from `center` on a copy of the whole mesh (what
+/// select_geodesic_disk() computed before it worked on a ball around the center), by vertex index
+template <typename Mesh>
+std::vector<double> whole_mesh_heat_distances(const Mesh& m, vertex_t<Mesh> center)
+{
+  SM copy;
+  std::vector<std::pair<vertex_t<Mesh>, vertex_t<SM> > > v2v;
+  CGAL::copy_face_graph(m, copy, CGAL::parameters::vertex_to_vertex_output_iterator(std::back_inserter(v2v)));
+  auto dist = copy.add_property_map<vertex_t<SM>, double>("v:d", 0.).first;
+  vertex_t<SM> c;
+  for(const auto& p : v2v)
+    if(p.first == center) c = p.second;
+  using Heat = CGAL::Heat_method_3::Surface_mesh_geodesic_distances_3<SM, CGAL::Heat_method_3::Intrinsic_Delaunay>;
+  Heat heat(copy);
+  heat.add_source(c);
+  heat.estimate_geodesic_distances(dist);
+  auto vid = PMM::IO::vertex_file_order_map(m);
+  std::vector<double> out(num_vertices(m));
+  for(const auto& p : v2v) out[get(vid, p.first)] = get(dist, p.second);
+  return out;
+}
+
+/// the disk that select_geodesic_disk() made of the whole mesh's heat distances: the faces within
+/// the radius, the piece of them around the center, its holes filled
+template <typename Mesh>
+std::set<face_t<Mesh> > whole_mesh_disk(const Mesh& m, vertex_t<Mesh> c, double radius,
+                                        const std::vector<double>& d)
+{
+  auto vid = PMM::IO::vertex_file_order_map(m);
+  PMM::internal::Face_set<Mesh> ball(m);
+  for(auto f : faces(m)) {
+    bool in = true;
+    for(auto h : halfedges_around_face(halfedge(f, m), m)) in = in && d[get(vid, target(h, m))] <= radius;
+    if(in) ball.insert(f);
+  }
+  std::vector<face_t<Mesh> > kept;
+  std::unordered_set<face_t<Mesh> > seen;
+  for(auto h : halfedges_around_target(c, m)) {
+    const face_t<Mesh> f = face(h, m);
+    if(f != boost::graph_traits<Mesh>::null_face() && ball.contains(f) && !seen.count(f)) {
+      std::vector<face_t<Mesh> > piece = PMM::internal::edge_connected_component(ball, f, seen);
+      if(piece.size() > kept.size()) kept.swap(piece);
+    }
+  }
+  PMM::internal::Face_set<Mesh> disk(m, kept);
+  PMM::internal::fill_holes_of_selection(disk, 0);
+  return std::set<face_t<Mesh> >(disk.faces().begin(), disk.faces().end());
+}
+
+/// compares select_geodesic_disk() with the disk made of the whole mesh's heat distances: the faces
+/// where they disagree must have their farthest vertex within `tol` radii of the radius (in the
+/// whole mesh's distances), and be at most 3% of the selection (plus a few on small disks)
+template <typename Mesh>
+void check_against_whole_mesh(const Mesh& m, std::size_t center_index, const std::vector<double>& radii,
+                              double tol, const std::string& name)
+{
+  const vertex_t<Mesh> c = vertex_at(m, center_index);
+  const std::vector<double> d = whole_mesh_heat_distances(m, c);
+  for(double radius : radii) {
+    try {
+      std::vector<face_t<Mesh> > sel;
+      PMM::select_geodesic_disk(m, c, radius, std::back_inserter(sel));
+      const std::set<face_t<Mesh> > reference = whole_mesh_disk(m, c, radius, d);
+      auto vid = PMM::IO::vertex_file_order_map(m);
+      std::set<face_t<Mesh> > in(sel.begin(), sel.end());
+      std::size_t differ = 0, far = 0;
+      double worst = 0.;
+      for(auto f : faces(m))
+        if(reference.count(f) != in.count(f)) {
+          double dmax = 0.;
+          for(auto h : halfedges_around_face(halfedge(f, m), m))
+            dmax = (std::max)(dmax, d[get(vid, target(h, m))]);
+          ++differ;
+          worst = (std::max)(worst, std::abs(dmax - radius) / radius);
+          if(std::abs(dmax - radius) > tol * radius) ++far;
+        }
+      BOOST_TEST_MESSAGE(name << ", radius " << radius << ": " << sel.size() << " faces selected, "
+                              << reference.size() << " from the whole mesh's distances, " << differ
+                              << " differ (their farthest vertex within " << worst
+                              << " radii of the radius)");
+      BOOST_CHECK_EQUAL(far, 0u);
+      BOOST_CHECK(double(differ) <= 0.03 * double(sel.size()) + 6);
+      BOOST_CHECK(sel.size() > 20);
+    } catch(const PMM::Invalid_input& e) { // a ball around a handle
+      BOOST_TEST_MESSAGE(name << ", radius " << radius << ": " << e.what());
+      BOOST_CHECK(e.code() == PMM::Error_code::REGION_NOT_A_DISK);
+    }
+  }
+}
+
+} // namespace
+
+BOOST_AUTO_TEST_CASE(geodesic_disk_same_as_on_the_whole_mesh)
+{
+  // a bumpy jittered grid: the disk is a small part of the mesh, so the ball is too
+  SM bumpy = pmm_test::make_grid<SM>(120, 120, 1., 1., [](double x, double y) {
+    return 0.08 * std::sin(9 * x) * std::cos(7 * y);
+  }, 0.3, 5);
+  check_against_whole_mesh(bumpy, 60 * 121 + 60, {0.12}, 0.01, "bumpy grid");
+  check_against_whole_mesh(bumpy, 30 * 121 + 90, {0.2}, 0.01, "bumpy grid, off centre");
+  // the mesh border inside the ball
+  check_against_whole_mesh(bumpy, 5 * 121 + 3, {0.15}, 0.01, "bumpy grid, at the border");
+  // a sphere cap beyond the equator: the ball is the whole sphere
+  SM sphere = pmm_test::make_uv_sphere<SM>(1., 30, 60);
+  check_against_whole_mesh(sphere, 0, {2.}, 0.01, "sphere");
+  // real meshes; the elephant has handles (a ball around one is refused, REGION_NOT_A_DISK)
+  for(const std::string name : {"elephant.off", "bunny00.off"}) {
+    SM m = pmm_test::read_cgal_mesh<SM>(name);
+    const CGAL::Bbox_3 bb = CGAL::Polygon_mesh_processing::bbox(m);
+    const double diag = std::sqrt(CGAL::square(bb.xmax() - bb.xmin()) + CGAL::square(bb.ymax() - bb.ymin()) +
+                                  CGAL::square(bb.zmax() - bb.zmin()));
+    check_against_whole_mesh(m, 0, {0.05 * diag, 0.12 * diag}, 0.02, name + " at vertex 0");
+    if(name == "elephant.off")
+      check_against_whole_mesh(m, num_vertices(m) / 3, {0.05 * diag, 0.12 * diag}, 0.02,
+                               name + " at a third");
+  }
+}
+
+BOOST_AUTO_TEST_CASE(geodesic_disk_of_many_edges)
+{
+  // A strip of 900 x 12 cells and a disk of 750 cells' radius from the middle of one end: the heat
+  // of CGAL's time step (the mean edge length, squared) underflows to 0 before the end of the ball,
+  // so that every heat distance is NaN or DBL_MAX (on the whole mesh, the selection was empty);
+  // with the enlarged time step the heat method works, and on this plane its distances are the
+  // Euclidean ones within a few cells.
+  const int n = 900;
+  SM m = pmm_test::make_flat_grid<SM>(n, 12, n, 12.);
+  const vertex_t<SM> c = vertex_at(m, 6 * (n + 1)); // (0, 6)
+  const double radius = 750.;
+  std::unordered_map<vertex_t<SM>, double> graph, heat;
+  const auto vpm = get(CGAL::vertex_point, m);
+  const std::vector<face_t<SM> > ball = PMM::internal::graph_distance_ball(m, c, 1.2 * radius, vpm, graph);
+  BOOST_CHECK(!PMM::internal::heat_distances_on_ball(m, ball, c, radius, vpm, graph, 1e300, heat,
+                                                     CGAL::parameters::default_values()));
+  BOOST_REQUIRE(PMM::internal::heat_distances_on_ball(m, ball, c, radius, vpm, graph,
+                                                      PMM::internal::max_ball_radius_in_time_steps, heat,
+                                                      CGAL::parameters::default_values()));
+  double worst = 0.;
+  for(const auto& p : heat) worst = (std::max)(worst, std::abs(p.second - std::sqrt(CGAL::squared_distance(
+                                                                           m.point(p.first), m.point(c)))));
+  BOOST_TEST_MESSAGE("strip: heat distances within " << worst << " cells of the Euclidean ones");
+  BOOST_CHECK(worst < 5.);
+  std::vector<face_t<SM> > sel;
+  PMM::select_geodesic_disk(m, c, radius, std::back_inserter(sel));
+  BOOST_CHECK(PMM::is_topological_disk(m, sel));
+  BOOST_TEST_MESSAGE("strip: " << sel.size() << " faces selected");
+  BOOST_CHECK(std::abs(double(sel.size()) - 2 * 12 * radius) < 2 * 12 * 6.);
+
+  // the enlarged time step against CGAL's on a bumpy grid, where both work: the same disk up to
+  // the faces at the radius
+  SM bumpy = pmm_test::make_grid<SM>(80, 80, 1., 1., [](double x, double y) {
+    return 0.08 * std::sin(9 * x) * std::cos(7 * y);
+  }, 0.3, 5);
+  const vertex_t<SM> cb = vertex_at(bumpy, 40 * 81 + 40);
+  const auto vpm_b = get(CGAL::vertex_point, bumpy);
+  std::unordered_map<vertex_t<SM>, double> graph_b, usual, enlarged;
+  const std::vector<face_t<SM> > ball_b = PMM::internal::graph_distance_ball(bumpy, cb, 0.45, vpm_b, graph_b);
+  BOOST_REQUIRE(PMM::internal::heat_distances_on_ball(bumpy, ball_b, cb, 0.3, vpm_b, graph_b, 1e300, usual,
+                                                      CGAL::parameters::default_values()));
+  BOOST_REQUIRE(PMM::internal::heat_distances_on_ball(bumpy, ball_b, cb, 0.3, vpm_b, graph_b, 12., enlarged,
+                                                      CGAL::parameters::default_values()));
+  double largest = 0.;
+  for(const auto& p : usual)
+    if(p.second < 0.3) largest = (std::max)(largest, std::abs(p.second - enlarged.at(p.first)));
+  BOOST_TEST_MESSAGE("bumpy grid: a time step about 3 times CGAL's changes distances below 0.3 by at most "
+                     << largest);
+  BOOST_CHECK(largest < 0.3 * 0.03);
 }

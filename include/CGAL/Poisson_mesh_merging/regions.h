@@ -105,10 +105,28 @@ double smallest_face_angle(const Mesh& m)
   return smallest;
 }
 
-/// How far beyond the radius the heat method of `select_geodesic_disk()` sees, in graph distance:
-/// an edge path is longer than the geodesic by less than this factor on any reasonable mesh
-/// (2/sqrt(3) on an equilateral grid), so every vertex of the disk is in the ball.
-constexpr double ball_factor = 2.;
+/// The first ball that the heat method of `select_geodesic_disk()` sees has this graph radius (in
+/// units of the disk's radius): an edge path is longer than the geodesic by at most 2/sqrt(3) on an
+/// equilateral grid, sqrt(2) on a grid of right triangles, so on such meshes the ball holds the disk
+/// with a margin; on others the ball is grown until the margin is there (`disk_margin`).
+constexpr double initial_ball_factor = 1.5;
+
+/// The heat distances that `select_geodesic_disk()` keeps are the ones of a ball whose cut border
+/// (where it was cut out of the mesh) is at least this many radii from the center in heat distance:
+/// the disk is then inside the ball with a margin of a fifth of the radius, and the heat method's
+/// distances in the disk are those of the whole mesh up to its discretisation error, which is what
+/// the heat method's Neumann border condition on the cut makes them (its flux is the one of the
+/// normalised gradient field, which the whole mesh has there too).
+constexpr double disk_margin = 1.2;
+
+/// CGAL's heat method takes the squared mean edge length as its time step t; the heat then decays
+/// like exp(-d/sqrt(t)) with the distance d from the source, so beyond about 745 mean edge lengths
+/// it underflows to 0, the normalised gradient is 0/0 and every distance is NaN (which CGAL's
+/// shift by the source value turns into DBL_MAX). `select_geodesic_disk()` keeps its balls within
+/// this many sqrt(t) by enlarging t when needed (see `heat_distances_on_ball()`): the values stay
+/// far above the smallest double (exp(-400) is about 1e-174) and, the solves of these M-matrices
+/// having no cancellation, componentwise accurate.
+constexpr double max_ball_radius_in_time_steps = 400.;
 
 /// The faces around `center` whose three vertices are within graph distance `bound` of it
 /// (Dijkstra along the edges, through vertices of finite coordinates only), in the order met;
@@ -167,10 +185,98 @@ graph_distance_ball(const TriangleMesh& tm, typename boost::graph_traits<Triangl
   return out;
 }
 
+/// Geodesic distances from `center` of the vertices of the faces `ball` (which contain it), into
+/// `distance`: CGAL's heat method on a copy of these faces (a Surface_mesh with the internal point
+/// map that its intrinsic Delaunay mode requires), or the graph distances `graph_distance` where the
+/// heat method fails. Returns whether the heat method's distances were taken.
+///
+/// When the ball reaches further than `max_radius_in_steps` times CGAL's time step sqrt(t) (the mean
+/// edge length), the copy gets a separate equilateral triangle with edges long enough to make the
+/// mean edge length a `max_radius_in_steps`-th of the ball's graph radius: CGAL offers no other way
+/// to set t, and the triangle, in another connected component, has no part in the distances of the
+/// ball (the matrices are block diagonal; its own distances, NaN, are not read).
+template <typename TriangleMesh, typename VertexPointMap, typename NamedParameters>
+bool heat_distances_on_ball(const TriangleMesh& tm,
+                            const std::vector<typename boost::graph_traits<TriangleMesh>::face_descriptor>& ball,
+                            typename boost::graph_traits<TriangleMesh>::vertex_descriptor center, double radius,
+                            const VertexPointMap& vpm,
+                            const std::unordered_map<typename boost::graph_traits<TriangleMesh>::vertex_descriptor,
+                                                     double>& graph_distance,
+                            double max_radius_in_steps,
+                            std::unordered_map<typename boost::graph_traits<TriangleMesh>::vertex_descriptor,
+                                               double>& distance,
+                            const NamedParameters& np)
+{
+  using vertex_descriptor = typename boost::graph_traits<TriangleMesh>::vertex_descriptor;
+  using SC = CGAL::Simple_cartesian<double>;
+  using Copy = CGAL::Surface_mesh<SC::Point_3>;
+  using copy_vertex = typename boost::graph_traits<Copy>::vertex_descriptor;
+  Copy copy;
+  std::vector<std::pair<vertex_descriptor, copy_vertex> > v2v;
+  {
+    CGAL::Face_filtered_graph<TriangleMesh> ffg(tm, ball, np);
+    CGAL::copy_face_graph(ffg, copy,
+                          parameters::vertex_point_map(vpm).vertex_to_vertex_output_iterator(
+                            std::back_inserter(v2v)));
+  }
+  copy_vertex copy_center = Copy::null_vertex();
+  double reach = 0.;
+  for(const auto& p : v2v) {
+    if(p.first == center) copy_center = p.second;
+    reach = (std::max)(reach, graph_distance.at(p.first));
+  }
+  CGAL_assertion(copy_center != Copy::null_vertex());
+  // CGAL's intrinsic Delaunay flips (Intrinsic_Delaunay_triangulation_3::loop_over_edges) never
+  // end on a face whose angles are not all above zero in floating point (its cotangent weight
+  // is NaN, so the edge is flipped forever), and the heat method's Laplacian is singular there:
+  // balls with such faces take the graph distances, an upper bound of the geodesic one.
+  bool heat_ok = internal::smallest_face_angle(copy) >= internal::min_angle_for_intrinsic_delaunay;
+  {
+    double length_sum = 0.;
+    for(auto e : edges(copy))
+      length_sum +=
+        std::sqrt(CGAL::squared_distance(copy.point(source(e, copy)), copy.point(target(e, copy))));
+    const double wanted_mean = reach / max_radius_in_steps;
+    const double n = static_cast<double>(num_edges(copy));
+    if(heat_ok && length_sum < wanted_mean * n) {
+      // (length_sum + 3 l) / (n + 3) == wanted_mean
+      const double l = (wanted_mean * (n + 3) - length_sum) / 3.;
+      const SC::Point_3 o = copy.point(copy_center);
+      const copy_vertex a = copy.add_vertex(o), b = copy.add_vertex(SC::Point_3(o.x() + l, o.y(), o.z())),
+                        c = copy.add_vertex(SC::Point_3(o.x() + l / 2, o.y() + l * std::sqrt(3.) / 2, o.z()));
+      copy.add_face(a, b, c);
+    }
+  }
+  auto dist = copy.template add_property_map<copy_vertex, double>("v:pmm_geodesic", 0.).first;
+  if(heat_ok) {
+    try {
+      CGAL::Heat_method_3::Surface_mesh_geodesic_distances_3<Copy, CGAL::Heat_method_3::Intrinsic_Delaunay>
+        heat(copy);
+      heat.add_source(copy_center);
+      heat.estimate_geodesic_distances(dist);
+    } catch(const CGAL::Failure_exception&) { // CGAL_error_msg: its factorization or solve failed
+      heat_ok = false;
+    }
+  }
+  // a heat distance must lie between half the straight-line distance and twice the graph one
+  const auto& pc = copy.point(copy_center);
+  for(const auto& p : v2v) {
+    if(!heat_ok) break;
+    const double x = get(dist, p.second), g = graph_distance.at(p.first);
+    const double slack = 1e-6 * radius;
+    heat_ok = std::isfinite(x) &&
+              x >= 0.5 * std::sqrt(CGAL::squared_distance(copy.point(p.second), pc)) - slack &&
+              x <= 2. * g + slack;
+  }
+  distance.clear();
+  for(const auto& p : v2v) distance[p.first] = heat_ok ? get(dist, p.second) : graph_distance.at(p.first);
+  return heat_ok;
+}
+
 /// Adds to `selection` the holes around it: the edge-connected pieces of its complement in the
 /// mesh that touch it, except the pieces that touch the mesh border and the largest piece (when
 /// no piece touches the border, the largest alone). The pieces are grown breadth first, all up to
-/// `cap` faces, then the unfinished ones up to twice that, and so on until at most one is
+/// `cap` faces (at least 64), then the unfinished ones up to twice that, and so on until at most one is
 /// unfinished: that one is the largest, and the work stays proportional to the selection and its
 /// holes, not to the mesh.
 template <typename TriangleMesh>
@@ -689,11 +795,15 @@ void check_correspondence(const TriangleMesh& tm, const Band<TriangleMesh>& band
 ///
 /// Geodesic distances are estimated with CGAL's heat method
 /// (`Heat_method_3::Surface_mesh_geodesic_distances_3`) on a copy of the ball of the faces whose
-/// vertices are within twice the radius of `center` along the edges (so the time is proportional
-/// to the disk, not to the mesh): with an intrinsic Delaunay triangulation when every face of the
-/// ball has angles of at least 1e-3 radians, directly otherwise (CGAL's intrinsic flips do not end
-/// on degenerate faces). If that yields non-finite distances, Dijkstra distances along the edges
-/// are used instead. The heat method is an approximation: faces near the radius may be in or out.
+/// vertices are within 1.5 times the radius of `center` along the edges, grown until the border
+/// where it is cut out of the mesh is at least 1.2 times the radius away in heat distance (so the
+/// time and memory are proportional to the disk, not to the mesh, and the distances in the disk
+/// are those of the heat method on the whole mesh up to its approximation error): with an
+/// intrinsic Delaunay triangulation. The heat method's time step is enlarged for balls whose
+/// radius exceeds 400 mean edge lengths, where its heat would underflow. If a face of the ball has
+/// an angle below 1e-3 radians (CGAL's intrinsic flips do not end on degenerate faces), or if the
+/// heat method fails or yields implausible distances, Dijkstra distances along the edges are used
+/// instead. The heat method is an approximation: faces near the radius may be in or out.
 ///
 /// Hole filling: every edge-connected piece of the complement of the selection in the mesh is
 /// added to the selection, except the pieces that touch the mesh border and the largest piece
@@ -753,10 +863,6 @@ select_geodesic_disk(const TriangleMesh& tm,
   using parameters::choose_parameter;
   using parameters::get_parameter;
 
-  using SC = CGAL::Simple_cartesian<double>;
-  using Copy = CGAL::Surface_mesh<SC::Point_3>;
-  using copy_vertex = typename boost::graph_traits<Copy>::vertex_descriptor;
-
   if(!(radius > 0.) || !std::isfinite(radius))
     throw Invalid_input(Error_code::INVALID_PARAMETER,
                         "the radius of the geodesic disk must be a finite positive number, not " +
@@ -787,13 +893,11 @@ select_geodesic_disk(const TriangleMesh& tm,
                         center_id);
 
   // The part of the mesh that the heat method sees: the faces around the center whose vertices
-  // are within graph distance (along edges, an upper bound of the geodesic distance)
-  // `ball_factor * radius` of it; so the work is proportional to the disk, not to the mesh.
+  // are within graph distance (along the edges, an upper bound of the geodesic distance)
+  // `factor * radius` of it, grown until its cut border is `disk_margin` radii away in heat
+  // distance, so the work is proportional to the disk, not to the mesh.
   const auto vpm = choose_parameter(get_parameter(np, internal_np::vertex_point),
                                     get_const_property_map(CGAL::vertex_point, tm));
-  std::unordered_map<vertex_descriptor, double> graph_distance;
-  const std::vector<face_descriptor> component =
-    internal::graph_distance_ball(tm, center, internal::ball_factor * radius, vpm, graph_distance);
   auto no_face_within_radius = [&] {
     return Invalid_input(Error_code::EMPTY_REGION,
                          "no face around vertex " + std::to_string(center_id) +
@@ -801,61 +905,38 @@ select_geodesic_disk(const TriangleMesh& tm,
                            internal::format_number(radius) + "; use a larger radius",
                          center_id);
   };
-  if(component.empty()) throw no_face_within_radius();
-  for(face_descriptor f : component)
-    if(degree(f, tm) != 3)
-      throw Invalid_input(Error_code::NOT_A_TRIANGLE_MESH,
-                          "the mesh around vertex " + std::to_string(center_id) +
-                            " has a face with " + std::to_string(degree(f, tm)) +
-                            " vertices; triangulate it first");
-  const internal::Face_set<TriangleMesh> component_set(tm, component);
-  internal::check_vertex_points(component_set.vertices(), vpm, vertex_id,
-                                "the mesh around vertex " + std::to_string(center_id), Error_code::INVALID_MESH);
-
-  // geodesic distances on a copy of the ball (a Surface_mesh with the internal point map that the
-  // intrinsic Delaunay mode of the heat method requires)
-  Copy copy;
-  std::vector<std::pair<vertex_descriptor, copy_vertex> > v2v;
-  {
-    CGAL::Face_filtered_graph<TriangleMesh> ffg(tm, component, np);
-    CGAL::copy_face_graph(ffg, copy,
-                          parameters::vertex_point_map(vpm).vertex_to_vertex_output_iterator(
-                            std::back_inserter(v2v)));
-  }
-  std::unordered_map<vertex_descriptor, double> distance;
-  {
-    copy_vertex copy_center = Copy::null_vertex();
-    for(const auto& p : v2v)
-      if(p.first == center) copy_center = p.second;
-    CGAL_assertion(copy_center != Copy::null_vertex());
-    auto dist = copy.template add_property_map<copy_vertex, double>("v:pmm_geodesic", 0.).first;
-    // CGAL's intrinsic Delaunay flips (Intrinsic_Delaunay_triangulation_3::loop_over_edges) never
-    // end on a face whose angles are not all above zero in floating point (its cotangent weight
-    // is NaN, so the edge is flipped forever), and the heat method's Laplacian is singular there:
-    // balls with such faces take the graph distances, an upper bound of the geodesic one.
-    bool heat_ok = internal::smallest_face_angle(copy) >= internal::min_angle_for_intrinsic_delaunay;
-    if(heat_ok) {
-      try {
-        CGAL::Heat_method_3::Surface_mesh_geodesic_distances_3<Copy, CGAL::Heat_method_3::Intrinsic_Delaunay>
-          heat(copy);
-        heat.add_source(copy_center);
-        heat.estimate_geodesic_distances(dist);
-      } catch(const CGAL::Failure_exception&) { // CGAL_error_msg: its factorization or solve failed
-        heat_ok = false;
+  std::unordered_map<vertex_descriptor, double> graph_distance, distance;
+  std::vector<face_descriptor> component;
+  for(double factor = internal::initial_ball_factor;;) {
+    component = internal::graph_distance_ball(tm, center, factor * radius, vpm, graph_distance);
+    // (the one-ring of the center is in the ball when the disk has a face: an edge is as long as
+    // the geodesic between its ends)
+    if(component.empty()) throw no_face_within_radius();
+    for(face_descriptor f : component)
+      if(degree(f, tm) != 3)
+        throw Invalid_input(Error_code::NOT_A_TRIANGLE_MESH,
+                            "the mesh around vertex " + std::to_string(center_id) +
+                              " has a face with " + std::to_string(degree(f, tm)) +
+                              " vertices; triangulate it first");
+    const internal::Face_set<TriangleMesh> component_set(tm, component);
+    internal::check_vertex_points(component_set.vertices(), vpm, vertex_id,
+                                  "the mesh around vertex " + std::to_string(center_id),
+                                  Error_code::INVALID_MESH);
+    const bool heat = internal::heat_distances_on_ball(tm, component, center, radius, vpm, graph_distance,
+                                                       internal::max_ball_radius_in_time_steps, distance, np);
+    // graph distances beyond the ball exceed `factor * radius`: the graph disk is inside
+    if(!heat) break;
+    // the heat distance of the cut border: its vertices have a face outside the ball
+    double cut = std::numeric_limits<double>::infinity();
+    for(face_descriptor f : component)
+      for(halfedge_descriptor h : halfedges_around_face(halfedge(f, tm), tm)) {
+        const face_descriptor g = face(opposite(h, tm), tm);
+        if(g != GT::null_face() && !component_set.contains(g))
+          cut = (std::min)(cut, (std::min)(distance.at(source(h, tm)), distance.at(target(h, tm))));
       }
-    }
-    // a heat distance must lie between half the straight-line distance and twice the graph one
-    const auto& pc = copy.point(copy_center);
-    for(const auto& p : v2v) {
-      if(!heat_ok) break;
-      const double x = get(dist, p.second), g = graph_distance.at(p.first);
-      const double slack = 1e-6 * radius;
-      heat_ok = std::isfinite(x) && x >= 0.5 * std::sqrt(CGAL::squared_distance(copy.point(p.second), pc)) - slack &&
-                x <= 2. * g + slack;
-    }
-    if(!heat_ok)
-      for(const auto& p : v2v) put(dist, p.second, graph_distance.at(p.first));
-    for(const auto& p : v2v) distance[p.first] = get(dist, p.second);
+    if(!(cut < internal::disk_margin * radius)) break; // also when nothing was cut: a whole component
+    // grow at least by half, and enough to reach the margin if the distances scale like the graph's
+    factor *= (std::max)(1.5, 1.1 * internal::disk_margin * radius / (std::max)(cut, 1e-3 * radius));
   }
 
   // faces within the radius
@@ -880,7 +961,9 @@ select_geodesic_disk(const TriangleMesh& tm,
   if(kept.empty()) throw no_face_within_radius();
 
   internal::Face_set<TriangleMesh> selection(tm, kept);
-  internal::fill_holes_of_selection(selection, 4 * component.size());
+  // (the first bound, small: the piece outside the disk, often the rest of the mesh, is then grown
+  // only as far as the largest hole)
+  internal::fill_holes_of_selection(selection, 0);
 
   internal::Topology_defect d =
     internal::find_topology_defect(selection, face_id, vertex_id, "the geodesic disk", 1);
