@@ -80,14 +80,18 @@ inline int run_select(const Arguments& args)
                                  " vertices (indices 0 to " +
                                  std::to_string(num_vertices(mesh) - 1) + ")",
                                static_cast<std::size_t>(center_index));
-    const Mesh::Vertex_index center =
-      PMM::IO::vertices_from_indices(mesh, {static_cast<std::size_t>(center_index)}).front();
+    // (the Surface_mesh index is the file-order index: see below)
+    const Mesh::Vertex_index center(static_cast<Mesh::size_type>(center_index));
 
     std::vector<Mesh::Face_index> selected;
     PMM::select_geodesic_disk(mesh, center, radius, std::back_inserter(selected));
 
     PMM::IO::Selection selection;
-    selection.faces = PMM::IO::face_indices(mesh, selected);
+    // File-order indices: a mesh just read has no removed element, so they are the Surface_mesh
+    // indices (PMM::IO::face_indices() and vertex_indices() would hash the whole mesh: a second
+    // copy of its connectivity in memory, for a selection that may be a small part of it)
+    CGAL_assertion(!mesh.has_garbage());
+    for(Mesh::Face_index f : selected) selection.faces.push_back(static_cast<std::size_t>(f));
     std::set<Mesh::Vertex_index> vertex_set;
     std::set<Mesh::Face_index> face_set(selected.begin(), selected.end());
     double border_length = 0.;
@@ -102,7 +106,7 @@ inline int run_select(const Arguments& args)
             CGAL::squared_distance(mesh.point(source(h, mesh)), mesh.point(target(h, mesh)))));
         }
       }
-    selection.vertices = PMM::IO::vertex_indices(mesh, vertex_set);
+    for(Mesh::Vertex_index v : vertex_set) selection.vertices.push_back(static_cast<std::size_t>(v));
     std::sort(selection.vertices.begin(), selection.vertices.end());
     PMM::IO::write_selection_file(files.temporary(output), selection);
     files.commit();
