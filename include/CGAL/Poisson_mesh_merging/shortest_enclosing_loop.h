@@ -24,6 +24,7 @@
 #include <CGAL/Named_function_parameters.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <functional>
 #include <limits>
@@ -57,76 +58,108 @@ struct Enclosing_loop
 
 namespace internal {
 
-// Binary-heap Dijkstra on a compressed (CSR) graph whose distance array is reset through the
-// list of touched nodes, so that many bounded searches on one graph cost only what they visit.
+// Binary-heap Dijkstra on a compressed (CSR) graph. The per-node state carries the stamp of the
+// run that wrote it, so that a run starts in O(1) instead of O(n): the divide and conquer of the
+// loop search runs it once per cut vertex on sub-regions of one graph, and each run must cost
+// only what it visits.
 class Bounded_dijkstra
 {
 public:
   static constexpr double infinity = (std::numeric_limits<double>::infinity)();
 
+  // makes room for `n` nodes (state of earlier runs is kept or discarded, it is never read)
   void resize(std::size_t n)
   {
-    m_dist.assign(n, infinity);
-    m_pred_arc.assign(n, -1);
-    m_touched.clear();
+    if(m_state.size() < n) m_state.resize(n, Node_state{infinity, -1, 0});
   }
 
   // Distances from the sources, stopping when `target` is settled (target < 0: never) or when
-  // the smallest tentative distance reaches `bound`. Returns dist(target), infinity if not reached
-  // below the bound.
-  template <typename Graph>
-  double run(const Graph& g, const std::vector<int>& sources, int target, double bound)
+  // the smallest tentative distance reaches `bound`, through the arcs `a` with `allowed(a)`.
+  // Returns dist(target), infinity if not reached below the bound. Ties are settled by node id.
+  template <typename Graph, typename ArcFilter>
+  double run(const Graph& g, const std::vector<int>& sources, int target, double bound,
+             const ArcFilter& allowed)
   {
-    reset();
-    using Entry = std::pair<double, int>;
-    std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry> > heap;
-    for(int s : sources) {
-      touch(s);
-      m_dist[s] = 0.;
-      heap.emplace(0., s);
+    if(++m_stamp == 0) { // wrapped around: forget every stamp
+      for(Node_state& s : m_state) s.stamp = 0;
+      m_stamp = 1;
     }
-    while(!heap.empty()) {
-      const Entry top = heap.top();
-      heap.pop();
-      const double d = top.first;
-      const int u = top.second;
-      if(d > m_dist[u]) continue; // stale entry
+    m_heap.clear();
+    for(int s : sources) {
+      Node_state& st = state(s);
+      st.dist = 0.;
+      st.pred_arc = -1;
+      push(0., s);
+    }
+    while(!m_heap.empty()) {
+      const Entry top = m_heap.front();
+      pop();
+      const double d = top.dist;
+      const int u = top.node;
+      if(d > m_state[u].dist) continue; // stale entry
       if(d >= bound) break;
       if(u == target) return d;
-      for(int a = g.offsets[u]; a < g.offsets[u + 1]; ++a) {
+      const int end = g.offsets[u + 1];
+      for(int a = g.offsets[u]; a < end; ++a) {
+        if(!allowed(a)) continue;
         const int v = g.heads[a];
         const double nd = d + g.weights[a];
-        if(nd < m_dist[v]) {
-          touch(v);
-          m_dist[v] = nd;
-          m_pred_arc[v] = a;
-          heap.emplace(nd, v);
+        Node_state& sv = state(v);
+        if(nd < sv.dist) {
+          sv.dist = nd;
+          sv.pred_arc = a;
+          push(nd, v);
         }
       }
     }
-    return target >= 0 && m_dist[target] < bound ? m_dist[target] : infinity;
+    return target >= 0 && distance(target) < bound ? distance(target) : infinity;
   }
 
-  double distance(int v) const { return m_dist[v]; }
-  int predecessor_arc(int v) const { return m_pred_arc[v]; }
+  template <typename Graph>
+  double run(const Graph& g, const std::vector<int>& sources, int target, double bound)
+  {
+    return run(g, sources, target, bound, [](int) { return true; });
+  }
+
+  // the state of the last run; nodes it did not reach are at infinity
+  double distance(int v) const { return m_state[v].stamp == m_stamp ? m_state[v].dist : infinity; }
+  int predecessor_arc(int v) const { return m_state[v].stamp == m_stamp ? m_state[v].pred_arc : -1; }
 
 private:
-  void touch(int v)
+  struct Node_state
   {
-    if(m_dist[v] == infinity && m_pred_arc[v] == -1) m_touched.push_back(v);
+    double dist;
+    int pred_arc;
+    unsigned stamp;
+  };
+  struct Entry
+  {
+    double dist;
+    int node;
+    // the heap's order: a max-heap on this is a min-heap on (dist, node)
+    bool operator<(const Entry& o) const { return dist > o.dist || (dist == o.dist && node > o.node); }
+  };
+
+  Node_state& state(int v)
+  {
+    Node_state& s = m_state[v];
+    if(s.stamp != m_stamp) s = Node_state{infinity, -1, m_stamp};
+    return s;
   }
-  void reset()
+  void push(double d, int v)
   {
-    for(int v : m_touched) {
-      m_dist[v] = infinity;
-      m_pred_arc[v] = -1;
-    }
-    m_touched.clear();
+    m_heap.push_back(Entry{d, v});
+    std::push_heap(m_heap.begin(), m_heap.end());
+  }
+  void pop()
+  {
+    std::pop_heap(m_heap.begin(), m_heap.end());
+    m_heap.pop_back();
   }
 
-  std::vector<double> m_dist;
-  std::vector<int> m_pred_arc;
-  std::vector<int> m_touched;
+  std::vector<Node_state> m_state;
+  std::vector<Entry> m_heap;
+  unsigned m_stamp = 0;
 };
 
 // A compressed sparse row graph; `arc_tails` and `arc_edges` describe each arc for path recovery.
@@ -349,7 +382,7 @@ public:
         m_neighbor[c[3]] = c[0] / 3;
       }
     }
-    m_local.assign(N + K, -1);
+    build_opened_graph(N + K);
     m_in_region.assign(F, 0);
     m_blocked.assign(m_edges.size(), 0);
     m_paths.assign(K, {});
@@ -448,69 +481,77 @@ private:
 
   // One directed arc of the opened band: the edge `edge` from node `tail` to node `head`, along
   // the edge's reference halfedge if `forward`.
+  // the edge's piece `piece` of the opened band (see build_opened_graph()).
   struct Arc
   {
     int tail, head, edge;
     bool forward;
+    int piece;
   };
 
-  // the arc of face corner `c` (the face's halfedge from corner c to the next corner)
-  Arc corner_arc(int c) const
+  // The graph of the whole opened band, once per search (its nodes depend on the cut): one piece
+  // per band edge, two for an edge of the cut (one per side), each with the band faces beside it.
+  // Every region of the divide and conquer is a subgraph: its pieces are those beside one of its
+  // faces and those of its bounding paths, so that find_path() filters arcs instead of building
+  // a graph of its own.
+  void build_opened_graph(int number_of_nodes)
   {
-    const int f = c / 3, j = c % 3;
-    const int n = 3 * f + (j + 1) % 3;
-    const int e = m_corner_edge[c];
-    return Arc{m_corner_node[c], m_corner_node[n], e, m_edge_corners[e][0] == c};
+    std::vector<std::array<int, 3> > pieces;
+    std::vector<double> piece_weights;
+    pieces.reserve(m_edges.size() + m_cut.size());
+    piece_weights.reserve(m_edges.size() + m_cut.size());
+    m_piece_arc.clear();
+    m_piece_faces.clear();
+    auto add = [&](int e, int source_corner, int target_corner, int f, int g) {
+      const int id = int(pieces.size());
+      const int u = m_corner_node[source_corner], v = m_corner_node[target_corner];
+      pieces.push_back({u, v, id});
+      piece_weights.push_back((*m_weights)[e]);
+      m_piece_arc.push_back(Arc{u, v, e, true, id});
+      m_piece_faces.push_back({f, g});
+    };
+    for(std::size_t e = 0; e < m_edges.size(); ++e) {
+      const auto& c = m_edge_corners[e];
+      // c[0], c[1] (c[2], c[3]): the ends of the reference halfedge in its face (the other face)
+      const bool joined = c[0] >= 0 && m_neighbor[c[0]] >= 0;
+      if(c[0] >= 0) add(int(e), c[0], c[1], c[0] / 3, joined ? c[2] / 3 : -1);
+      if(c[2] >= 0 && !joined) add(int(e), c[2], c[3], c[2] / 3, -1);
+    }
+    m_opened.build(number_of_nodes, pieces, piece_weights);
+    m_piece_stamp.assign(pieces.size(), -1);
+    m_region_stamp = -1;
+    m_dijkstra.resize(number_of_nodes);
   }
 
   // The shortest path (into m_paths[mid]) from the right to the left copy of cut vertex `mid` in
-  // the region made of `faces` (marked in m_in_region) and the bounding paths `low`, `high`. A
-  // function of its own so that the region's graph is freed before the recursion goes deeper.
-  void find_path(int mid, const std::vector<int>& faces, int low, int high)
+  // the region made of the faces marked in m_in_region and the bounding paths `low`, `high`.
+  void find_path(int mid, int low, int high)
   {
     const int N = int(m_vertices.size());
-    // the region's graph: its faces' edges (each once) and its bounding paths
-    std::vector<Arc> arcs;
-    arcs.reserve(3 * faces.size() / 2 + 16);
-    for(int f : faces)
-      for(int j = 0; j < 3; ++j) {
-        const int g = m_neighbor[3 * f + j];
-        if(g < 0 || !m_in_region[g] || g > f) arcs.push_back(corner_arc(3 * f + j));
-      }
+    const int stamp = ++m_region_stamp;
     for(int b : {low, high})
-      if(b >= 0) arcs.insert(arcs.end(), m_paths[b].begin(), m_paths[b].end());
-    std::vector<int> nodes;
-    for(const Arc& a : arcs)
-      for(int v : {a.tail, a.head})
-        if(m_local[v] < 0) { m_local[v] = int(nodes.size()); nodes.push_back(v); }
-    std::vector<std::array<int, 3> > local_edges;
-    std::vector<double> local_weights;
-    local_edges.reserve(arcs.size());
-    local_weights.reserve(arcs.size());
-    for(std::size_t i = 0; i < arcs.size(); ++i) {
-      local_edges.push_back({m_local[arcs[i].tail], m_local[arcs[i].head], int(i)});
-      local_weights.push_back((*m_weights)[arcs[i].edge]);
-    }
-    Csr_graph g;
-    g.build(int(nodes.size()), local_edges, local_weights);
-    const int from = m_local[N + mid], to = m_local[m_cut[mid]];
+      if(b >= 0)
+        for(const Arc& a : m_paths[b]) m_piece_stamp[a.piece] = stamp;
+    const Csr_graph& g = m_opened;
+    auto in_region = [&](int a) {
+      const int p = g.arc_edges[a];
+      const std::array<int, 2>& f = m_piece_faces[p];
+      return m_in_region[f[0]] == 1 || (f[1] >= 0 && m_in_region[f[1]] == 1) || m_piece_stamp[p] == stamp;
+    };
+    const int from = N + mid, to = m_cut[mid];
     std::vector<Arc>& path = m_paths[mid];
-    if(from >= 0 && to >= 0) {
-      m_dijkstra.resize(nodes.size());
-      const double d = m_dijkstra.run(g, {from}, to, Bounded_dijkstra::infinity);
-      if(d < Bounded_dijkstra::infinity) {
-        for(int v = to; v != from;) {
-          const int a = m_dijkstra.predecessor_arc(v);
-          Arc arc = arcs[g.arc_edges[a]];
-          if(!g.arc_forward[a]) { std::swap(arc.tail, arc.head); arc.forward = !arc.forward; }
-          path.push_back(arc);
-          v = g.tails[a];
-        }
-        std::reverse(path.begin(), path.end());
-        if(d < m_best) { m_best = d; m_best_index = mid; }
+    const double d = m_dijkstra.run(g, {from}, to, Bounded_dijkstra::infinity, in_region);
+    if(d < Bounded_dijkstra::infinity) {
+      for(int v = to; v != from;) {
+        const int a = m_dijkstra.predecessor_arc(v);
+        Arc arc = m_piece_arc[g.arc_edges[a]];
+        if(!g.arc_forward[a]) { std::swap(arc.tail, arc.head); arc.forward = !arc.forward; }
+        path.push_back(arc);
+        v = g.tails[a];
       }
+      std::reverse(path.begin(), path.end());
+      if(d < m_best) { m_best = d; m_best_index = mid; }
     }
-    for(int v : nodes) m_local[v] = -1;
   }
 
   // Solves the cut vertices first..last in the region made of `faces` and bounded by the paths
@@ -520,7 +561,7 @@ private:
     if(first > last) return;
     const int mid = (first + last) / 2;
     for(int f : faces) m_in_region[f] = 1;
-    find_path(mid, faces, low, high);
+    find_path(mid, low, high);
     const std::vector<Arc>& path = m_paths[mid];
 
     // split the region by the path: the left side holds the inner border (cut vertices after
@@ -645,7 +686,11 @@ private:
   std::vector<int> m_cut;                            // the cut (vertex ids)
   std::vector<int> m_corner_node;                    // node of each corner in the opened band
   std::vector<int> m_neighbor;                       // face across each corner's halfedge
-  std::vector<int> m_local;                          // node -> local node of a region
+  Csr_graph m_opened;                                // the opened band (build_opened_graph())
+  std::vector<Arc> m_piece_arc;                      // each piece of m_opened, along its edge
+  std::vector<std::array<int, 2> > m_piece_faces;    // band faces beside each piece, -1: none
+  std::vector<int> m_piece_stamp;                    // pieces of the current bounding paths
+  int m_region_stamp = -1;
   std::vector<unsigned char> m_in_region;            // 1: in the region; 2, 3: left, right
   std::vector<unsigned char> m_blocked;              // edges of the splitting path
   std::vector<std::vector<Arc> > m_paths;            // shortest path of each cut vertex
