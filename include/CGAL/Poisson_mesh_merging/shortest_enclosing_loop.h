@@ -58,10 +58,11 @@ struct Enclosing_loop
 
 namespace internal {
 
-// Binary-heap Dijkstra on a compressed (CSR) graph. The per-node state carries the stamp of the
-// run that wrote it, so that a run starts in O(1) instead of O(n): the divide and conquer of the
-// loop search runs it once per cut vertex on sub-regions of one graph, and each run must cost
-// only what it visits.
+// Dijkstra on a compressed (CSR) graph, with a 4-ary heap that holds each node once (decrease-key:
+// a heap of at most n entries, about half the work of a heap of stale entries). The per-node state
+// carries the stamp of the run that wrote it, so that a run starts in O(1) instead of O(n): the
+// divide and conquer of the loop search runs it once per cut vertex on sub-regions of one graph,
+// and each run must cost only what it visits.
 class Bounded_dijkstra
 {
 public:
@@ -70,7 +71,7 @@ public:
   // makes room for `n` nodes (state of earlier runs is kept or discarded, it is never read)
   void resize(std::size_t n)
   {
-    if(m_state.size() < n) m_state.resize(n, Node_state{infinity, -1, 0});
+    if(m_state.size() < n) m_state.resize(n, Node_state{infinity, -1, 0, -1});
   }
 
   // Distances from the sources, stopping when `target` is settled (target < 0: never) or when
@@ -87,6 +88,7 @@ public:
     m_heap.clear();
     for(int s : sources) {
       Node_state& st = state(s);
+      if(st.dist == 0.) continue; // a repeated source
       st.dist = 0.;
       st.pred_arc = -1;
       push(0., s);
@@ -96,7 +98,6 @@ public:
       pop();
       const double d = top.dist;
       const int u = top.node;
-      if(d > m_state[u].dist) continue; // stale entry
       if(d >= bound) break;
       if(u == target) return d;
       const int end = g.offsets[u + 1];
@@ -105,10 +106,12 @@ public:
         const int v = g.heads[a];
         const double nd = d + g.weights[a];
         Node_state& sv = state(v);
-        if(nd < sv.dist) {
+        if(nd < sv.dist) { // v is not settled: weights are non-negative
+          const bool queued = sv.dist < infinity;
           sv.dist = nd;
           sv.pred_arc = a;
-          push(nd, v);
+          if(queued) sift_up(sv.heap_position, Entry{nd, v});
+          else push(nd, v);
         }
       }
     }
@@ -131,30 +134,63 @@ private:
     double dist;
     int pred_arc;
     unsigned stamp;
+    int heap_position; // while queued
   };
   struct Entry
   {
     double dist;
     int node;
-    // the heap's order: a max-heap on this is a min-heap on (dist, node)
-    bool operator<(const Entry& o) const { return dist > o.dist || (dist == o.dist && node > o.node); }
+    // the heap's order: by distance, ties by node id
+    bool operator<(const Entry& o) const { return dist < o.dist || (dist == o.dist && node < o.node); }
   };
 
   Node_state& state(int v)
   {
     Node_state& s = m_state[v];
-    if(s.stamp != m_stamp) s = Node_state{infinity, -1, m_stamp};
+    if(s.stamp != m_stamp) s = Node_state{infinity, -1, m_stamp, -1};
     return s;
+  }
+  void place(std::size_t i, const Entry& e)
+  {
+    m_heap[i] = e;
+    m_state[e.node].heap_position = int(i);
+  }
+  // moves `e` from position i towards the root to its place
+  void sift_up(std::size_t i, const Entry& e)
+  {
+    while(i > 0) {
+      const std::size_t parent = (i - 1) / 4;
+      if(!(e < m_heap[parent])) break;
+      place(i, m_heap[parent]);
+      i = parent;
+    }
+    place(i, e);
   }
   void push(double d, int v)
   {
     m_heap.push_back(Entry{d, v});
-    std::push_heap(m_heap.begin(), m_heap.end());
+    sift_up(m_heap.size() - 1, Entry{d, v});
   }
+  // removes the root
   void pop()
   {
-    std::pop_heap(m_heap.begin(), m_heap.end());
+    const Entry last = m_heap.back();
     m_heap.pop_back();
+    const std::size_t n = m_heap.size();
+    if(n == 0) return;
+    std::size_t i = 0;
+    for(;;) {
+      const std::size_t first = 4 * i + 1;
+      if(first >= n) break;
+      std::size_t best = first;
+      const std::size_t end = std::min(first + 4, n);
+      for(std::size_t c = first + 1; c < end; ++c)
+        if(m_heap[c] < m_heap[best]) best = c;
+      if(!(m_heap[best] < last)) break;
+      place(i, m_heap[best]);
+      i = best;
+    }
+    place(i, last);
   }
 
   std::vector<Node_state> m_state;
@@ -167,7 +203,7 @@ struct Csr_graph
 {
   std::vector<int> offsets, heads, tails, arc_edges;
   std::vector<double> weights;
-  std::vector<bool> arc_forward; // the arc runs like the edge's reference halfedge
+  std::vector<unsigned char> arc_forward; // the arc runs like the edge's reference halfedge
 
   // builds from undirected edges (u, v, weight, edge id); each becomes two arcs
   void build(int number_of_nodes, const std::vector<std::array<int, 3> >& edges,
@@ -328,7 +364,8 @@ public:
       halfedge_descriptor h = halfedge(m_edges[e], tm);
       primal.push_back({vertex_id(source(h, tm)), vertex_id(target(h, tm)), int(e)});
     }
-    m_primal_edges = std::move(primal);
+    // built once: a search only writes its weights (the arc's edge id is the band edge)
+    m_primal.build(int(m_vertices.size()), primal, std::vector<double>(primal.size(), 0.));
   }
 
   const std::vector<edge_descriptor>& edges() const { return m_edges; }
@@ -386,6 +423,15 @@ public:
     m_in_region.assign(F, 0);
     m_blocked.assign(m_edges.size(), 0);
     m_paths.assign(K, {});
+    m_path_cost.assign(K, Bounded_dijkstra::infinity);
+    m_rank.assign(K, 0);
+    int next_rank = 0;
+    rank_in_recursion(0, K - 1, next_rank);
+    m_cut_position.assign(K, 0.);
+    for(int i = 0; i + 1 < K; ++i) {
+      const halfedge_descriptor h = halfedge(m_vertices[m_cut[i]], m_vertices[m_cut[i + 1]], m_tm).first;
+      m_cut_position[i + 1] = m_cut_position[i] + weights[edge_id(edge(h, m_tm))];
+    }
     m_best = upper_bound;
     m_best_index = -1;
 
@@ -421,8 +467,8 @@ private:
   std::vector<int> shortest_cut(const std::vector<double>& w)
   {
     const int N = int(m_vertices.size());
-    Csr_graph g;
-    g.build(N, m_primal_edges, w);
+    Csr_graph& g = m_primal;
+    for(std::size_t a = 0; a < g.heads.size(); ++a) g.weights[a] = w[g.arc_edges[a]];
     std::vector<int> sources;
     for(int v = 0; v < N; ++v)
       if(m_side[v] == 1) sources.push_back(v);
@@ -518,6 +564,13 @@ private:
       if(c[2] >= 0 && !joined) add(int(e), c[2], c[3], c[2] / 3, -1);
     }
     m_opened.build(number_of_nodes, pieces, piece_weights);
+    // the faces beside each arc, next to it for the region filter (a piece beside one face only
+    // names it twice)
+    m_arc_faces.resize(m_opened.heads.size());
+    for(std::size_t a = 0; a < m_arc_faces.size(); ++a) {
+      const std::array<int, 2>& f = m_piece_faces[m_opened.arc_edges[a]];
+      m_arc_faces[a] = {f[0], f[1] >= 0 ? f[1] : f[0]};
+    }
     m_piece_stamp.assign(pieces.size(), -1);
     m_region_stamp = -1;
     m_dijkstra.resize(number_of_nodes);
@@ -534,13 +587,16 @@ private:
         for(const Arc& a : m_paths[b]) m_piece_stamp[a.piece] = stamp;
     const Csr_graph& g = m_opened;
     auto in_region = [&](int a) {
-      const int p = g.arc_edges[a];
-      const std::array<int, 2>& f = m_piece_faces[p];
-      return m_in_region[f[0]] == 1 || (f[1] >= 0 && m_in_region[f[1]] == 1) || m_piece_stamp[p] == stamp;
+      const std::array<int, 2>& f = m_arc_faces[a];
+      return m_in_region[f[0]] == 1 || m_in_region[f[1]] == 1 || m_piece_stamp[g.arc_edges[a]] == stamp;
     };
     const int from = N + mid, to = m_cut[mid];
     std::vector<Arc>& path = m_paths[mid];
-    const double d = m_dijkstra.run(g, {from}, to, Bounded_dijkstra::infinity, in_region);
+    // the first region is the whole opened band: no filter
+    const double d = (low < 0 && high < 0)
+                       ? m_dijkstra.run(g, {from}, to, Bounded_dijkstra::infinity)
+                       : m_dijkstra.run(g, {from}, to, Bounded_dijkstra::infinity, in_region);
+    m_path_cost[mid] = d;
     if(d < Bounded_dijkstra::infinity) {
       for(int v = to; v != from;) {
         const int a = m_dijkstra.predecessor_arc(v);
@@ -550,14 +606,50 @@ private:
         v = g.tails[a];
       }
       std::reverse(path.begin(), path.end());
-      if(d < m_best) { m_best = d; m_best_index = mid; }
+      // among equal costs (a loop along the cut passes through several cut vertices), the first
+      // cut vertex in the order of the unpruned recursion, as the search did before it pruned
+      if(d < m_best || (d == m_best && m_best_index >= 0 && m_rank[mid] < m_rank[m_best_index])) {
+        m_best = d;
+        m_best_index = mid;
+      }
     }
+  }
+
+  // the rank of the cut vertices first..last in the pre-order of the unpruned recursion of solve()
+  void rank_in_recursion(int first, int last, int& next_rank)
+  {
+    if(first > last) return;
+    const int mid = (first + last) / 2;
+    m_rank[mid] = next_rank++;
+    rank_in_recursion(first, mid - 1, next_rank);
+    rank_in_recursion(mid + 1, last, next_rank);
+  }
+
+  // Whether no loop through cut vertex `i` is cheaper than the best one, by the loops of `low`
+  // and `high` (-1: none): walking along the cut from i to b on both sides of the opened band
+  // turns the loop of i into a walk between the copies of b, so that
+  //   cost(i) >= cost(b) - 2 |position(i) - position(b)|
+  // with positions along the cut under the loop weights. The slack covers the rounding of the
+  // sums (the bound only prunes, so a weaker one costs time, never exactness).
+  bool cannot_improve(int i, int low, int high) const
+  {
+    for(int b : {low, high}) {
+      if(b < 0 || !(m_path_cost[b] < Bounded_dijkstra::infinity)) continue;
+      const double walk = 2. * std::abs(m_cut_position[i] - m_cut_position[b]);
+      // strictly above: a loop as cheap as the best one may still be the one to return
+      if(m_path_cost[b] - walk - 1e-9 * (m_path_cost[b] + walk) > m_best) return true;
+    }
+    return false;
   }
 
   // Solves the cut vertices first..last in the region made of `faces` and bounded by the paths
   // of cut vertices `low` (on the outer side, -1: none) and `high` (inner side, -1: none).
   void solve(int first, int last, std::vector<int> faces, int low, int high)
   {
+    // the cut vertices whose loops cannot beat the best one need no path; the bounds fall off
+    // away from `low` and `high`, so those are at the two ends of the range
+    while(first <= last && cannot_improve(first, low, high)) ++first;
+    while(first <= last && cannot_improve(last, low, high)) --last;
     if(first > last) return;
     const int mid = (first + last) / 2;
     for(int f : faces) m_in_region[f] = 1;
@@ -678,7 +770,7 @@ private:
   std::vector<edge_descriptor> m_edges;
   std::vector<int> m_corner_vertex;                  // local vertex of each face corner
   std::vector<std::array<int, 4> > m_edge_corners;   // see the constructor
-  std::vector<std::array<int, 3> > m_primal_edges;
+  Csr_graph m_primal;                                // the band's graph, for the cut
   std::vector<int> m_side;                           // 0 interior, 1 outer border, 2 inner border
   std::vector<int> m_corner_edge;                    // local edge of each face corner's halfedge
   // state of the current search
@@ -689,11 +781,15 @@ private:
   Csr_graph m_opened;                                // the opened band (build_opened_graph())
   std::vector<Arc> m_piece_arc;                      // each piece of m_opened, along its edge
   std::vector<std::array<int, 2> > m_piece_faces;    // band faces beside each piece, -1: none
+  std::vector<std::array<int, 2> > m_arc_faces;      // band faces beside each arc of m_opened
   std::vector<int> m_piece_stamp;                    // pieces of the current bounding paths
   int m_region_stamp = -1;
   std::vector<unsigned char> m_in_region;            // 1: in the region; 2, 3: left, right
   std::vector<unsigned char> m_blocked;              // edges of the splitting path
   std::vector<std::vector<Arc> > m_paths;            // shortest path of each cut vertex
+  std::vector<double> m_path_cost;                   // its cost, infinity if not searched
+  std::vector<int> m_rank;                           // see rank_in_recursion()
+  std::vector<double> m_cut_position;                // distance from cut[0] along the cut
   double m_best = 0.;
   int m_best_index = -1;
   Bounded_dijkstra m_dijkstra;
