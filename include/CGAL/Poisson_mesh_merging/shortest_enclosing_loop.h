@@ -366,6 +366,7 @@ public:
     }
     // built once: a search only writes its weights (the arc's edge id is the band edge)
     m_primal.build(int(m_vertices.size()), primal, std::vector<double>(primal.size(), 0.));
+    std::vector<unsigned char>().swap(m_primal.arc_forward); // not needed for the cut
   }
 
   const std::vector<edge_descriptor>& edges() const { return m_edges; }
@@ -546,15 +547,16 @@ private:
     std::vector<double> piece_weights;
     pieces.reserve(m_edges.size() + m_cut.size());
     piece_weights.reserve(m_edges.size() + m_cut.size());
-    m_piece_arc.clear();
-    m_piece_faces.clear();
+    std::vector<std::array<int, 2> > piece_faces; // band faces beside each piece, -1: none
+    piece_faces.reserve(m_edges.size() + m_cut.size());
+    m_piece_edge.clear();
     auto add = [&](int e, int source_corner, int target_corner, int f, int g) {
       const int id = int(pieces.size());
       const int u = m_corner_node[source_corner], v = m_corner_node[target_corner];
       pieces.push_back({u, v, id});
       piece_weights.push_back((*m_weights)[e]);
-      m_piece_arc.push_back(Arc{u, v, e, true, id});
-      m_piece_faces.push_back({f, g});
+      m_piece_edge.push_back(e);
+      piece_faces.push_back({f, g});
     };
     for(std::size_t e = 0; e < m_edges.size(); ++e) {
       const auto& c = m_edge_corners[e];
@@ -568,7 +570,7 @@ private:
     // names it twice)
     m_arc_faces.resize(m_opened.heads.size());
     for(std::size_t a = 0; a < m_arc_faces.size(); ++a) {
-      const std::array<int, 2>& f = m_piece_faces[m_opened.arc_edges[a]];
+      const std::array<int, 2>& f = piece_faces[m_opened.arc_edges[a]];
       m_arc_faces[a] = {f[0], f[1] >= 0 ? f[1] : f[0]};
     }
     m_piece_stamp.assign(pieces.size(), -1);
@@ -600,9 +602,8 @@ private:
     if(d < Bounded_dijkstra::infinity) {
       for(int v = to; v != from;) {
         const int a = m_dijkstra.predecessor_arc(v);
-        Arc arc = m_piece_arc[g.arc_edges[a]];
-        if(!g.arc_forward[a]) { std::swap(arc.tail, arc.head); arc.forward = !arc.forward; }
-        path.push_back(arc);
+        const int p = g.arc_edges[a];
+        path.push_back(Arc{g.tails[a], g.heads[a], m_piece_edge[p], bool(g.arc_forward[a]), p});
         v = g.tails[a];
       }
       std::reverse(path.begin(), path.end());
@@ -642,14 +643,20 @@ private:
     return false;
   }
 
+  // drops from the range first..last the cut vertices that cannot improve (see cannot_improve())
+  void shrink(int& first, int& last, int low, int high) const
+  {
+    while(first <= last && cannot_improve(first, low, high)) ++first;
+    while(first <= last && cannot_improve(last, low, high)) --last;
+  }
+
   // Solves the cut vertices first..last in the region made of `faces` and bounded by the paths
   // of cut vertices `low` (on the outer side, -1: none) and `high` (inner side, -1: none).
   void solve(int first, int last, std::vector<int> faces, int low, int high)
   {
     // the cut vertices whose loops cannot beat the best one need no path; the bounds fall off
     // away from `low` and `high`, so those are at the two ends of the range
-    while(first <= last && cannot_improve(first, low, high)) ++first;
-    while(first <= last && cannot_improve(last, low, high)) --last;
+    shrink(first, last, low, high);
     if(first > last) return;
     const int mid = (first + last) / 2;
     for(int f : faces) m_in_region[f] = 1;
@@ -659,6 +666,13 @@ private:
     // split the region by the path: the left side holds the inner border (cut vertices after
     // mid), the right side the outer border (cut vertices before mid)
     std::vector<int> left, right;
+    // a side whose cut vertices are all pruned by now (by the path just found) is not collected:
+    // at the deeper levels most of a region is on such a side
+    int right_first = first, right_last = mid - 1, left_first = mid + 1, left_last = last;
+    if(!path.empty()) {
+      shrink(right_first, right_last, low, mid);
+      shrink(left_first, left_last, mid, high);
+    }
     if(path.empty()) { // cannot happen in an annulus; stay correct anyway: no split
       left = faces;
       right = faces;
@@ -679,7 +693,8 @@ private:
             continue; // this face is attached to the other copy of a cut edge
           // k == 0: the face on the left of the reference halfedge
           const bool on_left = (k == 0) == along_ref;
-          seeds.push_back({f, on_left ? &left : &right});
+          if(on_left ? left_first <= left_last : right_first <= right_last)
+            seeds.push_back({f, on_left ? &left : &right});
         }
       }
       for(auto& seed : seeds) {
@@ -704,8 +719,8 @@ private:
     for(int f : faces) m_in_region[f] = 0;
     faces.clear();
     faces.shrink_to_fit();
-    solve(first, mid - 1, std::move(right), low, path.empty() ? high : mid);
-    solve(mid + 1, last, std::move(left), path.empty() ? low : mid, high);
+    solve(right_first, right_last, std::move(right), low, path.empty() ? high : mid);
+    solve(left_first, left_last, std::move(left), path.empty() ? low : mid, high);
   }
 
   // Turns a path from a right copy to a left copy into a simple loop, keeping a sub-loop whose
@@ -779,8 +794,7 @@ private:
   std::vector<int> m_corner_node;                    // node of each corner in the opened band
   std::vector<int> m_neighbor;                       // face across each corner's halfedge
   Csr_graph m_opened;                                // the opened band (build_opened_graph())
-  std::vector<Arc> m_piece_arc;                      // each piece of m_opened, along its edge
-  std::vector<std::array<int, 2> > m_piece_faces;    // band faces beside each piece, -1: none
+  std::vector<int> m_piece_edge;                     // band edge of each piece of m_opened
   std::vector<std::array<int, 2> > m_arc_faces;      // band faces beside each arc of m_opened
   std::vector<int> m_piece_stamp;                    // pieces of the current bounding paths
   int m_region_stamp = -1;
