@@ -4,7 +4,10 @@
 // Benchmark of the loop search: on annuli of about 1K, 10K, 100K and 1M vertices, the time of one
 // exact search, one paper search and (the baseline) one full Dijkstra over the band, their
 // ratios, the peak memory of the process, and per band vertex the memory of the band's extraction
-// and validation (growth of the peak) and of the searcher with its first exact search. Also one whole compute_optimal_boundary() run per size.
+// and validation (growth of the peak) and of the searcher with its first exact search. Also one
+// whole compute_optimal_boundary() run per size. The Dijkstra and the searches are timed three
+// times each, interleaved, and the fastest run is kept (the machine may be shared); the first
+// exact search, which also allocates the searcher's buffers, is shown on its own.
 //
 // Usage: bench_shortest_enclosing_loop [max_vertices (default 1600000)]
 
@@ -16,10 +19,12 @@
 
 #include <sys/resource.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <map>
 #include <vector>
 
 namespace PMM = CGAL::Poisson_mesh_merging;
@@ -82,8 +87,9 @@ K::Point_3 bend(const K::Point_3& p)
 int main(int argc, char** argv)
 {
   const double max_vertices = argc > 1 ? std::atof(argv[1]) : 1.6e6;
-  std::printf("%9s %7s %10s %10s %10s %8s %8s %11s %8s %9s %8s %8s\n", "band_vtx", "cut", "dijkstra_s",
-              "exact_s", "paper_s", "exact/dj", "paper/dj", "boundary_s", "iters", "peak_MB", "band_B/v", "srch_B/v");
+  std::printf("%9s %7s %10s %10s %10s %10s %8s %8s %11s %8s %9s %8s %8s\n", "band_vtx", "cut",
+              "dijkstra_s", "exact_s", "exact1_s", "paper_s", "exact/dj", "paper/dj", "boundary_s", "iters",
+              "peak_MB", "band_B/v", "srch_B/v");
   for(int rings : {16, 50, 160, 612}) {
     const int sectors = 4 * rings;
     if(double(rings + 1) * sectors > max_vertices) break;
@@ -131,21 +137,33 @@ int main(int argc, char** argv)
     PMM::internal::Bounded_dijkstra dj;
     dj.resize(searcher.vertices().size());
     double t0 = now();
-    dj.run(g, {0}, -1, PMM::internal::Bounded_dijkstra::infinity);
-    const double t_dj = now() - t0;
-    t0 = now();
     auto exact = searcher.search(w, w);
-    const double t_exact = now() - t0;
+    const double t_exact1 = now() - t0;
     const double rss_search = peak_rss_mb(); // band + searcher + one exact search
-    t0 = now();
-    auto paper = searcher.search(w, len);
-    const double t_paper = now() - t0;
+    double t_dj = 1e300, t_exact = 1e300, t_paper = 1e300;
+    PMM::Enclosing_loop<Mesh> paper;
+    for(int rep = 0; rep < 3; ++rep) {
+      t0 = now();
+      dj.run(g, {0}, -1, PMM::internal::Bounded_dijkstra::infinity);
+      t_dj = std::min(t_dj, now() - t0);
+      t0 = now();
+      auto again = searcher.search(w, w);
+      t_exact = std::min(t_exact, now() - t0);
+      if(again.vertices != exact.vertices) {
+        std::printf("ERROR: a second exact search on the same searcher found another loop\n");
+        return 1;
+      }
+      t0 = now();
+      paper = searcher.search(w, len);
+      t_paper = std::min(t_paper, now() - t0);
+    }
     t0 = now();
     auto r = PMM::compute_optimal_boundary(m, roi, feature, q);
     const double t_boundary = now() - t0;
     const double nb = double(searcher.vertices().size());
-    std::printf("%9.0f %7zu %10.4f %10.4f %10.4f %8.1f %8.1f %11.3f %8zu %9.1f %8.0f %8.0f\n", nb,
-                exact.cut.size(), t_dj, t_exact, t_paper, t_exact / t_dj, t_paper / t_dj, t_boundary,
+    std::printf("%9.0f %7zu %10.4f %10.4f %10.4f %10.4f %8.1f %8.1f %11.3f %8zu %9.1f %8.0f %8.0f\n", nb,
+                exact.cut.size(), t_dj, t_exact, t_exact1, t_paper, t_exact / t_dj, t_paper / t_dj,
+                t_boundary,
                 r.iterations, peak_rss_mb(), (rss_band - rss0) * 1024 * 1024 / nb,
                 (rss_search - rss_band) * 1024 * 1024 / nb);
     if(paper.cost < exact.cost - 1e-9 * (1 + exact.cost)) {
