@@ -24,6 +24,7 @@
 #include <CGAL/Named_function_parameters.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <functional>
 #include <limits>
@@ -57,76 +58,144 @@ struct Enclosing_loop
 
 namespace internal {
 
-// Binary-heap Dijkstra on a compressed (CSR) graph whose distance array is reset through the
-// list of touched nodes, so that many bounded searches on one graph cost only what they visit.
+// Dijkstra on a compressed (CSR) graph, with a 4-ary heap that holds each node once (decrease-key:
+// a heap of at most n entries, about half the work of a heap of stale entries). The per-node state
+// carries the stamp of the run that wrote it, so that a run starts in O(1) instead of O(n): the
+// divide and conquer of the loop search runs it once per cut vertex on sub-regions of one graph,
+// and each run must cost only what it visits.
 class Bounded_dijkstra
 {
 public:
   static constexpr double infinity = (std::numeric_limits<double>::infinity)();
 
+  // makes room for `n` nodes (state of earlier runs is kept or discarded, it is never read)
   void resize(std::size_t n)
   {
-    m_dist.assign(n, infinity);
-    m_pred_arc.assign(n, -1);
-    m_touched.clear();
+    if(m_state.size() < n) m_state.resize(n, Node_state{infinity, -1, 0, -1});
   }
 
   // Distances from the sources, stopping when `target` is settled (target < 0: never) or when
-  // the smallest tentative distance reaches `bound`. Returns dist(target), infinity if not reached
-  // below the bound.
-  template <typename Graph>
-  double run(const Graph& g, const std::vector<int>& sources, int target, double bound)
+  // the smallest tentative distance reaches `bound`, through the arcs `a` with `allowed(a)`.
+  // Returns dist(target), infinity if not reached below the bound. Ties are settled by node id.
+  template <typename Graph, typename ArcFilter>
+  double run(const Graph& g, const std::vector<int>& sources, int target, double bound,
+             const ArcFilter& allowed)
   {
-    reset();
-    using Entry = std::pair<double, int>;
-    std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry> > heap;
-    for(int s : sources) {
-      touch(s);
-      m_dist[s] = 0.;
-      heap.emplace(0., s);
+    if(++m_stamp == 0) { // wrapped around: forget every stamp
+      for(Node_state& s : m_state) s.stamp = 0;
+      m_stamp = 1;
     }
-    while(!heap.empty()) {
-      const Entry top = heap.top();
-      heap.pop();
-      const double d = top.first;
-      const int u = top.second;
-      if(d > m_dist[u]) continue; // stale entry
+    m_heap.clear();
+    for(int s : sources) {
+      Node_state& st = state(s);
+      if(st.dist == 0.) continue; // a repeated source
+      st.dist = 0.;
+      st.pred_arc = -1;
+      push(0., s);
+    }
+    while(!m_heap.empty()) {
+      const Entry top = m_heap.front();
+      pop();
+      const double d = top.dist;
+      const int u = top.node;
       if(d >= bound) break;
       if(u == target) return d;
-      for(int a = g.offsets[u]; a < g.offsets[u + 1]; ++a) {
+      const int end = g.offsets[u + 1];
+      for(int a = g.offsets[u]; a < end; ++a) {
+        if(!allowed(a)) continue;
         const int v = g.heads[a];
         const double nd = d + g.weights[a];
-        if(nd < m_dist[v]) {
-          touch(v);
-          m_dist[v] = nd;
-          m_pred_arc[v] = a;
-          heap.emplace(nd, v);
+        Node_state& sv = state(v);
+        if(nd < sv.dist) { // v is not settled: weights are non-negative
+          const bool queued = sv.dist < infinity;
+          sv.dist = nd;
+          sv.pred_arc = a;
+          if(queued) sift_up(sv.heap_position, Entry{nd, v});
+          else push(nd, v);
         }
       }
     }
-    return target >= 0 && m_dist[target] < bound ? m_dist[target] : infinity;
+    return target >= 0 && distance(target) < bound ? distance(target) : infinity;
   }
 
-  double distance(int v) const { return m_dist[v]; }
-  int predecessor_arc(int v) const { return m_pred_arc[v]; }
+  template <typename Graph>
+  double run(const Graph& g, const std::vector<int>& sources, int target, double bound)
+  {
+    return run(g, sources, target, bound, [](int) { return true; });
+  }
+
+  // the state of the last run; nodes it did not reach are at infinity
+  double distance(int v) const { return m_state[v].stamp == m_stamp ? m_state[v].dist : infinity; }
+  int predecessor_arc(int v) const { return m_state[v].stamp == m_stamp ? m_state[v].pred_arc : -1; }
 
 private:
-  void touch(int v)
+  struct Node_state
   {
-    if(m_dist[v] == infinity && m_pred_arc[v] == -1) m_touched.push_back(v);
+    double dist;
+    int pred_arc;
+    unsigned stamp;
+    int heap_position; // while queued
+  };
+  struct Entry
+  {
+    double dist;
+    int node;
+    // the heap's order: by distance, ties by node id
+    bool operator<(const Entry& o) const { return dist < o.dist || (dist == o.dist && node < o.node); }
+  };
+
+  Node_state& state(int v)
+  {
+    Node_state& s = m_state[v];
+    if(s.stamp != m_stamp) s = Node_state{infinity, -1, m_stamp, -1};
+    return s;
   }
-  void reset()
+  void place(std::size_t i, const Entry& e)
   {
-    for(int v : m_touched) {
-      m_dist[v] = infinity;
-      m_pred_arc[v] = -1;
+    m_heap[i] = e;
+    m_state[e.node].heap_position = int(i);
+  }
+  // moves `e` from position i towards the root to its place
+  void sift_up(std::size_t i, const Entry& e)
+  {
+    while(i > 0) {
+      const std::size_t parent = (i - 1) / 4;
+      if(!(e < m_heap[parent])) break;
+      place(i, m_heap[parent]);
+      i = parent;
     }
-    m_touched.clear();
+    place(i, e);
+  }
+  void push(double d, int v)
+  {
+    m_heap.push_back(Entry{d, v});
+    sift_up(m_heap.size() - 1, Entry{d, v});
+  }
+  // removes the root
+  void pop()
+  {
+    const Entry last = m_heap.back();
+    m_heap.pop_back();
+    const std::size_t n = m_heap.size();
+    if(n == 0) return;
+    std::size_t i = 0;
+    for(;;) {
+      const std::size_t first = 4 * i + 1;
+      if(first >= n) break;
+      std::size_t best = first;
+      const std::size_t end = std::min(first + 4, n);
+      for(std::size_t c = first + 1; c < end; ++c)
+        if(m_heap[c] < m_heap[best]) best = c;
+      if(!(m_heap[best] < last)) break;
+      place(i, m_heap[best]);
+      i = best;
+    }
+    place(i, last);
   }
 
-  std::vector<double> m_dist;
-  std::vector<int> m_pred_arc;
-  std::vector<int> m_touched;
+  std::vector<Node_state> m_state;
+  std::vector<Entry> m_heap;
+  unsigned m_stamp = 0;
 };
 
 // A compressed sparse row graph; `arc_tails` and `arc_edges` describe each arc for path recovery.
@@ -134,7 +203,7 @@ struct Csr_graph
 {
   std::vector<int> offsets, heads, tails, arc_edges;
   std::vector<double> weights;
-  std::vector<bool> arc_forward; // the arc runs like the edge's reference halfedge
+  std::vector<unsigned char> arc_forward; // the arc runs like the edge's reference halfedge
 
   // builds from undirected edges (u, v, weight, edge id); each becomes two arcs
   void build(int number_of_nodes, const std::vector<std::array<int, 3> >& edges,
@@ -295,7 +364,9 @@ public:
       halfedge_descriptor h = halfedge(m_edges[e], tm);
       primal.push_back({vertex_id(source(h, tm)), vertex_id(target(h, tm)), int(e)});
     }
-    m_primal_edges = std::move(primal);
+    // built once: a search only writes its weights (the arc's edge id is the band edge)
+    m_primal.build(int(m_vertices.size()), primal, std::vector<double>(primal.size(), 0.));
+    std::vector<unsigned char>().swap(m_primal.arc_forward); // not needed for the cut
   }
 
   const std::vector<edge_descriptor>& edges() const { return m_edges; }
@@ -349,10 +420,19 @@ public:
         m_neighbor[c[3]] = c[0] / 3;
       }
     }
-    m_local.assign(N + K, -1);
+    build_opened_graph(N + K);
     m_in_region.assign(F, 0);
     m_blocked.assign(m_edges.size(), 0);
     m_paths.assign(K, {});
+    m_path_cost.assign(K, Bounded_dijkstra::infinity);
+    m_rank.assign(K, 0);
+    int next_rank = 0;
+    rank_in_recursion(0, K - 1, next_rank);
+    m_cut_position.assign(K, 0.);
+    for(int i = 0; i + 1 < K; ++i) {
+      const halfedge_descriptor h = halfedge(m_vertices[m_cut[i]], m_vertices[m_cut[i + 1]], m_tm).first;
+      m_cut_position[i + 1] = m_cut_position[i] + weights[edge_id(edge(h, m_tm))];
+    }
     m_best = upper_bound;
     m_best_index = -1;
 
@@ -388,8 +468,8 @@ private:
   std::vector<int> shortest_cut(const std::vector<double>& w)
   {
     const int N = int(m_vertices.size());
-    Csr_graph g;
-    g.build(N, m_primal_edges, w);
+    Csr_graph& g = m_primal;
+    for(std::size_t a = 0; a < g.heads.size(); ++a) g.weights[a] = w[g.arc_edges[a]];
     std::vector<int> sources;
     for(int v = 0; v < N; ++v)
       if(m_side[v] == 1) sources.push_back(v);
@@ -448,84 +528,151 @@ private:
 
   // One directed arc of the opened band: the edge `edge` from node `tail` to node `head`, along
   // the edge's reference halfedge if `forward`.
+  // the edge's piece `piece` of the opened band (see build_opened_graph()).
   struct Arc
   {
     int tail, head, edge;
     bool forward;
+    int piece;
   };
 
-  // the arc of face corner `c` (the face's halfedge from corner c to the next corner)
-  Arc corner_arc(int c) const
+  // The graph of the whole opened band, once per search (its nodes depend on the cut): one piece
+  // per band edge, two for an edge of the cut (one per side), each with the band faces beside it.
+  // Every region of the divide and conquer is a subgraph: its pieces are those beside one of its
+  // faces and those of its bounding paths, so that find_path() filters arcs instead of building
+  // a graph of its own.
+  void build_opened_graph(int number_of_nodes)
   {
-    const int f = c / 3, j = c % 3;
-    const int n = 3 * f + (j + 1) % 3;
-    const int e = m_corner_edge[c];
-    return Arc{m_corner_node[c], m_corner_node[n], e, m_edge_corners[e][0] == c};
+    std::vector<std::array<int, 3> > pieces;
+    std::vector<double> piece_weights;
+    pieces.reserve(m_edges.size() + m_cut.size());
+    piece_weights.reserve(m_edges.size() + m_cut.size());
+    std::vector<std::array<int, 2> > piece_faces; // band faces beside each piece, -1: none
+    piece_faces.reserve(m_edges.size() + m_cut.size());
+    m_piece_edge.clear();
+    auto add = [&](int e, int source_corner, int target_corner, int f, int g) {
+      const int id = int(pieces.size());
+      const int u = m_corner_node[source_corner], v = m_corner_node[target_corner];
+      pieces.push_back({u, v, id});
+      piece_weights.push_back((*m_weights)[e]);
+      m_piece_edge.push_back(e);
+      piece_faces.push_back({f, g});
+    };
+    for(std::size_t e = 0; e < m_edges.size(); ++e) {
+      const auto& c = m_edge_corners[e];
+      // c[0], c[1] (c[2], c[3]): the ends of the reference halfedge in its face (the other face)
+      const bool joined = c[0] >= 0 && m_neighbor[c[0]] >= 0;
+      if(c[0] >= 0) add(int(e), c[0], c[1], c[0] / 3, joined ? c[2] / 3 : -1);
+      if(c[2] >= 0 && !joined) add(int(e), c[2], c[3], c[2] / 3, -1);
+    }
+    m_opened.build(number_of_nodes, pieces, piece_weights);
+    // the faces beside each arc, next to it for the region filter (a piece beside one face only
+    // names it twice)
+    m_arc_faces.resize(m_opened.heads.size());
+    for(std::size_t a = 0; a < m_arc_faces.size(); ++a) {
+      const std::array<int, 2>& f = piece_faces[m_opened.arc_edges[a]];
+      m_arc_faces[a] = {f[0], f[1] >= 0 ? f[1] : f[0]};
+    }
+    m_piece_stamp.assign(pieces.size(), -1);
+    m_region_stamp = -1;
+    m_dijkstra.resize(number_of_nodes);
   }
 
   // The shortest path (into m_paths[mid]) from the right to the left copy of cut vertex `mid` in
-  // the region made of `faces` (marked in m_in_region) and the bounding paths `low`, `high`. A
-  // function of its own so that the region's graph is freed before the recursion goes deeper.
-  void find_path(int mid, const std::vector<int>& faces, int low, int high)
+  // the region made of the faces marked in m_in_region and the bounding paths `low`, `high`.
+  void find_path(int mid, int low, int high)
   {
     const int N = int(m_vertices.size());
-    // the region's graph: its faces' edges (each once) and its bounding paths
-    std::vector<Arc> arcs;
-    arcs.reserve(3 * faces.size() / 2 + 16);
-    for(int f : faces)
-      for(int j = 0; j < 3; ++j) {
-        const int g = m_neighbor[3 * f + j];
-        if(g < 0 || !m_in_region[g] || g > f) arcs.push_back(corner_arc(3 * f + j));
-      }
+    const int stamp = ++m_region_stamp;
     for(int b : {low, high})
-      if(b >= 0) arcs.insert(arcs.end(), m_paths[b].begin(), m_paths[b].end());
-    std::vector<int> nodes;
-    for(const Arc& a : arcs)
-      for(int v : {a.tail, a.head})
-        if(m_local[v] < 0) { m_local[v] = int(nodes.size()); nodes.push_back(v); }
-    std::vector<std::array<int, 3> > local_edges;
-    std::vector<double> local_weights;
-    local_edges.reserve(arcs.size());
-    local_weights.reserve(arcs.size());
-    for(std::size_t i = 0; i < arcs.size(); ++i) {
-      local_edges.push_back({m_local[arcs[i].tail], m_local[arcs[i].head], int(i)});
-      local_weights.push_back((*m_weights)[arcs[i].edge]);
-    }
-    Csr_graph g;
-    g.build(int(nodes.size()), local_edges, local_weights);
-    const int from = m_local[N + mid], to = m_local[m_cut[mid]];
+      if(b >= 0)
+        for(const Arc& a : m_paths[b]) m_piece_stamp[a.piece] = stamp;
+    const Csr_graph& g = m_opened;
+    auto in_region = [&](int a) {
+      const std::array<int, 2>& f = m_arc_faces[a];
+      return m_in_region[f[0]] == 1 || m_in_region[f[1]] == 1 || m_piece_stamp[g.arc_edges[a]] == stamp;
+    };
+    const int from = N + mid, to = m_cut[mid];
     std::vector<Arc>& path = m_paths[mid];
-    if(from >= 0 && to >= 0) {
-      m_dijkstra.resize(nodes.size());
-      const double d = m_dijkstra.run(g, {from}, to, Bounded_dijkstra::infinity);
-      if(d < Bounded_dijkstra::infinity) {
-        for(int v = to; v != from;) {
-          const int a = m_dijkstra.predecessor_arc(v);
-          Arc arc = arcs[g.arc_edges[a]];
-          if(!g.arc_forward[a]) { std::swap(arc.tail, arc.head); arc.forward = !arc.forward; }
-          path.push_back(arc);
-          v = g.tails[a];
-        }
-        std::reverse(path.begin(), path.end());
-        if(d < m_best) { m_best = d; m_best_index = mid; }
+    // the first region is the whole opened band: no filter
+    const double d = (low < 0 && high < 0)
+                       ? m_dijkstra.run(g, {from}, to, Bounded_dijkstra::infinity)
+                       : m_dijkstra.run(g, {from}, to, Bounded_dijkstra::infinity, in_region);
+    m_path_cost[mid] = d;
+    if(d < Bounded_dijkstra::infinity) {
+      for(int v = to; v != from;) {
+        const int a = m_dijkstra.predecessor_arc(v);
+        const int p = g.arc_edges[a];
+        path.push_back(Arc{g.tails[a], g.heads[a], m_piece_edge[p], bool(g.arc_forward[a]), p});
+        v = g.tails[a];
+      }
+      std::reverse(path.begin(), path.end());
+      // among equal costs (a loop along the cut passes through several cut vertices), the first
+      // cut vertex in the order of the unpruned recursion, as the search did before it pruned
+      if(d < m_best || (d == m_best && m_best_index >= 0 && m_rank[mid] < m_rank[m_best_index])) {
+        m_best = d;
+        m_best_index = mid;
       }
     }
-    for(int v : nodes) m_local[v] = -1;
+  }
+
+  // the rank of the cut vertices first..last in the pre-order of the unpruned recursion of solve()
+  void rank_in_recursion(int first, int last, int& next_rank)
+  {
+    if(first > last) return;
+    const int mid = (first + last) / 2;
+    m_rank[mid] = next_rank++;
+    rank_in_recursion(first, mid - 1, next_rank);
+    rank_in_recursion(mid + 1, last, next_rank);
+  }
+
+  // Whether no loop through cut vertex `i` is cheaper than the best one, by the loops of `low`
+  // and `high` (-1: none): walking along the cut from i to b on both sides of the opened band
+  // turns the loop of i into a walk between the copies of b, so that
+  //   cost(i) >= cost(b) - 2 |position(i) - position(b)|
+  // with positions along the cut under the loop weights. The slack covers the rounding of the
+  // sums (the bound only prunes, so a weaker one costs time, never exactness).
+  bool cannot_improve(int i, int low, int high) const
+  {
+    for(int b : {low, high}) {
+      if(b < 0 || !(m_path_cost[b] < Bounded_dijkstra::infinity)) continue;
+      const double walk = 2. * std::abs(m_cut_position[i] - m_cut_position[b]);
+      // strictly above: a loop as cheap as the best one may still be the one to return
+      if(m_path_cost[b] - walk - 1e-9 * (m_path_cost[b] + walk) > m_best) return true;
+    }
+    return false;
+  }
+
+  // drops from the range first..last the cut vertices that cannot improve (see cannot_improve())
+  void shrink(int& first, int& last, int low, int high) const
+  {
+    while(first <= last && cannot_improve(first, low, high)) ++first;
+    while(first <= last && cannot_improve(last, low, high)) --last;
   }
 
   // Solves the cut vertices first..last in the region made of `faces` and bounded by the paths
   // of cut vertices `low` (on the outer side, -1: none) and `high` (inner side, -1: none).
   void solve(int first, int last, std::vector<int> faces, int low, int high)
   {
+    // the cut vertices whose loops cannot beat the best one need no path; the bounds fall off
+    // away from `low` and `high`, so those are at the two ends of the range
+    shrink(first, last, low, high);
     if(first > last) return;
     const int mid = (first + last) / 2;
     for(int f : faces) m_in_region[f] = 1;
-    find_path(mid, faces, low, high);
+    find_path(mid, low, high);
     const std::vector<Arc>& path = m_paths[mid];
 
     // split the region by the path: the left side holds the inner border (cut vertices after
     // mid), the right side the outer border (cut vertices before mid)
     std::vector<int> left, right;
+    // a side whose cut vertices are all pruned by now (by the path just found) is not collected:
+    // at the deeper levels most of a region is on such a side
+    int right_first = first, right_last = mid - 1, left_first = mid + 1, left_last = last;
+    if(!path.empty()) {
+      shrink(right_first, right_last, low, mid);
+      shrink(left_first, left_last, mid, high);
+    }
     if(path.empty()) { // cannot happen in an annulus; stay correct anyway: no split
       left = faces;
       right = faces;
@@ -546,7 +693,8 @@ private:
             continue; // this face is attached to the other copy of a cut edge
           // k == 0: the face on the left of the reference halfedge
           const bool on_left = (k == 0) == along_ref;
-          seeds.push_back({f, on_left ? &left : &right});
+          if(on_left ? left_first <= left_last : right_first <= right_last)
+            seeds.push_back({f, on_left ? &left : &right});
         }
       }
       for(auto& seed : seeds) {
@@ -571,8 +719,8 @@ private:
     for(int f : faces) m_in_region[f] = 0;
     faces.clear();
     faces.shrink_to_fit();
-    solve(first, mid - 1, std::move(right), low, path.empty() ? high : mid);
-    solve(mid + 1, last, std::move(left), path.empty() ? low : mid, high);
+    solve(right_first, right_last, std::move(right), low, path.empty() ? high : mid);
+    solve(left_first, left_last, std::move(left), path.empty() ? low : mid, high);
   }
 
   // Turns a path from a right copy to a left copy into a simple loop, keeping a sub-loop whose
@@ -637,7 +785,7 @@ private:
   std::vector<edge_descriptor> m_edges;
   std::vector<int> m_corner_vertex;                  // local vertex of each face corner
   std::vector<std::array<int, 4> > m_edge_corners;   // see the constructor
-  std::vector<std::array<int, 3> > m_primal_edges;
+  Csr_graph m_primal;                                // the band's graph, for the cut
   std::vector<int> m_side;                           // 0 interior, 1 outer border, 2 inner border
   std::vector<int> m_corner_edge;                    // local edge of each face corner's halfedge
   // state of the current search
@@ -645,10 +793,17 @@ private:
   std::vector<int> m_cut;                            // the cut (vertex ids)
   std::vector<int> m_corner_node;                    // node of each corner in the opened band
   std::vector<int> m_neighbor;                       // face across each corner's halfedge
-  std::vector<int> m_local;                          // node -> local node of a region
+  Csr_graph m_opened;                                // the opened band (build_opened_graph())
+  std::vector<int> m_piece_edge;                     // band edge of each piece of m_opened
+  std::vector<std::array<int, 2> > m_arc_faces;      // band faces beside each arc of m_opened
+  std::vector<int> m_piece_stamp;                    // pieces of the current bounding paths
+  int m_region_stamp = -1;
   std::vector<unsigned char> m_in_region;            // 1: in the region; 2, 3: left, right
   std::vector<unsigned char> m_blocked;              // edges of the splitting path
   std::vector<std::vector<Arc> > m_paths;            // shortest path of each cut vertex
+  std::vector<double> m_path_cost;                   // its cost, infinity if not searched
+  std::vector<int> m_rank;                           // see rank_in_recursion()
+  std::vector<double> m_cut_position;                // distance from cut[0] along the cut
   double m_best = 0.;
   int m_best_index = -1;
   Bounded_dijkstra m_dijkstra;
