@@ -1,0 +1,325 @@
+// Copyright (c) 2026 Poisson_mesh_merging contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Author(s): Poisson_mesh_merging contributors
+//
+// Least squares conformal maps (Lévy, Petitjean, Ray, Maillot, SIGGRAPH 2002) with two pinned
+// vertices: the same least-squares problem as CGAL's `LSCM_parameterizer_3`, row for row, solved
+// through the package's sparse factorisation.
+//
+// Written by hand because CGAL 5.5's `LSCM_parameterizer_3` ignores its solver traits for the
+// assembly: it always goes through `OpenNL::LinearSolver`, which forms the normal equations one
+// coefficient product at a time and then factors them with Eigen's SimplicialLDLT; at a 100K-vertex
+// chart that takes seconds, and a chart may need several pin choices. Here the normal matrix over
+// all the variables is assembled once, straight into its compressed lower triangle, and each pin
+// choice only extracts its free block (the pins' rows and columns move to the right-hand side) and
+// factors it with `Spd_factorization` (CHOLMOD or Eigen). The result equals CGAL's up to rounding.
+
+#ifndef CGAL_POISSON_MESH_MERGING_INTERNAL_LSCM_H
+#define CGAL_POISSON_MESH_MERGING_INTERNAL_LSCM_H
+
+#include <CGAL/Poisson_mesh_merging/internal/sparse_solver.h>
+
+#include <CGAL/Kernel/global_functions.h>
+#include <CGAL/Kernel_traits.h>
+#include <CGAL/Polygon_mesh_processing/connected_components.h>
+#include <CGAL/Surface_mesh_parameterization/Error_code.h>
+#include <CGAL/Surface_mesh_parameterization/Two_vertices_parameterizer_3.h>
+#include <CGAL/Surface_mesh_parameterization/internal/kernel_traits.h>
+#include <CGAL/boost/graph/iterator.h>
+
+#include <Eigen/Sparse>
+
+#include <boost/iterator/function_output_iterator.hpp>
+#include <boost/property_map/property_map.hpp>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Poisson_mesh_merging {
+namespace internal {
+
+/// The LSCM least-squares system of the connected component of a triangle mesh that lies on the
+/// inner side of a border halfedge, as `CGAL::Surface_mesh_parameterization::LSCM_parameterizer_3`
+/// builds it: two rows per face (the real and imaginary parts of
+/// `(Z1 - Z0)(U2 - U0) - (Z2 - Z0)(U1 - U0)`, `Zk` the face's vertices in a local orthonormal frame
+/// of its plane, `Uk = uk + i vk`), unweighted, on the variables `2i` (u) and `2i + 1` (v) of the
+/// component's vertex `i`. The constructor assembles the normal matrix `A^T A` over all the
+/// variables (its lower triangle); `solve()` locks the pinned vertices and solves the normal
+/// equations of the free ones, `(A_f^T A_f) x_f = -A_f^T A_l x_l`, as OpenNL's least squares do.
+/// The mesh must outlive the object and keep its geometry; `solve()` can be called for any number
+/// of pin choices.
+///
+/// \tparam TriangleMesh a model of `FaceGraph` whose points have a CGAL kernel
+/// \tparam VertexIndexMap a readable property map from the vertices to distinct non-negative
+///         integers (they only order the variables)
+template <typename TriangleMesh, typename VertexIndexMap>
+class LSCM_system
+{
+public:
+  using vertex_descriptor = typename boost::graph_traits<TriangleMesh>::vertex_descriptor;
+  using halfedge_descriptor = typename boost::graph_traits<TriangleMesh>::halfedge_descriptor;
+  using face_descriptor = typename boost::graph_traits<TriangleMesh>::face_descriptor;
+  using Error_code = CGAL::Surface_mesh_parameterization::Error_code;
+  using Matrix = Spd_factorization::Matrix;
+
+  /// assembles the normal matrix of the connected component of `face(opposite(bhd, tm), tm)`;
+  /// `status()` is `ERROR_EMPTY_MESH` when that component has no face
+  LSCM_system(const TriangleMesh& tm, halfedge_descriptor bhd, VertexIndexMap vimap)
+  {
+    std::vector<face_descriptor> cc_faces;
+    const face_descriptor f0 = face(opposite(bhd, tm), tm);
+    if(f0 != boost::graph_traits<TriangleMesh>::null_face())
+      CGAL::Polygon_mesh_processing::connected_component(
+        f0, tm, boost::make_function_output_iterator(Face_collector{&cc_faces}));
+    if(cc_faces.empty()) {
+      m_status = Error_code::ERROR_EMPTY_MESH;
+      return;
+    }
+    // the component's vertices, numbered in the order of `vimap` (CGAL uses `vimap` itself as the
+    // variable number, which is the same order on a mesh of a single component)
+    std::vector<std::pair<std::size_t, vertex_descriptor> > by_index;
+    std::size_t max_index = 0;
+    for(face_descriptor f : cc_faces)
+      for(vertex_descriptor v : vertices_around_face(halfedge(f, tm), tm)) {
+        const std::size_t i = static_cast<std::size_t>(get(vimap, v));
+        by_index.emplace_back(i, v);
+        max_index = (std::max)(max_index, i);
+      }
+    std::sort(by_index.begin(), by_index.end(),
+              [](const auto& a, const auto& b) { return a.first < b.first; });
+    m_local.assign(max_index + 1, -1);
+    for(const auto& p : by_index)
+      if(m_local[p.first] < 0) {
+        m_local[p.first] = static_cast<int>(m_vertices.size());
+        m_vertices.push_back(p.second);
+      }
+    const int n = static_cast<int>(m_vertices.size());
+
+    // the pattern: the 2x2 blocks of every vertex with itself and with its neighbours of higher
+    // number (lower triangle, rows sorted within each column)
+    std::vector<std::vector<int> > higher(static_cast<std::size_t>(n));
+    std::vector<std::array<int, 3> > face_ids;
+    face_ids.reserve(cc_faces.size());
+    for(face_descriptor f : cc_faces) {
+      const halfedge_descriptor h0 = halfedge(f, tm);
+      const std::array<int, 3> id = {{local(vimap, target(h0, tm)), local(vimap, target(next(h0, tm), tm)),
+                                      local(vimap, target(next(next(h0, tm), tm), tm))}};
+      face_ids.push_back(id);
+      for(int a = 0; a < 3; ++a)
+        for(int b = 0; b < 3; ++b)
+          if(id[b] > id[a]) higher[static_cast<std::size_t>(id[a])].push_back(id[b]);
+    }
+    std::size_t nnz = 0;
+    for(auto& h : higher) {
+      std::sort(h.begin(), h.end());
+      h.erase(std::unique(h.begin(), h.end()), h.end());
+      nnz += 3 + 4 * h.size();
+    }
+    m_matrix.resize(2 * n, 2 * n);
+    m_matrix.resizeNonZeros(static_cast<Eigen::Index>(nnz));
+    int* outer = m_matrix.outerIndexPtr();
+    int* inner = m_matrix.innerIndexPtr();
+    double* value = m_matrix.valuePtr();
+    int k = 0;
+    for(int i = 0; i < n; ++i)
+      for(int s = 0; s < 2; ++s) {
+        outer[2 * i + s] = k;
+        if(s == 0) inner[k++] = 2 * i;
+        inner[k++] = 2 * i + 1;
+        for(int j : higher[static_cast<std::size_t>(i)]) { inner[k++] = 2 * j; inner[k++] = 2 * j + 1; }
+      }
+    outer[2 * n] = k;
+    std::fill(value, value + nnz, 0.);
+
+    // the rows, as `LSCM_parameterizer_3::setup_triangle_relations()` writes them (with its
+    // `project_triangle()` frame: same kernel operations, so the same coefficients), and their
+    // products into the normal matrix: entry (r, c), r >= c, gets the sum over the rows of a_r a_c
+    const auto ppmap = get(CGAL::vertex_point, tm);
+    for(std::size_t fi = 0; fi < cc_faces.size(); ++fi) {
+      const halfedge_descriptor h0 = halfedge(cc_faces[fi], tm);
+      const halfedge_descriptor h1 = next(h0, tm), h2 = next(h1, tm);
+      double a, c, d;
+      frame(get(ppmap, target(h0, tm)), get(ppmap, target(h1, tm)), get(ppmap, target(h2, tm)), a, c, d);
+      const std::array<int, 3>& id = face_ids[fi];
+      const int u0 = 2 * id[0], v0 = u0 + 1, u1 = 2 * id[1], v1 = u1 + 1, u2 = 2 * id[2], v2 = u2 + 1;
+      // real part (b = 0 in the frame)
+      const std::array<std::pair<int, double>, 5> re = {
+        {{u0, -a + c}, {v0, -d}, {u1, -c}, {v1, d}, {u2, a}}};
+      // imaginary part
+      const std::array<std::pair<int, double>, 5> im = {
+        {{u0, d}, {v0, -a + c}, {u1, -d}, {v1, -c}, {v2, a}}};
+      add_row_products(re);
+      add_row_products(im);
+    }
+    m_status = Error_code::OK;
+  }
+
+  /// `OK` once assembled, else why not
+  Error_code status() const { return m_status; }
+
+  /// number of vertices (of the component)
+  std::size_t number_of_vertices() const { return m_vertices.size(); }
+
+  /// the normal matrix over all the variables (lower triangle): the same for every pin choice
+  const Matrix& normal_matrix() const { return m_matrix; }
+
+  /// solves for the vertices `v` of the component with `get(vpmap, v)` false, the others being
+  /// locked at `get(uvmap, v)` (CGAL's `Two_vertices_parameterizer_3` marks and places two), and
+  /// writes their `(u, v)` in `uvmap`. Returns `ERROR_CANNOT_SOLVE_LINEAR_SYSTEM`, leaving `uvmap`
+  /// untouched, when the free block cannot be factored or the solution is not finite.
+  template <typename VertexUVMap, typename VertexParameterizedMap>
+  Error_code solve(VertexUVMap uvmap, VertexParameterizedMap vpmap) const
+  {
+    using Point_2 = typename boost::property_traits<VertexUVMap>::value_type;
+    if(m_status != Error_code::OK) return m_status;
+    const int nvar = static_cast<int>(m_matrix.cols());
+    // free variable number of each variable (-1 when locked) and the locked values
+    std::vector<int> free_index(static_cast<std::size_t>(nvar), -1);
+    std::vector<double> x_locked(static_cast<std::size_t>(nvar), 0.);
+    int nf = 0;
+    for(std::size_t i = 0; i < m_vertices.size(); ++i) {
+      if(get(vpmap, m_vertices[i])) {
+        const Point_2 p = get(uvmap, m_vertices[i]);
+        x_locked[2 * i] = CGAL::to_double(p.x());
+        x_locked[2 * i + 1] = CGAL::to_double(p.y());
+      } else {
+        free_index[2 * i] = nf++;
+        free_index[2 * i + 1] = nf++;
+      }
+    }
+    if(nf == 0) return Error_code::OK; // everything is locked, and stays where it is
+
+    // the free block (a principal submatrix: the numbering is monotone, so it stays lower and
+    // sorted) and the right-hand side -A_f^T A_l x_l from the coupling entries
+    const int* outer = m_matrix.outerIndexPtr();
+    const int* inner = m_matrix.innerIndexPtr();
+    const double* value = m_matrix.valuePtr();
+    Eigen::VectorXd b = Eigen::VectorXd::Zero(nf);
+    std::size_t nnz = 0;
+    for(int col = 0; col < nvar; ++col)
+      for(int k = outer[col]; k < outer[col + 1]; ++k) {
+        const int row = inner[k];
+        const int fr = free_index[static_cast<std::size_t>(row)];
+        const int fc = free_index[static_cast<std::size_t>(col)];
+        if(fr >= 0 && fc >= 0) ++nnz;
+        else if(fr >= 0) b[fr] -= value[k] * x_locked[static_cast<std::size_t>(col)];
+        else if(fc >= 0) b[fc] -= value[k] * x_locked[static_cast<std::size_t>(row)];
+      }
+    Matrix K(nf, nf);
+    K.resizeNonZeros(static_cast<Eigen::Index>(nnz));
+    int* kouter = K.outerIndexPtr();
+    int* kinner = K.innerIndexPtr();
+    double* kvalue = K.valuePtr();
+    int q = 0;
+    for(int col = 0; col < nvar; ++col) {
+      const int fc = free_index[static_cast<std::size_t>(col)];
+      if(fc < 0) continue;
+      kouter[fc] = q;
+      for(int k = outer[col]; k < outer[col + 1]; ++k) {
+        const int fr = free_index[static_cast<std::size_t>(inner[k])];
+        if(fr < 0) continue;
+        kinner[q] = fr;
+        kvalue[q++] = value[k];
+      }
+    }
+    kouter[nf] = q;
+
+    Spd_factorization factorization;
+    if(!factorization.compute(K)) return Error_code::ERROR_CANNOT_SOLVE_LINEAR_SYSTEM;
+    const Eigen::VectorXd x = factorization.solve(b);
+    if(x.size() != nf || !x.allFinite()) return Error_code::ERROR_CANNOT_SOLVE_LINEAR_SYSTEM;
+    for(std::size_t i = 0; i < m_vertices.size(); ++i) {
+      const int fu = free_index[2 * i];
+      if(fu >= 0) put(uvmap, m_vertices[i], Point_2(x[fu], x[fu + 1]));
+    }
+    return Error_code::OK;
+  }
+
+private:
+  // a copy-assignable output functor (function_output_iterator may assign it)
+  struct Face_collector
+  {
+    std::vector<face_descriptor>* out;
+    void operator()(face_descriptor f) const { out->push_back(f); }
+  };
+
+  int local(VertexIndexMap vimap, vertex_descriptor v) const
+  {
+    return m_local[static_cast<std::size_t>(get(vimap, v))];
+  }
+
+  /// `project_triangle()` of `LSCM_parameterizer_3`: the face in the orthonormal frame of origin
+  /// `p0`, first axis along `p1 - p0`; `a` = x1, (`c`, `d`) = (x2, y2) (y1 is 0)
+  template <typename Point_3>
+  static void frame(const Point_3& p0, const Point_3& p1, const Point_3& p2, double& a, double& c, double& d)
+  {
+    using Kernel = typename CGAL::Kernel_traits<Point_3>::Kernel;
+    using NT = typename Kernel::FT;
+    using Vector_3 = typename Kernel::Vector_3;
+    Vector_3 X = p1 - p0;
+    const NT X_norm = std::sqrt(X * X);
+    if(X_norm != 0.0) X = X / X_norm;
+    Vector_3 Z = CGAL::cross_product(X, p2 - p0);
+    const NT Z_norm = std::sqrt(Z * Z);
+    if(Z_norm != 0.0) Z = Z / Z_norm;
+    const Vector_3 Y = CGAL::cross_product(Z, X);
+    // CGAL subtracts z0 = (0, 0) from z1 and z2: exact, so a, c, d are x1, x2, y2
+    a = CGAL::to_double(std::sqrt((p1 - p0) * (p1 - p0)));
+    c = CGAL::to_double((p2 - p0) * X);
+    d = CGAL::to_double((p2 - p0) * Y);
+  }
+
+  /// adds the products of the coefficients of a row into the lower triangle
+  void add_row_products(const std::array<std::pair<int, double>, 5>& row)
+  {
+    const int* outer = m_matrix.outerIndexPtr();
+    const int* inner = m_matrix.innerIndexPtr();
+    double* value = m_matrix.valuePtr();
+    for(const auto& r : row)
+      for(const auto& c : row) {
+        if(r.first < c.first) continue;
+        const int* first = inner + outer[c.first];
+        const int* last = inner + outer[c.first + 1];
+        const int* it = std::lower_bound(first, last, r.first);
+        value[it - inner] += r.second * c.second;
+      }
+  }
+
+  std::vector<vertex_descriptor> m_vertices; // by local number
+  std::vector<int> m_local;                  // local number by vimap value, -1 if not in the component
+  Matrix m_matrix;                           // 2n x 2n, lower triangle
+  Error_code m_status = Error_code::ERROR_EMPTY_MESH;
+};
+
+/// LSCM of the connected component inside the border halfedge `bhd` of `tm`, like
+/// `LSCM_parameterizer_3<TriangleMesh, BorderParameterizer>(border).parameterize(tm, bhd, uvmap,
+/// vimap, vpmap)`: `border` places and marks (in `vpmap`) the pinned vertices, then the system is
+/// assembled and solved (see `LSCM_system`). Returns the border parameterizer's error, or
+/// `ERROR_EMPTY_MESH` / `ERROR_CANNOT_SOLVE_LINEAR_SYSTEM`, instead of asserting or writing NaNs.
+template <typename TriangleMesh, typename VertexUVMap, typename VertexIndexMap, typename VertexParameterizedMap,
+          typename BorderParameterizer =
+            CGAL::Surface_mesh_parameterization::Two_vertices_parameterizer_3<TriangleMesh> >
+CGAL::Surface_mesh_parameterization::Error_code
+lscm_parameterize(const TriangleMesh& tm, typename boost::graph_traits<TriangleMesh>::halfedge_descriptor bhd,
+                  VertexUVMap uvmap, VertexIndexMap vimap, VertexParameterizedMap vpmap,
+                  BorderParameterizer border = BorderParameterizer())
+{
+  const LSCM_system<TriangleMesh, VertexIndexMap> system(tm, bhd, vimap);
+  if(system.status() != CGAL::Surface_mesh_parameterization::OK) return system.status();
+  const CGAL::Surface_mesh_parameterization::Error_code status =
+    border.parameterize(tm, bhd, uvmap, vimap, vpmap);
+  if(status != CGAL::Surface_mesh_parameterization::OK) return status;
+  return system.solve(uvmap, vpmap);
+}
+
+} // namespace internal
+} // namespace Poisson_mesh_merging
+} // namespace CGAL
+
+#endif // CGAL_POISSON_MESH_MERGING_INTERNAL_LSCM_H
