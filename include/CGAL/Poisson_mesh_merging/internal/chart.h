@@ -12,6 +12,7 @@
 #define CGAL_POISSON_MESH_MERGING_INTERNAL_CHART_H
 
 #include <CGAL/Poisson_mesh_merging/Error.h>
+#include <CGAL/Poisson_mesh_merging/internal/lscm.h>
 
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/boost/graph/Face_filtered_graph.h>
@@ -295,6 +296,18 @@ public:
       mesh.remove_property_map(pinned);
     };
 
+    // our LSCM (internal/lscm.h: CGAL's system, assembled once for all the pin choices, factored
+    // by CHOLMOD or Eigen); CGAL's own LSCM only if ours cannot solve it
+    const LSCM_system<Mesh, decltype(vimap)> lscm_system(mesh, bh, vimap);
+    auto lscm = [&](Two_pins border_param) {
+      SMP::Error_code status = border_param.parameterize(mesh, bh, uv, vimap, pinned);
+      if(status != SMP::OK) return status;
+      status = lscm_system.solve(uv, pinned);
+      if(status == SMP::OK) return status;
+      reset();
+      return LSCM(border_param).parameterize(mesh, bh, uv, vimap, pinned);
+    };
+
     std::vector<std::pair<vertex_descriptor, vertex_descriptor> > tried;
     lscm_attempts = 0;
     // first the border's diameter: LSCM's chart depends on its two pins, and these two depend
@@ -318,10 +331,10 @@ public:
       }
       reset();
       ++lscm_attempts;
-      if(accept(LSCM(border_param).parameterize(mesh, bh, uv, vimap, pinned))) return done("LSCM");
+      if(accept(lscm(border_param))) return done("LSCM");
     }
     reset();
-    if(LSCM(diameter_pins).parameterize(mesh, bh, uv, vimap, pinned) == SMP::OK &&
+    if(lscm(diameter_pins) == SMP::OK &&
        accept(SMP::MVC_post_processor_3<Mesh>().parameterize(mesh, bh, uv, vimap)))
       return done("LSCM with MVC post-processing");
     reset();
