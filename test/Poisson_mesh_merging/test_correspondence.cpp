@@ -3,12 +3,14 @@
 //
 // Tests of correspondence.h: closed-form answers on coplanar meshes (pure translation for the
 // identity alignment, the requested similarity otherwise), on-surface / inside-Ω1 / no-flip
-// properties on curved regions (sphere caps, CGAL meshes), and the error paths.
+// properties on curved regions (sphere caps, CGAL meshes), and the error paths. Also the charts'
+// LSCM (internal/lscm.h) against CGAL's LSCM_parameterizer_3 on the same pins.
 
 #define BOOST_TEST_MODULE correspondence
 #include <boost/test/unit_test.hpp>
 
 #include <CGAL/Poisson_mesh_merging/correspondence.h>
+#include <CGAL/Poisson_mesh_merging/internal/lscm.h>
 
 #include "pmm_test_meshes.h"
 
@@ -19,6 +21,10 @@
 #include <CGAL/Polyhedron_3.h>
 #include <CGAL/Simple_cartesian.h>
 #include <CGAL/Surface_mesh.h>
+#include <CGAL/Surface_mesh_parameterization/LSCM_parameterizer_3.h>
+#include <CGAL/Surface_mesh_parameterization/Two_vertices_parameterizer_3.h>
+#include <CGAL/boost/graph/Face_filtered_graph.h>
+#include <CGAL/boost/graph/copy_face_graph.h>
 #include <CGAL/boost/graph/graph_traits_Polyhedron_3.h>
 #include <CGAL/boost/graph/properties_Polyhedron_3.h>
 #include <CGAL/Polygon_mesh_processing/bbox.h>
@@ -772,4 +778,146 @@ BOOST_AUTO_TEST_CASE(the_rotation_of_a_rotated_copy_is_recovered)
                      << chosen);
   BOOST_TEST(std::abs(std::remainder(best_angle - r.alignment.angle_degrees, 360.)) <= 1.5);
   BOOST_TEST(chosen <= 1.5 * best + 1e-12); // within a degree of the same minimum
+}
+
+// ---------------------------------------------------------------------------------------------
+// The charts' LSCM (internal/lscm.h) against CGAL's LSCM_parameterizer_3
+
+namespace {
+
+namespace SMP = CGAL::Surface_mesh_parameterization;
+using Uv_map = SMesh::Property_map<vertex_t<SMesh>, K::Point_2>;
+using Pin_map = SMesh::Property_map<vertex_t<SMesh>, bool>;
+
+/// a border halfedge of `m` (null if none)
+pmm_test::halfedge_t<SMesh> border_halfedge(const SMesh& m)
+{
+  for(auto h : halfedges(m))
+    if(is_border(h, m)) return h;
+  return boost::graph_traits<SMesh>::null_halfedge();
+}
+
+/// the breadth-first ring region of `rings` rings around the first vertex (in steps of 997) of `m`
+/// where it is a disk, copied into a Surface_mesh of its own as the charts are
+SMesh ring_disk_copy(const SMesh& m, int rings)
+{
+  for(std::size_t i = 0; i < num_vertices(m); i += 997) {
+    const std::vector<face_t<SMesh> > fs = ring_faces(m, nth_vertex(m, i), rings);
+    if(!is_disk(m, fs)) continue;
+    SMesh out;
+    CGAL::copy_face_graph(CGAL::Face_filtered_graph<SMesh>(m, fs), out);
+    return out;
+  }
+  return SMesh();
+}
+
+/// ours against CGAL's LSCM on `chart`, pinned at CGAL's default pins (through
+/// `lscm_parameterize()`) and then at two other border vertices (through an `LSCM_system` solved
+/// again for other pins, as `Chart::parameterize()` does): the largest |uv difference| over the
+/// extent of CGAL's chart
+double lscm_difference_to_cgal(SMesh& chart)
+{
+  using Two_pins = SMP::Two_vertices_parameterizer_3<SMesh>;
+  using Cgal_lscm = SMP::LSCM_parameterizer_3<SMesh, Two_pins>;
+  const auto bh = border_halfedge(chart);
+  BOOST_REQUIRE(bh != boost::graph_traits<SMesh>::null_halfedge());
+  std::vector<vertex_t<SMesh> > border;
+  for(auto h : halfedges_around_face(bh, chart)) border.push_back(target(h, chart));
+  auto vimap = get(CGAL::vertex_index, chart);
+  Uv_map uv_cgal = chart.add_property_map<vertex_t<SMesh>, K::Point_2>("v:test_uv_cgal").first;
+  Uv_map uv_ours = chart.add_property_map<vertex_t<SMesh>, K::Point_2>("v:test_uv_ours").first;
+  Pin_map pin_cgal = chart.add_property_map<vertex_t<SMesh>, bool>("v:test_pin_cgal").first;
+  Pin_map pin_ours = chart.add_property_map<vertex_t<SMesh>, bool>("v:test_pin_ours").first;
+  const PMM::internal::LSCM_system<SMesh, decltype(vimap)> system(chart, bh, vimap);
+  BOOST_REQUIRE(system.status() == SMP::OK);
+  BOOST_TEST(system.number_of_vertices() == num_vertices(chart));
+  double worst = 0.;
+  for(int k = 0; k < 2; ++k) {
+    for(auto v : vertices(chart)) {
+      put(uv_cgal, v, K::Point_2(0, 0)); put(uv_ours, v, K::Point_2(0, 0));
+      put(pin_cgal, v, false); put(pin_ours, v, false);
+    }
+    const Two_pins pins = k == 0 ? Two_pins() : Two_pins(border[0], border[border.size() / 2]);
+    BOOST_REQUIRE(Cgal_lscm(pins).parameterize(chart, bh, uv_cgal, vimap, pin_cgal) == SMP::OK);
+    if(k == 0)
+      BOOST_REQUIRE(PMM::internal::lscm_parameterize(chart, bh, uv_ours, vimap, pin_ours) == SMP::OK);
+    else {
+      Two_pins p = pins;
+      BOOST_REQUIRE(p.parameterize(chart, bh, uv_ours, vimap, pin_ours) == SMP::OK);
+      BOOST_REQUIRE(system.solve(uv_ours, pin_ours) == SMP::OK);
+    }
+    double lo[2] = {std::numeric_limits<double>::max(), std::numeric_limits<double>::max()};
+    double hi[2] = {-lo[0], -lo[1]}, diff = 0.;
+    for(auto v : vertices(chart)) {
+      const K::Point_2 a = get(uv_cgal, v), b = get(uv_ours, v);
+      BOOST_TEST(get(pin_cgal, v) == get(pin_ours, v));
+      for(int c = 0; c < 2; ++c) { lo[c] = (std::min)(lo[c], a[c]); hi[c] = (std::max)(hi[c], a[c]); }
+      diff = (std::max)(diff, (std::max)(std::abs(a.x() - b.x()), std::abs(a.y() - b.y())));
+    }
+    const double extent = (std::max)(hi[0] - lo[0], hi[1] - lo[1]);
+    BOOST_REQUIRE(extent > 0.);
+    worst = (std::max)(worst, diff / extent);
+  }
+  return worst;
+}
+
+void check_lscm_against_cgal(const std::string& name, int rings)
+{
+  const SMesh m = pmm_test::read_cgal_mesh<SMesh>(name);
+  SMesh chart = ring_disk_copy(m, rings);
+  BOOST_REQUIRE(num_faces(chart) > 0);
+  const double d = lscm_difference_to_cgal(chart);
+  BOOST_TEST_MESSAGE(name << " region of " << num_vertices(chart)
+                     << " vertices: our LSCM differs from CGAL's by "
+                     << d << " of the chart's extent at most");
+  BOOST_TEST(d < 1e-8);
+}
+
+} // namespace
+
+BOOST_AUTO_TEST_CASE(lscm_equals_cgal_small_region) { check_lscm_against_cgal("bear.off", 40); }
+BOOST_AUTO_TEST_CASE(lscm_equals_cgal_medium_region)
+{
+  check_lscm_against_cgal("refined_elephant.off", 60);
+}
+
+BOOST_AUTO_TEST_CASE(lscm_equals_cgal_on_a_plane)
+{
+  // a flat chart, where LSCM has more null directions (any similarity) than on a curved one
+  SMesh chart = pmm_test::make_flat_grid<SMesh>(30, 20, 3., 2., 0.3, 7);
+  BOOST_TEST(lscm_difference_to_cgal(chart) < 1e-8);
+}
+
+BOOST_AUTO_TEST_CASE(lscm_error_status)
+{
+  // a system that cannot be factored or gives no finite solution is reported, and nothing written
+  auto check = [](SMesh& m, SMP::Error_code expected) {
+    const auto bh = border_halfedge(m);
+    auto vimap = get(CGAL::vertex_index, m);
+    Uv_map uv = m.add_property_map<vertex_t<SMesh>, K::Point_2>("v:test_uv", K::Point_2(7, 7)).first;
+    Pin_map pin = m.add_property_map<vertex_t<SMesh>, bool>("v:test_pin", false).first;
+    const auto p = target(bh, m), q = source(bh, m);
+    put(pin, p, true); put(uv, p, K::Point_2(0, 0));
+    put(pin, q, true); put(uv, q, K::Point_2(1, 0));
+    const PMM::internal::LSCM_system<SMesh, decltype(vimap)> system(m, bh, vimap);
+    BOOST_TEST(system.status() == SMP::OK);
+    BOOST_TEST(system.solve(uv, pin) == expected);
+    std::size_t written = 0;
+    for(auto v : vertices(m)) written += get(uv, v) != K::Point_2(7, 7) && v != p && v != q;
+    BOOST_TEST(written == (expected == SMP::OK ? num_vertices(m) - 2 : 0u));
+    // inside a halfedge that has no face: an empty component
+    const PMM::internal::LSCM_system<SMesh, decltype(vimap)> none(m, opposite(bh, m), vimap);
+    BOOST_TEST(none.status() == SMP::ERROR_EMPTY_MESH);
+    BOOST_TEST(none.solve(uv, pin) == SMP::ERROR_EMPTY_MESH);
+  };
+  // all vertices at one point: every row is zero, so is the normal matrix
+  SMesh point = pmm_test::make_flat_grid<SMesh>(5, 5, 0., 0.);
+  check(point, SMP::ERROR_CANNOT_SOLVE_LINEAR_SYSTEM);
+  // a non-finite vertex
+  SMesh nan = pmm_test::make_flat_grid<SMesh>(5, 5, 1., 1.);
+  nan.point(nth_vertex(nan, 14)) = Point(std::numeric_limits<double>::quiet_NaN(), 0.5, 0.);
+  check(nan, SMP::ERROR_CANNOT_SOLVE_LINEAR_SYSTEM);
+  // and a well-posed one still solves
+  SMesh flat = pmm_test::make_flat_grid<SMesh>(5, 5, 1., 1.);
+  check(flat, SMP::OK);
 }
