@@ -6,20 +6,28 @@
 // same mesh, as Ω1), a smaller ring region as Ωf.
 //
 // usage: bench_correspondence [mesh.off] [--levels L] [--region-vertices N] [--feature-fraction F]
-//                             [--repeat R] [--grid N]
-// then the same on an N x N height field (Ω0: the central 80% square, about 100K vertices for N = 396)
+//                             [--repeat R] [--grid N] [--lscm-sizes N1,N2,...]
+// then the same on an N x N height field (Ω0: the central 80% square, about 100K vertices for N = 396),
+// then the charts' LSCM (internal/lscm.h) against CGAL's LSCM_parameterizer_3, same pins, on the
+// mesh's Ω0 and on height fields of about N1, N2, ... vertices (default 10000,30000,100000)
 
 #include <CGAL/Poisson_mesh_merging/correspondence.h>
+#include <CGAL/Poisson_mesh_merging/internal/lscm.h>
 
 #include <CGAL/Simple_cartesian.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/Polygon_mesh_processing/IO/polygon_mesh_io.h>
+#include <CGAL/Surface_mesh_parameterization/LSCM_parameterizer_3.h>
+#include <CGAL/Surface_mesh_parameterization/Two_vertices_parameterizer_3.h>
+#include <CGAL/boost/graph/Face_filtered_graph.h>
+#include <CGAL/boost/graph/copy_face_graph.h>
 #include <CGAL/subdivision_method_3.h>
 
 #include "../../test/Poisson_mesh_merging/pmm_test_meshes.h"
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
@@ -114,12 +122,68 @@ static int run(const Mesh& mesh, const std::vector<face_descriptor>& roi,
   return 0;
 }
 
+// our LSCM against CGAL's on a copy of `faces` of `m`, CGAL's default pins; then another pin pair
+// solved on the same assembled system (the pin retries of Chart::parameterize() reuse it)
+static int bench_lscm(const std::string& name, const Mesh& m, const std::vector<face_descriptor>& fs)
+{
+  namespace SMP = CGAL::Surface_mesh_parameterization;
+  using clock = std::chrono::steady_clock;
+  using Point_2 = K::Point_2;
+  using Two_pins = SMP::Two_vertices_parameterizer_3<Mesh>;
+  Mesh chart;
+  CGAL::copy_face_graph(CGAL::Face_filtered_graph<Mesh>(m, fs), chart);
+  Mesh::Halfedge_index bh;
+  for(Mesh::Halfedge_index h : halfedges(chart))
+    if(is_border(h, chart)) { bh = h; break; }
+  auto vimap = get(CGAL::vertex_index, chart);
+  auto uv_cgal = chart.add_property_map<vertex_descriptor, Point_2>("v:uv_cgal", Point_2(0, 0)).first;
+  auto uv_ours = chart.add_property_map<vertex_descriptor, Point_2>("v:uv_ours", Point_2(0, 0)).first;
+  auto pin_cgal = chart.add_property_map<vertex_descriptor, bool>("v:pin_cgal", false).first;
+  auto pin_ours = chart.add_property_map<vertex_descriptor, bool>("v:pin_ours", false).first;
+
+  auto t0 = clock::now();
+  const SMP::Error_code sc =
+    SMP::LSCM_parameterizer_3<Mesh, Two_pins>().parameterize(chart, bh, uv_cgal, vimap, pin_cgal);
+  const double t_cgal = std::chrono::duration<double>(clock::now() - t0).count();
+  t0 = clock::now();
+  const PMM::internal::LSCM_system<Mesh, decltype(vimap)> system(chart, bh, vimap);
+  const double t_assembly = std::chrono::duration<double>(clock::now() - t0).count();
+  SMP::Error_code so = Two_pins().parameterize(chart, bh, uv_ours, vimap, pin_ours);
+  if(so == SMP::OK) so = system.solve(uv_ours, pin_ours);
+  const double t_ours = std::chrono::duration<double>(clock::now() - t0).count();
+  if(sc != SMP::OK || so != SMP::OK) {
+    std::cerr << name << ": LSCM failed (CGAL: " << SMP::get_error_message(sc) << ", ours: "
+              << SMP::get_error_message(so) << ")\n";
+    return 1;
+  }
+  double lo[2] = {1e300, 1e300}, hi[2] = {-1e300, -1e300}, diff = 0.;
+  for(vertex_descriptor v : vertices(chart)) {
+    const Point_2 a = get(uv_cgal, v), b = get(uv_ours, v);
+    for(int c = 0; c < 2; ++c) { lo[c] = std::min(lo[c], a[c]); hi[c] = std::max(hi[c], a[c]); }
+    diff = std::max(diff, std::max(std::abs(a.x() - b.x()), std::abs(a.y() - b.y())));
+  }
+  // another pin pair on the same system: two border vertices half the border apart
+  std::vector<vertex_descriptor> border;
+  for(Mesh::Halfedge_index h : halfedges_around_face(bh, chart)) border.push_back(target(h, chart));
+  for(vertex_descriptor v : vertices(chart)) { put(uv_ours, v, Point_2(0, 0)); put(pin_ours, v, false); }
+  t0 = clock::now();
+  Two_pins other(border[0], border[border.size() / 2]);
+  so = other.parameterize(chart, bh, uv_ours, vimap, pin_ours);
+  if(so == SMP::OK) so = system.solve(uv_ours, pin_ours);
+  const double t_retry = std::chrono::duration<double>(clock::now() - t0).count();
+  std::printf("| %-26s | %8zu | %8.3f | %8.3f | %8.3f | %8.3f | %6.1f | %9.1e |\n", name.c_str(),
+              num_vertices(chart), t_cgal, t_ours, t_assembly, t_retry, t_cgal / t_ours,
+              diff / std::max(hi[0] - lo[0], hi[1] - lo[1]));
+  return so == SMP::OK ? 0 : 1;
+}
+
 int main(int argc, char** argv)
 {
   std::string file = std::string(CGAL_DATA_DIR) + "/meshes/elephant.off";
   int levels = 3, repeat = 1, grid = 396;
   std::size_t region_vertices = 40000;
   double feature_fraction = 0.3;
+  std::vector<std::size_t> lscm_sizes = {10000, 30000, 100000};
   for(int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if(a == "--levels" && i + 1 < argc) levels = std::atoi(argv[++i]);
@@ -127,6 +191,14 @@ int main(int argc, char** argv)
     else if(a == "--feature-fraction" && i + 1 < argc) feature_fraction = std::atof(argv[++i]);
     else if(a == "--repeat" && i + 1 < argc) repeat = std::atoi(argv[++i]);
     else if(a == "--grid" && i + 1 < argc) grid = std::atoi(argv[++i]);
+    else if(a == "--lscm-sizes" && i + 1 < argc) {
+      lscm_sizes.clear();
+      for(char* p = argv[++i]; *p;) {
+        lscm_sizes.push_back(std::strtoul(p, &p, 10));
+        if(*p == ',') ++p;
+        else if(*p) { std::cerr << "bad --lscm-sizes\n"; return 2; }
+      }
+    }
     else if(a[0] != '-') file = a;
     else { std::cerr << "unknown option " << a << "\n"; return 2; }
   }
@@ -182,6 +254,23 @@ int main(int argc, char** argv)
               << PMM::internal::Face_set<Mesh>(g, groi).vertices().size() << " vertices; Ωf "
               << gfeature.size() << " faces; Ω1 = Ω0" << std::endl;
     status |= run(g, groi, gfeature, repeat);
+  }
+
+  // the charts' LSCM: ours (assembly + factorisation by Spd_factorization) against CGAL's, default
+  // pins; "retry" is one more pin pair solved on our assembled system; difference: max |uv|
+  // difference over the chart's extent
+  std::printf("\nLSCM, ours (%s) against CGAL's LSCM_parameterizer_3:\n",
+              PMM::internal::Spd_factorization::name());
+  std::printf("| region                     | vertices | CGAL (s) | ours (s) | assembly | retry(s) | ratio  "
+              "| max diff  |\n|----------------------------|----------|----------|----------|----------|----------"
+              "|--------|-----------|\n");
+  status |= bench_lscm("Ω0 of the subdivided mesh ", mesh, roi); // Ω: 2 bytes, 1 column
+  for(std::size_t nv : lscm_sizes) {
+    const int n = std::max(2, static_cast<int>(std::lround(std::sqrt(static_cast<double>(nv)))) - 1);
+    Mesh g = pmm_test::make_grid<Mesh>(
+      n, n, 1., 1., [](double x, double y) { return 0.15 * std::sin(3 * x) * std::cos(2 * y); }, 0.2, 5);
+    std::vector<face_descriptor> all(faces(g).begin(), faces(g).end());
+    status |= bench_lscm("height field " + std::to_string(n) + "x" + std::to_string(n), g, all);
   }
   return status;
 }
