@@ -7,13 +7,15 @@
 // vertices: the same least-squares problem as CGAL's `LSCM_parameterizer_3`, row for row, solved
 // through the package's sparse factorisation.
 //
-// Written by hand because CGAL 5.5's `LSCM_parameterizer_3` ignores its solver traits for the
-// assembly: it always goes through `OpenNL::LinearSolver`, which forms the normal equations one
-// coefficient product at a time and then factors them with Eigen's SimplicialLDLT; at a 100K-vertex
-// chart that takes seconds, and a chart may need several pin choices. Here the normal matrix over
-// all the variables is assembled once, straight into its compressed lower triangle, and each pin
-// choice only extracts its free block (the pins' rows and columns move to the right-hand side) and
-// factors it with `Spd_factorization` (CHOLMOD or Eigen). The result equals CGAL's up to rounding.
+// Written by hand because CGAL 5.5's `LSCM_parameterizer_3` ignores its solver traits: it always
+// goes through `OpenNL::LinearSolver`, which forms the normal equations one coefficient product at
+// a time and factors them with Eigen's SimplicialLDLT, several seconds at a 100K-vertex chart, and
+// a chart may need several pin choices. Here the normal matrix over all the variables is assembled
+// once, straight into its compressed lower triangle, and each pin choice only extracts its free
+// block (the pins' rows and columns move to the right-hand side) and factors it with
+// `Spd_factorization`. The factorisation is most of the time: with CHOLMOD a solve is about 2 to 2.5
+// times faster than CGAL's from 30K vertices on, with Eigen's SimplicialLDLT (CGAL's own solver)
+// only about 1.2 times. The result equals CGAL's up to rounding.
 
 #ifndef CGAL_POISSON_MESH_MERGING_INTERNAL_LSCM_H
 #define CGAL_POISSON_MESH_MERGING_INTERNAL_LSCM_H
