@@ -197,7 +197,8 @@ public:
   /// feature's faces in the dual Laplacian's least squares, `face_weight_map` of
   /// `deform_dual_laplacian()`; larger keeps the feature's shape and leaves the bending to the
   /// rest of the region, 1 weighs all faces alike as the paper does, see the manual; while the
-  /// dual Laplacian iteration does not converge, it is divided by 10, down to 1:
+  /// dual Laplacian iteration neither converges nor comes within `nearly_converged_step`, it is
+  /// divided by 10, down to 1:
   /// `Boundary_candidate::feature_stiffness`),
   /// `seam_fairing` (`Seam_fairing::ACROSS_SEAM`: `fair_seam()` after stitching, the feature's
   /// vertices fixed),
@@ -261,6 +262,11 @@ public:
 
   /// how many other angles of the sweep `merge()` tries when no candidate is fine
   static constexpr std::size_t other_angles = 2;
+
+  /// the last step (relative to the region's size, `Deformation_result::last_step`) below which a
+  /// dual Laplacian iteration that did not converge is kept without trying a softer feature: ten
+  /// times `deform_dual_laplacian()`'s convergence threshold
+  static constexpr double nearly_converged_step = 1e-4;
 
 private:
   static bool is_fine(const Seam_statistics& st)
@@ -354,8 +360,10 @@ private:
     // the deformation of a candidate's region with the loop pinned on its target points and the
     // feature's faces weighted `w0` (timed, with the distortion measures, into `result`): a stiff feature can keep the dual Laplacian iteration from
     // converging (a region that must turn on a thin band, where it may crumple): while it does
-    // not converge, it is redone with the stiffness divided by 10, down to 1, and the one that
-    // distorts the feature least is kept. Returns the stiffness kept. It writes only to
+    // not converge (its last step is above `nearly_converged_step`: on large regions the
+    // iteration often creeps to its fixed point, and the result is then as good), it is redone
+    // with the stiffness divided by 10, down to 1, and the one that distorts the feature least is
+    // kept. Returns the stiffness kept. It writes only to
     // `candidate` and `timings`: candidates are deformed on several threads.
     auto deform = [&](Result& candidate, double w0, Merge_timings& timings) {
       std::vector<std::pair<source_vertex, typename Corr::Target_point_3> > constraints;
@@ -387,7 +395,9 @@ private:
           candidate.deformed_positions.swap(positions);
           candidate.feature_distortion = feature;
         }
-        if(deformation.converged || deformer != Deformation::DUAL_LAPLACIAN || w <= 1.) break;
+        if(deformation.converged || deformation.last_step <= nearly_converged_step ||
+           deformer != Deformation::DUAL_LAPLACIAN || w <= 1.)
+          break;
       }
       const clock::time_point start = clock::now();
       candidate.region_distortion = measure_distortion(m_source, candidate.boundary.enclosed_faces,
