@@ -15,6 +15,7 @@
 #include <CGAL/subdivision_method_3.h>
 
 #include <CGAL/Poisson_mesh_merging/IO/mesh_file.h>
+#include <CGAL/Poisson_mesh_merging/IO/selection_file.h>
 
 #include "laplace_baseline.h"
 
