@@ -15,13 +15,17 @@
 # invalid bool that is harmless (the values are overwritten) and not ours to fix. Every other check
 # stays on. A finding aborts (abort_on_error=1 for both), so that no test taking exit 1 for an
 # expected error can mistake a sanitizer's exit for it.
+#
+# Built without SuiteSparse (PMM_WITH_SUITESPARSE=OFF): the sanitized run covers the package's
+# Eigen fallbacks (SimplicialLDLT, SparseLU), the normal run CHOLMOD and UMFPACK, and OpenBLAS's
+# own threads and buffers are not instrumented.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
 flags="-O0 -g1 -DNDEBUG -fsanitize=address,undefined -fno-sanitize=bool"
 flags+=" -fno-sanitize-recover=all -fno-omit-frame-pointer"
 cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=Sanitize -DPMM_BUILD_BENCHMARKS=OFF \
-  -DPMM_BUILD_EXAMPLES=OFF \
+  -DPMM_BUILD_EXAMPLES=OFF -DPMM_WITH_SUITESPARSE=OFF \
   -DCMAKE_CXX_FLAGS="$flags" -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" \
   > build-sanitize.log 2>&1 || { cat build-sanitize.log; exit 1; }
 cmake --build build-sanitize -j "$(nproc)" >> build-sanitize.log 2>&1 || { tail -n 80 build-sanitize.log; exit 1; }

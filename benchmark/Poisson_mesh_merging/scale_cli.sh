@@ -24,7 +24,7 @@ for l in $levels; do
   b=$("$base" solve "$src" "$tgt" roi_$l.sel | awk '{print $2}')
   /usr/bin/time -f "%e %M" -o time_$l.txt "$pmm" merge --quiet --source "$src" --target "$tgt" \
     --source-roi roi_$l.sel --feature feature_$l.sel --target-roi target_roi_$l.sel -o merged_$l.off \
-    --report report_$l.json
+    --report report_$l.json 2> merge_$l.log
   read -r secs kb < time_$l.txt
   sv=$(sed -n 2p "$src" | awk '{print $1}'); tv=$(sed -n 2p "$tgt" | awk '{print $1}')
   rv=$(head -n 1 roi_$l.sel | wc -w)

@@ -358,13 +358,13 @@ private:
       throw Invalid_input(Error_code::INVALID_PARAMETER, "feature_stiffness must be in (0, 1e6], not " +
                           std::to_string(feature_weight));
     // the deformation of a candidate's region with the loop pinned on its target points and the
-    // feature's faces weighted `w0` (timed, with the distortion measures, into `result`): a stiff feature can keep the dual Laplacian iteration from
-    // converging (a region that must turn on a thin band, where it may crumple): while it does
-    // not converge (its last step is above `nearly_converged_step`: on large regions the
-    // iteration often creeps to its fixed point, and the result is then as good), it is redone
-    // with the stiffness divided by 10, down to 1, and the one that distorts the feature least is
-    // kept. Returns the stiffness kept. It writes only to
-    // `candidate` and `timings`: candidates are deformed on several threads.
+    // feature's faces weighted `w0`, timed with the distortion measures into `timings`. A stiff
+    // feature can keep the dual Laplacian iteration from converging (a region that must turn on a
+    // thin band, where it may crumple): while it does not converge and its last step is above
+    // `nearly_converged_step` (on large regions the iteration often creeps to its fixed point, and
+    // the result is then as good), it is redone with the stiffness divided by 10, down to 1, and
+    // the one that distorts the feature least is kept. Returns the stiffness kept. It writes only
+    // to `candidate` and `timings`: candidates are deformed on several threads.
     auto deform = [&](Result& candidate, double w0, Merge_timings& timings) {
       std::vector<std::pair<source_vertex, typename Corr::Target_point_3> > constraints;
       for(source_vertex v : candidate.boundary.vertices) constraints.emplace_back(v, q.at(v));
