@@ -555,10 +555,6 @@ public:
   /// the band `Ω0 \ Ωf` (`extract_band()`)
   const Band<SourceMesh>& band() const { return m_band; }
 
-  /// the faces of `Ω0` and of `Ωf`, as given to the constructor
-  const std::vector<Source_face>& roi_faces() const { return m_roi; }
-  const std::vector<Source_face>& feature_faces() const { return m_feature; }
-
   /// the index of `v` in `vertices(source)` order (file order for meshes read from a file)
   std::size_t source_index(Source_vertex v) const { return m_source_index.at(v); }
 

@@ -34,6 +34,7 @@
 #include <limits>
 #include <memory>
 #include <string>
+#include <type_traits>
 #include <unordered_map>
 #include <unordered_set>
 #include <utility>
@@ -299,9 +300,9 @@ private:
     const Deformation deformer =
       choose_parameter(get_parameter(np, internal_np::deformation), Deformation::DUAL_LAPLACIAN);
     // called by the candidates' boundary searches, on several threads
-    const internal::Serialized<decltype(choose_parameter(get_parameter(np, CGAL::internal_np::visitor),
-                                                         internal::No_progress_visitor()))>
-      visitor(choose_parameter(get_parameter(np, CGAL::internal_np::visitor), internal::No_progress_visitor()));
+    const auto given_visitor = choose_parameter(get_parameter(np, CGAL::internal_np::visitor),
+                                                internal::No_progress_visitor());
+    const internal::Serialized<std::remove_const_t<decltype(given_visitor)> > visitor(given_visitor);
     const unsigned threads = choose_parameter(get_parameter(np, internal_np::number_of_threads), 0u);
     const internal::Serialized<std::function<void(const char*, std::size_t, std::size_t)> > progress(
       std::function<void(const char*, std::size_t, std::size_t)>(
