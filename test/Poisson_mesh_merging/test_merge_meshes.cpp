@@ -123,6 +123,14 @@ void check_choice(const Result& r)
   BOOST_CHECK_EQUAL(kept.max_seam_dihedral, r.seam.max_dihedral);
   BOOST_CHECK_EQUAL(kept.feature_mean_conformal, r.feature_distortion.mean_conformal);
   const std::size_t n = first_pass_size(c);
+  // each loop is deformed once: two candidates of the first pass with the same loop length, the
+  // same stiffness and the same feature distortion are one loop found twice (e.g. started at
+  // another vertex)
+  for(std::size_t i = 0; i < n; ++i)
+    for(std::size_t j = 0; j < i; ++j)
+      BOOST_CHECK_MESSAGE(!(c[i].loop_size == c[j].loop_size && c[i].feature_stiffness == c[j].feature_stiffness &&
+                            c[i].feature_mean_conformal == c[j].feature_mean_conformal),
+                          "candidates " << j << " and " << i << " are the same deformed loop");
   auto fine = [&](std::size_t i) { return c[i].self_intersections == 0 && c[i].max_seam_dihedral <= fold; };
   const std::size_t first_pass_kept = r.chosen_candidate < n ? r.chosen_candidate : n;
   auto before = [&](std::size_t i) { // less distorted than the kept one, in the first pass

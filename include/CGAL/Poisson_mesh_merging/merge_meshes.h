@@ -198,8 +198,8 @@ public:
   /// feature's faces in the dual Laplacian's least squares, `face_weight_map` of
   /// `deform_dual_laplacian()`; larger keeps the feature's shape and leaves the bending to the
   /// rest of the region, 1 weighs all faces alike as the paper does, see the manual; while the
-  /// dual Laplacian iteration neither converges nor comes within `nearly_converged_step`, it is
-  /// divided by 10, down to 1:
+  /// dual Laplacian iteration does not converge and its last step stays above `crumpled_step`, it
+  /// is divided by 10, down to 1:
   /// `Boundary_candidate::feature_stiffness`),
   /// `seam_fairing` (`Seam_fairing::ACROSS_SEAM`: `fair_seam()` after stitching, the feature's
   /// vertices fixed),
@@ -264,12 +264,29 @@ public:
   /// how many other angles of the sweep `merge()` tries when no candidate is fine
   static constexpr std::size_t other_angles = 2;
 
-  /// the last step (relative to the region's size, `Deformation_result::last_step`) below which a
-  /// dual Laplacian iteration that did not converge is kept without trying a softer feature: ten
-  /// times `deform_dual_laplacian()`'s convergence threshold
-  static constexpr double nearly_converged_step = 1e-4;
+  /// the last step (relative to the region's size, `Deformation_result::last_step`) above which a
+  /// dual Laplacian iteration that did not converge is taken for a crumpled region and redone with
+  /// a softer feature. Iterations that creep to their fixed point end their 50 steps between 1e-5
+  /// and 1e-3 (a softer feature then only distorts the feature more); crumpled ones between 0.1
+  /// and 1
+  static constexpr double crumpled_step = 1e-2;
 
 private:
+  // whether two closed loops are the same cycle of vertices (the searches may start them at
+  // different vertices; both run the same way round, the region on the left)
+  template <typename Vertex>
+  static bool same_loop(const std::vector<Vertex>& a, const std::vector<Vertex>& b)
+  {
+    if(a.size() != b.size()) return false;
+    if(a.empty()) return true;
+    const auto start = std::find(b.begin(), b.end(), a.front());
+    if(start == b.end()) return false;
+    const std::size_t k = std::size_t(start - b.begin());
+    for(std::size_t i = 0; i < a.size(); ++i)
+      if(a[i] != b[(k + i) % b.size()]) return false;
+    return true;
+  }
+
   static bool is_fine(const Seam_statistics& st)
   {
     return st.number_of_self_intersections == 0 && st.max_dihedral <= max_seam_fold_degrees;
@@ -362,9 +379,9 @@ private:
     // feature's faces weighted `w0`, timed with the distortion measures into `timings`. A stiff
     // feature can keep the dual Laplacian iteration from converging (a region that must turn on a
     // thin band, where it may crumple): while it does not converge and its last step is above
-    // `nearly_converged_step` (on large regions the iteration often creeps to its fixed point, and
-    // the result is then as good), it is redone with the stiffness divided by 10, down to 1, and
-    // the one that distorts the feature least is kept. Returns the stiffness kept. It writes only
+    // `crumpled_step` (an iteration that only creeps to its fixed point is as good), it is redone
+    // with the stiffness divided by 10, down to 1, and the one that distorts the feature least is
+    // kept. Returns the stiffness kept. It writes only
     // to `candidate` and `timings`: candidates are deformed on several threads.
     auto deform = [&](Result& candidate, double w0, Merge_timings& timings) {
       std::vector<std::pair<source_vertex, typename Corr::Target_point_3> > constraints;
@@ -396,7 +413,7 @@ private:
           candidate.deformed_positions.swap(positions);
           candidate.feature_distortion = feature;
         }
-        if(deformation.converged || deformation.last_step <= nearly_converged_step ||
+        if(deformation.converged || deformation.last_step <= crumpled_step ||
            deformer != Deformation::DUAL_LAPLACIAN || w <= 1.)
           break;
       }
@@ -438,7 +455,7 @@ private:
     for(std::size_t i = 0; i < n_trials; ++i) {
       if(boundary_errors[i]) break; // rethrown below, in order
       bool seen = false;
-      for(std::size_t j : to_deform) seen = seen || tried[j].boundary.vertices == tried[i].boundary.vertices;
+      for(std::size_t j : to_deform) seen = seen || same_loop(tried[j].boundary.vertices, tried[i].boundary.vertices);
       if(!seen) to_deform.push_back(i);
     }
     std::vector<double> stiffness(n_trials, feature_weight);

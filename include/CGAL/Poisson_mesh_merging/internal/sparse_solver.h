@@ -74,7 +74,7 @@ public:
   static const char* name()
   {
 #ifdef CGAL_POISSON_MESH_MERGING_USE_SUITESPARSE
-    return "CHOLMOD supernodal LLT";
+    return "CHOLMOD (simplicial LDLT or supernodal LLT)";
 #else
     return "Eigen SimplicialLDLT";
 #endif
@@ -82,9 +82,12 @@ public:
 
 private:
 #ifdef CGAL_POISSON_MESH_MERGING_USE_SUITESPARSE
-  struct Cholmod : Eigen::CholmodSupernodalLLT<Matrix>
+  // CHOLMOD's own choice between its simplicial LDLT and its supernodal LLT (by the flops per
+  // nonzero of the factor): small systems, such as most regions of a few thousand vertices, stay
+  // off the BLAS, whose threads only cost there (and contend with the merge's own jobs)
+  struct Cholmod : Eigen::CholmodDecomposition<Matrix>
   {
-    // cholmod_rcond: (min diag(L) / max diag(L))^2 for an LLT factor
+    // cholmod_rcond: min |D| / max |D| for an LDLT factor, (min diag(L) / max diag(L))^2 for LLT
     double reciprocal_condition() { return cholmod_rcond(this->m_cholmodFactor, &this->cholmod()); }
   };
   Cholmod m_solver;
