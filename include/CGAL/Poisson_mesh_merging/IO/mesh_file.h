@@ -248,6 +248,9 @@ void read_triangle_soup(const std::string& filename, std::vector<Point>& points,
 /// and the `f`-th face of `vertices(tm)` and `faces(tm)` when `tm` was empty.
 ///
 /// \tparam TriangleMesh a model of `MutableFaceGraph`
+/// \param filename the path of the file; its extension (`.off`, `.obj`, `.ply`, any case) gives
+///        the format
+/// \param tm receives the mesh (its previous content is replaced)
 /// \param np an optional sequence of named parameters: `vertex_point_map` (the point map of `tm`
 ///        that receives the points; default `boost::get(CGAL::vertex_point, tm)`)
 /// \throws Invalid_input as `read_triangle_soup()`; `tm` is not modified then.
