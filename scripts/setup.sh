@@ -4,7 +4,8 @@
 # uses to render its pictures (it prints a notice and goes on without them).
 set -euo pipefail
 packages=(build-essential cmake libcgal-dev libeigen3-dev libboost-graph-dev libboost-test-dev
-          libgmp-dev libmpfr-dev libcgal-demo libsuitesparse-dev libopenblas0-pthread)
+          libgmp-dev libmpfr-dev libcgal-demo libsuitesparse-dev libopenblas0-pthread
+          doxygen)
 optional=()
 [ "${PMM_WITH_RENDERER:-0}" = 1 ] && optional=(f3d xvfb xauth)
 missing=()

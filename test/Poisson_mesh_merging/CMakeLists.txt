@@ -26,3 +26,10 @@ add_executable(test_fuzz_corpus fuzz/test_fuzz_corpus.cpp)
 target_link_libraries(test_fuzz_corpus PRIVATE Poisson_mesh_merging)
 add_test(NAME test_fuzz_corpus COMMAND test_fuzz_corpus ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus)
 set_tests_properties(test_fuzz_corpus PROPERTIES TIMEOUT 600)
+
+# the HTML manual as users read it: Doxygen without a warning, no CGAL command left as text, the
+# demo's figures on the main page, the examples included (scripts/doc.sh; skipped, exit 77, where
+# doxygen is not installed)
+add_test(NAME test_doc COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/../../scripts/doc.sh
+                               ${CMAKE_CURRENT_BINARY_DIR}/doc)
+set_tests_properties(test_doc PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
