@@ -175,48 +175,137 @@ public:
   /// the correspondence object (charts, location)
   const Corr& correspondence() const { return m_correspondence; }
 
-  /// merges into `out` (its content is replaced on success, untouched on failure).
+  /// merges the feature into `out`: the band is located on the target at the alignment (the
+  /// rotation searched if automatic), the merging boundary is computed, the region inside it is
+  /// deformed with its border on the target points, stitched in place of the part of `Ω1` inside
+  /// them and its seam faired.
   ///
-  /// Named parameters: `parameterization_alignment` (default automatic: see
-  /// `Correspondence::search_alignment()`; a given 3D scale is also the deformation's), `boundary`
-  /// (`Boundary_choice::OPTIMAL`), `loop_search` (`Loop_search::EXACT`), `number_of_iterations`
-  /// (of the boundary alternation, 50), `feature_proximity` (see `compute_optimal_boundary()`;
-  /// by default, or when negative, automatic: the boundary is computed for each exponent of
-  /// `automatic_feature_proximities()`, each loop and then `∂Ω0` itself are deformed, and they
-  /// are stitched in the order of their feature's distortion, mean `σ1/σ2` (the first one on a
-  /// tie), until one gives an output without self-intersections (`measure_seam()`, not counting
-  /// those the source already has) and without a seam edge folded beyond
-  /// `max_seam_fold_degrees`; if none does, the same loops are tried again in the same order with
-  /// the feature's stiffness divided by 10, then by 100 (not below 1), and the first of those
-  /// whose output is fine is kept; if none of those either, the first pass's with the fewest self-intersections, then
-  /// the smallest fold (a candidate whose loop the stitching cannot trace inside Ω1 is skipped;
-  /// when none is fine and the angle was automatic, the merge is redone at the best angles of up
-  /// to `other_angles` other basins of the sweep, a sweep step apart, the better output kept);
-  /// `Merge_result::boundary_candidates` lists them all; the optimal loops
-  /// are shortened across their ears, `clip_loop_ears`),
-  /// `seam_continuity` (`Seam_continuity::TANGENT`), `feature_stiffness` (100: the weight of the
-  /// feature's faces in the dual Laplacian's least squares, `face_weight_map` of
-  /// `deform_dual_laplacian()`; larger keeps the feature's shape and leaves the bending to the
-  /// rest of the region, 1 weighs all faces alike as the paper does, see the manual; while the
-  /// dual Laplacian iteration neither converges nor comes within `nearly_converged_step`, it is
-  /// divided by 10, down to 1:
-  /// `Boundary_candidate::feature_stiffness`),
-  /// `seam_fairing` (`Seam_fairing::ACROSS_SEAM`: `fair_seam()` after stitching, the feature's
-  /// vertices fixed),
-  /// `deformation` (`Deformation::DUAL_LAPLACIAN`),
-  /// `seam_triangulation` (`Seam_triangulation::REMESHED`) and `snap_tolerance` (0.1, for
-  /// `Seam_triangulation::EMBEDDED`) and `relax_seam` (`true`), passed to `stitch_into_target()`
-  /// with the feature's vertices constrained (the feature is output whole with the remeshed seam:
-  /// each of its faces is an output face; the exact embedding splits the feature faces whose loop
-  /// edges cross target edges),
-  /// `visitor` (progress of the boundary alternation; called from several threads, one at a
-  /// time), `number_of_threads` (0: all cores; the rotation search's angles and the candidates'
-  /// boundaries and deformations run in parallel, the result does not depend on it), `progress`
-  /// (a callable `f(const char* step, std::size_t done, std::size_t total)`, called one at a time
-  /// as the rotation search, the boundaries, the deformations and the stitching advance).
+  /// With the automatic `feature_proximity` (the default) the boundary is computed for each
+  /// exponent of `automatic_feature_proximities()`; each distinct loop and then `∂Ω0` itself are
+  /// deformed, and they are stitched in the order of their feature's distortion, mean `σ1/σ2` (the
+  /// first one on a tie), until one gives an output that is fine: no self-intersection
+  /// (`measure_seam()`, not counting those the source already has) and no seam edge folded beyond
+  /// `max_seam_fold_degrees`. If none is, the same loops are tried again in the same order with
+  /// the feature's stiffness divided by 10, then by 100 (not below 1), and the first fine one is
+  /// kept; if none of those either, the first pass's with the fewest self-intersections, then the
+  /// smallest fold. A candidate whose loop the stitching cannot trace inside `Ω1` is skipped.
+  /// When no candidate is fine and the angle was automatic, the merge is redone at the best angles
+  /// of up to `other_angles` other basins of the rotation sweep, a sweep step apart, and the better
+  /// output is kept. `Merge_result::boundary_candidates` lists the candidates. The optimal loops
+  /// are shortened across their ears (`clip_loop_ears` of `compute_optimal_boundary()`); `∂Ω0` is
+  /// used as it is.
   ///
   /// The paper's own merge is `seam_continuity(Seam_continuity::POSITION)`,
   /// `feature_stiffness(1)`, `seam_fairing(Seam_fairing::NONE)`.
+  ///
+  /// \tparam OutputMesh a model of `MutableFaceGraph` with an internal `vertex_point` property
+  /// \tparam NamedParameters a sequence of named parameters
+  ///
+  /// \param out receives the merged mesh (its content is replaced on success, untouched on failure)
+  /// \param np an optional sequence of named parameters among the ones listed below (the
+  ///        package's own in `CGAL::Poisson_mesh_merging::parameters`)
+  ///
+  /// \cgalNamedParamsBegin
+  ///   \cgalParamNBegin{parameterization_alignment}
+  ///     \cgalParamDescription{where the source chart goes on the target chart, each part given or
+  ///       automatic (see `Correspondence::search_alignment()`); a given 3D scale is also the scale
+  ///       the region is deformed at}
+  ///     \cgalParamType{`Chart_alignment`}
+  ///     \cgalParamDefault{`Chart_alignment()`: everything automatic}
+  ///   \cgalParamNEnd
+  ///   \cgalParamNBegin{boundary}
+  ///     \cgalParamDescription{the optimal merging boundary, or `∂Ω0` as the user gave it}
+  ///     \cgalParamType{`Boundary_choice`}
+  ///     \cgalParamDefault{`Boundary_choice::OPTIMAL`}
+  ///   \cgalParamNEnd
+  ///   \cgalParamNBegin{loop_search}
+  ///     \cgalParamDescription{the search of the cheapest enclosing loop, see `compute_optimal_boundary()`}
+  ///     \cgalParamType{`Loop_search`}
+  ///     \cgalParamDefault{`Loop_search::EXACT`}
+  ///   \cgalParamNEnd
+  ///   \cgalParamNBegin{number_of_iterations}
+  ///     \cgalParamDescription{the largest number of loop searches of the boundary alternation}
+  ///     \cgalParamType{an integer, at least 0}
+  ///     \cgalParamDefault{50}
+  ///   \cgalParamNEnd
+  ///   \cgalParamNBegin{feature_proximity}
+  ///     \cgalParamDescription{the exponent `α` of `compute_optimal_boundary()`, at most
+  ///       `max_feature_proximity`; negative: the automatic choice described above}
+  ///     \cgalParamType{double}
+  ///     \cgalParamDefault{-1 (automatic)}
+  ///   \cgalParamNEnd
+  ///   \cgalParamNBegin{deformation}
+  ///     \cgalParamDescription{the deformer of the region inside the boundary}
+  ///     \cgalParamType{`Deformation`}
+  ///     \cgalParamDefault{`Deformation::DUAL_LAPLACIAN`}
+  ///   \cgalParamNEnd
+  ///   \cgalParamNBegin{seam_continuity}
+  ///     \cgalParamDescription{what the deformation keeps continuous across the seam: the positions,
+  ///       or the positions and the target's tangent plane (`border_neighbors` of
+  ///       `deform_dual_laplacian()`)}
+  ///     \cgalParamType{`Seam_continuity`}
+  ///     \cgalParamDefault{`Seam_continuity::TANGENT`}
+  ///   \cgalParamNEnd
+  ///   \cgalParamNBegin{feature_stiffness}
+  ///     \cgalParamDescription{the weight of the feature's faces in the dual Laplacian's least
+  ///       squares (`face_weight_map` of `deform_dual_laplacian()`): larger keeps the feature's shape
+  ///       and leaves the bending to the rest of the region, 1 weighs all faces alike as the paper
+  ///       does. While the iteration neither converges nor comes within `nearly_converged_step`,
+  ///       the deformation is redone with the weight divided by 10, down to 1
+  ///       (`Boundary_candidate::feature_stiffness` says which was kept)}
+  ///     \cgalParamType{double in (0, 1e6]}
+  ///     \cgalParamDefault{100}
+  ///   \cgalParamNEnd
+  ///   \cgalParamNBegin{seam_fairing}
+  ///     \cgalParamDescription{what `fair_seam()` fairs after stitching, the feature's vertices fixed}
+  ///     \cgalParamType{`Seam_fairing`}
+  ///     \cgalParamDefault{`Seam_fairing::ACROSS_SEAM`}
+  ///   \cgalParamNEnd
+  ///   \cgalParamNBegin{seam_triangulation}
+  ///     \cgalParamDescription{the target side of the seam, see `stitch_into_target()`; the feature's
+  ///       vertices are constrained, so that with the remeshed seam each feature face is an output
+  ///       face (the exact embedding splits the feature faces whose loop edges cross target edges)}
+  ///     \cgalParamType{`Seam_triangulation`}
+  ///     \cgalParamDefault{`Seam_triangulation::REMESHED`}
+  ///   \cgalParamNEnd
+  ///   \cgalParamNBegin{snap_tolerance}
+  ///     \cgalParamDescription{the relative snapping distance of `Seam_triangulation::EMBEDDED`, see
+  ///       `stitch_into_target()`}
+  ///     \cgalParamType{double, at least 0}
+  ///     \cgalParamDefault{0.1}
+  ///   \cgalParamNEnd
+  ///   \cgalParamNBegin{relax_seam}
+  ///     \cgalParamDescription{whether the region's triangles at the seam are repaired, see
+  ///       `stitch_into_target()`}
+  ///     \cgalParamType{bool}
+  ///     \cgalParamDefault{`true`}
+  ///   \cgalParamNEnd
+  ///   \cgalParamNBegin{number_of_threads}
+  ///     \cgalParamDescription{how many threads the rotation search's angles and the candidates'
+  ///       boundaries and deformations run on (0: all cores); the result does not depend on it}
+  ///     \cgalParamType{unsigned int}
+  ///     \cgalParamDefault{0}
+  ///   \cgalParamNEnd
+  ///   \cgalParamNBegin{visitor}
+  ///     \cgalParamDescription{called as `visitor(iteration, energy)` after each loop search of the
+  ///       boundary alternations; from several threads, one call at a time}
+  ///     \cgalParamDefault{no call}
+  ///   \cgalParamNEnd
+  ///   \cgalParamNBegin{progress}
+  ///     \cgalParamDescription{called as `f(step, done, total)` (`const char*`, `std::size_t`,
+  ///       `std::size_t`), one call at a time, as the rotation search, the boundaries, the
+  ///       deformations and the stitching advance}
+  ///     \cgalParamDefault{no call}
+  ///   \cgalParamNEnd
+  /// \cgalNamedParamsEnd
+  ///
+  /// \returns the alignment, the boundary and its candidates, the deformation, the stitching maps,
+  ///          the seam's figures, the distortion and the timings (`Merge_result`)
+  ///
+  /// \throws Invalid_input `INVALID_PARAMETER` for a named parameter out of its range,
+  ///         `OUTSIDE_TARGET_REGION` when the band does not fit in `Ω1`, and the errors of the
+  ///         steps (`Correspondence::locate()`, `compute_optimal_boundary()`,
+  ///         `stitch_into_target()`); nothing is written to `out` then.
   template <typename OutputMesh, typename NamedParameters = parameters::Default_named_parameters>
   Result merge(OutputMesh& out, const NamedParameters& np = parameters::default_values()) const
   {
@@ -704,12 +793,24 @@ private:
 /// merges the feature `Ωf` of `source` into `target`: correspondence (`compute_correspondence()`),
 /// optimal boundary (`compute_optimal_boundary()`, or `∂Ω0` with
 /// `boundary = Boundary_choice::UNOPTIMIZED`), deformation of the region inside the boundary
-/// (`deform_dual_laplacian()`) and stitching (`stitch_into_target()`), writing one mesh to `out`.
+/// (`deform_dual_laplacian()`), stitching (`stitch_into_target()`) and the fairing of the seam
+/// (`fair_seam()`), writing one mesh to `out`: `Mesh_merger(source, roi_faces, feature_faces,
+/// target, target_roi_faces).merge(out, np)`.
 ///
-/// \param source the source mesh, \param roi_faces `Ω0`, \param feature_faces `Ωf ⊂ Ω0`
-/// \param target the target mesh, \param target_roi_faces `Ω1`
+/// \tparam SourceMesh, TargetMesh models of `FaceListGraph` (triangle meshes) with internal
+///         vertex points
+/// \tparam FaceRange1, FaceRange2, FaceRange3 ranges of face descriptors of the source (the first
+///         two) and of the target
+/// \tparam OutputMesh a model of `MutableFaceGraph` with an internal `vertex_point` property
+/// \tparam NamedParameters a sequence of named parameters
+///
+/// \param source the source mesh
+/// \param roi_faces `Ω0`, a topological disk of `source`
+/// \param feature_faces `Ωf ⊂ Ω0`, not touching `∂Ω0`
+/// \param target the target mesh
+/// \param target_roi_faces `Ω1`, a topological disk of `target`
 /// \param out the output mesh (replaced on success, untouched on failure)
-/// \param np named parameters as `Mesh_merger::merge()`
+/// \param np the named parameters of `Mesh_merger::merge()`
 /// \returns the boundary, energies, deformation, stitching maps, distortion and timings
 /// \throws Invalid_input from any stage; nothing is written to `out` then
 /// \sa `Mesh_merger` to merge again with another alignment without recomputing the charts
