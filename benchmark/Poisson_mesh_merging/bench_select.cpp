@@ -6,7 +6,7 @@
 // one pass over the mesh (the nearest vertex to a point, as the CLI's --point does: the baseline),
 // the time of the selection and its ratio to the baseline, the peak memory of the process before
 // and after the selection and the growth per input vertex; up to a given size, also the heat
-// method on the whole mesh (what the selection did before it worked on a ball around the center).
+// method on the whole mesh (the alternative to the ball around the center that the selection uses).
 // Each size runs in a child process, so that each peak is its own.
 //
 // Usage: bench_select [max_vertices (default 4200000)] [max_vertices_of_the_whole_mesh_heat

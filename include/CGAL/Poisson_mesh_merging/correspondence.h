@@ -206,8 +206,9 @@ public:
   ///   angle with steps halved from half the sweep step down to `finest_step_degrees`. Each
   ///   angle is scored by the energy of its optimal boundary (`compute_optimal_boundary()`, the
   ///   paper's alternation, `feature_proximity` 0), divided by the scale of its similarity so
-  ///   that angles at different scales compare (one loop search, a cheaper score, ranked the
-  ///   angles differently: see `bench_alignment_search`); angles at which `∂Ω0` does not fit in
+  ///   that angles at different scales compare (the energy of a single loop search would be
+  ///   cheaper but ranks the angles differently: `bench_alignment_search` compares the two);
+  ///   angles at which `∂Ω0` does not fit in
   ///   Ω1 with the margin (for a given scale) are skipped.
   ///
   /// The angles of the sweep, and the two of each refinement step, are placed on up to `threads`

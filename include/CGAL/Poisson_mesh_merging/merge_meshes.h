@@ -496,8 +496,8 @@ private:
       return kept;
     };
     // the candidates' boundaries, then the deformations of those whose loop was not found before,
-    // each on up to `threads` threads; the results are then read in the trials' order, as the
-    // sequential loop did (a candidate whose region cannot be deformed is skipped, but the first
+    // each on up to `threads` threads; the results are then read in the trials' order, as a
+    // sequential loop would (a candidate whose region cannot be deformed is skipped, but the first
     // one, the paper's optimum, must succeed). Each phase's wall time is split between the
     // stages in proportion to their times summed over the jobs.
     const std::size_t n_trials = trials.size();

@@ -608,7 +608,7 @@ private:
       }
       std::reverse(path.begin(), path.end());
       // among equal costs (a loop along the cut passes through several cut vertices), the first
-      // cut vertex in the order of the unpruned recursion, as the search did before it pruned
+      // cut vertex in the order of the unpruned recursion, so that pruning never changes the loop
       if(d < m_best || (d == m_best && m_best_index >= 0 && m_rank[mid] < m_rank[m_best_index])) {
         m_best = d;
         m_best_index = mid;

@@ -159,9 +159,9 @@ bool spans_face(const Mesh& m, Vertex a, Vertex b, Vertex c, typename boost::gra
 /// triangles below 20.7 degrees). Loop points are never moved: `v_i`
 /// is placed exactly at the target point of `c_i`, and no target vertex is shared with the seam.
 /// The strip's triangles are chords of the target near the seam (their vertices are on the
-/// target surface). Measured on jittered grids
-/// (test_stitch's sweep, 10 random loops each): no seam triangle below 20.7 degrees on the target
-/// side, where the exact embedding below leaves 0.01 to 3.5 degrees.
+/// target surface). On jittered grids `test_stitch` checks that the target side of the seam has
+/// no angle below the smaller of 20.7 degrees and the target region's smallest; its
+/// `tolerance_sweep` prints the smallest seam angles of both ways (benchmark/README.md).
 ///
 /// <b>Exact embedding (`Seam_triangulation::EMBEDDED`).</b> The polyline `c_0 c_1 .. c_{n-1} c_0`
 /// is embedded exactly in the chart triangulation of `Ω1`: each `c_i` becomes a vertex (a target
@@ -190,8 +190,8 @@ bool spans_face(const Mesh& m, Vertex a, Vertex b, Vertex c, typename boost::gra
 /// `e` is put on the edge (the edge is split, not the face); a segment that passes within
 /// `snap_tolerance × min(ℓ(x), |c_i c_{i+1}|)` of a vertex (strictly between its ends) goes
 /// through it. So snapping moves the seam by at most that fraction of the local edge length of
-/// either mesh, and removes the thinnest triangles (measured on jittered grids: with 40 loop
-/// points the smallest seam angle is 0.1° at `1e-3`, 1.5° at `0.1`). A vertex that is already on
+/// either mesh, and removes the thinnest triangles (the smallest seam angle grows with the
+/// tolerance: `test_stitch`'s `tolerance_sweep`). A vertex that is already on
 /// the loop is never snapped to (two loop points are never merged; a loop point close to a taken
 /// vertex is inserted where it is). If snapping makes the polyline touch itself (a loop that
 /// comes within the tolerance of itself), the embedding is redone without snapping
@@ -216,10 +216,6 @@ bool spans_face(const Mesh& m, Vertex a, Vertex b, Vertex c, typename boost::gra
 /// the Jacobian of the lift) or towards their chart centroid, lifted back onto the target, a move
 /// kept when it widens the smallest 3D angle of its triangles and keeps them counterclockwise in the
 /// chart (where the chart stretches, a triangle of 20.7 degrees in the chart can be a cap in 3D).
-/// Measured on 45 pairs of CGAL's meshes (homer, lion-head, mannequin-devil onto sphere966, bear,
-/// bunny00): the region triangles at the seam below the smallest angle of both input regions went
-/// from 37 (in 13 pairs, down to 0.9 degrees) to 3 (in 2 pairs, down to 2.4 degrees), with no
-/// change of the feature and at most 0.2% on the region's mean distortion.
 ///
 /// The 3D points of the seam are the target's: a loop vertex `v_i` is placed at the target point
 /// of `c_i` (embedded: the target vertex it snapped to, or its interpolation), not at

@@ -13,9 +13,9 @@
 // a chart may need several pin choices. Here the normal matrix over all the variables is assembled
 // once, straight into its compressed lower triangle, and each pin choice only extracts its free
 // block (the pins' rows and columns move to the right-hand side) and factors it with
-// `Spd_factorization`. The factorisation is most of the time: with CHOLMOD a solve is about 2 to 2.5
-// times faster than CGAL's from 30K vertices on, with Eigen's SimplicialLDLT (CGAL's own solver)
-// only about 1.2 times. The result equals CGAL's up to rounding.
+// `Spd_factorization`. The factorisation is most of the time, so the gain over CGAL's comes mostly
+// from CHOLMOD (`bench_correspondence --lscm-sizes` times both; benchmark/README.md). The result
+// equals CGAL's up to rounding.
 
 #ifndef CGAL_POISSON_MESH_MERGING_INTERNAL_LSCM_H
 #define CGAL_POISSON_MESH_MERGING_INTERNAL_LSCM_H

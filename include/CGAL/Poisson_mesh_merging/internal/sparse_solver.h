@@ -9,8 +9,8 @@
 // CGAL_POISSON_MESH_MERGING_USE_SUITESPARSE is defined (the CMake target defines it when it finds
 // SuiteSparse), else Eigen's SimplicialLDLT; general ones (the fairing's bi-Laplacian, through
 // `Polygon_mesh_processing::fair()`): UMFPACK, else Eigen's SparseLU (CGAL's default). With an
-// optimised BLAS (OpenBLAS) CHOLMOD factors a 100K-unknown mesh system 2 to 4 times faster and
-// solves it 3 times faster; UMFPACK factors a 60K-unknown bi-Laplacian 4 times faster.
+// optimised BLAS (OpenBLAS) the SuiteSparse factorisations are several times faster on the
+// package's mesh systems (benchmark/README.md: how to compare the two builds).
 
 #ifndef CGAL_POISSON_MESH_MERGING_INTERNAL_SPARSE_SOLVER_H
 #define CGAL_POISSON_MESH_MERGING_INTERNAL_SPARSE_SOLVER_H

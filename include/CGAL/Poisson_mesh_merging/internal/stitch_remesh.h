@@ -509,9 +509,7 @@ Remesh_counts remesh_seam_strip(Stitch_chart_triangulation& ct, const std::size_
   // A point that the refinement puts on a kept edge splits the kept face behind (into coplanar
   // pieces, fanned from its third corner); where those pieces would be thinner than 20 degrees and
   // than the kept face itself, the kept face joins the strip instead and the strip is redone (at
-  // most `max_rounds` times; the last refinement is kept as it is). (Measured on 74 random pairs:
-  // the strip's smallest angle, median over the pairs, 12.0 -> 20.1 degrees; joining only the kept
-  // faces without an angle below 20 degrees gave 19.0.)
+  // most `max_rounds` times; the last refinement is kept as it is).
   constexpr int max_rounds = 3;
   const double piece_cos_bound = std::cos(20. * CGAL_PI / 180);
   // the refinement's bound on the squared sine of the smallest angle (20.7 degrees)
