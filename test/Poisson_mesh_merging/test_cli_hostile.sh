@@ -109,7 +109,7 @@ printf 'ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty floa
 expect "PLY NaN" 1 "nan.ply', line 11: vertex 1: its y coordinate is not a number" -- "$pmm" select --mesh nan.ply --center 0 --radius 1 -o s.txt
 printf 'ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nend_header\n0 0\n1 0\n0 1\n' > noz.ply
 expect "PLY without z" 1 "needs the scalar properties x, y and z" -- "$pmm" select --mesh noz.ply --center 0 --radius 1 -o s.txt
-# a far vertex makes needles; CGAL's heat method used to loop forever on it
+# a far vertex makes needles, on which CGAL's heat method would loop forever: select must end
 awk 'NR == 4 { print "1e9 1e9 1e9"; next } { print }' "$data/elephant.off" > needle.off
 expect "needles around a far vertex (select ends)" 0 "topological disk" -- "$pmm" select --mesh needle.off --center 97 --radius 0.15 -o needle_roi.txt
 rm -f needle_roi.txt

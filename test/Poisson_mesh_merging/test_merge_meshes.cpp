@@ -352,8 +352,7 @@ BOOST_AUTO_TEST_CASE(bumpy_sphere_onto_larger_sphere)
   const auto roi = disk(source, 0, 0.9), feature = disk(source, 0, 0.45);
   const auto target_roi = disk(target, 1 + 25 * 70, 2.2); // a vertex on the equator
   // the bump, scaled to fill Ω1 (2.5 times), must bend to the larger sphere: the default's stiff
-  // feature and tangent seam distort it 1.157 against the paper's merge 1.054 (1.116 against
-  // 1.068 at the charts' identity, the alignment before the automatic placement)
+  // feature and tangent seam distort it 1.157 against the paper's merge 1.054
   check_optimal_beats_unoptimized(source, roi, feature, target, target_roi, nullptr, 1.10);
 }
 

@@ -24,9 +24,9 @@
 #include <set>
 #include <unordered_map>
 
-// The search as it was before its divide and conquer shared one graph of the opened band (a
-// graph built per region, distances reset per run): the optimised search must return the same
-// loop, vertex for vertex, wherever the cheapest loop is unique.
+// A reference search, written plainly: the same divide and conquer with a graph built per region
+// and distances reset per run. The optimised search (one graph of the opened band, stamped state,
+// pruning) must return the same loop, vertex for vertex, wherever the cheapest loop is unique.
 namespace CGAL {
 namespace Poisson_mesh_merging {
 namespace internal {
