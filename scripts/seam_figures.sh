@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The manual's before/after pictures of one seam: the demo's case (the devil's horn onto
+# The manual's two pictures of one seam, side by side: the demo's case (the devil's horn onto
 # sphere966.off, the demo's regions and camera) merged as the paper does (the positions only
 # across the seam, every face weighted alike, no fairing) and with the defaults (the target's
 # tangent plane, a stiff feature, the seam faired). Writes
