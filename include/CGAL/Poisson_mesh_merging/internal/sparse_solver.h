@@ -4,13 +4,13 @@
 // Author(s): Poisson_mesh_merging contributors
 //
 // The sparse factorisations that the package's linear systems use. Symmetric positive definite
-// ones (the dual Laplacian's normal matrix, the LSCM normal equations): CHOLMOD's supernodal
-// Cholesky (SuiteSparse, through Eigen's CholmodSupport) when
+// ones (the dual Laplacian's normal matrix, the LSCM normal equations): CHOLMOD's Cholesky,
+// simplicial or supernodal as it chooses (SuiteSparse, through Eigen's CholmodSupport) when
 // CGAL_POISSON_MESH_MERGING_USE_SUITESPARSE is defined (the CMake target defines it when it finds
 // SuiteSparse), else Eigen's SimplicialLDLT; general ones (the fairing's bi-Laplacian, through
 // `Polygon_mesh_processing::fair()`): UMFPACK, else Eigen's SparseLU (CGAL's default). With an
-// optimised BLAS (OpenBLAS) CHOLMOD factors a 100K-unknown mesh system 2 to 4 times faster and
-// solves it 3 times faster; UMFPACK factors a 60K-unknown bi-Laplacian 4 times faster.
+// optimised BLAS (OpenBLAS) the SuiteSparse factorisations are several times faster on the
+// package's mesh systems (benchmark/README.md: how to compare the two builds).
 
 #ifndef CGAL_POISSON_MESH_MERGING_INTERNAL_SPARSE_SOLVER_H
 #define CGAL_POISSON_MESH_MERGING_INTERNAL_SPARSE_SOLVER_H
