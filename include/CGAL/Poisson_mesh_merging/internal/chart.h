@@ -309,6 +309,8 @@ public:
     };
 
     std::vector<std::pair<vertex_descriptor, vertex_descriptor> > tried;
+    std::vector<Point_2> first_chart; // the first attempt's chart and status
+    SMP::Error_code first_status = SMP::OK;
     lscm_attempts = 0;
     // first the border's diameter: LSCM's chart depends on its two pins, and these two depend
     // only on the region's shape (CGAL's default pins are extremes along a world axis), so that
@@ -330,11 +332,19 @@ public:
         if(k == 1) diameter_pins = border_param;
       }
       reset();
-      ++lscm_attempts;
-      if(accept(lscm(border_param))) return done("LSCM");
+      const SMP::Error_code status = lscm(border_param);
+      if(++lscm_attempts == 1) { // the diameter's chart, kept for the MVC post-processing below
+        first_status = status;
+        for(vertex_descriptor v : vertices(mesh)) first_chart.push_back(get(uv, v));
+      }
+      if(accept(status)) return done("LSCM");
     }
     reset();
-    if(lscm(diameter_pins) == SMP::OK &&
+    if(lscm_attempts > 0) {
+      std::size_t i = 0;
+      for(vertex_descriptor v : vertices(mesh)) put(uv, v, first_chart[i++]);
+    }
+    if((lscm_attempts > 0 ? first_status : lscm(diameter_pins)) == SMP::OK &&
        accept(SMP::MVC_post_processor_3<Mesh>().parameterize(mesh, bh, uv, vimap)))
       return done("LSCM with MVC post-processing");
     reset();
