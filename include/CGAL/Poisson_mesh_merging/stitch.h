@@ -12,7 +12,9 @@
 #include <CGAL/Poisson_mesh_merging/Error.h>
 #include <CGAL/Poisson_mesh_merging/parameters.h>
 #include <CGAL/Poisson_mesh_merging/internal/face_set.h>
+#include <CGAL/Poisson_mesh_merging/internal/stitch_chart_grid.h>
 #include <CGAL/Poisson_mesh_merging/internal/stitch_chart_triangulation.h>
+#include <CGAL/Poisson_mesh_merging/internal/stitch_embed.h>
 #include <CGAL/Poisson_mesh_merging/internal/stitch_relax.h>
 #include <CGAL/Poisson_mesh_merging/internal/stitch_remesh.h>
 #include <CGAL/Poisson_mesh_merging/internal/stitch_split_face.h>
@@ -121,6 +123,492 @@ bool spans_face(const Mesh& m, Vertex a, Vertex b, Vertex c, typename boost::gra
   f = face(h.first, m);
   return true;
 }
+
+} // namespace internal
+#endif
+
+#ifndef DOXYGEN_RUNNING
+namespace internal {
+
+/// The steps of `stitch_into_target()`, in order (`run()`); the state that they share is in the
+/// members. The target side of the seam is made by one of two strategies: `remesh_seam_strip()`
+/// (internal/stitch_remesh.h) or `Seam_embedder` (internal/stitch_embed.h).
+template <typename SourceMesh, typename DeformedPointMap, typename TargetMesh, typename TargetChartMap,
+          typename OutputMesh, typename ConstrainedMap, typename SourcePointMap, typename TargetPointMap>
+class Seam_stitcher
+{
+  using SGT = boost::graph_traits<SourceMesh>;
+  using TGT = boost::graph_traits<TargetMesh>;
+  using s_vertex = typename SGT::vertex_descriptor;
+  using s_face = typename SGT::face_descriptor;
+  using s_halfedge = typename SGT::halfedge_descriptor;
+  using t_vertex = typename TGT::vertex_descriptor;
+  using t_face = typename TGT::face_descriptor;
+  using CT = Stitch_chart_triangulation;
+  using Point_2 = CT::Point_2;
+  using Out_point = typename boost::property_traits<
+    typename boost::property_map<OutputMesh, CGAL::vertex_point_t>::type>::value_type;
+  using Error = Error_code;
+
+  // REMESHED: target vertices closer to the loop than this fraction of their shortest chart edge
+  // are removed (the strip's refinement would otherwise follow them down to tiny triangles)
+  static constexpr double remesh_clearance = 0.5;
+  // the seam relaxation repairs the region's triangles next to the seam with an angle below this
+  static constexpr double relax_angle_bound_degrees = 20.;
+
+public:
+  Seam_stitcher(const SourceMesh& source_mesh, DeformedPointMap deformed_positions, const TargetMesh& target_mesh,
+                TargetChartMap target_chart, ConstrainedMap constrained, SourcePointMap svpm, TargetPointMap tvpm,
+                const double tol, const bool relax, const Seam_triangulation seam_mode)
+    : source_mesh(source_mesh), deformed_positions(deformed_positions), target_mesh(target_mesh),
+      target_chart(target_chart), constrained(constrained), svpm(svpm), tvpm(tvpm), tol(tol), relax(relax),
+      seam_mode(seam_mode), region(source_mesh) {}
+
+  template <typename RegionFaceRange, typename ChartPoint, typename TargetFaceRange>
+  Stitch_result run(const RegionFaceRange& region_faces, const std::vector<s_vertex>& loop_vertices,
+                    const std::vector<ChartPoint>& loop_chart_points, const TargetFaceRange& target_region_faces,
+                    OutputMesh& out)
+  {
+    check_loop_sizes(loop_vertices.size(), loop_chart_points.size());
+    const std::vector<s_halfedge> cycle = read_region(region_faces);
+    read_loop(loop_vertices, loop_chart_points);
+    orient_loop(cycle);
+    check_distinct_chart_points();
+    check_counterclockwise();
+    copy_target_vertices();
+    read_target_faces(target_region_faces);
+    add_target_triangles();
+    make_target_side();
+    output_target_vertices();
+    output_region_vertices();
+    output_target_faces();
+    output_seam();
+    output_region_faces();
+    relax_region_seam_faces();
+    build(out);
+    return result;
+  }
+
+private:
+  static Out_point make_point(const std::array<double, 3>& p) { return Out_point(p[0], p[1], p[2]); }
+  /// loop position in the caller's numbering (for error indices)
+  std::size_t user_index(std::size_t i) const { return reversed ? n - 1 - i : i; }
+
+  // ---- loop sizes ----
+  void check_loop_sizes(const std::size_t n_vertices, const std::size_t n_chart_points)
+  {
+    n = n_vertices;
+    if(n_chart_points != n)
+      throw Invalid_input(Error::INVALID_PARAMETER, "loop_vertices has " + std::to_string(n) +
+                          " entries but loop_chart_points has " + std::to_string(n_chart_points) +
+                          ": give one chart point per loop vertex");
+    if(n < 3)
+      throw Invalid_input(Error::DEGENERATE_INPUT, "the loop needs at least 3 vertices");
+  }
+
+  // ---- source region ----
+  /// fills `region`; returns its single border cycle
+  template <typename RegionFaceRange>
+  std::vector<s_halfedge> read_region(const RegionFaceRange& region_faces)
+  {
+    std::unordered_set<s_face> source_faces(faces(source_mesh).begin(), faces(source_mesh).end());
+    {
+      std::size_t i = 0;
+      for(s_face f : region_faces) {
+        if(!source_faces.count(f) || !region.insert(f))
+          throw Invalid_input(Error::INVALID_FACE, "region face #" + std::to_string(i) +
+                              " is not a face of the source or is repeated", i);
+        if(!is_triangle(halfedge(f, source_mesh), source_mesh))
+          throw Invalid_input(Error::NOT_A_TRIANGLE_MESH, "region face #" + std::to_string(i) +
+                              " of the source is not a triangle", i);
+        ++i;
+      }
+    }
+    if(region.size() == 0) throw Invalid_input(Error::EMPTY_REGION, "the source region has no face");
+    const std::vector<std::vector<s_halfedge> > cycles = region.border_cycles();
+    if(cycles.size() != 1)
+      throw Invalid_input(Error::REGION_NOT_A_DISK, "the source region has " + std::to_string(cycles.size()) +
+                          " border cycles; it must have exactly one (a disk, possibly with handles)");
+    return cycles.front();
+  }
+
+  template <typename ChartPoint>
+  void read_loop(const std::vector<s_vertex>& loop_vertices, const std::vector<ChartPoint>& loop_chart_points)
+  {
+    loop = loop_vertices;
+    cpt.resize(n);
+    for(std::size_t i = 0; i < n; ++i) {
+      cpt[i] = {CGAL::to_double(loop_chart_points[i].x()), CGAL::to_double(loop_chart_points[i].y())};
+      if(!std::isfinite(cpt[i][0]) || !std::isfinite(cpt[i][1]))
+        throw Invalid_input(Error::DEGENERATE_INPUT, "loop chart point " + std::to_string(i) + " is not finite", i);
+    }
+  }
+
+  /// the loop, in the orientation with the region on its left
+  void orient_loop(const std::vector<s_halfedge>& cyc)
+  {
+    std::unordered_map<s_vertex, std::size_t> pos;
+    for(std::size_t i = 0; i < n; ++i)
+      if(!pos.emplace(loop[i], i).second)
+        throw Invalid_input(Error::INVALID_LOOP, "loop vertex " + std::to_string(i) + " is repeated", i);
+    if(cyc.size() != n)
+      throw Invalid_input(Error::INVALID_LOOP, "the region's border cycle has " + std::to_string(cyc.size()) +
+                          " vertices but the loop has " + std::to_string(n) +
+                          ": loop_vertices must be the border cycle of region_faces");
+    auto it0 = pos.find(source(cyc[0], source_mesh));
+    if(it0 == pos.end())
+      throw Invalid_input(Error::INVALID_LOOP, "a border vertex of the region is not in loop_vertices: "
+                          "loop_vertices must be the border cycle of region_faces");
+    const std::size_t s0 = it0->second;
+    bool forward = true, backward = true;
+    for(std::size_t k = 0; k < n; ++k) {
+      const s_vertex v = source(cyc[k], source_mesh);
+      if(loop[(s0 + k) % n] != v) forward = false;
+      if(loop[(s0 + n - k) % n] != v) backward = false;
+    }
+    if(!forward && !backward) {
+      std::size_t bad = 0;
+      for(std::size_t k = 0; k < n; ++k)
+        if(loop[(s0 + k) % n] != source(cyc[k], source_mesh)) { bad = (s0 + k) % n; break; }
+      throw Invalid_input(Error::INVALID_LOOP, "loop_vertices is not the ordered border cycle of the "
+                          "region (first mismatch at loop position " + std::to_string(bad) + ")", bad);
+    }
+    if(!forward) {
+      reversed = true;
+      std::reverse(loop.begin(), loop.end());
+      std::reverse(cpt.begin(), cpt.end());
+    }
+  }
+
+  void check_distinct_chart_points() const
+  {
+    std::vector<std::size_t> order(n);
+    for(std::size_t i = 0; i < n; ++i) order[i] = i;
+    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return cpt[a] < cpt[b] || (cpt[a] == cpt[b] && a < b); });
+    for(std::size_t k = 0; k + 1 < n; ++k)
+      if(cpt[order[k]] == cpt[order[k + 1]]) {
+        const std::size_t i = reversed ? n - 1 - order[k] : order[k + 1];
+        const std::size_t j = reversed ? n - 1 - order[k + 1] : order[k];
+        throw Invalid_input(Error::DEGENERATE_INPUT, "loop chart points " + std::to_string(j) + " and " +
+                            std::to_string(i) + " coincide: the seam would be degenerate", i);
+      }
+  }
+
+  void check_counterclockwise() const
+  {
+    double area2 = 0;
+    for(std::size_t i = 0; i < n; ++i) {
+      const auto &a = cpt[i], &b = cpt[(i + 1) % n];
+      area2 += a[0] * b[1] - a[1] * b[0];
+    }
+    if(!(area2 > 0))
+      throw Invalid_input(Error::INVALID_LOOP, "the loop runs clockwise in the target chart (with the "
+                          "region on its left it must run counterclockwise): is the source region "
+                          "oriented like the target, and the chart orientation preserving?");
+  }
+
+  // ---- target copy ----
+  void copy_target_vertices()
+  {
+    for(t_vertex v : vertices(target_mesh)) {
+      Stitch_vertex sv;
+      sv.p = to_double3(get(tvpm, v));
+      sv.target_index = static_cast<long>(tverts.size());
+      tindex.emplace(v, ct.add_vertex(sv));
+      tverts.push_back(v);
+    }
+  }
+
+  /// `tfaces` (all the target's faces) and `in_omega` (those of Ω1)
+  template <typename TargetFaceRange>
+  void read_target_faces(const TargetFaceRange& target_region_faces)
+  {
+    for(t_face f : faces(target_mesh)) {
+      if(!is_triangle(halfedge(f, target_mesh), target_mesh))
+        throw Invalid_input(Error::NOT_A_TRIANGLE_MESH, "target face #" + std::to_string(tfaces.size()) +
+                            " is not a triangle", tfaces.size());
+      tface_index.emplace(f, static_cast<int>(tfaces.size()));
+      tfaces.push_back(f);
+    }
+    in_omega.assign(tfaces.size(), 0);
+    std::size_t i = 0;
+    for(t_face f : target_region_faces) {
+      auto it = tface_index.find(f);
+      if(it == tface_index.end() || in_omega[it->second])
+        throw Invalid_input(Error::INVALID_FACE, "target region face #" + std::to_string(i) +
+                            " is not a face of the target or is repeated", i);
+      in_omega[it->second] = 1;
+      ++i;
+    }
+    if(i == 0) throw Invalid_input(Error::EMPTY_REGION, "the target region Ω1 has no face");
+  }
+
+  /// the chart point of a vertex of Ω1 (read once)
+  void read_chart_point(Stitch_vertex& sv) const
+  {
+    if(sv.has_chart) return;
+    const auto c = get(target_chart, tverts[sv.target_index]);
+    const double x = CGAL::to_double(c.x()), y = CGAL::to_double(c.y());
+    if(!std::isfinite(x) || !std::isfinite(y))
+      throw Invalid_input(Error::PARAMETERIZATION_FAILED, "the target chart point of target vertex " +
+                          std::to_string(sv.target_index) + " is not finite", sv.target_index);
+    sv.uv = Point_2(x, y);
+    sv.has_chart = true;
+    sv.radius = std::numeric_limits<double>::infinity();
+  }
+
+  void add_target_triangles()
+  {
+    ct.ts.reserve(tfaces.size() + 16 * n);
+    ct.edge_triangle.reserve(3 * tfaces.size() + 48 * n);
+    ct.target_edges.reserve(3 * tfaces.size() / 2 + 16);
+    for(std::size_t fi = 0; fi < tfaces.size(); ++fi) {
+      std::array<int, 3> t;
+      int k = 0;
+      for(auto h : halfedges_around_face(halfedge(tfaces[fi], target_mesh), target_mesh)) t[k++] = tindex[target(h, target_mesh)];
+      if(in_omega[fi])
+        for(int j = 0; j < 3; ++j) read_chart_point(ct.vs[t[j]]);
+      for(int j = 0; j < 3; ++j) ct.target_edges.insert(CT::ukey(t[j], t[(j + 1) % 3]));
+      if(ct.add_triangle(t[0], t[1], t[2], in_omega[fi] != 0, static_cast<int>(fi)) < 0)
+        throw Invalid_input(Error::DEGENERATE_INPUT, "the target is not an oriented 2-manifold near face #" +
+                            std::to_string(fi), fi);
+      if(in_omega[fi]) {
+        if(CT::orient(ct.vs[t[0]].uv, ct.vs[t[1]].uv, ct.vs[t[2]].uv) <= 0)
+          throw Invalid_input(Error::PARAMETERIZATION_FAILED, "target face #" + std::to_string(fi) +
+                              " is flipped or flat in the target chart: the chart must be one-to-one and "
+                              "orientation preserving", fi);
+        for(int j = 0; j < 3; ++j) { // snapping radii: shortest incident chart edge
+          const double l = std::sqrt(CGAL::squared_distance(ct.vs[t[j]].uv, ct.vs[t[(j + 1) % 3]].uv));
+          for(int x : {t[j], t[(j + 1) % 3]}) ct.vs[x].radius = (std::min)(ct.vs[x].radius, l);
+        }
+      }
+    }
+    n_target_vertices = ct.vs.size();
+  }
+
+  // ---- the target side of the seam: one of the two strategies ----
+  void make_target_side()
+  {
+    const Chart_face_grid grid(ct, tfaces.size()); // for locating the loop points
+    loop_cv.resize(n);
+    chains.resize(n);
+    if(seam_mode == Seam_triangulation::REMESHED) remesh_strip(grid);
+    else embed_loop(grid);
+  }
+
+  void remesh_strip(const Chart_face_grid& grid)
+  {
+    // the loop edges of region faces whose vertices are all constrained: not split, so that those
+    // faces are output whole
+    std::vector<char> keep_whole(n, 0);
+    for(std::size_t i = 0; i < n; ++i) {
+      const auto h = halfedge(loop[i], loop[(i + 1) % n], source_mesh);
+      if(!h.second || !region.contains(face(h.first, source_mesh))) continue;
+      bool all = true;
+      for(s_vertex v : vertices_around_face(h.first, source_mesh)) all = all && get(constrained, v);
+      keep_whole[i] = all;
+    }
+    const Remesh_counts rc = remesh_seam_strip(
+      ct, tfaces.size(), n_target_vertices, grid, cpt, keep_whole, relax, remesh_clearance,
+      [this](std::size_t i) { return user_index(i); }, loop_cv, chains, removed_vertex);
+    result.number_of_removed_target_faces = rc.removed_faces;
+    result.number_of_removed_target_vertices_near_seam = rc.removed_vertices_near_loop;
+    result.number_of_steiner_vertices = rc.steiner_vertices;
+    result.number_of_split_target_edges = rc.kept_edge_splits;
+    result.number_of_points_on_loop_segments = rc.loop_splits;
+    result.remeshed_strip_quality_reached = rc.quality_reached;
+    // (the strip is Delaunay in the chart; angles in 3D differ where the chart stretches, hence the
+    // strip's flips and moved Steiner points)
+    result.number_of_flips = rc.flips;
+    result.number_of_relaxed_strip_vertices = rc.relaxed_steiner_vertices;
+    result.snap_tolerance_used = 0;
+    removed.assign(ct.ts.size(), 0);
+  }
+
+  void embed_loop(const Chart_face_grid& grid)
+  {
+    auto ui = [this](std::size_t i) { return user_index(i); };
+    Seam_embedder<decltype(ui)> embedder(ct, grid, cpt, ui, loop_cv, chains);
+    const Embed_counts ec = embedder.run(tol, removed);
+    result.number_of_loop_points_on_target_vertices = ec.loop_points_on_target_vertices;
+    result.number_of_loop_points_on_target_edges = ec.loop_points_on_target_edges;
+    result.number_of_snapped_points = ec.snapped_points;
+    result.number_of_flips = ec.flips;
+    result.snap_tolerance_used = ec.snap_tolerance_used;
+    result.number_of_split_target_edges = ct.number_of_split_edges;
+    result.number_of_split_target_faces = ct.number_of_split_faces;
+    result.number_of_vertices_passed_through = ct.number_of_vertices_passed_through;
+    result.number_of_snapped_points += ct.number_of_tolerance_snaps;
+  }
+
+  // ---- 5. output vertices ----
+  void output_target_vertices()
+  {
+    cv_out.assign(ct.vs.size(), -1);
+    std::vector<char> in_kept(ct.vs.size(), 0), in_removed(ct.vs.size(), 0);
+    for(std::size_t t = 0; t < ct.ts.size(); ++t)
+      if(ct.ts[t].alive)
+        for(int x : ct.ts[t].v) (removed[t] ? in_removed : in_kept)[x] = 1;
+    for(std::size_t x = 0; x < removed_vertex.size(); ++x)
+      if(removed_vertex[x]) in_removed[x] = 1;
+    for(std::size_t x = 0; x < ct.vs.size(); ++x) // a vertex is removed iff only removed faces use it
+      if(in_kept[x] || ct.vs[x].on_chain || (x < n_target_vertices && !in_removed[x])) {
+        cv_out[x] = static_cast<std::ptrdiff_t>(points.size());
+        points.push_back(make_point(ct.vs[x].p));
+      }
+    result.target_to_output.assign(cv_out.begin(), cv_out.begin() + n_target_vertices);
+  }
+
+  void output_region_vertices()
+  {
+    for(std::size_t i = 0; i < n; ++i) loop_pos.emplace(loop[i], i);
+    for(std::size_t i = 0; i < n; ++i) s_out[loop[i]] = static_cast<std::size_t>(cv_out[loop_cv[i]]);
+    for(s_vertex v : region.vertices()) {
+      if(loop_pos.count(v)) continue;
+      const std::array<double, 3> p = to_double3(get(deformed_positions, v));
+      if(!is_finite3(p))
+        throw Invalid_input(Error::DEGENERATE_INPUT, "the deformed position of a region vertex is not finite");
+      s_out[v] = points.size();
+      points.push_back(make_point(p));
+    }
+    for(s_vertex v : vertices(source_mesh)) {
+      auto it = s_out.find(v);
+      result.source_to_output.push_back(it == s_out.end() ? -1 : static_cast<std::ptrdiff_t>(it->second));
+    }
+  }
+
+  // ---- 6. output faces ----
+  void output_target_faces()
+  {
+    for(std::size_t t = 0; t < ct.ts.size(); ++t) {
+      if(!ct.ts[t].alive) continue;
+      if(removed[t]) { ++result.number_of_removed_target_faces; continue; }
+      const auto& v = ct.ts[t].v;
+      polygons.push_back({static_cast<std::size_t>(cv_out[v[0]]), static_cast<std::size_t>(cv_out[v[1]]),
+                          static_cast<std::size_t>(cv_out[v[2]])});
+    }
+  }
+
+  /// output indices of the seam vertices strictly inside segment i
+  std::vector<std::size_t> inner(std::size_t i) const
+  {
+    std::vector<std::size_t> r;
+    const auto& ch = chains[i];
+    for(std::size_t k = 0; k + 1 < ch.size(); ++k) r.push_back(static_cast<std::size_t>(cv_out[ch[k].second]));
+    return r;
+  }
+
+  void output_seam()
+  {
+    for(std::size_t i = 0; i < n; ++i) {
+      result.seam.push_back(static_cast<std::size_t>(cv_out[loop_cv[i]]));
+      for(std::size_t x : inner(i)) result.seam.push_back(x);
+      if(chains[i].size() > 1) ++result.number_of_split_source_edges;
+    }
+    result.number_of_seam_vertices = result.seam.size();
+  }
+
+  void output_region_faces()
+  {
+    first_region_polygon = polygons.size();
+    for(s_face f : region.faces()) {
+      std::array<s_halfedge, 3> hs;
+      int k = 0;
+      for(s_halfedge h : halfedges_around_face(halfedge(f, source_mesh), source_mesh)) hs[k++] = h;
+      std::array<std::vector<std::size_t>, 3> side_points; // the seam points inside edge j
+      int n_split = 0;
+      for(int j = 0; j < 3; ++j) {
+        const s_halfedge h = hs[j];
+        if(region.contains(face(opposite(h, source_mesh), source_mesh))) continue;
+        const std::size_t i = loop_pos.at(source(h, source_mesh));
+        side_points[j] = inner(i);
+        if(!side_points[j].empty()) ++n_split;
+      }
+      std::array<std::size_t, 3> c;
+      for(int j = 0; j < 3; ++j) c[j] = s_out.at(source(hs[j], source_mesh));
+      if(n_split == 0) {
+        polygons.push_back(c);
+        std::array<std::array<double, 3>, 3> st;
+        for(int j = 0; j < 3; ++j) st[j] = to_double3(get(svpm, source(hs[j], source_mesh)));
+        region_shape.push_back(st);
+        region_has_shape.push_back(1);
+      } else {
+        result.number_of_steiner_vertices += triangulate_split_face(c, side_points, points, polygons);
+        region_shape.resize(polygons.size() - first_region_polygon);
+        region_has_shape.resize(polygons.size() - first_region_polygon, 0);
+      }
+    }
+  }
+
+  // ---- 7. the region's faces at the seam: relaxation and flips (internal/stitch_relax.h) ----
+  void relax_region_seam_faces()
+  {
+    if(!relax) return;
+    std::vector<std::array<double, 3> > pos(points.size());
+    for(std::size_t x = 0; x < points.size(); ++x) pos[x] = to_double3(points[x]);
+    std::vector<char> on_seam(points.size(), 0), fixed(points.size(), 0);
+    for(std::size_t x : result.seam) on_seam[x] = 1;
+    for(s_vertex v : region.vertices())
+      if(get(constrained, v)) fixed[s_out.at(v)] = 1;
+    const Seam_relaxation_counts rc =
+      relax_region_seam(pos, polygons, first_region_polygon, on_seam, fixed, region_shape,
+                        region_has_shape, relax_angle_bound_degrees * CGAL_PI / 180.);
+    for(std::size_t x : rc.moved_vertices) points[x] = make_point(pos[x]);
+    result.number_of_relaxed_region_vertices = rc.moved_vertices.size();
+    result.number_of_region_flips = rc.flips;
+  }
+
+  // ---- 8. build the output ----
+  void build(OutputMesh& out) const
+  {
+    if(!Polygon_mesh_processing::is_polygon_soup_a_polygon_mesh(polygons))
+      throw Internal_error("the merged faces do not form a 2-manifold oriented mesh");
+    OutputMesh local;
+    Polygon_mesh_processing::polygon_soup_to_polygon_mesh(points, polygons, local);
+    out = std::move(local);
+  }
+
+  // inputs
+  const SourceMesh& source_mesh;
+  DeformedPointMap deformed_positions;
+  const TargetMesh& target_mesh;
+  TargetChartMap target_chart;
+  ConstrainedMap constrained;
+  SourcePointMap svpm;
+  TargetPointMap tvpm;
+  const double tol;
+  const bool relax;
+  const Seam_triangulation seam_mode;
+  // the region and its loop (with the region on its left)
+  Face_set<SourceMesh> region;
+  std::size_t n = 0;
+  std::vector<s_vertex> loop;
+  std::vector<std::array<double, 2> > cpt;
+  bool reversed = false;
+  // the target and its chart triangulation
+  CT ct;
+  std::unordered_map<t_vertex, int> tindex;
+  std::vector<t_vertex> tverts;
+  std::unordered_map<t_face, int> tface_index;
+  std::vector<t_face> tfaces;
+  std::vector<char> in_omega;
+  std::size_t n_target_vertices = 0;
+  // the seam in ct
+  std::vector<int> loop_cv; // chart vertex of each loop point
+  std::vector<std::vector<std::pair<int, int> > > chains;
+  std::vector<char> removed;        // per triangle of ct: on the region's side of the embedded loop
+  std::vector<char> removed_vertex; // per target vertex: replaced by the remeshed strip
+  // the output
+  Stitch_result result;
+  std::vector<Out_point> points;
+  std::vector<std::ptrdiff_t> cv_out;
+  std::unordered_map<s_vertex, std::size_t> loop_pos;
+  std::unordered_map<s_vertex, std::size_t> s_out;
+  std::vector<std::array<std::size_t, 3> > polygons;
+  std::size_t first_region_polygon = 0;
+  std::vector<std::array<std::array<double, 3>, 3> > region_shape; // per region polygon: its source triangle
+  std::vector<char> region_has_shape;                                // (not for the pieces of split faces)
+};
 
 } // namespace internal
 #endif
@@ -320,518 +808,25 @@ Stitch_result stitch_into_target(
 {
   using CGAL::parameters::choose_parameter;
   using CGAL::parameters::get_parameter;
-  using SGT = boost::graph_traits<SourceMesh>;
-  using TGT = boost::graph_traits<TargetMesh>;
-  using s_vertex = typename SGT::vertex_descriptor;
-  using s_face = typename SGT::face_descriptor;
-  using s_halfedge = typename SGT::halfedge_descriptor;
-  using t_vertex = typename TGT::vertex_descriptor;
-  using t_face = typename TGT::face_descriptor;
-  using CT = internal::Stitch_chart_triangulation;
-  using Point_2 = CT::Point_2;
-  using Out_point = typename boost::property_traits<
-    typename boost::property_map<OutputMesh, CGAL::vertex_point_t>::type>::value_type;
-  using Error = Error_code;
+  using s_vertex = typename boost::graph_traits<SourceMesh>::vertex_descriptor;
 
-  // REMESHED: target vertices closer to the loop than this fraction of their shortest chart edge
-  // are removed (the strip's refinement would otherwise follow them down to tiny triangles)
-  constexpr double remesh_clearance = 0.5;
-  // the seam relaxation repairs the region's triangles next to the seam with an angle below this
-  constexpr double relax_angle_bound_degrees = 20.;
   const double tol = choose_parameter(get_parameter(np1, internal_np::snap_tolerance), 0.1);
   const bool relax = choose_parameter(get_parameter(np1, internal_np::relax_seam), true);
   auto constrained = choose_parameter(get_parameter(np1, CGAL::internal_np::vertex_is_constrained),
                                       CGAL::Static_boolean_property_map<s_vertex, false>());
   if(!(tol >= 0) || !std::isfinite(tol))
-    throw Invalid_input(Error::INVALID_PARAMETER, "snap_tolerance must be a finite number >= 0");
+    throw Invalid_input(Error_code::INVALID_PARAMETER, "snap_tolerance must be a finite number >= 0");
   auto svpm = choose_parameter(get_parameter(np1, CGAL::internal_np::vertex_point),
                                get_const_property_map(CGAL::vertex_point, source_mesh));
   auto tvpm = choose_parameter(get_parameter(np2, CGAL::internal_np::vertex_point),
                                get_const_property_map(CGAL::vertex_point, target_mesh));
-
-  // ---- loop sizes ----
-  const std::size_t n = loop_vertices.size();
-  if(loop_chart_points.size() != n)
-    throw Invalid_input(Error::INVALID_PARAMETER, "loop_vertices has " + std::to_string(n) +
-                        " entries but loop_chart_points has " + std::to_string(loop_chart_points.size()) +
-                        ": give one chart point per loop vertex");
-  if(n < 3)
-    throw Invalid_input(Error::DEGENERATE_INPUT, "the loop needs at least 3 vertices");
-
-  // ---- source region ----
-  std::unordered_set<s_face> source_faces(faces(source_mesh).begin(), faces(source_mesh).end());
-  internal::Face_set<SourceMesh> region(source_mesh);
-  {
-    std::size_t i = 0;
-    for(s_face f : region_faces) {
-      if(!source_faces.count(f) || !region.insert(f))
-        throw Invalid_input(Error::INVALID_FACE, "region face #" + std::to_string(i) +
-                            " is not a face of the source or is repeated", i);
-      if(!is_triangle(halfedge(f, source_mesh), source_mesh))
-        throw Invalid_input(Error::NOT_A_TRIANGLE_MESH, "region face #" + std::to_string(i) +
-                            " of the source is not a triangle", i);
-      ++i;
-    }
-  }
-  if(region.size() == 0) throw Invalid_input(Error::EMPTY_REGION, "the source region has no face");
-  const std::vector<std::vector<s_halfedge> > cycles = region.border_cycles();
-  if(cycles.size() != 1)
-    throw Invalid_input(Error::REGION_NOT_A_DISK, "the source region has " + std::to_string(cycles.size()) +
-                        " border cycles; it must have exactly one (a disk, possibly with handles)");
-  // the loop, in the orientation with the region on its left
-  std::vector<s_vertex> loop = loop_vertices;
-  std::vector<std::array<double, 2> > cpt(n);
-  bool reversed = false;
-  for(std::size_t i = 0; i < n; ++i) {
-    cpt[i] = {CGAL::to_double(loop_chart_points[i].x()), CGAL::to_double(loop_chart_points[i].y())};
-    if(!std::isfinite(cpt[i][0]) || !std::isfinite(cpt[i][1]))
-      throw Invalid_input(Error::DEGENERATE_INPUT, "loop chart point " + std::to_string(i) + " is not finite", i);
-  }
-  {
-    const std::vector<s_halfedge>& cyc = cycles.front();
-    std::unordered_map<s_vertex, std::size_t> pos;
-    for(std::size_t i = 0; i < n; ++i)
-      if(!pos.emplace(loop[i], i).second)
-        throw Invalid_input(Error::INVALID_LOOP, "loop vertex " + std::to_string(i) + " is repeated", i);
-    if(cyc.size() != n)
-      throw Invalid_input(Error::INVALID_LOOP, "the region's border cycle has " + std::to_string(cyc.size()) +
-                          " vertices but the loop has " + std::to_string(n) +
-                          ": loop_vertices must be the border cycle of region_faces");
-    auto it0 = pos.find(source(cyc[0], source_mesh));
-    if(it0 == pos.end())
-      throw Invalid_input(Error::INVALID_LOOP, "a border vertex of the region is not in loop_vertices: "
-                          "loop_vertices must be the border cycle of region_faces");
-    const std::size_t s0 = it0->second;
-    bool forward = true, backward = true;
-    for(std::size_t k = 0; k < n; ++k) {
-      const s_vertex v = source(cyc[k], source_mesh);
-      if(loop[(s0 + k) % n] != v) forward = false;
-      if(loop[(s0 + n - k) % n] != v) backward = false;
-    }
-    if(!forward && !backward) {
-      std::size_t bad = 0;
-      for(std::size_t k = 0; k < n; ++k)
-        if(loop[(s0 + k) % n] != source(cyc[k], source_mesh)) { bad = (s0 + k) % n; break; }
-      throw Invalid_input(Error::INVALID_LOOP, "loop_vertices is not the ordered border cycle of the "
-                          "region (first mismatch at loop position " + std::to_string(bad) + ")", bad);
-    }
-    if(!forward) {
-      reversed = true;
-      std::reverse(loop.begin(), loop.end());
-      std::reverse(cpt.begin(), cpt.end());
-    }
-  }
-  {
-    std::vector<std::size_t> order(n);
-    for(std::size_t i = 0; i < n; ++i) order[i] = i;
-    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return cpt[a] < cpt[b] || (cpt[a] == cpt[b] && a < b); });
-    for(std::size_t k = 0; k + 1 < n; ++k)
-      if(cpt[order[k]] == cpt[order[k + 1]]) {
-        const std::size_t i = reversed ? n - 1 - order[k] : order[k + 1];
-        const std::size_t j = reversed ? n - 1 - order[k + 1] : order[k];
-        throw Invalid_input(Error::DEGENERATE_INPUT, "loop chart points " + std::to_string(j) + " and " +
-                            std::to_string(i) + " coincide: the seam would be degenerate", i);
-      }
-  }
-  // loop position in the caller's numbering (for error indices)
-  auto user_index = [&](std::size_t i) { return reversed ? n - 1 - i : i; };
-  {
-    double area2 = 0;
-    for(std::size_t i = 0; i < n; ++i) {
-      const auto &a = cpt[i], &b = cpt[(i + 1) % n];
-      area2 += a[0] * b[1] - a[1] * b[0];
-    }
-    if(!(area2 > 0))
-      throw Invalid_input(Error::INVALID_LOOP, "the loop runs clockwise in the target chart (with the "
-                          "region on its left it must run counterclockwise): is the source region "
-                          "oriented like the target, and the chart orientation preserving?");
-  }
-
-  // ---- target copy ----
-  CT ct;
-  std::unordered_map<t_vertex, int> tindex;
-  std::vector<t_vertex> tverts;
-  for(t_vertex v : vertices(target_mesh)) {
-    internal::Stitch_vertex sv;
-    sv.p = internal::to_double3(get(tvpm, v));
-    sv.target_index = static_cast<long>(tverts.size());
-    tindex.emplace(v, ct.add_vertex(sv));
-    tverts.push_back(v);
-  }
-  std::unordered_map<t_face, int> tface_index;
-  std::vector<t_face> tfaces;
-  for(t_face f : faces(target_mesh)) {
-    if(!is_triangle(halfedge(f, target_mesh), target_mesh))
-      throw Invalid_input(Error::NOT_A_TRIANGLE_MESH, "target face #" + std::to_string(tfaces.size()) +
-                          " is not a triangle", tfaces.size());
-    tface_index.emplace(f, static_cast<int>(tfaces.size()));
-    tfaces.push_back(f);
-  }
-  std::vector<char> in_omega(tfaces.size(), 0);
-  {
-    std::size_t i = 0;
-    for(t_face f : target_region_faces) {
-      auto it = tface_index.find(f);
-      if(it == tface_index.end() || in_omega[it->second])
-        throw Invalid_input(Error::INVALID_FACE, "target region face #" + std::to_string(i) +
-                            " is not a face of the target or is repeated", i);
-      in_omega[it->second] = 1;
-      ++i;
-    }
-    if(i == 0) throw Invalid_input(Error::EMPTY_REGION, "the target region Ω1 has no face");
-  }
-  ct.ts.reserve(tfaces.size() + 16 * n);
-  ct.edge_triangle.reserve(3 * tfaces.size() + 48 * n);
-  ct.target_edges.reserve(3 * tfaces.size() / 2 + 16);
-  for(std::size_t fi = 0; fi < tfaces.size(); ++fi) {
-    std::array<int, 3> t;
-    int k = 0;
-    for(auto h : halfedges_around_face(halfedge(tfaces[fi], target_mesh), target_mesh)) t[k++] = tindex[target(h, target_mesh)];
-    if(in_omega[fi])
-      for(int j = 0; j < 3; ++j) {
-        internal::Stitch_vertex& sv = ct.vs[t[j]];
-        if(!sv.has_chart) {
-          const auto c = get(target_chart, tverts[sv.target_index]);
-          const double x = CGAL::to_double(c.x()), y = CGAL::to_double(c.y());
-          if(!std::isfinite(x) || !std::isfinite(y))
-            throw Invalid_input(Error::PARAMETERIZATION_FAILED, "the target chart point of target vertex " +
-                                std::to_string(sv.target_index) + " is not finite", sv.target_index);
-          sv.uv = Point_2(x, y);
-          sv.has_chart = true;
-          sv.radius = std::numeric_limits<double>::infinity();
-        }
-      }
-    for(int j = 0; j < 3; ++j) ct.target_edges.insert(CT::ukey(t[j], t[(j + 1) % 3]));
-    if(ct.add_triangle(t[0], t[1], t[2], in_omega[fi] != 0, static_cast<int>(fi)) < 0)
-      throw Invalid_input(Error::DEGENERATE_INPUT, "the target is not an oriented 2-manifold near face #" +
-                          std::to_string(fi), fi);
-    if(in_omega[fi]) {
-      if(CT::orient(ct.vs[t[0]].uv, ct.vs[t[1]].uv, ct.vs[t[2]].uv) <= 0)
-        throw Invalid_input(Error::PARAMETERIZATION_FAILED, "target face #" + std::to_string(fi) +
-                            " is flipped or flat in the target chart: the chart must be one-to-one and "
-                            "orientation preserving", fi);
-      for(int j = 0; j < 3; ++j) { // snapping radii: shortest incident chart edge
-        const double l = std::sqrt(CGAL::squared_distance(ct.vs[t[j]].uv, ct.vs[t[(j + 1) % 3]].uv));
-        for(int x : {t[j], t[(j + 1) % 3]}) ct.vs[x].radius = (std::min)(ct.vs[x].radius, l);
-      }
-    }
-  }
-  const std::size_t n_target_vertices = ct.vs.size();
-
-  const internal::Chart_face_grid grid(ct, tfaces.size()); // for locating the loop points
-
-  Stitch_result result;
-  std::vector<int> loop_cv(n); // chart vertex of each loop point
-  std::vector<std::vector<std::pair<int, int> > > chains(n);
-  std::vector<char> removed;        // per triangle of ct: on the region's side of the embedded loop
-  std::vector<char> removed_vertex; // per target vertex: replaced by the remeshed strip
   const Seam_triangulation seam_mode =
     choose_parameter(get_parameter(np1, internal_np::seam_triangulation), Seam_triangulation::REMESHED);
-  if(seam_mode == Seam_triangulation::REMESHED) {
-    // the loop edges of region faces whose vertices are all constrained: not split, so that those
-    // faces are output whole
-    std::vector<char> keep_whole(n, 0);
-    for(std::size_t i = 0; i < n; ++i) {
-      const auto h = halfedge(loop[i], loop[(i + 1) % n], source_mesh);
-      if(!h.second || !region.contains(face(h.first, source_mesh))) continue;
-      bool all = true;
-      for(s_vertex v : vertices_around_face(h.first, source_mesh)) all = all && get(constrained, v);
-      keep_whole[i] = all;
-    }
-    const internal::Remesh_counts rc = internal::remesh_seam_strip(
-      ct, tfaces.size(), n_target_vertices, grid, cpt, keep_whole, relax, remesh_clearance, user_index, loop_cv, chains,
-      removed_vertex);
-    result.number_of_removed_target_faces = rc.removed_faces;
-    result.number_of_removed_target_vertices_near_seam = rc.removed_vertices_near_loop;
-    result.number_of_steiner_vertices = rc.steiner_vertices;
-    result.number_of_split_target_edges = rc.kept_edge_splits;
-    result.number_of_points_on_loop_segments = rc.loop_splits;
-    result.remeshed_strip_quality_reached = rc.quality_reached;
-    // (the strip is Delaunay in the chart; angles in 3D differ where the chart stretches, hence the
-    // strip's flips and moved Steiner points)
-    result.number_of_flips = rc.flips;
-    result.number_of_relaxed_strip_vertices = rc.relaxed_steiner_vertices;
-    result.snap_tolerance_used = 0;
-    removed.assign(ct.ts.size(), 0);
-  } else {
-    const CT ct0 = ct; // the unrefined copy, for a retry without snapping
-
-    // Steps 1 and 2 embed the loop; if snapping makes it touch itself (a loop that comes within the
-    // tolerance of itself), they are redone without snapping.
-    auto embed = [&](const double tol_used) {
-    ct.snap_tolerance = tol_used;
-    // ---- 1. insert the loop points ----
-    for(std::size_t i = 0; i < n; ++i) {
-      const Point_2 c(cpt[i][0], cpt[i][1]);
-      // the loop's own local length: snapping moves the point by a fraction of it at most
-      const double loop_len = (std::min)(std::hypot(cpt[(i + 1) % n][0] - c.x(), cpt[(i + 1) % n][1] - c.y()),
-                                         std::hypot(cpt[(i + n - 1) % n][0] - c.x(), cpt[(i + n - 1) % n][1] - c.y()));
-      int found = -1;
-      std::array<int, 3> o = {0, 0, 0};
-      grid.for_each_in_box(c.x(), c.y(), c.x(), c.y(), [&](int fi) {
-        ct.for_each_piece(fi, [&](int t) {
-          if(found >= 0) return;
-          const auto& v = ct.ts[t].v;
-          std::array<int, 3> ot;
-          bool inside = true;
-          for(int j = 0; j < 3 && inside; ++j) {
-            ot[j] = CT::orient(ct.vs[v[j]].uv, ct.vs[v[(j + 1) % 3]].uv, c);
-            inside = ot[j] >= 0;
-          }
-          if(inside) { found = t; o = ot; }
-        });
-      });
-      if(found < 0)
-        throw Invalid_input(Error::OUTSIDE_TARGET_REGION, "loop chart point " + std::to_string(user_index(i)) +
-                            " is outside the chart of the target region Ω1", user_index(i));
-      const std::array<int, 3> v = ct.ts[found].v;
-      int at_vertex = -1, on_edge = -1; // on_edge j: edge v[j] v[j+1]
-      bool snapped = false;
-      for(int j = 0; j < 3; ++j)
-        if(o[j] == 0 && o[(j + 2) % 3] == 0) at_vertex = v[j];
-      if(at_vertex < 0) {
-        double best = std::numeric_limits<double>::infinity();
-        for(int j = 0; j < 3; ++j) {
-          const double d = std::sqrt(CGAL::squared_distance(ct.vs[v[j]].uv, c));
-          // a vertex that is already a loop point is not snapped to (the seam would be degenerate):
-          // the point is then located exactly, close to it
-          if(d < tol_used * (std::min)(ct.vs[v[j]].radius, loop_len) && d < best && !ct.vs[v[j]].reserved) { best = d; at_vertex = v[j]; snapped = true; }
-        }
-      }
-      double edge_param = 0;
-      if(at_vertex < 0) {
-        for(int j = 0; j < 3; ++j)
-          if(o[j] == 0) on_edge = j;
-        double best = std::numeric_limits<double>::infinity();
-        for(int j = 0; j < 3; ++j) {
-          const Point_2 &a = ct.vs[v[j]].uv, &b = ct.vs[v[(j + 1) % 3]].uv;
-          const double l2 = CGAL::squared_distance(a, b);
-          const double t = ((c.x() - a.x()) * (b.x() - a.x()) + (c.y() - a.y()) * (b.y() - a.y())) / l2;
-          if(on_edge == j) { edge_param = (std::max)(0., (std::min)(1., t)); break; }
-          if(on_edge >= 0) continue;
-          const double d = std::abs(CT::cross(a, b, c)) / std::sqrt(l2);
-          if(t > 0 && t < 1 && d < tol_used * (std::min)(std::sqrt(l2), loop_len) && d < best) {
-            best = d; on_edge = j; edge_param = t; snapped = true;
-          }
-        }
-      }
-      int cv;
-      if(at_vertex >= 0) {
-        cv = at_vertex;
-        ++result.number_of_loop_points_on_target_vertices;
-      } else if(on_edge >= 0) {
-        const int a = v[on_edge], b = v[(on_edge + 1) % 3];
-        internal::Stitch_vertex x = ct.interpolate(a, b, edge_param);
-        if(!snapped) x.uv = c; // exactly on the edge: keep the exact chart point
-        cv = ct.add_vertex(x);
-        ct.split_edge(a, b, cv);
-        ++result.number_of_loop_points_on_target_edges;
-      } else {
-        internal::Stitch_vertex x;
-        x.uv = c;
-        x.has_chart = true;
-        // barycentric coordinates in the (sub)triangle: the piecewise-linear image of c
-        const double A = CT::cross(ct.vs[v[0]].uv, ct.vs[v[1]].uv, ct.vs[v[2]].uv);
-        const double b0 = CT::cross(c, ct.vs[v[1]].uv, ct.vs[v[2]].uv) / A;
-        const double b1 = CT::cross(ct.vs[v[0]].uv, c, ct.vs[v[2]].uv) / A;
-        const double b2 = 1 - b0 - b1;
-        double lmin = std::numeric_limits<double>::infinity();
-        for(int j = 0; j < 3; ++j) {
-          x.p[j] = b0 * ct.vs[v[0]].p[j] + b1 * ct.vs[v[1]].p[j] + b2 * ct.vs[v[2]].p[j];
-          lmin = (std::min)(lmin, std::sqrt(CGAL::squared_distance(ct.vs[v[j]].uv, ct.vs[v[(j + 1) % 3]].uv)));
-        }
-        x.radius = lmin;
-        cv = ct.add_vertex(x);
-        ct.split_face(found, cv);
-      }
-      if(snapped) ++result.number_of_snapped_points;
-      if(ct.vs[cv].reserved)
-        throw internal::Loop_not_simple("loop chart point " + std::to_string(user_index(i)) +
-                                        " coincides with an earlier loop point: the seam would be degenerate",
-                                        user_index(i));
-      ct.vs[cv].reserved = true;
-      loop_cv[i] = cv;
-    }
-
-    // ---- 2. trace the segments ----
-    ct.vs[loop_cv[0]].on_chain = true;
-    for(std::size_t i = 0; i < n; ++i) ct.trace(loop_cv[i], loop_cv[(i + 1) % n], user_index(i), chains[i]);
-    }; // embed
-
-    result.snap_tolerance_used = tol;
-    try {
-      embed(tol);
-    } catch(const internal::Loop_not_simple&) { // snapping made the loop touch itself: embed it exactly
-      if(!(tol > 0)) throw;
-      ct = ct0;
-      result = Stitch_result();
-      for(auto& ch : chains) ch.clear();
-      result.snap_tolerance_used = 0;
-      embed(0.);
-    }
-
-    // ---- 3. better triangles inside the split target faces (same surface) ----
-    result.number_of_flips = ct.improve_by_flips(100 * ct.ts.size() + 1000);
-
-    // ---- 4. remove the faces on the left of the chain ----
-    removed.assign(ct.ts.size(), 0);
-    {
-      std::vector<int> stack;
-      for(const auto& ch : chains)
-        for(const auto& e : ch) {
-          const int t = ct.triangle_of(e.first, e.second);
-          if(t < 0 || !ct.ts[t].in_region)
-            throw Invalid_input(Error::OUTSIDE_TARGET_REGION, "the loop runs along the border of the target "
-                                "region Ω1 with Ω1 on its right: the part to remove is not inside Ω1");
-          if(!removed[t]) { removed[t] = 1; stack.push_back(t); }
-        }
-      while(!stack.empty()) {
-        const int t = stack.back();
-        stack.pop_back();
-        for(int j = 0; j < 3; ++j) {
-          const int a = ct.ts[t].v[j], b = ct.ts[t].v[(j + 1) % 3];
-          if(ct.chain_edges.count(CT::ukey(a, b))) continue;
-          const int g = ct.triangle_of(b, a);
-          if(g < 0 || removed[g]) continue;
-          if(!ct.ts[g].in_region)
-            throw Invalid_input(Error::OUTSIDE_TARGET_REGION, "the part of the target enclosed by the loop "
-                                "is not inside the target region Ω1 (target face #" +
-                                std::to_string(ct.ts[g].origin) + " would be removed): enlarge Ω1",
-                                static_cast<std::size_t>(ct.ts[g].origin));
-          removed[g] = 1;
-          stack.push_back(g);
-        }
-      }
-      for(const auto& ch : chains)
-        for(const auto& e : ch) {
-          const int t = ct.triangle_of(e.second, e.first);
-          if(t >= 0 && removed[t])
-            throw Internal_error("the embedded loop does not separate the target region Ω1 (both sides "
-                                 "of a seam edge would be removed)");
-        }
-    }
-  }
-
-  // ---- 5. output vertices ----
-  std::vector<Out_point> points;
-  std::vector<std::ptrdiff_t> cv_out(ct.vs.size(), -1);
-  auto make_point = [](const std::array<double, 3>& p) { return Out_point(p[0], p[1], p[2]); };
-  std::vector<char> in_kept(ct.vs.size(), 0), in_removed(ct.vs.size(), 0);
-  for(std::size_t t = 0; t < ct.ts.size(); ++t)
-    if(ct.ts[t].alive)
-      for(int x : ct.ts[t].v) (removed[t] ? in_removed : in_kept)[x] = 1;
-  for(std::size_t x = 0; x < removed_vertex.size(); ++x)
-    if(removed_vertex[x]) in_removed[x] = 1;
-  for(std::size_t x = 0; x < ct.vs.size(); ++x) // a vertex is removed iff only removed faces use it
-    if(in_kept[x] || ct.vs[x].on_chain || (x < n_target_vertices && !in_removed[x])) {
-      cv_out[x] = static_cast<std::ptrdiff_t>(points.size());
-      points.push_back(make_point(ct.vs[x].p));
-    }
-  result.target_to_output.assign(cv_out.begin(), cv_out.begin() + n_target_vertices);
-
-  std::unordered_map<s_vertex, std::size_t> loop_pos;
-  for(std::size_t i = 0; i < n; ++i) loop_pos.emplace(loop[i], i);
-  std::unordered_map<s_vertex, std::size_t> s_out;
-  for(std::size_t i = 0; i < n; ++i) s_out[loop[i]] = static_cast<std::size_t>(cv_out[loop_cv[i]]);
-  for(s_vertex v : region.vertices()) {
-    if(loop_pos.count(v)) continue;
-    const std::array<double, 3> p = internal::to_double3(get(deformed_positions, v));
-    if(!internal::is_finite3(p))
-      throw Invalid_input(Error::DEGENERATE_INPUT, "the deformed position of a region vertex is not finite");
-    s_out[v] = points.size();
-    points.push_back(make_point(p));
-  }
-  {
-    std::size_t i = 0;
-    for(s_vertex v : vertices(source_mesh)) {
-      auto it = s_out.find(v);
-      result.source_to_output.push_back(it == s_out.end() ? -1 : static_cast<std::ptrdiff_t>(it->second));
-      ++i;
-    }
-  }
-
-  // ---- 6. output faces ----
-  std::vector<std::array<std::size_t, 3> > polygons;
-  for(std::size_t t = 0; t < ct.ts.size(); ++t) {
-    if(!ct.ts[t].alive) continue;
-    if(removed[t]) { ++result.number_of_removed_target_faces; continue; }
-    const auto& v = ct.ts[t].v;
-    polygons.push_back({static_cast<std::size_t>(cv_out[v[0]]), static_cast<std::size_t>(cv_out[v[1]]),
-                        static_cast<std::size_t>(cv_out[v[2]])});
-  }
-  auto inner = [&](std::size_t i) { // output indices of the seam vertices strictly inside segment i
-    std::vector<std::size_t> r;
-    const auto& ch = chains[i];
-    for(std::size_t k = 0; k + 1 < ch.size(); ++k) r.push_back(static_cast<std::size_t>(cv_out[ch[k].second]));
-    return r;
-  };
-  for(std::size_t i = 0; i < n; ++i) {
-    result.seam.push_back(static_cast<std::size_t>(cv_out[loop_cv[i]]));
-    for(std::size_t x : inner(i)) result.seam.push_back(x);
-    if(chains[i].size() > 1) ++result.number_of_split_source_edges;
-  }
-  result.number_of_seam_vertices = result.seam.size();
-  const std::size_t first_region_polygon = polygons.size();
-  std::vector<std::array<std::array<double, 3>, 3> > region_shape; // per region polygon: its source triangle
-  std::vector<char> region_has_shape;                                // (not for the pieces of split faces)
-  for(s_face f : region.faces()) {
-    std::array<s_halfedge, 3> hs;
-    int k = 0;
-    for(s_halfedge h : halfedges_around_face(halfedge(f, source_mesh), source_mesh)) hs[k++] = h;
-    std::array<std::vector<std::size_t>, 3> side_points; // the seam points inside edge j
-    int n_split = 0;
-    for(int j = 0; j < 3; ++j) {
-      const s_halfedge h = hs[j];
-      if(region.contains(face(opposite(h, source_mesh), source_mesh))) continue;
-      const std::size_t i = loop_pos.at(source(h, source_mesh));
-      side_points[j] = inner(i);
-      if(!side_points[j].empty()) ++n_split;
-    }
-    std::array<std::size_t, 3> c;
-    for(int j = 0; j < 3; ++j) c[j] = s_out.at(source(hs[j], source_mesh));
-    if(n_split == 0) {
-      polygons.push_back(c);
-      std::array<std::array<double, 3>, 3> st;
-      for(int j = 0; j < 3; ++j) st[j] = internal::to_double3(get(svpm, source(hs[j], source_mesh)));
-      region_shape.push_back(st);
-      region_has_shape.push_back(1);
-    } else {
-      result.number_of_steiner_vertices += internal::triangulate_split_face(c, side_points, points, polygons);
-      region_shape.resize(polygons.size() - first_region_polygon);
-      region_has_shape.resize(polygons.size() - first_region_polygon, 0);
-    }
-  }
-
-  if(seam_mode == Seam_triangulation::EMBEDDED) {
-    result.number_of_split_target_edges = ct.number_of_split_edges;
-    result.number_of_split_target_faces = ct.number_of_split_faces;
-    result.number_of_vertices_passed_through = ct.number_of_vertices_passed_through;
-    result.number_of_snapped_points += ct.number_of_tolerance_snaps;
-  }
-
-  // ---- 7. the region's faces at the seam: relaxation and flips (internal/stitch_relax.h) ----
-  if(relax) {
-    std::vector<std::array<double, 3> > pos(points.size());
-    for(std::size_t x = 0; x < points.size(); ++x) pos[x] = internal::to_double3(points[x]);
-    std::vector<char> on_seam(points.size(), 0), fixed(points.size(), 0);
-    for(std::size_t x : result.seam) on_seam[x] = 1;
-    for(s_vertex v : region.vertices())
-      if(get(constrained, v)) fixed[s_out.at(v)] = 1;
-    const internal::Seam_relaxation_counts rc =
-      internal::relax_region_seam(pos, polygons, first_region_polygon, on_seam, fixed, region_shape,
-                                  region_has_shape, relax_angle_bound_degrees * CGAL_PI / 180.);
-    for(std::size_t x : rc.moved_vertices) points[x] = make_point(pos[x]);
-    result.number_of_relaxed_region_vertices = rc.moved_vertices.size();
-    result.number_of_region_flips = rc.flips;
-  }
-
-  // ---- 8. build the output ----
-  if(!Polygon_mesh_processing::is_polygon_soup_a_polygon_mesh(polygons))
-    throw Internal_error("the merged faces do not form a 2-manifold oriented mesh");
-  OutputMesh local;
-  Polygon_mesh_processing::polygon_soup_to_polygon_mesh(points, polygons, local);
-  out = std::move(local);
-  return result;
+  internal::Seam_stitcher<SourceMesh, DeformedPointMap, TargetMesh, TargetChartMap, OutputMesh,
+                          decltype(constrained), decltype(svpm), decltype(tvpm)>
+    stitcher(source_mesh, deformed_positions, target_mesh, target_chart, constrained, svpm, tvpm, tol, relax,
+             seam_mode);
+  return stitcher.run(region_faces, loop_vertices, loop_chart_points, target_region_faces, out);
 }
 
 } // namespace Poisson_mesh_merging
