@@ -213,84 +213,117 @@ struct Remesh_counts
   bool quality_reached = true;
 };
 
-/// Replaces the target faces around the loop `cpt` (chart points, counterclockwise, simple) in
-/// `ct` (the unrefined chart triangulation of the target, whose first `n_target_faces` triangles
-/// are the target's faces) by a quality triangulation of the strip between the loop and the kept
-/// faces; see the file comment. On return `loop_cv[i]` is the vertex of loop point `i`,
-/// `chains[i]` the directed edges of loop segment `i` (through the points the mesher put on it),
-/// and `removed_vertex[x]` tells which of the first `n_target_vertices` vertices were removed.
-/// `clearance`: target vertices closer to the loop than `clearance` times their shortest chart
-/// edge are removed with their faces, and so are those in the diametral circle of a loop segment
-/// (connected to the removed faces, off `∂Ω1`). The loop segments `i` with `keep_whole[i]` set are
-/// not split (the strip may then keep triangles below the angle bound next to them). `relax`: move
-/// the strip's Steiner points for 3D angles (step 8). Throws
-/// `Invalid_input` if the loop leaves the target region.
+/// The steps of `remesh_seam_strip()`, in order (`run()`); the state that they share is in the
+/// members (see `remesh_seam_strip()` for the arguments).
 template <typename UserIndex>
-Remesh_counts remesh_seam_strip(Stitch_chart_triangulation& ct, const std::size_t n_target_faces,
-                                const std::size_t n_target_vertices, const Chart_face_grid& grid,
-                                const std::vector<std::array<double, 2> >& cpt,
-                                const std::vector<char>& keep_whole, const bool relax, const double clearance,
-                                UserIndex user_index, std::vector<int>& loop_cv,
-                                std::vector<std::vector<std::pair<int, int> > >& chains,
-                                std::vector<char>& removed_vertex)
+class Strip_remesher
 {
   using CT = Stitch_chart_triangulation;
   using K = CT::EPICK;
   using Point_2 = K::Point_2;
   using Error = Error_code;
-  const std::size_t n = cpt.size();
-  Remesh_counts counts;
+  struct Info { int id = -1; }; // -1: new; loop point i: -2 - i (then its vertex of ct); kept vertex: its vertex of ct
+  using Vb = CGAL::Triangulation_vertex_base_with_info_2<Info, K>;
+  using Fb = CGAL::Delaunay_mesh_face_base_2<K>;
+  using Tds = CGAL::Triangulation_data_structure_2<Vb, Fb>;
+  using CDT = CGAL::Constrained_Delaunay_triangulation_2<K, Tds, CGAL::Exact_predicates_tag>;
+  using VH = typename CDT::Vertex_handle;
+  using FH = typename CDT::Face_handle;
+  enum : char { kept = 0, meets_loop = 1, inside = 2, around_removed_vertex = 3, joined = 4 };
 
-  std::vector<Point_2> L(n);
-  for(std::size_t i = 0; i < n; ++i) L[i] = Point_2(cpt[i][0], cpt[i][1]);
-  auto orient = [](const Point_2& a, const Point_2& b, const Point_2& c) { return CT::orient(a, b, c); };
-  auto uv = [&](int x) -> const Point_2& { return ct.vs[x].uv; };
-  auto contains = [&](std::size_t f, const Point_2& c) { // closed chart triangle
+  // A point that the refinement puts on a kept edge splits the kept face behind (into coplanar
+  // pieces, fanned from its third corner); where those pieces would be thinner than 20 degrees and
+  // than the kept face itself, the kept face joins the strip instead and the strip is redone (at
+  // most `max_rounds` times; the last refinement is kept as it is).
+  static constexpr int max_rounds = 3;
+  // the refinement's bound on the squared sine of the smallest angle (20.7 degrees)
+  static constexpr double sine2_bound = 0.125;
+
+public:
+  Strip_remesher(Stitch_chart_triangulation& ct, const std::size_t n_target_faces,
+                 const std::size_t n_target_vertices, const Chart_face_grid& grid,
+                 const std::vector<std::array<double, 2> >& cpt, const std::vector<char>& keep_whole,
+                 const bool relax, const double clearance, UserIndex user_index, std::vector<int>& loop_cv,
+                 std::vector<std::vector<std::pair<int, int> > >& chains, std::vector<char>& removed_vertex)
+    : ct(ct), n_target_faces(n_target_faces), n_target_vertices(n_target_vertices), grid(grid),
+      keep_whole(keep_whole), relax(relax), clearance(clearance), user_index(user_index), n(cpt.size()),
+      loop_cv(loop_cv), chains(chains), removed_vertex(removed_vertex)
+  {
+    L.resize(n);
+    for(std::size_t i = 0; i < n; ++i) L[i] = Point_2(cpt[i][0], cpt[i][1]);
+  }
+
+  Remesh_counts run()
+  {
+    find_faces_meeting_loop();
+    find_faces_inside_loop();
+    remove_vertices_near_loop();
+    remove_encroaching_vertices();
+    // the vertices of the added faces are kept (they are off the loop by construction)
+    triangulate_and_refine_strip();
+    add_loop_vertices();
+    add_loop_segment_points();
+    remove_strip_faces();
+    split_kept_edges();
+    add_steiner_points();
+    add_strip_triangles();
+    improve_3d_angles();
+    return counts;
+  }
+
+private:
+  static int orient(const Point_2& a, const Point_2& b, const Point_2& c) { return CT::orient(a, b, c); }
+  const Point_2& uv(int x) const { return ct.vs[x].uv; }
+  bool contains(std::size_t f, const Point_2& c) const // closed chart triangle
+  {
     const auto& v = ct.ts[f].v;
     for(int j = 0; j < 3; ++j)
       if(orient(uv(v[j]), uv(v[(j + 1) % 3]), c) < 0) return false;
     return true;
-  };
-  auto region_neighbour = [&](std::size_t f, int j) { // across edge j of target face f, -1 if none in Ω1
+  }
+  int region_neighbour(std::size_t f, int j) const // across edge j of target face f, -1 if none in Ω1
+  {
     const int a = ct.ts[f].v[j], b = ct.ts[f].v[(j + 1) % 3];
     const int g = ct.triangle_of(b, a);
     return g >= 0 && ct.ts[g].in_region ? g : -1;
-  };
+  }
 
   // ---- 1. the faces that meet the loop (R0), with the loop segments that meet each ----
-  std::vector<std::vector<std::size_t> > face_segments(n_target_faces);
-  std::vector<std::size_t> stamp(n_target_faces, std::numeric_limits<std::size_t>::max());
-  std::vector<std::size_t> r0;
-  for(std::size_t i = 0; i < n; ++i) {
-    const Point_2 &a = L[i], &b = L[(i + 1) % n];
-    const K::Segment_2 s(a, b);
-    bool covered_a = false;
-    grid.for_each_in_box((std::min)(a.x(), b.x()), (std::min)(a.y(), b.y()), (std::max)(a.x(), b.x()),
-                         (std::max)(a.y(), b.y()), [&](int t) {
-      const std::size_t f = static_cast<std::size_t>(t);
-      if(stamp[f] == i) return;
-      stamp[f] = i;
-      const auto& v = ct.ts[f].v;
-      if(!CGAL::do_intersect(s, K::Triangle_2(uv(v[0]), uv(v[1]), uv(v[2])))) return;
-      if(contains(f, a)) covered_a = true;
-      for(int j = 0; j < 3; ++j)
-        if(region_neighbour(f, j) < 0 && CGAL::do_intersect(s, K::Segment_2(uv(v[j]), uv(v[(j + 1) % 3]))))
-          throw Invalid_input(Error::OUTSIDE_TARGET_REGION, "segment " + std::to_string(user_index(i)) +
-                              " of the loop in the target chart meets the border of the target region Ω1: "
-                              "enlarge Ω1 or move the loop inside it", user_index(i));
-      if(face_segments[f].empty()) r0.push_back(f);
-      face_segments[f].push_back(i);
-    });
-    if(!covered_a)
-      throw Invalid_input(Error::OUTSIDE_TARGET_REGION, "loop chart point " + std::to_string(user_index(i)) +
-                          " is outside the chart of the target region Ω1", user_index(i));
+  void find_faces_meeting_loop()
+  {
+    face_segments.assign(n_target_faces, {});
+    std::vector<std::size_t> stamp(n_target_faces, std::numeric_limits<std::size_t>::max());
+    for(std::size_t i = 0; i < n; ++i) {
+      const Point_2 &a = L[i], &b = L[(i + 1) % n];
+      const K::Segment_2 s(a, b);
+      bool covered_a = false;
+      grid.for_each_in_box((std::min)(a.x(), b.x()), (std::min)(a.y(), b.y()), (std::max)(a.x(), b.x()),
+                           (std::max)(a.y(), b.y()), [&](int t) {
+        const std::size_t f = static_cast<std::size_t>(t);
+        if(stamp[f] == i) return;
+        stamp[f] = i;
+        const auto& v = ct.ts[f].v;
+        if(!CGAL::do_intersect(s, K::Triangle_2(uv(v[0]), uv(v[1]), uv(v[2])))) return;
+        if(contains(f, a)) covered_a = true;
+        for(int j = 0; j < 3; ++j)
+          if(region_neighbour(f, j) < 0 && CGAL::do_intersect(s, K::Segment_2(uv(v[j]), uv(v[(j + 1) % 3]))))
+            throw Invalid_input(Error::OUTSIDE_TARGET_REGION, "segment " + std::to_string(user_index(i)) +
+                                " of the loop in the target chart meets the border of the target region Ω1: "
+                                "enlarge Ω1 or move the loop inside it", user_index(i));
+        if(face_segments[f].empty()) r0.push_back(f);
+        face_segments[f].push_back(i);
+      });
+      if(!covered_a)
+        throw Invalid_input(Error::OUTSIDE_TARGET_REGION, "loop chart point " + std::to_string(user_index(i)) +
+                            " is outside the chart of the target region Ω1", user_index(i));
+    }
   }
 
   // ---- 2. the faces inside the loop: components of the other Ω1 faces next to R0 ----
-  enum : char { kept = 0, meets_loop = 1, inside = 2, around_removed_vertex = 3, joined = 4 };
-  std::vector<char> in_R(n_target_faces, kept);
-  for(std::size_t f : r0) in_R[f] = meets_loop;
+  void find_faces_inside_loop()
   {
+    in_R.assign(n_target_faces, kept);
+    for(std::size_t f : r0) in_R[f] = meets_loop;
     std::vector<char> seen(n_target_faces, 0);
     for(std::size_t f0 : r0)
       for(int j0 = 0; j0 < 3; ++j0) {
@@ -319,51 +352,59 @@ Remesh_counts remesh_seam_strip(Stitch_chart_triangulation& ct, const std::size_
   }
 
   // ---- 3. target vertices: inside, on or too close to the loop are removed ----
-  removed_vertex.assign(n_target_vertices, 0);
-  auto closed_star_in_region = [&](int x, const std::vector<int>& st) {
+  bool closed_star_in_region(int x, const std::vector<int>& st) const
+  {
     for(int t : st)
       if(!ct.ts[t].in_region || ct.triangle_of(ct.next_in(t, x), x) < 0) return false;
     return true;
-  };
-  auto remove_vertex = [&](int x, const std::vector<int>& st) { // with its star
+  }
+  void remove_vertex(int x, const std::vector<int>& st) // with its star
+  {
     removed_vertex[x] = 1;
     for(int t : st)
       if(!in_R[t]) in_R[t] = around_removed_vertex;
-  };
-  std::vector<char> decided(ct.vs.size(), 0);
-  for(std::size_t f = 0; f < n_target_faces; ++f) {
-    if(!in_R[f]) continue;
-    for(int x : ct.ts[f].v) {
-      if(decided[x]) continue;
-      decided[x] = 1;
-      const std::vector<int> st = ct.star(x);
-      const bool interior = closed_star_in_region(x, st);
-      double d2 = std::numeric_limits<double>::infinity();
-      for(int t : st) {
-        for(std::size_t i : face_segments[t])
-          d2 = (std::min)(d2, CGAL::to_double(CGAL::squared_distance(uv(x), K::Segment_2(L[i], L[(i + 1) % n]))));
-      }
-      // a vertex of a face inside the loop (that does not meet it) is inside
-      const CGAL::Bounded_side side = in_R[f] == inside ? CGAL::ON_BOUNDED_SIDE
-                                      : CGAL::bounded_side_2(L.begin(), L.end(), uv(x), K());
-      const bool near = side == CGAL::ON_BOUNDARY || d2 < clearance * clearance * ct.vs[x].radius * ct.vs[x].radius;
-      if(side == CGAL::ON_BOUNDED_SIDE || (near && interior)) {
-        if(!interior)
-          throw Invalid_input(Error::OUTSIDE_TARGET_REGION, "the loop encloses a vertex of the border of the "
-                              "target region Ω1: enlarge Ω1 or move the loop inside it");
-        remove_vertex(x, st);
-        if(side != CGAL::ON_BOUNDED_SIDE) ++counts.removed_vertices_near_loop;
-      } else if(side == CGAL::ON_BOUNDARY) {
-        throw Invalid_input(Error::OUTSIDE_TARGET_REGION, "the loop goes through a vertex of the border of "
-                            "the target region Ω1: enlarge Ω1 or move the loop inside it");
+  }
+
+  void remove_vertices_near_loop()
+  {
+    removed_vertex.assign(n_target_vertices, 0);
+    std::vector<char> decided(ct.vs.size(), 0);
+    for(std::size_t f = 0; f < n_target_faces; ++f) {
+      if(!in_R[f]) continue;
+      for(int x : ct.ts[f].v) {
+        if(decided[x]) continue;
+        decided[x] = 1;
+        const std::vector<int> st = ct.star(x);
+        const bool interior = closed_star_in_region(x, st);
+        double d2 = std::numeric_limits<double>::infinity();
+        for(int t : st) {
+          for(std::size_t i : face_segments[t])
+            d2 = (std::min)(d2, CGAL::to_double(CGAL::squared_distance(uv(x), K::Segment_2(L[i], L[(i + 1) % n]))));
+        }
+        // a vertex of a face inside the loop (that does not meet it) is inside
+        const CGAL::Bounded_side side = in_R[f] == inside ? CGAL::ON_BOUNDED_SIDE
+                                        : CGAL::bounded_side_2(L.begin(), L.end(), uv(x), K());
+        const bool near = side == CGAL::ON_BOUNDARY || d2 < clearance * clearance * ct.vs[x].radius * ct.vs[x].radius;
+        if(side == CGAL::ON_BOUNDED_SIDE || (near && interior)) {
+          if(!interior)
+            throw Invalid_input(Error::OUTSIDE_TARGET_REGION, "the loop encloses a vertex of the border of the "
+                                "target region Ω1: enlarge Ω1 or move the loop inside it");
+          remove_vertex(x, st);
+          if(side != CGAL::ON_BOUNDED_SIDE) ++counts.removed_vertices_near_loop;
+        } else if(side == CGAL::ON_BOUNDARY) {
+          throw Invalid_input(Error::OUTSIDE_TARGET_REGION, "the loop goes through a vertex of the border of "
+                              "the target region Ω1: enlarge Ω1 or move the loop inside it");
+        }
       }
     }
   }
+
   // Target vertices in the diametral circle of a loop segment would encroach it: the mesher would
   // split the segment, and each split splits a source face behind it (a fine target makes fans of
   // needles out of the coarse source's faces). They are removed too, as far as they are connected
   // to the removed faces and not on the border of Ω1, so that the strip grades from the loop's
   // lengths to the target's across its width rather than along the loop.
+  void remove_encroaching_vertices()
   {
     std::vector<char> encroaching(ct.vs.size(), 0);
     for(std::size_t i = 0; i < n; ++i) {
@@ -393,21 +434,10 @@ Remesh_counts remesh_seam_strip(Stitch_chart_triangulation& ct, const std::size_
           if(encroaching[y] && !removed_vertex[y]) stack.push_back(y);
     }
   }
-  // the vertices of the added faces are kept (they are off the loop by construction)
 
   // ---- 4. the constrained Delaunay triangulation of the strip ----
-  struct Info { int id = -1; }; // -1: new; loop point i: -2 - i (then its vertex of ct); kept vertex: its vertex of ct
-  using Vb = CGAL::Triangulation_vertex_base_with_info_2<Info, K>;
-  using Fb = CGAL::Delaunay_mesh_face_base_2<K>;
-  using Tds = CGAL::Triangulation_data_structure_2<Vb, Fb>;
-  using CDT = CGAL::Constrained_Delaunay_triangulation_2<K, Tds, CGAL::Exact_predicates_tag>;
-  using VH = typename CDT::Vertex_handle;
-  using FH = typename CDT::Face_handle;
-  CDT cdt;
-  std::vector<VH> loop_vh;
-  std::unordered_map<int, VH> kept_vh;
-  std::vector<std::pair<int, int> > kept_border; // directed edges of the R faces with a kept face (or nothing) behind
-  auto constrained_neighbours = [&](VH v) {
+  std::vector<VH> constrained_neighbours(VH v) const
+  {
     std::vector<VH> r;
     auto ec = cdt.incident_edges(v), done = ec;
     do {
@@ -419,9 +449,10 @@ Remesh_counts remesh_seam_strip(Stitch_chart_triangulation& ct, const std::size_
       }
     } while(++ec != done);
     return r;
-  };
+  }
   // the new vertices along the constraint from `a` to `b` (in order); false if none leads there
-  auto walk = [&](VH a, VH b, std::vector<VH>& inner) {
+  bool walk(VH a, VH b, std::vector<VH>& inner) const
+  {
     for(VH first : constrained_neighbours(a)) {
       inner.clear();
       VH prev = a, cur = first;
@@ -438,24 +469,30 @@ Remesh_counts remesh_seam_strip(Stitch_chart_triangulation& ct, const std::size_
     }
     inner.clear();
     return false;
-  };
-  auto param = [](const Point_2& a, const Point_2& b, const Point_2& c) { // projection of c on ab, in [0, 1]
+  }
+  static double param(const Point_2& a, const Point_2& b, const Point_2& c) // projection of c on ab, in [0, 1]
+  {
     const double dx = b.x() - a.x(), dy = b.y() - a.y();
     const double t = ((c.x() - a.x()) * dx + (c.y() - a.y()) * dy) / (dx * dx + dy * dy);
     return (std::max)(0., (std::min)(1., t));
-  };
-  // A point that the refinement puts on a kept edge splits the kept face behind (into coplanar
-  // pieces, fanned from its third corner); where those pieces would be thinner than 20 degrees and
-  // than the kept face itself, the kept face joins the strip instead and the strip is redone (at
-  // most `max_rounds` times; the last refinement is kept as it is).
-  constexpr int max_rounds = 3;
-  const double piece_cos_bound = std::cos(20. * CGAL_PI / 180);
-  // the refinement's bound on the squared sine of the smallest angle (20.7 degrees)
-  constexpr double sine2_bound = 0.125;
-  std::vector<K::Segment_2> whole_segments; // the loop segments never split
-  for(std::size_t i = 0; i < n; ++i)
-    if(keep_whole[i]) whole_segments.emplace_back(L[i], L[(i + 1) % n]);
-  for(int round = 0;; ++round) {
+  }
+
+  void triangulate_and_refine_strip()
+  {
+    for(std::size_t i = 0; i < n; ++i)
+      if(keep_whole[i]) whole_segments.emplace_back(L[i], L[(i + 1) % n]);
+    for(int round = 0;; ++round) {
+      triangulate_strip();
+      mark_strip();
+      check_loop_borders_strip();
+      refine_strip();
+      if(round == max_rounds) break;
+      if(join_kept_faces_split_thin() == 0) break;
+    }
+  }
+
+  void triangulate_strip()
+  {
     cdt.clear();
     kept_vh.clear();
     kept_border.clear();
@@ -490,36 +527,41 @@ Remesh_counts remesh_seam_strip(Stitch_chart_triangulation& ct, const std::size_
     for(const auto& e : kept_border) cdt.insert_constraint(kept_vh.at(e.first), kept_vh.at(e.second));
     if(cdt.number_of_vertices() != n + kept_vh.size())
       throw Internal_error("the loop meets a kept target edge in the target chart");
+  }
 
-    // the strip: faces at odd nesting depth (crossing a constraint changes the depth)
-    {
-      for(FH f : cdt.all_face_handles()) f->set_in_domain(false);
-      std::unordered_map<FH, int> depth;
-      std::queue<FH> q;
-      depth[cdt.infinite_face()] = 0;
-      q.push(cdt.infinite_face());
-      std::vector<FH> next_level;
-      int level = 0;
-      while(!q.empty() || !next_level.empty()) {
-        if(q.empty()) {
-          ++level;
-          for(FH f : next_level)
-            if(!depth.count(f)) { depth[f] = level; q.push(f); }
-          next_level.clear();
-          continue;
-        }
-        const FH f = q.front();
-        q.pop();
-        if(level % 2 == 1 && !cdt.is_infinite(f)) f->set_in_domain(true);
-        for(int j = 0; j < 3; ++j) {
-          const FH g = f->neighbor(j);
-          if(depth.count(g)) continue;
-          if(cdt.is_constrained(std::make_pair(f, j))) next_level.push_back(g);
-          else { depth[g] = level; q.push(g); }
-        }
+  /// the strip: faces at odd nesting depth (crossing a constraint changes the depth)
+  void mark_strip()
+  {
+    for(FH f : cdt.all_face_handles()) f->set_in_domain(false);
+    std::unordered_map<FH, int> depth;
+    std::queue<FH> q;
+    depth[cdt.infinite_face()] = 0;
+    q.push(cdt.infinite_face());
+    std::vector<FH> next_level;
+    int level = 0;
+    while(!q.empty() || !next_level.empty()) {
+      if(q.empty()) {
+        ++level;
+        for(FH f : next_level)
+          if(!depth.count(f)) { depth[f] = level; q.push(f); }
+        next_level.clear();
+        continue;
+      }
+      const FH f = q.front();
+      q.pop();
+      if(level % 2 == 1 && !cdt.is_infinite(f)) f->set_in_domain(true);
+      for(int j = 0; j < 3; ++j) {
+        const FH g = f->neighbor(j);
+        if(depth.count(g)) continue;
+        if(cdt.is_constrained(std::make_pair(f, j))) next_level.push_back(g);
+        else { depth[g] = level; q.push(g); }
       }
     }
-    // every loop segment has the strip on its right (the loop runs counterclockwise)
+  }
+
+  /// every loop segment has the strip on its right (the loop runs counterclockwise)
+  void check_loop_borders_strip() const
+  {
     for(std::size_t i = 0; i < n; ++i) {
       FH f;
       int j;
@@ -536,19 +578,25 @@ Remesh_counts remesh_seam_strip(Stitch_chart_triangulation& ct, const std::size_
         throw Internal_error("loop segment " + std::to_string(user_index(i)) +
                              " does not border the strip of the target that it replaces");
     }
+  }
 
-    // ---- 5. Delaunay refinement (angles >= 20.7 degrees; no size bound: sizes follow the input) ----
+  // ---- 5. Delaunay refinement (angles >= 20.7 degrees; no size bound: sizes follow the input) ----
+  void refine_strip()
+  {
     counts.quality_reached = true;
-    {
-      using Criteria = Strip_criteria<CDT>;
-      Strip_mesher<CDT, Criteria> mesher(cdt, Criteria(sine2_bound, whole_segments), L, keep_whole);
-      const std::size_t max_steps = 50 * cdt.number_of_vertices() + 10000;
-      std::size_t steps = 0;
-      while(mesher.step())
-        if(++steps > max_steps) { counts.quality_reached = false; break; }
-    }
+    using Criteria = Strip_criteria<CDT>;
+    Strip_mesher<CDT, Criteria> mesher(cdt, Criteria(sine2_bound, whole_segments), L, keep_whole);
+    const std::size_t max_steps = 50 * cdt.number_of_vertices() + 10000;
+    std::size_t steps = 0;
+    while(mesher.step())
+      if(++steps > max_steps) { counts.quality_reached = false; break; }
+  }
 
-    if(round == max_rounds) break;
+  /// the kept faces behind split kept edges whose pieces would be too thin join the strip;
+  /// returns how many
+  std::size_t join_kept_faces_split_thin()
+  {
+    const double piece_cos_bound = std::cos(20. * CGAL_PI / 180);
     std::size_t enlarged = 0;
     for(const auto& e : kept_border) {
       FH f;
@@ -577,11 +625,12 @@ Remesh_counts remesh_seam_strip(Stitch_chart_triangulation& ct, const std::size_
         ++enlarged;
       }
     }
-    if(enlarged == 0) break;
+    return enlarged;
   }
 
   // ---- 6. back to the target: the new vertices ----
-  auto lift = [&](const Point_2& c, std::array<double, 3>& p) { // piecewise-linear image of a chart point
+  bool lift(const Point_2& c, std::array<double, 3>& p) const // piecewise-linear image of a chart point
+  {
     int best = -1;
     double best_min = -std::numeric_limits<double>::infinity();
     std::array<double, 3> best_b = {0, 0, 0};
@@ -601,92 +650,115 @@ Remesh_counts remesh_seam_strip(Stitch_chart_triangulation& ct, const std::size_
     for(int k = 0; k < 3; ++k)
       p[k] = (best_b[0] * ct.vs[v[0]].p[k] + best_b[1] * ct.vs[v[1]].p[k] + best_b[2] * ct.vs[v[2]].p[k]) / s;
     return true;
-  };
-  auto new_vertex = [&](const Point_2& c, const std::array<double, 3>& p) { // (never snapped to: no radius)
+  }
+  int new_vertex(const Point_2& c, const std::array<double, 3>& p) // (never snapped to: no radius)
+  {
     Stitch_vertex x;
     x.uv = c;
     x.p = p;
     x.has_chart = true;
     return ct.add_vertex(x);
-  };
+  }
 
-  // loop points: the piecewise-linear image of their chart point
-  loop_cv.assign(n, -1);
-  for(std::size_t i = 0; i < n; ++i) {
-    std::array<double, 3> p;
-    if(!lift(L[i], p))
-      throw Invalid_input(Error::OUTSIDE_TARGET_REGION, "loop chart point " + std::to_string(user_index(i)) +
-                          " is outside the chart of the target region Ω1", user_index(i));
-    loop_cv[i] = new_vertex(L[i], p);
-    ct.vs[loop_cv[i]].reserved = ct.vs[loop_cv[i]].on_chain = true;
-    loop_vh[i]->info().id = loop_cv[i];
-  }
-  // the points on loop segment i: on the 3D segment between its loop points (the seam is straight there)
-  chains.assign(n, {});
-  for(std::size_t i = 0; i < n; ++i) {
-    std::vector<VH> inner;
-    if(!walk(loop_vh[i], loop_vh[(i + 1) % n], inner))
-      throw Internal_error("loop segment " + std::to_string(user_index(i)) +
-                           " is lost in the triangulation of the seam strip");
-    int prev = loop_cv[i];
-    const int a = loop_cv[i], b = loop_cv[(i + 1) % n];
-    for(VH h : inner) {
-      const double t = param(L[i], L[(i + 1) % n], h->point());
+  /// loop points: the piecewise-linear image of their chart point
+  void add_loop_vertices()
+  {
+    loop_cv.assign(n, -1);
+    for(std::size_t i = 0; i < n; ++i) {
       std::array<double, 3> p;
-      for(int k = 0; k < 3; ++k) p[k] = ct.vs[a].p[k] + t * (ct.vs[b].p[k] - ct.vs[a].p[k]);
-      const int x = new_vertex(h->point(), p);
-      ct.vs[x].on_chain = true;
-      h->info().id = x;
-      ct.add_chain_edge(prev, x, chains[i]);
-      prev = x;
-      ++counts.loop_splits;
-    }
-    ct.add_chain_edge(prev, b, chains[i]);
-  }
-  // remove R (before splitting the kept border, so that only the kept side is split)
-  for(std::size_t f = 0; f < n_target_faces; ++f)
-    if(in_R[f]) { ct.kill(static_cast<int>(f)); ++counts.removed_faces; }
-  // the points on kept target edges: on the target edge; the kept face behind is split
-  for(const auto& e : kept_border) {
-    std::vector<VH> inner;
-    const VH va = kept_vh.at(e.first), vb = kept_vh.at(e.second);
-    {
-      FH f;
-      int j;
-      // (an inexact split point slightly off the edge leaves a flat triangle: the edge is then
-      // still there, but no longer constrained)
-      if(cdt.is_edge(va, vb, f, j) && cdt.is_constrained(std::make_pair(f, j))) continue;
-    }
-    if(!walk(va, vb, inner))
-      throw Internal_error("a kept target edge is lost in the triangulation of the seam strip");
-    int prev = e.first;
-    for(VH h : inner) {
-      const double t = param(uv(e.first), uv(e.second), h->point());
-      const Stitch_vertex x = ct.interpolate(e.first, e.second, t);
-      const int id = ct.add_vertex(x);
-      h->info().id = id;
-      ct.split_edge(prev, e.second, id);
-      prev = id;
-      ++counts.kept_edge_splits;
+      if(!lift(L[i], p))
+        throw Invalid_input(Error::OUTSIDE_TARGET_REGION, "loop chart point " + std::to_string(user_index(i)) +
+                            " is outside the chart of the target region Ω1", user_index(i));
+      loop_cv[i] = new_vertex(L[i], p);
+      ct.vs[loop_cv[i]].reserved = ct.vs[loop_cv[i]].on_chain = true;
+      loop_vh[i]->info().id = loop_cv[i];
     }
   }
-  // the other new points: lifted through the chart
-  std::vector<int> steiner;
-  for(VH h : cdt.finite_vertex_handles()) {
-    if(h->info().id != -1) continue;
-    std::array<double, 3> p;
-    if(!lift(h->point(), p))
-      throw Internal_error("a point of the triangulation of the seam strip is outside the target region Ω1");
-    h->info().id = new_vertex(h->point(), p);
-    steiner.push_back(h->info().id);
-    ++counts.steiner_vertices;
+
+  /// the points on loop segment i: on the 3D segment between its loop points (the seam is straight there)
+  void add_loop_segment_points()
+  {
+    chains.assign(n, {});
+    for(std::size_t i = 0; i < n; ++i) {
+      std::vector<VH> inner;
+      if(!walk(loop_vh[i], loop_vh[(i + 1) % n], inner))
+        throw Internal_error("loop segment " + std::to_string(user_index(i)) +
+                             " is lost in the triangulation of the seam strip");
+      int prev = loop_cv[i];
+      const int a = loop_cv[i], b = loop_cv[(i + 1) % n];
+      for(VH h : inner) {
+        const double t = param(L[i], L[(i + 1) % n], h->point());
+        std::array<double, 3> p;
+        for(int k = 0; k < 3; ++k) p[k] = ct.vs[a].p[k] + t * (ct.vs[b].p[k] - ct.vs[a].p[k]);
+        const int x = new_vertex(h->point(), p);
+        ct.vs[x].on_chain = true;
+        h->info().id = x;
+        ct.add_chain_edge(prev, x, chains[i]);
+        prev = x;
+        ++counts.loop_splits;
+      }
+      ct.add_chain_edge(prev, b, chains[i]);
+    }
   }
+
+  /// remove R (before splitting the kept border, so that only the kept side is split)
+  void remove_strip_faces()
+  {
+    for(std::size_t f = 0; f < n_target_faces; ++f)
+      if(in_R[f]) { ct.kill(static_cast<int>(f)); ++counts.removed_faces; }
+  }
+
+  /// the points on kept target edges: on the target edge; the kept face behind is split
+  void split_kept_edges()
+  {
+    for(const auto& e : kept_border) {
+      std::vector<VH> inner;
+      const VH va = kept_vh.at(e.first), vb = kept_vh.at(e.second);
+      {
+        FH f;
+        int j;
+        // (an inexact split point slightly off the edge leaves a flat triangle: the edge is then
+        // still there, but no longer constrained)
+        if(cdt.is_edge(va, vb, f, j) && cdt.is_constrained(std::make_pair(f, j))) continue;
+      }
+      if(!walk(va, vb, inner))
+        throw Internal_error("a kept target edge is lost in the triangulation of the seam strip");
+      int prev = e.first;
+      for(VH h : inner) {
+        const double t = param(uv(e.first), uv(e.second), h->point());
+        const Stitch_vertex x = ct.interpolate(e.first, e.second, t);
+        const int id = ct.add_vertex(x);
+        h->info().id = id;
+        ct.split_edge(prev, e.second, id);
+        prev = id;
+        ++counts.kept_edge_splits;
+      }
+    }
+  }
+
+  /// the other new points: lifted through the chart
+  void add_steiner_points()
+  {
+    for(VH h : cdt.finite_vertex_handles()) {
+      if(h->info().id != -1) continue;
+      std::array<double, 3> p;
+      if(!lift(h->point(), p))
+        throw Internal_error("a point of the triangulation of the seam strip is outside the target region Ω1");
+      h->info().id = new_vertex(h->point(), p);
+      steiner.push_back(h->info().id);
+      ++counts.steiner_vertices;
+    }
+  }
+
   // ---- 7. the strip's triangles ----
-  for(FH f : cdt.finite_face_handles()) {
-    if(!f->is_in_domain()) continue;
-    if(ct.add_triangle(f->vertex(0)->info().id, f->vertex(1)->info().id, f->vertex(2)->info().id, true, -1) < 0)
-      throw Internal_error("the triangulation of the seam strip does not fit the kept target faces "
-                           "(non-manifold result)");
+  void add_strip_triangles()
+  {
+    for(FH f : cdt.finite_face_handles()) {
+      if(!f->is_in_domain()) continue;
+      if(ct.add_triangle(f->vertex(0)->info().id, f->vertex(1)->info().id, f->vertex(2)->info().id, true, -1) < 0)
+        throw Internal_error("the triangulation of the seam strip does not fit the kept target faces "
+                             "(non-manifold result)");
+    }
   }
 
   // ---- 8. 3D angles: flips, and the Steiner points moved on the target ----
@@ -696,74 +768,141 @@ Remesh_counts remesh_seam_strip(Stitch_chart_triangulation& ct, const std::size_
   // lift's Jacobian) or towards the chart centroid of its neighbours, by 1, 1/2 or 1/4 of the way,
   // lifted back onto the target; the best move is kept when it increases the smallest 3D angle of
   // the point's triangles and keeps them counterclockwise in the chart.
-  const std::size_t max_flips = 100 * ct.ts.size() + 1000;
-  counts.flips = ct.improve_by_flips(max_flips);
-  std::vector<char> moved(ct.vs.size(), 0);
-  for(int sweep = 0, moved_in_sweep = relax ? 1 : 0; sweep < 5 && moved_in_sweep > 0; ++sweep) {
-    moved_in_sweep = 0;
-    for(const int x : steiner) {
-      const std::vector<int> st = ct.star(x);
-      std::vector<int> ring;
-      for(int t : st) ring.push_back(ct.next_in(t, x));
-      // the largest cosine of the star's smallest angles (lower is better), infinite if a triangle
-      // of the star is not counterclockwise in the chart at the tried point
-      auto worst_cos = [&]() {
-        double w = -1;
-        for(int t : st) {
-          const auto& v = ct.ts[t].v;
-          if(orient(uv(v[0]), uv(v[1]), uv(v[2])) <= 0) return std::numeric_limits<double>::infinity();
-          w = (std::max)(w, CT::min_angle_cos_max(ct.vs[v[0]].p, ct.vs[v[1]].p, ct.vs[v[2]].p));
-        }
-        return w;
-      };
-      const Point_2 c0 = ct.vs[x].uv;
-      const std::array<double, 3> p0 = ct.vs[x].p;
-      const double w0 = worst_cos();
-      if(st.size() < 3 || w0 < std::sqrt(1 - sine2_bound)) continue; // (as good as the refinement's bound)
-      // the goals: the chart centroid, and the chart step du minimizing |J du - (g - p0)| for the
-      // 3D centroid g of the ring, J the lift's Jacobian (by differences over a small chart step)
-      double gx = 0, gy = 0, h = std::numeric_limits<double>::infinity();
-      std::array<double, 3> g = {0, 0, 0};
-      for(int y : ring) {
-        gx += uv(y).x() / ring.size(); gy += uv(y).y() / ring.size();
-        for(int k = 0; k < 3; ++k) g[k] += ct.vs[y].p[k] / ring.size();
-        h = (std::min)(h, std::sqrt(CGAL::to_double(CGAL::squared_distance(uv(y), c0))));
-      }
-      std::vector<Point_2> goals = {Point_2(gx, gy)};
-      {
-        h *= 1e-3;
-        std::array<double, 3> px, py;
-        if(lift(Point_2(c0.x() + h, c0.y()), px) && lift(Point_2(c0.x(), c0.y() + h), py)) {
-          std::array<double, 3> ju, jv, d;
-          for(int k = 0; k < 3; ++k) { ju[k] = (px[k] - p0[k]) / h; jv[k] = (py[k] - p0[k]) / h; d[k] = g[k] - p0[k]; }
-          auto dot = [](const std::array<double, 3>& a, const std::array<double, 3>& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; };
-          const double a11 = dot(ju, ju), a12 = dot(ju, jv), a22 = dot(jv, jv), b1 = dot(ju, d), b2 = dot(jv, d);
-          const double det = a11 * a22 - a12 * a12;
-          if(det > 1e-12 * a11 * a22)
-            goals.emplace_back(c0.x() + (a22 * b1 - a12 * b2) / det, c0.y() + (a11 * b2 - a12 * b1) / det);
-        }
-      }
-      double best = w0;
-      Point_2 best_c = c0;
-      std::array<double, 3> best_p = p0;
-      for(const Point_2& goal : goals)
-        for(double step : {1., 0.5, 0.25}) {
-          const Point_2 c(c0.x() + step * (goal.x() - c0.x()), c0.y() + step * (goal.y() - c0.y()));
-          std::array<double, 3> p;
-          if(!lift(c, p)) continue;
-          ct.vs[x].uv = c;
-          ct.vs[x].p = p;
-          const double w = worst_cos();
-          if(w < best - 1e-12) { best = w; best_c = c; best_p = p; }
-        }
-      ct.vs[x].uv = best_c;
-      ct.vs[x].p = best_p;
-      if(best < w0) { ++moved_in_sweep; moved[x] = 1; }
+  void improve_3d_angles()
+  {
+    const std::size_t max_flips = 100 * ct.ts.size() + 1000;
+    counts.flips = ct.improve_by_flips(max_flips);
+    std::vector<char> moved(ct.vs.size(), 0);
+    for(int sweep = 0, moved_in_sweep = relax ? 1 : 0; sweep < 5 && moved_in_sweep > 0; ++sweep) {
+      moved_in_sweep = 0;
+      for(const int x : steiner)
+        if(move_steiner_point(x)) { ++moved_in_sweep; moved[x] = 1; }
+      if(moved_in_sweep > 0) counts.flips += ct.improve_by_flips(max_flips);
     }
-    if(moved_in_sweep > 0) counts.flips += ct.improve_by_flips(max_flips);
+    for(char m : moved) counts.relaxed_steiner_vertices += m;
   }
-  for(char m : moved) counts.relaxed_steiner_vertices += m;
-  return counts;
+
+  /// the largest cosine of the smallest angles of the triangles `st` (lower is better), infinite
+  /// if one of them is not counterclockwise in the chart
+  double worst_cos(const std::vector<int>& st) const
+  {
+    double w = -1;
+    for(int t : st) {
+      const auto& v = ct.ts[t].v;
+      if(orient(uv(v[0]), uv(v[1]), uv(v[2])) <= 0) return std::numeric_limits<double>::infinity();
+      w = (std::max)(w, CT::min_angle_cos_max(ct.vs[v[0]].p, ct.vs[v[1]].p, ct.vs[v[2]].p));
+    }
+    return w;
+  }
+
+  /// moves Steiner point `x` to the best of the tried points; whether its star got better
+  bool move_steiner_point(const int x)
+  {
+    const std::vector<int> st = ct.star(x);
+    std::vector<int> ring;
+    for(int t : st) ring.push_back(ct.next_in(t, x));
+    const Point_2 c0 = ct.vs[x].uv;
+    const std::array<double, 3> p0 = ct.vs[x].p;
+    const double w0 = worst_cos(st);
+    if(st.size() < 3 || w0 < std::sqrt(1 - sine2_bound)) return false; // (as good as the refinement's bound)
+    double best = w0;
+    Point_2 best_c = c0;
+    std::array<double, 3> best_p = p0;
+    for(const Point_2& goal : steiner_goals(ring, c0, p0))
+      for(double step : {1., 0.5, 0.25}) {
+        const Point_2 c(c0.x() + step * (goal.x() - c0.x()), c0.y() + step * (goal.y() - c0.y()));
+        std::array<double, 3> p;
+        if(!lift(c, p)) continue;
+        ct.vs[x].uv = c;
+        ct.vs[x].p = p;
+        const double w = worst_cos(st);
+        if(w < best - 1e-12) { best = w; best_c = c; best_p = p; }
+      }
+    ct.vs[x].uv = best_c;
+    ct.vs[x].p = best_p;
+    return best < w0;
+  }
+
+  /// the goals of a Steiner point at `c0`, `p0` with neighbours `ring`: the chart centroid, and the
+  /// chart step du minimizing |J du - (g - p0)| for the 3D centroid g of the ring, J the lift's
+  /// Jacobian (by differences over a small chart step)
+  std::vector<Point_2> steiner_goals(const std::vector<int>& ring, const Point_2& c0,
+                                     const std::array<double, 3>& p0) const
+  {
+    double gx = 0, gy = 0, h = std::numeric_limits<double>::infinity();
+    std::array<double, 3> g = {0, 0, 0};
+    for(int y : ring) {
+      gx += uv(y).x() / ring.size(); gy += uv(y).y() / ring.size();
+      for(int k = 0; k < 3; ++k) g[k] += ct.vs[y].p[k] / ring.size();
+      h = (std::min)(h, std::sqrt(CGAL::to_double(CGAL::squared_distance(uv(y), c0))));
+    }
+    std::vector<Point_2> goals = {Point_2(gx, gy)};
+    h *= 1e-3;
+    std::array<double, 3> px, py;
+    if(lift(Point_2(c0.x() + h, c0.y()), px) && lift(Point_2(c0.x(), c0.y() + h), py)) {
+      std::array<double, 3> ju, jv, d;
+      for(int k = 0; k < 3; ++k) { ju[k] = (px[k] - p0[k]) / h; jv[k] = (py[k] - p0[k]) / h; d[k] = g[k] - p0[k]; }
+      auto dot = [](const std::array<double, 3>& a, const std::array<double, 3>& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; };
+      const double a11 = dot(ju, ju), a12 = dot(ju, jv), a22 = dot(jv, jv), b1 = dot(ju, d), b2 = dot(jv, d);
+      const double det = a11 * a22 - a12 * a12;
+      if(det > 1e-12 * a11 * a22)
+        goals.emplace_back(c0.x() + (a22 * b1 - a12 * b2) / det, c0.y() + (a11 * b2 - a12 * b1) / det);
+    }
+    return goals;
+  }
+
+  // inputs
+  Stitch_chart_triangulation& ct;
+  const std::size_t n_target_faces, n_target_vertices;
+  const Chart_face_grid& grid;
+  const std::vector<char>& keep_whole;
+  const bool relax;
+  const double clearance;
+  UserIndex user_index;
+  const std::size_t n;
+  std::vector<Point_2> L; // the loop's chart points
+  // outputs
+  std::vector<int>& loop_cv;
+  std::vector<std::vector<std::pair<int, int> > >& chains;
+  std::vector<char>& removed_vertex;
+  Remesh_counts counts;
+  // steps 1 to 3: the removed faces R
+  std::vector<std::vector<std::size_t> > face_segments; // per target face: the loop segments that meet it
+  std::vector<std::size_t> r0;
+  std::vector<char> in_R; // per target face: kept, or why it is in R
+  // steps 4 and 5: the strip
+  CDT cdt;
+  std::vector<VH> loop_vh;
+  std::unordered_map<int, VH> kept_vh;
+  std::vector<std::pair<int, int> > kept_border; // directed edges of the R faces with a kept face (or nothing) behind
+  std::vector<K::Segment_2> whole_segments;      // the loop segments never split
+  // step 6
+  std::vector<int> steiner;
+};
+
+/// Replaces the target faces around the loop `cpt` (chart points, counterclockwise, simple) in
+/// `ct` (the unrefined chart triangulation of the target, whose first `n_target_faces` triangles
+/// are the target's faces) by a quality triangulation of the strip between the loop and the kept
+/// faces; see the file comment. On return `loop_cv[i]` is the vertex of loop point `i`,
+/// `chains[i]` the directed edges of loop segment `i` (through the points the mesher put on it),
+/// and `removed_vertex[x]` tells which of the first `n_target_vertices` vertices were removed.
+/// `clearance`: target vertices closer to the loop than `clearance` times their shortest chart
+/// edge are removed with their faces, and so are those in the diametral circle of a loop segment
+/// (connected to the removed faces, off `∂Ω1`). The loop segments `i` with `keep_whole[i]` set are
+/// not split (the strip may then keep triangles below the angle bound next to them). `relax`: move
+/// the strip's Steiner points for 3D angles (step 8). Throws
+/// `Invalid_input` if the loop leaves the target region.
+template <typename UserIndex>
+Remesh_counts remesh_seam_strip(Stitch_chart_triangulation& ct, const std::size_t n_target_faces,
+                                const std::size_t n_target_vertices, const Chart_face_grid& grid,
+                                const std::vector<std::array<double, 2> >& cpt,
+                                const std::vector<char>& keep_whole, const bool relax, const double clearance,
+                                UserIndex user_index, std::vector<int>& loop_cv,
+                                std::vector<std::vector<std::pair<int, int> > >& chains,
+                                std::vector<char>& removed_vertex)
+{
+  return Strip_remesher<UserIndex>(ct, n_target_faces, n_target_vertices, grid, cpt, keep_whole, relax, clearance,
+                                   user_index, loop_cv, chains, removed_vertex).run();
 }
 
 } // namespace internal
