@@ -441,7 +441,7 @@ private:
     result.number_of_snapped_points += ct.number_of_tolerance_snaps;
   }
 
-  // ---- 5. output vertices ----
+  // ---- output: the vertices ----
   void output_target_vertices()
   {
     cv_out.assign(ct.vs.size(), -1);
@@ -477,7 +477,7 @@ private:
     }
   }
 
-  // ---- 6. output faces ----
+  // ---- output: the faces ----
   void output_target_faces()
   {
     for(std::size_t t = 0; t < ct.ts.size(); ++t) {
@@ -540,7 +540,7 @@ private:
     }
   }
 
-  // ---- 7. the region's faces at the seam: relaxation and flips (internal/stitch_relax.h) ----
+  // ---- the region's faces at the seam: relaxation and flips (internal/stitch_relax.h) ----
   void relax_region_seam_faces()
   {
     if(!relax) return;
@@ -558,7 +558,7 @@ private:
     result.number_of_region_flips = rc.flips;
   }
 
-  // ---- 8. build the output ----
+  // ---- the output mesh ----
   void build(OutputMesh& out) const
   {
     if(!Polygon_mesh_processing::is_polygon_soup_a_polygon_mesh(polygons))
