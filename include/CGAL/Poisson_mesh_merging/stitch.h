@@ -741,13 +741,9 @@ Stitch_result stitch_into_target(
     s_out[v] = points.size();
     points.push_back(make_point(p));
   }
-  {
-    std::size_t i = 0;
-    for(s_vertex v : vertices(source_mesh)) {
-      auto it = s_out.find(v);
-      result.source_to_output.push_back(it == s_out.end() ? -1 : static_cast<std::ptrdiff_t>(it->second));
-      ++i;
-    }
+  for(s_vertex v : vertices(source_mesh)) {
+    auto it = s_out.find(v);
+    result.source_to_output.push_back(it == s_out.end() ? -1 : static_cast<std::ptrdiff_t>(it->second));
   }
 
   // ---- 6. output faces ----

@@ -224,14 +224,6 @@ public:
     }
   }
 
-  /// number of region faces whose orientation in the chart is reversed (see `classify_faces()`)
-  std::size_t number_of_flipped_faces() const
-  {
-    std::size_t flipped, degenerate;
-    classify_faces(flipped, degenerate);
-    return flipped;
-  }
-
   /// parameterizes the chart mesh (a topological disk) one-to-one on the region's faces (the
   /// filled faces may fold: the minimal-area triangulation often has slivers, and they only serve
   /// to lower the band's distortion). First LSCM, as the paper does, with other pins when the

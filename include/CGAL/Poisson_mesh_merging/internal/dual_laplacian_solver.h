@@ -34,15 +34,6 @@ namespace CGAL {
 namespace Poisson_mesh_merging {
 namespace internal {
 
-/// the proper rotation closest to `C` (polar decomposition through an SVD)
-inline Eigen::Matrix3d dual_laplacian_closest_rotation(const Eigen::Matrix3d& C)
-{
-  Eigen::JacobiSVD<Eigen::Matrix3d> svd(C, Eigen::ComputeFullU | Eigen::ComputeFullV);
-  Eigen::Matrix3d S = Eigen::Matrix3d::Identity();
-  if((svd.matrixU() * svd.matrixV().transpose()).determinant() < 0.) S(2, 2) = -1.;
-  return svd.matrixU() * S * svd.matrixV().transpose();
-}
-
 struct Dual_laplacian_iteration_report
 {
   std::size_t iterations = 0;
@@ -227,9 +218,6 @@ public:
   bool factorization_ok() const { return m_factorization_ok; }
   bool is_regularized() const { return m_mu > 0.; }
   double factorization_seconds() const { return m_factorization_seconds; }
-  std::size_t number_of_free_vertices() const { return m_nu; }
-  /// the block of `L D` acting on the free vertices (for tests)
-  const SpMat& free_block() const { return m_MU; }
 
   /// iterates from `x` (fixed vertices already at their targets, others at the initial guess) with
   /// the Laplacian coordinates scaled by `s`, until the largest vertex displacement of an iteration
