@@ -7,7 +7,9 @@
 # Compiled at -O0 with line tables only (-g1): with CGAL's templates under both sanitizers, -O1 -g
 # took 4x the time of the Release build and 9 GB for one file (test_stitch.cpp: 708 s, -O0: 215 s,
 # Release: 172 s), which pushed CI past its time limit. The example programs other than the CLI
-# are not built (PMM_BUILD_EXAMPLES=OFF): no test runs them.
+# are not built (PMM_BUILD_EXAMPLES=OFF): no test runs them. Nor is test_install
+# (PMM_TEST_INSTALL=OFF): it builds and installs the package unsanitized in a build of its own, which
+# the normal suite already does.
 #
 # -fno-sanitize=bool: CGAL 5.5's Eigen_sparse_matrix has a default constructor that leaves its
 # bool members uninitialised, and the heat method (select_geodesic_disk()) swaps such a matrix
@@ -25,7 +27,7 @@ bash scripts/setup.sh
 flags="-O0 -g1 -DNDEBUG -fsanitize=address,undefined -fno-sanitize=bool"
 flags+=" -fno-sanitize-recover=all -fno-omit-frame-pointer"
 cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=Sanitize -DPMM_BUILD_BENCHMARKS=OFF \
-  -DPMM_BUILD_EXAMPLES=OFF -DPMM_WITH_SUITESPARSE=OFF \
+  -DPMM_BUILD_EXAMPLES=OFF -DPMM_TEST_INSTALL=OFF -DPMM_WITH_SUITESPARSE=OFF \
   -DCMAKE_CXX_FLAGS="$flags" -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" \
   > build-sanitize.log 2>&1 || { cat build-sanitize.log; exit 1; }
 cmake --build build-sanitize -j "$(nproc)" >> build-sanitize.log 2>&1 || { tail -n 80 build-sanitize.log; exit 1; }

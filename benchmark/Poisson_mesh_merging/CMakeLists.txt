@@ -2,5 +2,5 @@ file(GLOB pmm_bench_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/bench
 foreach(src ${pmm_bench_sources})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
-  target_link_libraries(${name} PRIVATE Poisson_mesh_merging)
+  target_link_libraries(${name} PRIVATE Poisson_mesh_merging::Poisson_mesh_merging pmm_cgal_data)
 endforeach()
