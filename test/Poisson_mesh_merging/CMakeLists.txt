@@ -51,5 +51,7 @@ if(PMM_TEST_INSTALL)
            -DPMM_WITH_SUITESPARSE=${PMM_WITH_SUITESPARSE}
            -DPMM_EXPECT_SUITESPARSE=${PMM_USES_SUITESPARSE}
            -P ${CMAKE_CURRENT_SOURCE_DIR}/test_install.cmake)
-  set_tests_properties(test_install PROPERTIES TIMEOUT 900)
+  # most of it is compiling downstream/ (about 110 s alone on 2 cores): started first, so that the
+  # other tests run beside it
+  set_tests_properties(test_install PROPERTIES TIMEOUT 900 COST 1000)
 endif()
