@@ -393,54 +393,22 @@ private:
   {
     using parameters::choose_parameter;
     using parameters::get_parameter;
-    using clock = std::chrono::steady_clock;
-    auto ms_since = [](clock::time_point t) {
-      return std::chrono::duration<double, std::milli>(clock::now() - t).count();
-    };
-    const Boundary_choice choice =
-      choose_parameter(get_parameter(np, internal_np::boundary), Boundary_choice::OPTIMAL);
-    const Loop_search mode =
-      choose_parameter(get_parameter(np, internal_np::loop_search), Loop_search::EXACT);
-    const long long iterations =
-      choose_parameter(get_parameter(np, CGAL::internal_np::number_of_iterations), 50);
-    const Deformation deformer =
-      choose_parameter(get_parameter(np, internal_np::deformation), Deformation::DUAL_LAPLACIAN);
     // called by the candidates' boundary searches, on several threads
     const auto given_visitor = choose_parameter(get_parameter(np, CGAL::internal_np::visitor),
                                                 internal::No_progress_visitor());
     const internal::Serialized<std::remove_const_t<decltype(given_visitor)> > visitor(given_visitor);
-    const unsigned threads = choose_parameter(get_parameter(np, internal_np::number_of_threads), 0u);
-    const internal::Serialized<std::function<void(const char*, std::size_t, std::size_t)> > progress(
-      std::function<void(const char*, std::size_t, std::size_t)>(
-        choose_parameter(get_parameter(np, internal_np::progress), internal::No_progress())));
-    const Seam_triangulation seam =
-      choose_parameter(get_parameter(np, internal_np::seam_triangulation), Seam_triangulation::REMESHED);
-    const double snap_tolerance = choose_parameter(get_parameter(np, internal_np::snap_tolerance), 0.1);
-    const bool relax_seam = choose_parameter(get_parameter(np, internal_np::relax_seam), true);
-    const Seam_continuity continuity =
-      choose_parameter(get_parameter(np, internal_np::seam_continuity), Seam_continuity::TANGENT);
-    const Seam_fairing fairing =
-      choose_parameter(get_parameter(np, internal_np::seam_fairing), Seam_fairing::ACROSS_SEAM);
-    const double proximity = choose_parameter(get_parameter(np, internal_np::feature_proximity), -1.);
-    if(!(proximity <= max_feature_proximity)) // NaN or too large; negative: automatic
-      throw Invalid_input(Error_code::INVALID_PARAMETER, "feature_proximity must be at most " +
-                          internal::number_to_string(max_feature_proximity) + " (negative: automatic)");
+    const Progress progress(std::function<void(const char*, std::size_t, std::size_t)>(
+      choose_parameter(get_parameter(np, internal_np::progress), internal::No_progress())));
+    const Merge_options options = merge_options(np);
 
     Result result;
     // 1. correspondence of every band vertex
-    clock::time_point t = clock::now();
+    const Clock::time_point t = Clock::now();
     const typename Corr::Result corr = m_correspondence.locate(
-      alignment, threads, [&](std::size_t done, std::size_t total) { progress("rotation search", done, total); });
-    result.alignment = corr.alignment;
-    result.alignment_trials = corr.alignment_trials;
-    result.source_parameterization = corr.source_parameterization;
-    result.target_parameterization = corr.target_parameterization;
-    std::unordered_map<source_vertex, typename Corr::Target_point_3> q;
-    std::unordered_map<source_vertex, typename Corr::Target_point_2> chart_point;
-    for(const auto& e : corr.vertices) {
-      q.emplace(e.source_vertex, e.point);
-      chart_point.emplace(e.source_vertex, e.chart_point);
-    }
+      alignment, options.threads,
+      [&](std::size_t done, std::size_t total) { progress("rotation search", done, total); });
+    Merge_state run(options, alignment, progress, corr);
+    take_correspondence(run, result);
     result.timings_ms.charts = m_chart_ms;
     result.timings_ms.correspondence = ms_since(t);
 
@@ -448,121 +416,157 @@ private:
     // target points (Laplacian scaled by s), the distortion of the pasted region and of the
     // feature relative to s (all before stitching, which writes only to a local mesh, so that
     // `out` is untouched on failure)
-    struct Trial { bool unoptimized; double proximity; };
-    std::vector<Trial> trials;
-    if(choice == Boundary_choice::UNOPTIMIZED) trials.push_back({true, 0.});
-    else if(proximity >= 0.) trials.push_back({false, proximity});
+    take_feature(run);
+    Stitching<OutputMesh> st;
+    st.candidates = deformed_candidates(run, visitor, result);
+
+    // 5. the candidates from the least distorted feature on (the first on a tie), stitched and
+    // faired until one neither intersects itself nor folds at the seam; if all do, the one with
+    // the fewest self-intersections, then the smallest fold
+    stitch_candidates(run, st, result);
+    if(!st.have_best) throw *st.stitch_error;
+    take_chosen(st.candidates[result.chosen_candidate], result);
+    out = std::move(st.best_out);
+    return result;
+  }
+
+  using Clock = std::chrono::steady_clock;
+  static double ms_since(Clock::time_point t)
+  {
+    return std::chrono::duration<double, std::milli>(Clock::now() - t).count();
+  }
+  // the progress visitor, called from several threads one call at a time
+  using Progress = internal::Serialized<std::function<void(const char*, std::size_t, std::size_t)> >;
+
+  // the named parameters of `merge()` but the alignment and the visitors
+  struct Merge_options
+  {
+    Boundary_choice choice;
+    Loop_search mode;
+    long long iterations;
+    Deformation deformer;
+    unsigned threads;
+    Seam_triangulation seam;
+    double snap_tolerance;
+    bool relax_seam;
+    Seam_continuity continuity;
+    Seam_fairing fairing;
+    double proximity;      // negative: automatic
+    double feature_weight; // checked by `take_feature()`, after the correspondence
+  };
+
+  // reads the options of `np`; throws for a `feature_proximity` out of range
+  template <typename NamedParameters>
+  static Merge_options merge_options(const NamedParameters& np)
+  {
+    using parameters::choose_parameter;
+    using parameters::get_parameter;
+    Merge_options o;
+    o.choice = choose_parameter(get_parameter(np, internal_np::boundary), Boundary_choice::OPTIMAL);
+    o.mode = choose_parameter(get_parameter(np, internal_np::loop_search), Loop_search::EXACT);
+    o.iterations = choose_parameter(get_parameter(np, CGAL::internal_np::number_of_iterations), 50);
+    o.deformer = choose_parameter(get_parameter(np, internal_np::deformation), Deformation::DUAL_LAPLACIAN);
+    o.threads = choose_parameter(get_parameter(np, internal_np::number_of_threads), 0u);
+    o.seam = choose_parameter(get_parameter(np, internal_np::seam_triangulation), Seam_triangulation::REMESHED);
+    o.snap_tolerance = choose_parameter(get_parameter(np, internal_np::snap_tolerance), 0.1);
+    o.relax_seam = choose_parameter(get_parameter(np, internal_np::relax_seam), true);
+    o.continuity = choose_parameter(get_parameter(np, internal_np::seam_continuity), Seam_continuity::TANGENT);
+    o.fairing = choose_parameter(get_parameter(np, internal_np::seam_fairing), Seam_fairing::ACROSS_SEAM);
+    o.proximity = choose_parameter(get_parameter(np, internal_np::feature_proximity), -1.);
+    if(!(o.proximity <= max_feature_proximity)) // NaN or too large; negative: automatic
+      throw Invalid_input(Error_code::INVALID_PARAMETER, "feature_proximity must be at most " +
+                          internal::number_to_string(max_feature_proximity) + " (negative: automatic)");
+    o.feature_weight = choose_parameter(get_parameter(np, internal_np::feature_stiffness), 100.);
+    return o;
+  }
+
+  // what the steps of a merge at one alignment share: the options, the correspondence, the
+  // target point `q` and the chart point of every band vertex, the feature's faces and vertices
+  struct Merge_state
+  {
+    Merge_state(const Merge_options& o, const Chart_alignment& a, const Progress& p,
+                const typename Corr::Result& c)
+      : options(o), alignment(a), progress(p), corr(c)
+    {}
+    const Merge_options& options;
+    const Chart_alignment& alignment;
+    const Progress& progress;
+    const typename Corr::Result& corr;
+    std::unordered_map<source_vertex, typename Corr::Target_point_3> q;
+    std::unordered_map<source_vertex, typename Corr::Target_point_2> chart_point;
+    std::unordered_set<source_face> feature_set;
+    std::unordered_set<source_vertex> feature_vertices; // constrained in the stitching
+  };
+
+  // 1. the correspondence's alignment and charts into `result`, its points into `run`
+  static void take_correspondence(Merge_state& run, Result& result)
+  {
+    const typename Corr::Result& corr = run.corr;
+    result.alignment = corr.alignment;
+    result.alignment_trials = corr.alignment_trials;
+    result.source_parameterization = corr.source_parameterization;
+    result.target_parameterization = corr.target_parameterization;
+    for(const auto& e : corr.vertices) {
+      run.q.emplace(e.source_vertex, e.point);
+      run.chart_point.emplace(e.source_vertex, e.chart_point);
+    }
+  }
+
+  // the feature's faces and vertices into `run`; throws for a `feature_stiffness` out of range
+  void take_feature(Merge_state& run) const
+  {
+    run.feature_set = std::unordered_set<source_face>(m_feature.begin(), m_feature.end());
+    for(source_face f : m_feature)
+      for(source_vertex v : vertices_around_face(halfedge(f, m_source), m_source)) run.feature_vertices.insert(v);
+    const double feature_weight = run.options.feature_weight;
+    if(!(feature_weight > 0. && feature_weight <= 1e6)) // NaN too
+      throw Invalid_input(Error_code::INVALID_PARAMETER, "feature_stiffness must be in (0, 1e6], not " +
+                          std::to_string(feature_weight));
+  }
+
+  // one boundary to compute: `∂Ω0` itself, or an optimal loop at a feature proximity
+  struct Boundary_trial { bool unoptimized; double proximity; };
+
+  // the boundaries the options ask for: `∂Ω0`, one proximity, or every automatic one and `∂Ω0`
+  static std::vector<Boundary_trial> boundary_trials(const Merge_options& o)
+  {
+    std::vector<Boundary_trial> trials;
+    if(o.choice == Boundary_choice::UNOPTIMIZED) trials.push_back({true, 0.});
+    else if(o.proximity >= 0.) trials.push_back({false, o.proximity});
     else {
       for(double a : automatic_feature_proximities()) trials.push_back({false, a});
       trials.push_back({true, 0.});
     }
-    const std::unordered_set<source_face> feature_set(m_feature.begin(), m_feature.end());
-    std::unordered_set<source_vertex> feature_vertices; // constrained in the stitching
-    for(source_face f : m_feature)
-      for(source_vertex v : vertices_around_face(halfedge(f, m_source), m_source)) feature_vertices.insert(v);
-    const double feature_weight = choose_parameter(get_parameter(np, internal_np::feature_stiffness), 100.);
-    if(!(feature_weight > 0. && feature_weight <= 1e6)) // NaN too
-      throw Invalid_input(Error_code::INVALID_PARAMETER, "feature_stiffness must be in (0, 1e6], not " +
-                          std::to_string(feature_weight));
-    // the deformation of a candidate's region with the loop pinned on its target points and the
-    // feature's faces weighted `w0`, timed with the distortion measures into `timings`. A stiff
-    // feature can keep the dual Laplacian iteration from converging (a region that must turn on a
-    // thin band, where it may crumple): while it does not converge and its last step is above
-    // `crumpled_step` (an iteration that only creeps to its fixed point is as good), it is redone
-    // with the stiffness divided by 10, down to 1, and the one that distorts the feature least is
-    // kept. Returns the stiffness kept. It writes only
-    // to `candidate` and `timings`: candidates are deformed on several threads.
-    auto deform = [&](Result& candidate, double w0, Merge_timings& timings) {
-      std::vector<std::pair<source_vertex, typename Corr::Target_point_3> > constraints;
-      for(source_vertex v : candidate.boundary.vertices) constraints.emplace_back(v, q.at(v));
-      // the size asked for, else the scale of the pinned loop's own fit (`transform` is fitted
-      // on `fitted_on`, the loop before the alternation's last step; for ∂Ω0 they are the same)
-      const double s = alignment.has_given_size() ? alignment.scale : candidate.boundary.loop_transform.scale();
-      candidate.feature_scale = s;
-      const auto neighbors = continuity == Seam_continuity::TANGENT ? border_neighbors(candidate.boundary, q, s)
-                                                                    : decltype(border_neighbors(candidate.boundary, q, s))();
-      double kept = w0;
-      std::unordered_map<source_vertex, typename Kernel::Point_3> positions;
-      for(double w = w0;; w = (std::max)(1., w / 10.)) {
-        positions.clear();
-        clock::time_point start = clock::now();
-        const Deformation_result deformation = deform_dual_laplacian(
-          m_source, candidate.boundary.enclosed_faces, constraints, boost::make_assoc_property_map(positions),
-          parameters::scale(s, parameters::deformation(deformer, parameters::border_neighbors(neighbors,
-            parameters::face_weight_map(boost::make_function_property_map<source_face>(
-              [&](source_face f) { return feature_set.count(f) ? w : 1.; }))))));
-        timings.deformation += ms_since(start);
-        start = clock::now();
-        const Distortion_statistics feature =
-          measure_distortion(m_source, m_feature, boost::make_assoc_property_map(positions), s);
-        timings.distortion += ms_since(start);
-        if(w == w0 || feature.mean_conformal < candidate.feature_distortion.mean_conformal) {
-          kept = w;
-          candidate.deformation = deformation;
-          candidate.deformed_positions.swap(positions);
-          candidate.feature_distortion = feature;
-        }
-        if(deformation.converged || deformation.last_step <= crumpled_step ||
-           deformer != Deformation::DUAL_LAPLACIAN || w <= 1.)
-          break;
-      }
-      const clock::time_point start = clock::now();
-      candidate.region_distortion = measure_distortion(m_source, candidate.boundary.enclosed_faces,
-                                                       boost::make_assoc_property_map(candidate.deformed_positions), s);
-      timings.distortion += ms_since(start);
-      return kept;
-    };
-    // the candidates' boundaries, then the deformations of those whose loop was not found before,
-    // each on up to `threads` threads; the results are then read in the trials' order, as a
-    // sequential loop would (a candidate whose region cannot be deformed is skipped, but the first
-    // one, the paper's optimum, must succeed). Each phase's wall time is split between the
-    // stages in proportion to their times summed over the jobs.
+    return trials;
+  }
+
+  // reports a finished job to `progress` (also when it throws)
+  struct Job_done
+  {
+    const Progress& report;
+    const char* step;
+    std::atomic<std::size_t>& n;
+    std::size_t total;
+    ~Job_done() { report(step, ++n, total); }
+  };
+
+  // 2.-4. the candidates' boundaries, then the deformations of those whose loop was not found
+  // before, each on up to `threads` threads; the results are then read in the trials' order, as a
+  // sequential loop would (a candidate whose region cannot be deformed is skipped, but the first
+  // one, the paper's optimum, must succeed). Each phase's wall time is split between the
+  // stages in proportion to their times summed over the jobs.
+  template <typename Visitor>
+  std::vector<Result> deformed_candidates(const Merge_state& run, const Visitor& visitor, Result& result) const
+  {
+    const std::vector<Boundary_trial> trials = boundary_trials(run.options);
     const std::size_t n_trials = trials.size();
     std::vector<Result> tried(n_trials);
-    const auto& cq = q;
-    // reports a finished job to `progress` (also when it throws)
-    struct Job_done
-    {
-      const decltype(progress)& report;
-      const char* step;
-      std::atomic<std::size_t>& n;
-      std::size_t total;
-      ~Job_done() { report(step, ++n, total); }
-    };
-    std::atomic<std::size_t> done(0);
-    t = clock::now();
     const std::vector<std::exception_ptr> boundary_errors =
-      internal::run_jobs(n_trials, threads, [&](std::size_t i) {
-        const Job_done count{progress, "boundaries", done, n_trials};
-        tried[i].boundary = internal::compute_optimal_boundary_of_band(
-          m_source, m_correspondence.band(), m_roi, m_feature, boost::make_assoc_property_map(cq),
-          parameters::loop_search(mode, parameters::feature_proximity(trials[i].proximity, parameters::clip_loop_ears(true,
-            CGAL::parameters::number_of_iterations(trials[i].unoptimized ? 0 : iterations).visitor(visitor)))));
-      });
-    result.timings_ms.boundary += ms_since(t);
-    std::vector<std::size_t> to_deform; // the trials whose loop is new
-    for(std::size_t i = 0; i < n_trials; ++i) {
-      if(boundary_errors[i]) break; // rethrown below, in order
-      bool seen = false;
-      for(std::size_t j : to_deform) seen = seen || same_loop(tried[j].boundary.vertices, tried[i].boundary.vertices);
-      if(!seen) to_deform.push_back(i);
-    }
-    std::vector<double> stiffness(n_trials, feature_weight);
-    std::vector<Merge_timings> job_ms(to_deform.size());
-    done = 0;
-    t = clock::now();
+      compute_boundaries(run, trials, visitor, tried, result.timings_ms);
+    const std::vector<std::size_t> to_deform = new_loops(tried, boundary_errors);
+    std::vector<double> stiffness(n_trials, run.options.feature_weight);
     const std::vector<std::exception_ptr> deform_errors =
-      internal::run_jobs(to_deform.size(), threads, [&](std::size_t k) {
-        const Job_done count{progress, "deformations", done, to_deform.size()};
-        stiffness[to_deform[k]] = deform(tried[to_deform[k]], feature_weight, job_ms[k]);
-      });
-    {
-      Merge_timings sum;
-      for(const Merge_timings& m : job_ms) sum += m;
-      const double wall = ms_since(t), total = sum.deformation + sum.distortion;
-      result.timings_ms.deformation += total > 0. ? wall * sum.deformation / total : wall;
-      result.timings_ms.distortion += total > 0. ? wall * sum.distortion / total : 0.;
-    }
+      deform_new_loops(run, to_deform, tried, stiffness, result.timings_ms);
     std::vector<Result> candidates;
     for(std::size_t i = 0, k = 0; i < n_trials; ++i) {
       if(boundary_errors[i]) std::rethrow_exception(boundary_errors[i]);
@@ -580,116 +584,263 @@ private:
                                             tried[i].feature_distortion.mean_conformal, -1, -1.});
       candidates.push_back(std::move(tried[i]));
     }
+    return candidates;
+  }
 
-    // 5. the candidates from the least distorted feature on (the first on a tie), stitched and
-    // faired until one neither intersects itself nor folds at the seam; if all do, the one with
-    // the fewest self-intersections, then the smallest fold
-    std::vector<std::size_t> order(candidates.size());
-    for(std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-      return candidates[a].feature_distortion.mean_conformal < candidates[b].feature_distortion.mean_conformal;
-    });
+  // the boundary of every trial into `tried`, on up to `threads` threads; returns each job's
+  // exception (null if none)
+  template <typename Visitor>
+  std::vector<std::exception_ptr> compute_boundaries(const Merge_state& run, const std::vector<Boundary_trial>& trials,
+                                                     const Visitor& visitor, std::vector<Result>& tried,
+                                                     Merge_timings& timings) const
+  {
+    const Merge_options& o = run.options;
+    std::atomic<std::size_t> done(0);
+    const Clock::time_point t = Clock::now();
+    const std::vector<std::exception_ptr> errors =
+      internal::run_jobs(trials.size(), o.threads, [&](std::size_t i) {
+        const Job_done count{run.progress, "boundaries", done, trials.size()};
+        tried[i].boundary = internal::compute_optimal_boundary_of_band(
+          m_source, m_correspondence.band(), m_roi, m_feature, boost::make_assoc_property_map(run.q),
+          parameters::loop_search(o.mode, parameters::feature_proximity(trials[i].proximity, parameters::clip_loop_ears(true,
+            CGAL::parameters::number_of_iterations(trials[i].unoptimized ? 0 : o.iterations).visitor(visitor)))));
+      });
+    timings.boundary += ms_since(t);
+    return errors;
+  }
+
+  // the trials whose loop is new, up to the first whose boundary failed (rethrown later, in order)
+  static std::vector<std::size_t> new_loops(const std::vector<Result>& tried,
+                                            const std::vector<std::exception_ptr>& boundary_errors)
+  {
+    std::vector<std::size_t> to_deform;
+    for(std::size_t i = 0; i < tried.size(); ++i) {
+      if(boundary_errors[i]) break;
+      bool seen = false;
+      for(std::size_t j : to_deform) seen = seen || same_loop(tried[j].boundary.vertices, tried[i].boundary.vertices);
+      if(!seen) to_deform.push_back(i);
+    }
+    return to_deform;
+  }
+
+  // deforms the trials `to_deform` (`deform()`, the stiffness kept into `stiffness`) on up to
+  // `threads` threads, the wall time split between deformation and distortion; returns each
+  // job's exception (null if none)
+  std::vector<std::exception_ptr> deform_new_loops(const Merge_state& run, const std::vector<std::size_t>& to_deform,
+                                                   std::vector<Result>& tried, std::vector<double>& stiffness,
+                                                   Merge_timings& timings) const
+  {
+    std::vector<Merge_timings> job_ms(to_deform.size());
+    std::atomic<std::size_t> done(0);
+    const Clock::time_point t = Clock::now();
+    const std::vector<std::exception_ptr> errors =
+      internal::run_jobs(to_deform.size(), run.options.threads, [&](std::size_t k) {
+        const Job_done count{run.progress, "deformations", done, to_deform.size()};
+        stiffness[to_deform[k]] = deform(run, tried[to_deform[k]], run.options.feature_weight, job_ms[k]);
+      });
+    Merge_timings sum;
+    for(const Merge_timings& m : job_ms) sum += m;
+    const double wall = ms_since(t), total = sum.deformation + sum.distortion;
+    timings.deformation += total > 0. ? wall * sum.deformation / total : wall;
+    timings.distortion += total > 0. ? wall * sum.distortion / total : 0.;
+    return errors;
+  }
+
+  // the deformation of a candidate's region with the loop pinned on its target points and the
+  // feature's faces weighted `w0`, timed with the distortion measures into `timings`. A stiff
+  // feature can keep the dual Laplacian iteration from converging (a region that must turn on a
+  // thin band, where it may crumple): while it does not converge and its last step is above
+  // `crumpled_step` (an iteration that only creeps to its fixed point is as good), it is redone
+  // with the stiffness divided by 10, down to 1, and the one that distorts the feature least is
+  // kept. Returns the stiffness kept. It writes only
+  // to `candidate` and `timings`: candidates are deformed on several threads.
+  double deform(const Merge_state& run, Result& candidate, double w0, Merge_timings& timings) const
+  {
+    const Deformation deformer = run.options.deformer;
+    std::vector<std::pair<source_vertex, typename Corr::Target_point_3> > constraints;
+    for(source_vertex v : candidate.boundary.vertices) constraints.emplace_back(v, run.q.at(v));
+    // the size asked for, else the scale of the pinned loop's own fit (`transform` is fitted
+    // on `fitted_on`, the loop before the alternation's last step; for ∂Ω0 they are the same)
+    const double s = run.alignment.has_given_size() ? run.alignment.scale : candidate.boundary.loop_transform.scale();
+    candidate.feature_scale = s;
+    const auto neighbors = run.options.continuity == Seam_continuity::TANGENT
+                             ? border_neighbors(candidate.boundary, run.q, s)
+                             : decltype(border_neighbors(candidate.boundary, run.q, s))();
+    double kept = w0;
+    std::unordered_map<source_vertex, typename Kernel::Point_3> positions;
+    for(double w = w0;; w = (std::max)(1., w / 10.)) {
+      positions.clear();
+      Clock::time_point start = Clock::now();
+      const Deformation_result deformation = deform_dual_laplacian(
+        m_source, candidate.boundary.enclosed_faces, constraints, boost::make_assoc_property_map(positions),
+        parameters::scale(s, parameters::deformation(deformer, parameters::border_neighbors(neighbors,
+          parameters::face_weight_map(boost::make_function_property_map<source_face>(
+            [&](source_face f) { return run.feature_set.count(f) ? w : 1.; }))))));
+      timings.deformation += ms_since(start);
+      start = Clock::now();
+      const Distortion_statistics feature =
+        measure_distortion(m_source, m_feature, boost::make_assoc_property_map(positions), s);
+      timings.distortion += ms_since(start);
+      if(w == w0 || feature.mean_conformal < candidate.feature_distortion.mean_conformal) {
+        kept = w;
+        candidate.deformation = deformation;
+        candidate.deformed_positions.swap(positions);
+        candidate.feature_distortion = feature;
+      }
+      if(deformation.converged || deformation.last_step <= crumpled_step ||
+         deformer != Deformation::DUAL_LAPLACIAN || w <= 1.)
+        break;
+    }
+    const Clock::time_point start = Clock::now();
+    candidate.region_distortion = measure_distortion(m_source, candidate.boundary.enclosed_faces,
+                                                     boost::make_assoc_property_map(candidate.deformed_positions), s);
+    timings.distortion += ms_since(start);
+    return kept;
+  }
+
+  // the stitching of the candidates: the candidates, the order they are tried in, the output of
+  // the one kept so far; a candidate whose loop the stitching cannot trace inside Ω1 (a loop next
+  // to `∂Ω1`) is skipped; if every candidate is, the first such error is thrown
+  template <typename OutputMesh>
+  struct Stitching
+  {
+    std::vector<Result> candidates;
+    std::vector<std::size_t> order;
     OutputMesh best_out;
     bool have_best = false;
-    // stitches, fairs and measures candidate i, keeps it if it is fine or, unless `only_fine`, the
-    // best so far; true if fine
-    // a candidate whose loop the stitching cannot trace inside Ω1 (a loop next to `∂Ω1`) is
-    // skipped; if every candidate is, the first such error is thrown
     std::unique_ptr<Invalid_input> stitch_error;
     std::size_t stitched = 0;
-    auto try_candidate = [&](std::size_t i, bool only_fine) {
-      progress("stitching", ++stitched, candidates.size());
-      OutputMesh local;
-      Result& c = candidates[i];
-      t = clock::now();
-      try {
-        stitch_candidate(c, corr, chart_point, feature_vertices, local, seam, snap_tolerance, relax_seam);
-      } catch(const Invalid_input& e) {
-        result.timings_ms.stitching += ms_since(t);
-        if(e.code() != Error_code::OUTSIDE_TARGET_REGION) throw;
-        if(!stitch_error) stitch_error.reset(new Invalid_input(e));
-        return false;
-      }
-      result.timings_ms.stitching += ms_since(t);
-      // faired with the source's cotangent weights; if that output is not fine, again from the
-      // unfaired points with the output's own weights, and the better of the two is kept (only
-      // the points change: they are saved, not the mesh)
-      const auto vpm = get(CGAL::vertex_point, local);
-      using Out_point = typename boost::property_traits<decltype(vpm)>::value_type;
-      auto points = [&] {
-        std::vector<Out_point> p;
-        for(auto v : vertices(local)) p.push_back(get(vpm, v));
-        return p;
-      };
-      auto set_points = [&](const std::vector<Out_point>& p) {
-        std::size_t k = 0;
-        for(auto v : vertices(local)) put(vpm, v, p[k++]);
-      };
-      auto fair_and_measure = [&](Seam_fairing_weights w) {
-        t = clock::now();
-        fair_candidate(c, feature_vertices, local, fairing, w);
-        result.timings_ms.fairing += ms_since(t);
-        t = clock::now();
-        Seam_statistics st = measure_seam(local, c.stitch, m_source, m_target, m_target_roi);
-        result.timings_ms.seam += ms_since(t);
-        return st;
-      };
-      if(fairing == Seam_fairing::NONE) {
-        t = clock::now();
-        c.seam = measure_seam(local, c.stitch, m_source, m_target, m_target_roi);
-        result.timings_ms.seam += ms_since(t);
-      } else {
-        const std::vector<Out_point> unfaired = points();
-        c.seam = fair_and_measure(Seam_fairing_weights::SOURCE);
-        if(!is_fine(c.seam)) {
-          const std::vector<Out_point> first = points();
-          const Seam_fairing_result first_fairing = c.fairing;
-          set_points(unfaired);
-          Seam_statistics st = fair_and_measure(Seam_fairing_weights::OUTPUT);
-          if(is_better(st, c.seam)) {
-            c.seam = std::move(st);
-          } else { // the first is kept: its points, fairing and positions
-            set_points(first);
-            c.fairing = first_fairing;
-            take_region_positions(c, local);
-          }
-        }
-      }
-      result.boundary_candidates[i].self_intersections = std::ptrdiff_t(c.seam.number_of_self_intersections);
-      result.boundary_candidates[i].max_seam_dihedral = c.seam.max_dihedral;
-      const bool fine = is_fine(c.seam);
-      if(fine || (!only_fine && (!have_best || is_better(c.seam, candidates[result.chosen_candidate].seam)))) {
-        result.chosen_candidate = i;
-        best_out = std::move(local);
-        have_best = true;
-      }
-      return fine;
-    };
+  };
+
+  // 5. the candidates stitched in the order of their feature's distortion until one is fine, then
+  // with softer features
+  template <typename OutputMesh>
+  void stitch_candidates(const Merge_state& run, Stitching<OutputMesh>& st, Result& result) const
+  {
+    st.order.resize(st.candidates.size());
+    for(std::size_t i = 0; i < st.order.size(); ++i) st.order[i] = i;
+    std::stable_sort(st.order.begin(), st.order.end(), [&](std::size_t a, std::size_t b) {
+      return st.candidates[a].feature_distortion.mean_conformal < st.candidates[b].feature_distortion.mean_conformal;
+    });
     bool fine = false;
-    for(std::size_t i : order)
-      if((fine = try_candidate(i, false))) break;
-    // none fine: the same loops again with the feature softer (its stiffness divided by 10, down
-    // to 1), in the same order, appended to the candidates, until one is fine; if none is, the
-    // choice among the first ones stands
-    for(double w = feature_weight / 10.; !fine && deformer == Deformation::DUAL_LAPLACIAN && w * 10. > 1.;
+    for(std::size_t i : st.order)
+      if((fine = try_candidate(run, st, i, false, result))) break;
+    if(!fine) try_softer_features(run, st, result);
+  }
+
+  // none fine: the same loops again with the feature softer (its stiffness divided by 10, down
+  // to 1), in the same order, appended to the candidates, until one is fine; if none is, the
+  // choice among the first ones stands
+  template <typename OutputMesh>
+  void try_softer_features(const Merge_state& run, Stitching<OutputMesh>& st, Result& result) const
+  {
+    const Merge_options& o = run.options;
+    bool fine = false;
+    for(double w = o.feature_weight / 10.; !fine && o.deformer == Deformation::DUAL_LAPLACIAN && w * 10. > 1.;
         w = w / 10.) {
-      for(std::size_t i : order) {
+      for(std::size_t i : st.order) {
         if(fine || !(result.boundary_candidates[i].feature_stiffness > (std::max)(1., w))) continue;
         Result softer;
-        softer.boundary = candidates[i].boundary;
-        const double used = deform(softer, (std::max)(1., w), result.timings_ms);
+        softer.boundary = st.candidates[i].boundary;
+        const double used = deform(run, softer, (std::max)(1., w), result.timings_ms);
         typename Result::Boundary_candidate entry = result.boundary_candidates[i];
         entry.feature_stiffness = used;
         entry.feature_mean_conformal = softer.feature_distortion.mean_conformal;
         entry.self_intersections = -1;
         entry.max_seam_dihedral = -1.;
         result.boundary_candidates.push_back(entry);
-        candidates.push_back(std::move(softer));
-        fine = try_candidate(candidates.size() - 1, true);
+        st.candidates.push_back(std::move(softer));
+        fine = try_candidate(run, st, st.candidates.size() - 1, true, result);
       }
     }
-    if(!have_best) throw *stitch_error;
-    Result& chosen = candidates[result.chosen_candidate];
+  }
+
+  // stitches, fairs and measures candidate i, keeps it if it is fine or, unless `only_fine`, the
+  // best so far; true if fine
+  template <typename OutputMesh>
+  bool try_candidate(const Merge_state& run, Stitching<OutputMesh>& st, std::size_t i, bool only_fine,
+                     Result& result) const
+  {
+    const Merge_options& o = run.options;
+    run.progress("stitching", ++st.stitched, st.candidates.size());
+    OutputMesh local;
+    Result& c = st.candidates[i];
+    const Clock::time_point t = Clock::now();
+    try {
+      stitch_candidate(c, run.corr, run.chart_point, run.feature_vertices, local, o.seam, o.snap_tolerance,
+                       o.relax_seam);
+    } catch(const Invalid_input& e) {
+      result.timings_ms.stitching += ms_since(t);
+      if(e.code() != Error_code::OUTSIDE_TARGET_REGION) throw;
+      if(!st.stitch_error) st.stitch_error.reset(new Invalid_input(e));
+      return false;
+    }
+    result.timings_ms.stitching += ms_since(t);
+    fair_and_measure_seam(run, c, local, result.timings_ms);
+    result.boundary_candidates[i].self_intersections = std::ptrdiff_t(c.seam.number_of_self_intersections);
+    result.boundary_candidates[i].max_seam_dihedral = c.seam.max_dihedral;
+    const bool fine = is_fine(c.seam);
+    if(fine || (!only_fine && (!st.have_best || is_better(c.seam, st.candidates[result.chosen_candidate].seam)))) {
+      result.chosen_candidate = i;
+      st.best_out = std::move(local);
+      st.have_best = true;
+    }
+    return fine;
+  }
+
+  // fairs the seam of candidate `c` stitched into `local` and measures it into `c.seam`: faired
+  // with the source's cotangent weights; if that output is not fine, again from the unfaired
+  // points with the output's own weights, and the better of the two is kept (only the points
+  // change: they are saved, not the mesh)
+  template <typename OutputMesh>
+  void fair_and_measure_seam(const Merge_state& run, Result& c, OutputMesh& local, Merge_timings& timings) const
+  {
+    const Seam_fairing fairing = run.options.fairing;
+    const auto vpm = get(CGAL::vertex_point, local);
+    using Out_point = typename boost::property_traits<decltype(vpm)>::value_type;
+    auto points = [&] {
+      std::vector<Out_point> p;
+      for(auto v : vertices(local)) p.push_back(get(vpm, v));
+      return p;
+    };
+    auto set_points = [&](const std::vector<Out_point>& p) {
+      std::size_t k = 0;
+      for(auto v : vertices(local)) put(vpm, v, p[k++]);
+    };
+    auto fair_and_measure = [&](Seam_fairing_weights w) {
+      Clock::time_point t = Clock::now();
+      fair_candidate(c, run.feature_vertices, local, fairing, w);
+      timings.fairing += ms_since(t);
+      t = Clock::now();
+      Seam_statistics st = measure_seam(local, c.stitch, m_source, m_target, m_target_roi);
+      timings.seam += ms_since(t);
+      return st;
+    };
+    if(fairing == Seam_fairing::NONE) {
+      const Clock::time_point t = Clock::now();
+      c.seam = measure_seam(local, c.stitch, m_source, m_target, m_target_roi);
+      timings.seam += ms_since(t);
+      return;
+    }
+    const std::vector<Out_point> unfaired = points();
+    c.seam = fair_and_measure(Seam_fairing_weights::SOURCE);
+    if(is_fine(c.seam)) return;
+    const std::vector<Out_point> first = points();
+    const Seam_fairing_result first_fairing = c.fairing;
+    set_points(unfaired);
+    Seam_statistics st = fair_and_measure(Seam_fairing_weights::OUTPUT);
+    if(is_better(st, c.seam)) {
+      c.seam = std::move(st);
+    } else { // the first is kept: its points, fairing and positions
+      set_points(first);
+      c.fairing = first_fairing;
+      take_region_positions(c, local);
+    }
+  }
+
+  // the chosen candidate's boundary, deformation, stitching and figures into `result`
+  static void take_chosen(Result& chosen, Result& result)
+  {
     result.boundary = std::move(chosen.boundary);
     result.deformation = chosen.deformation;
     result.deformed_positions = std::move(chosen.deformed_positions);
@@ -699,8 +850,6 @@ private:
     result.stitch = std::move(chosen.stitch);
     result.fairing = chosen.fairing;
     result.seam = std::move(chosen.seam);
-    out = std::move(best_out);
-    return result;
   }
 
   using Target_kernel = typename Corr::Target_traits;
