@@ -113,6 +113,240 @@ inline double dl_bbox_diagonal(const std::vector<Eigen::Vector3d>& x)
   return (hi - lo).norm();
 }
 
+
+// the region of `deform_dual_laplacian()` by local vertex index: its vertices, triangles and
+// border, the rest positions, and in `x` the border vertices' targets (then the result)
+template <typename TriangleMesh>
+struct Deformation_region
+{
+  using vertex_descriptor = typename boost::graph_traits<TriangleMesh>::vertex_descriptor;
+  std::unordered_map<vertex_descriptor, std::size_t> local; // vertex -> local index
+  std::vector<vertex_descriptor> vertices;
+  std::vector<std::array<std::size_t, 3> > tris;
+  std::vector<bool> is_border;
+  std::vector<Eigen::Vector3d> x, rest;
+  // the border vertices' rest positions and targets, in local index order
+  std::vector<Eigen::Vector3d> border_src, border_tgt;
+};
+
+// the vertices, triangles and border vertices of the region `faces` (`face_set` the same faces)
+template <typename TriangleMesh>
+void dl_index_region(const TriangleMesh& tm, const std::vector<typename boost::graph_traits<TriangleMesh>::face_descriptor>& faces,
+                     const std::unordered_set<typename boost::graph_traits<TriangleMesh>::face_descriptor>& face_set,
+                     Deformation_region<TriangleMesh>& r)
+{
+  using vertex_descriptor = typename boost::graph_traits<TriangleMesh>::vertex_descriptor;
+  using face_descriptor = typename boost::graph_traits<TriangleMesh>::face_descriptor;
+  using halfedge_descriptor = typename boost::graph_traits<TriangleMesh>::halfedge_descriptor;
+  for(face_descriptor f : faces) {
+    std::array<std::size_t, 3> t;
+    int k = 0;
+    for(halfedge_descriptor h : CGAL::halfedges_around_face(halfedge(f, tm), tm)) {
+      const vertex_descriptor v = target(h, tm);
+      auto ins = r.local.emplace(v, r.vertices.size());
+      if(ins.second) { r.vertices.push_back(v); r.is_border.push_back(false); }
+      t[k++] = ins.first->second;
+      const face_descriptor g = face(opposite(h, tm), tm);
+      if(g == boost::graph_traits<TriangleMesh>::null_face() || face_set.count(g) == 0) {
+        r.is_border[r.local[v]] = true;
+        auto ins2 = r.local.emplace(source(h, tm), r.vertices.size());
+        if(ins2.second) { r.vertices.push_back(source(h, tm)); r.is_border.push_back(false); }
+        r.is_border[ins2.first->second] = true;
+      }
+    }
+    r.tris.push_back(t);
+  }
+}
+
+// the targets of `constraints` into `r.x`, the rest positions, the border's sources and targets;
+// throws for a constraint that is not on a border vertex, repeated or not finite, a non-finite
+// rest position, a border vertex without target
+template <typename TriangleMesh, typename ConstraintRange, typename VPM, typename VIM>
+void dl_take_constraints(const ConstraintRange& constraints, const VPM& vpm, const VIM& vim,
+                         Deformation_region<TriangleMesh>& r)
+{
+  using Vec3 = Eigen::Vector3d;
+  const std::size_t nv = r.vertices.size();
+  r.x.resize(nv);
+  std::vector<bool> has_target(nv, false);
+  for(const auto& c : constraints) {
+    const typename Deformation_region<TriangleMesh>::vertex_descriptor v = c.first;
+    auto it = r.local.find(v);
+    const std::size_t vid = std::size_t(get(vim, v));
+    if(it == r.local.end() || !r.is_border[it->second])
+      throw Invalid_input(Error_code::INVALID_CORRESPONDENCE, "vertex " + std::to_string(vid) +
+                          (it == r.local.end() ? " is not a vertex of the region"
+                                               : " is inside the region; only its border vertices are constrained"),
+                          vid);
+    if(has_target[it->second])
+      throw Invalid_input(Error_code::INVALID_CORRESPONDENCE, "vertex " + std::to_string(vid) +
+                          " has two targets", vid);
+    const Vec3 q = dl_to_eigen(c.second);
+    if(!q.allFinite())
+      throw Invalid_input(Error_code::INVALID_CORRESPONDENCE, "the target of vertex " +
+                          std::to_string(vid) + " is not finite", vid);
+    has_target[it->second] = true;
+    r.x[it->second] = q;
+  }
+  r.rest.resize(nv);
+  for(std::size_t i = 0; i < nv; ++i) {
+    r.rest[i] = dl_to_eigen(get(vpm, r.vertices[i]));
+    if(!r.rest[i].allFinite())
+      throw Invalid_input(Error_code::DEGENERATE_INPUT, "vertex " +
+                          std::to_string(get(vim, r.vertices[i])) + " has a non-finite position",
+                          std::size_t(get(vim, r.vertices[i])));
+    if(r.is_border[i]) {
+      if(!has_target[i])
+        throw Invalid_input(Error_code::MISSING_CORRESPONDENCE, "border vertex " +
+                            std::to_string(get(vim, r.vertices[i])) + " of the region has no target",
+                            std::size_t(get(vim, r.vertices[i])));
+      r.border_src.push_back(r.rest[i]);
+      r.border_tgt.push_back(r.x[i]);
+    }
+  }
+}
+
+// the surface beyond the border (`border_neighbors` of `np`): per border edge, as run by its
+// face, by local indices; throws for a halfedge that is not a border halfedge of the region or a
+// point that is not finite
+template <typename TriangleMesh, typename Point_3, typename NamedParameters>
+std::map<std::pair<std::size_t, std::size_t>, Eigen::Vector3d>
+dl_border_neighbors(const TriangleMesh& tm, const NamedParameters& np,
+                    const std::unordered_set<typename boost::graph_traits<TriangleMesh>::face_descriptor>& face_set,
+                    const Deformation_region<TriangleMesh>& r)
+{
+  using halfedge_descriptor = typename boost::graph_traits<TriangleMesh>::halfedge_descriptor;
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
+  std::map<std::pair<std::size_t, std::size_t>, Eigen::Vector3d> outside;
+  // a copy: get_parameter() returns a temporary, which a range-for over a reference to it outlives
+  const auto neighbors = choose_parameter(get_parameter(np, internal_np::border_neighbors),
+                                          std::vector<std::pair<halfedge_descriptor, Point_3> >());
+  for(const auto& n : neighbors) {
+    const halfedge_descriptor h = n.first;
+    const auto a = r.local.find(source(h, tm)), b = r.local.find(target(h, tm));
+    const auto g = face(opposite(h, tm), tm);
+    if(face_set.count(face(h, tm)) == 0 || a == r.local.end() || b == r.local.end() ||
+       (g != boost::graph_traits<TriangleMesh>::null_face() && face_set.count(g) != 0))
+      throw Invalid_input(Error_code::INVALID_PARAMETER, "border_neighbors: a halfedge is not a border halfedge "
+                          "of the region (its face in the region, the opposite face outside)");
+    const Eigen::Vector3d p = dl_to_eigen(n.second);
+    if(!p.allFinite())
+      throw Invalid_input(Error_code::INVALID_PARAMETER, "border_neighbors: a point is not finite");
+    outside[{a->second, b->second}] = p;
+  }
+  return outside;
+}
+
+// the faces' weights (`face_weight_map` of `np`, empty if not given): the stiffness of each
+// face's coordinate; throws for a weight out of (0, 1e6]
+template <typename NamedParameters, typename FaceDescriptor>
+std::vector<double> dl_face_weights(const NamedParameters& np, const std::vector<FaceDescriptor>& faces)
+{
+  std::vector<double> row_weight;
+  if constexpr(!CGAL::parameters::is_default_parameter<NamedParameters, internal_np::face_weight_map_t>::value) {
+    const auto fwm = CGAL::parameters::get_parameter(np, internal_np::face_weight_map);
+    for(FaceDescriptor f : faces) {
+      const double w = double(get(fwm, f));
+      if(!std::isfinite(w) || !(w > 0.) || w > 1e6)
+        throw Invalid_input(Error_code::INVALID_PARAMETER, "face_weight_map: a weight is not in (0, 1e6]");
+      row_weight.push_back(w);
+    }
+  }
+  return row_weight;
+}
+
+// `Deformation::DUAL_LAPLACIAN`: dual Laplacian editing of the region from the border's best
+// rotation and translation at scale s, the result into `r.x`
+template <typename TriangleMesh>
+void deform_region_by_dual_laplacian(Deformation_region<TriangleMesh>& r,
+                                     const std::map<std::pair<std::size_t, std::size_t>, Eigen::Vector3d>& outside,
+                                     const std::vector<double>& row_weight, double s, unsigned int max_iterations,
+                                     double threshold, Deformation_result& result)
+{
+  // ---- initial guess: the border's best rotation and translation at scale s
+  const auto T = dl_border_similarity(r.border_src, r.border_tgt, s);
+  for(std::size_t i = 0; i < r.vertices.size(); ++i)
+    if(!r.is_border[i]) r.x[i] = T(r.rest[i]);
+  const double diag = dl_bbox_diagonal(r.x);
+
+  Dual_laplacian_system system(r.tris, r.is_border, r.rest, outside, row_weight);
+  if(!system.factorization_ok())
+    throw Region_not_deformable("the dual Laplacian system of the region could not be factored");
+  const Dual_laplacian_iteration_report rep = system.iterate(r.x, s, max_iterations, threshold * diag);
+  result.number_of_iterations = rep.iterations;
+  result.last_step = diag > 0. ? rep.last_step / diag : rep.last_step;
+  result.converged = rep.converged;
+  result.relative_laplacian_residual = rep.relative_residual;
+  result.regularized = system.is_regularized();
+  result.preprocessing_seconds = system.factorization_seconds();
+  result.iteration_seconds = rep.solve_seconds;
+}
+
+// `Deformation::ARAP`: CGAL's SR-ARAP on a `Surface_mesh` copy of the region `faces` of `tm`,
+// after the similarity (scale s) of the border, the result into `r.x`
+template <typename Point_3, typename TriangleMesh, typename FaceDescriptor, typename VPM, typename NamedParameters>
+void deform_region_by_arap(const TriangleMesh& tm, const std::vector<FaceDescriptor>& faces, const VPM& vpm,
+                           const NamedParameters& np, Deformation_region<TriangleMesh>& r, double s,
+                           unsigned int max_iterations, double threshold, Deformation_result& result)
+{
+  using Vec3 = Eigen::Vector3d;
+  using vertex_descriptor = typename boost::graph_traits<TriangleMesh>::vertex_descriptor;
+  using Copy = CGAL::Surface_mesh<Point_3>;
+  using copy_vertex = typename boost::graph_traits<Copy>::vertex_descriptor;
+  const auto t0 = std::chrono::steady_clock::now();
+  const std::size_t nv = r.vertices.size();
+  const auto T = dl_border_similarity(r.border_src, r.border_tgt, s);
+  CGAL::Face_filtered_graph<TriangleMesh> ffg(tm, faces, np);
+  Copy copy;
+  std::vector<std::pair<vertex_descriptor, copy_vertex> > v2v;
+  CGAL::copy_face_graph(ffg, copy,
+                        CGAL::parameters::vertex_point_map(vpm)
+                          .vertex_to_vertex_output_iterator(std::back_inserter(v2v)));
+  std::vector<copy_vertex> to_copy(nv);
+  for(const auto& p : v2v) to_copy[r.local.at(p.first)] = p.second;
+  for(std::size_t i = 0; i < nv; ++i) {
+    const Vec3 y = T(r.rest[i]);
+    copy.point(to_copy[i]) = Point_3(y.x(), y.y(), y.z());
+  }
+  std::vector<Vec3> init(nv);
+  for(std::size_t i = 0; i < nv; ++i) init[i] = r.is_border[i] ? r.x[i] : T(r.rest[i]);
+  const double diag = dl_bbox_diagonal(init);
+
+  CGAL::Surface_mesh_deformation<Copy, CGAL::Default, CGAL::Default, CGAL::SRE_ARAP> deformer(copy);
+  for(std::size_t i = 0; i < nv; ++i) {
+    if(r.is_border[i]) deformer.insert_control_vertex(to_copy[i]);
+    else deformer.insert_roi_vertex(to_copy[i]);
+  }
+  for(std::size_t i = 0; i < nv; ++i)
+    if(r.is_border[i]) deformer.set_target_position(to_copy[i], Point_3(r.x[i].x(), r.x[i].y(), r.x[i].z()));
+  if(!deformer.preprocess())
+    throw Region_not_deformable("CGAL's ARAP deformer could not factor its system on this region");
+  const auto t1 = std::chrono::steady_clock::now();
+  result.preprocessing_seconds = std::chrono::duration<double>(t1 - t0).count();
+  std::vector<Vec3> prev(nv);
+  for(std::size_t i = 0; i < nv; ++i) prev[i] = dl_to_eigen(copy.point(to_copy[i]));
+  const double tol = threshold * diag;
+  while(result.number_of_iterations < max_iterations) {
+    deformer.deform(1, 0.);
+    ++result.number_of_iterations;
+    double step = 0.;
+    for(std::size_t i = 0; i < nv; ++i) {
+      const Vec3 y = dl_to_eigen(copy.point(to_copy[i]));
+      step = (std::max)(step, (y - prev[i]).norm());
+      prev[i] = y;
+    }
+    result.last_step = diag > 0. ? step / diag : step;
+    if(step <= tol) { result.converged = true; break; }
+  }
+  result.iteration_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
+  for(std::size_t i = 0; i < nv; ++i)
+    if(!r.is_border[i]) r.x[i] = prev[i];
+  for(std::size_t i = 0; i < nv; ++i)
+    if(!r.x[i].allFinite())
+      throw Region_not_deformable("CGAL's ARAP deformer produced non-finite positions on this region");
+}
+
 } // namespace internal
 
 /// \ingroup PkgPoissonMeshMergingRef
@@ -239,14 +473,10 @@ Deformation_result deform_dual_laplacian(const TriangleMesh& tm,
 {
   using CGAL::parameters::choose_parameter;
   using CGAL::parameters::get_parameter;
-  using CGAL::parameters::is_default_parameter;
-  using vertex_descriptor = typename boost::graph_traits<TriangleMesh>::vertex_descriptor;
   using face_descriptor = typename boost::graph_traits<TriangleMesh>::face_descriptor;
-  using halfedge_descriptor = typename boost::graph_traits<TriangleMesh>::halfedge_descriptor;
   using VPM = typename GetVertexPointMap<TriangleMesh, NamedParameters>::const_type;
   using GT = typename GetGeomTraits<TriangleMesh, NamedParameters>::type;
   using Point_3 = typename GT::Point_3;
-  using Vec3 = Eigen::Vector3d;
 
   const VPM vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
                                    get_const_property_map(CGAL::vertex_point, tm));
@@ -267,189 +497,31 @@ Deformation_result deform_dual_laplacian(const TriangleMesh& tm,
   if(!std::isfinite(s) || s <= 0.)
     throw Invalid_input(Error_code::INVALID_PARAMETER, "scale must be finite and positive");
 
-  // ---- region: faces, vertices, border
+  // ---- region: faces, vertices, border; the constraints; the surface beyond the border; the
+  // faces' weights
   const std::vector<face_descriptor> faces =
     internal::checked_region_faces(tm, region_faces, np, "the region to deform");
   const std::unordered_set<face_descriptor> face_set(faces.begin(), faces.end());
+  internal::Deformation_region<TriangleMesh> r;
+  internal::dl_index_region(tm, faces, face_set, r);
+  internal::dl_take_constraints(constraints, vpm, vim, r);
+  const std::map<std::pair<std::size_t, std::size_t>, Eigen::Vector3d> outside =
+    internal::dl_border_neighbors<TriangleMesh, Point_3>(tm, np, face_set, r);
+  const std::vector<double> row_weight = internal::dl_face_weights(np, faces);
 
-  std::unordered_map<vertex_descriptor, std::size_t> local; // vertex -> local index
-  std::vector<vertex_descriptor> vertices;
-  std::vector<std::array<std::size_t, 3> > tris;
-  std::vector<bool> is_border;
-  for(face_descriptor f : faces) {
-    std::array<std::size_t, 3> t;
-    int k = 0;
-    for(halfedge_descriptor h : CGAL::halfedges_around_face(halfedge(f, tm), tm)) {
-      const vertex_descriptor v = target(h, tm);
-      auto ins = local.emplace(v, vertices.size());
-      if(ins.second) { vertices.push_back(v); is_border.push_back(false); }
-      t[k++] = ins.first->second;
-      const face_descriptor g = face(opposite(h, tm), tm);
-      if(g == boost::graph_traits<TriangleMesh>::null_face() || face_set.count(g) == 0) {
-        is_border[local[v]] = true;
-        auto ins2 = local.emplace(source(h, tm), vertices.size());
-        if(ins2.second) { vertices.push_back(source(h, tm)); is_border.push_back(false); }
-        is_border[ins2.first->second] = true;
-      }
-    }
-    tris.push_back(t);
-  }
-  const std::size_t nv = vertices.size();
-
-  // ---- constraints
-  std::vector<Vec3> x(nv);
-  std::vector<bool> has_target(nv, false);
-  for(const auto& c : constraints) {
-    const vertex_descriptor v = c.first;
-    auto it = local.find(v);
-    const std::size_t vid = std::size_t(get(vim, v));
-    if(it == local.end() || !is_border[it->second])
-      throw Invalid_input(Error_code::INVALID_CORRESPONDENCE, "vertex " + std::to_string(vid) +
-                          (it == local.end() ? " is not a vertex of the region"
-                                             : " is inside the region; only its border vertices are constrained"),
-                          vid);
-    if(has_target[it->second])
-      throw Invalid_input(Error_code::INVALID_CORRESPONDENCE, "vertex " + std::to_string(vid) +
-                          " has two targets", vid);
-    const Vec3 q = internal::dl_to_eigen(c.second);
-    if(!q.allFinite())
-      throw Invalid_input(Error_code::INVALID_CORRESPONDENCE, "the target of vertex " +
-                          std::to_string(vid) + " is not finite", vid);
-    has_target[it->second] = true;
-    x[it->second] = q;
-  }
-  std::vector<Vec3> rest(nv), border_src, border_tgt;
-  for(std::size_t i = 0; i < nv; ++i) {
-    rest[i] = internal::dl_to_eigen(get(vpm, vertices[i]));
-    if(!rest[i].allFinite())
-      throw Invalid_input(Error_code::DEGENERATE_INPUT, "vertex " +
-                          std::to_string(get(vim, vertices[i])) + " has a non-finite position",
-                          std::size_t(get(vim, vertices[i])));
-    if(is_border[i]) {
-      if(!has_target[i])
-        throw Invalid_input(Error_code::MISSING_CORRESPONDENCE, "border vertex " +
-                            std::to_string(get(vim, vertices[i])) + " of the region has no target",
-                            std::size_t(get(vim, vertices[i])));
-      border_src.push_back(rest[i]);
-      border_tgt.push_back(x[i]);
-    }
-  }
-
-  // ---- the surface beyond the border (border_neighbors): per border edge, as run by its face
-  std::map<std::pair<std::size_t, std::size_t>, Vec3> outside;
-  // a copy: get_parameter() returns a temporary, which a range-for over a reference to it outlives
-  const auto neighbors = choose_parameter(get_parameter(np, internal_np::border_neighbors),
-                                          std::vector<std::pair<halfedge_descriptor, Point_3> >());
-  for(const auto& n : neighbors) {
-    const halfedge_descriptor h = n.first;
-    const auto a = local.find(source(h, tm)), b = local.find(target(h, tm));
-    const auto g = face(opposite(h, tm), tm);
-    if(face_set.count(face(h, tm)) == 0 || a == local.end() || b == local.end() ||
-       (g != boost::graph_traits<TriangleMesh>::null_face() && face_set.count(g) != 0))
-      throw Invalid_input(Error_code::INVALID_PARAMETER, "border_neighbors: a halfedge is not a border halfedge "
-                          "of the region (its face in the region, the opposite face outside)");
-    const Vec3 p = internal::dl_to_eigen(n.second);
-    if(!p.allFinite())
-      throw Invalid_input(Error_code::INVALID_PARAMETER, "border_neighbors: a point is not finite");
-    outside[{a->second, b->second}] = p;
-  }
-
-  // ---- the faces' weights (face_weight_map): the stiffness of each face's coordinate
-  std::vector<double> row_weight;
-  if constexpr(!is_default_parameter<NamedParameters, internal_np::face_weight_map_t>::value) {
-    const auto fwm = get_parameter(np, internal_np::face_weight_map);
-    for(face_descriptor f : faces) {
-      const double w = double(get(fwm, f));
-      if(!std::isfinite(w) || !(w > 0.) || w > 1e6)
-        throw Invalid_input(Error_code::INVALID_PARAMETER, "face_weight_map: a weight is not in (0, 1e6]");
-      row_weight.push_back(w);
-    }
-  }
-
+  // ---- the deformer
   Deformation_result result;
-  const auto t0 = std::chrono::steady_clock::now();
-
-  if(method == Deformation::DUAL_LAPLACIAN) {
-    // ---- initial guess: the border's best rotation and translation at scale s
-    const auto T = internal::dl_border_similarity(border_src, border_tgt, s);
-    for(std::size_t i = 0; i < nv; ++i)
-      if(!is_border[i]) x[i] = T(rest[i]);
-    const double diag = internal::dl_bbox_diagonal(x);
-
-    internal::Dual_laplacian_system system(tris, is_border, rest, outside, row_weight);
-    if(!system.factorization_ok())
-      throw internal::Region_not_deformable("the dual Laplacian system of the region could not be factored");
-    const internal::Dual_laplacian_iteration_report rep =
-      system.iterate(x, s, max_iterations, threshold * diag);
-    result.number_of_iterations = rep.iterations;
-    result.last_step = diag > 0. ? rep.last_step / diag : rep.last_step;
-    result.converged = rep.converged;
-    result.relative_laplacian_residual = rep.relative_residual;
-    result.regularized = system.is_regularized();
-    result.preprocessing_seconds = system.factorization_seconds();
-    result.iteration_seconds = rep.solve_seconds;
-  } else {
-    // ---- SR-ARAP on a copy of the region, after the similarity (scale s) of the border
-    using Copy = CGAL::Surface_mesh<Point_3>;
-    using copy_vertex = typename boost::graph_traits<Copy>::vertex_descriptor;
-    const auto T = internal::dl_border_similarity(border_src, border_tgt, s);
-    CGAL::Face_filtered_graph<TriangleMesh> ffg(tm, faces, np);
-    Copy copy;
-    std::vector<std::pair<vertex_descriptor, copy_vertex> > v2v;
-    CGAL::copy_face_graph(ffg, copy,
-                          CGAL::parameters::vertex_point_map(vpm)
-                            .vertex_to_vertex_output_iterator(std::back_inserter(v2v)));
-    std::vector<copy_vertex> to_copy(nv);
-    for(const auto& p : v2v) to_copy[local.at(p.first)] = p.second;
-    for(std::size_t i = 0; i < nv; ++i) {
-      const Vec3 y = T(rest[i]);
-      copy.point(to_copy[i]) = Point_3(y.x(), y.y(), y.z());
-    }
-    std::vector<Vec3> init(nv);
-    for(std::size_t i = 0; i < nv; ++i) init[i] = is_border[i] ? x[i] : T(rest[i]);
-    const double diag = internal::dl_bbox_diagonal(init);
-
-    CGAL::Surface_mesh_deformation<Copy, CGAL::Default, CGAL::Default, CGAL::SRE_ARAP> deformer(copy);
-    for(std::size_t i = 0; i < nv; ++i) {
-      if(is_border[i]) deformer.insert_control_vertex(to_copy[i]);
-      else deformer.insert_roi_vertex(to_copy[i]);
-    }
-    for(std::size_t i = 0; i < nv; ++i)
-      if(is_border[i]) deformer.set_target_position(to_copy[i], Point_3(x[i].x(), x[i].y(), x[i].z()));
-    if(!deformer.preprocess())
-      throw internal::Region_not_deformable("CGAL's ARAP deformer could not factor its system on this region");
-    const auto t1 = std::chrono::steady_clock::now();
-    result.preprocessing_seconds = std::chrono::duration<double>(t1 - t0).count();
-    std::vector<Vec3> prev(nv);
-    for(std::size_t i = 0; i < nv; ++i) prev[i] = internal::dl_to_eigen(copy.point(to_copy[i]));
-    const double tol = threshold * diag;
-    while(result.number_of_iterations < max_iterations) {
-      deformer.deform(1, 0.);
-      ++result.number_of_iterations;
-      double step = 0.;
-      for(std::size_t i = 0; i < nv; ++i) {
-        const Vec3 y = internal::dl_to_eigen(copy.point(to_copy[i]));
-        step = (std::max)(step, (y - prev[i]).norm());
-        prev[i] = y;
-      }
-      result.last_step = diag > 0. ? step / diag : step;
-      if(step <= tol) { result.converged = true; break; }
-    }
-    result.iteration_seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
-    for(std::size_t i = 0; i < nv; ++i)
-      if(!is_border[i]) x[i] = prev[i];
-    for(std::size_t i = 0; i < nv; ++i)
-      if(!x[i].allFinite())
-        throw internal::Region_not_deformable("CGAL's ARAP deformer produced non-finite positions on this region");
-  }
+  if(method == Deformation::DUAL_LAPLACIAN)
+    internal::deform_region_by_dual_laplacian(r, outside, row_weight, s, max_iterations, threshold, result);
+  else
+    internal::deform_region_by_arap<Point_3>(tm, faces, vpm, np, r, s, max_iterations, threshold, result);
 
   // ---- output (border vertices: exactly their targets)
-  for(std::size_t i = 0; i < nv; ++i) {
-    const Point_3 p(x[i].x(), x[i].y(), x[i].z());
-    put(new_positions, vertices[i], p);
-    if(is_border[i]) // the hard constraint, measured on what is written
-      result.constraint_residual = (std::max)(result.constraint_residual, (internal::dl_to_eigen(p) - x[i]).norm());
+  for(std::size_t i = 0; i < r.vertices.size(); ++i) {
+    const Point_3 p(r.x[i].x(), r.x[i].y(), r.x[i].z());
+    put(new_positions, r.vertices[i], p);
+    if(r.is_border[i]) // the hard constraint, measured on what is written
+      result.constraint_residual = (std::max)(result.constraint_residual, (internal::dl_to_eigen(p) - r.x[i]).norm());
   }
   return result;
 }
