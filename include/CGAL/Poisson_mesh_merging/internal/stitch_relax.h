@@ -86,6 +86,258 @@ inline double conformal_distortion(const std::array<std::array<double, 3>, 3>& s
   return q - r > 0. ? (q + r) / (q - r) : std::numeric_limits<double>::infinity();
 }
 
+/// The two passes of `relax_region_seam()` on the merged polygon soup, see the file comment:
+/// `find_free_vertices()`, then `relax_vertices()` and `flip_edges()`.
+class Region_seam_relaxer
+{
+public:
+  using V3 = std::array<double, 3>;
+  using Triangle = std::array<std::size_t, 3>;
+
+  Region_seam_relaxer(std::vector<V3>& pos, std::vector<Triangle>& polygons, const std::size_t first_region,
+                      const std::vector<char>& seam, const std::vector<char>& fixed,
+                      const std::vector<std::array<V3, 3> >& shape, const std::vector<char>& has_shape,
+                      const double angle_bound)
+    : pos(pos), polygons(polygons), first_region(first_region), seam(seam), fixed(fixed), shape(shape),
+      has_shape(has_shape), angle_bound(angle_bound), movable(pos.size(), 0)
+  {}
+
+  /// the region faces at the seam without a fixed vertex, and their free vertices; false if
+  /// there is no such face
+  bool find_free_vertices()
+  {
+    bool any_ring_face = false;
+    for(std::size_t f = first_region; f < polygons.size(); ++f) {
+      const auto& t = polygons[f];
+      if(fixed[t[0]] || fixed[t[1]] || fixed[t[2]] || !(seam[t[0]] || seam[t[1]] || seam[t[2]])) continue;
+      any_ring_face = true;
+      for(std::size_t x : t)
+        if(!seam[x]) movable[x] = 1;
+    }
+    if(!any_ring_face) return false;
+    for(std::size_t f = first_region; f < polygons.size(); ++f)
+      for(std::size_t x : polygons[f])
+        if(movable[x]) star[x].push_back(f);
+    for(const auto& kv : star) free_vertices.push_back(kv.first);
+    std::sort(free_vertices.begin(), free_vertices.end()); // a deterministic order
+    return true;
+  }
+
+  /// 1. tangential relaxation of the free vertices, up to 10 passes; the moved ones into `counts`
+  void relax_vertices(Seam_relaxation_counts& counts)
+  {
+    std::vector<char> moved(pos.size(), 0);
+    for(int pass = 0; pass < 10; ++pass) {
+      bool any = false;
+      for(std::size_t x : free_vertices)
+        if(relax_vertex(x)) { any = true; moved[x] = 1; }
+      if(!any) break;
+    }
+    for(std::size_t x : free_vertices)
+      if(moved[x]) counts.moved_vertices.push_back(x);
+  }
+
+  /// 2. flips between two region faces of the ring or around its free vertices, counted in `counts`
+  void flip_edges(Seam_relaxation_counts& counts)
+  {
+    const std::vector<std::size_t> faces = flippable_faces();
+    index_edges(faces);
+    // each flip increases the pair's smallest angle; the cap only guards against cycling
+    const std::size_t max_flips = 10 * faces.size();
+    for(bool changed = true; changed && counts.flips < max_flips;) {
+      changed = false;
+      for(std::size_t f : faces) {
+        for(int j = 0; j < 3; ++j) {
+          if(!flip(f, j)) continue;
+          ++counts.flips;
+          changed = true;
+          break; // polygons[f] changed: look at its new edges in the next sweep
+        }
+      }
+    }
+  }
+
+private:
+  static V3 sub(const V3& a, const V3& b) { return V3{a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
+  static double dot(const V3& a, const V3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+  static V3 cross(const V3& u, const V3& w)
+  {
+    return V3{u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0]};
+  }
+  V3 normal(const Triangle& f) const { return cross(sub(pos[f[1]], pos[f[0]]), sub(pos[f[2]], pos[f[0]])); }
+  double angle(const Triangle& f) const { return smallest_angle(pos[f[0]], pos[f[1]], pos[f[2]]); }
+  double distortion(std::size_t f) const // of a region face with a source shape
+  {
+    const auto& t = polygons[f];
+    return conformal_distortion(shape[f - first_region], {pos[t[0]], pos[t[1]], pos[t[2]]});
+  }
+
+  // moves free vertex x in its tangent plane towards its goal (a full step, else halved up to
+  // three times) if that increases its faces' smallest angle below `angle_bound`, does not
+  // increase their largest distortion and folds none of them; true if it moved
+  bool relax_vertex(std::size_t x)
+  {
+    const std::vector<std::size_t>& faces = star.at(x);
+    V3 n = {0, 0, 0};
+    double before = 4., worst_before = 0.;
+    std::vector<V3> old_normals;
+    for(std::size_t f : faces) {
+      before = (std::min)(before, angle(polygons[f]));
+      if(has_shape[f - first_region]) worst_before = (std::max)(worst_before, distortion(f));
+      old_normals.push_back(normal(polygons[f]));
+      for(int j = 0; j < 3; ++j) n[j] += old_normals.back()[j];
+    }
+    const double ln = std::sqrt(dot(n, n));
+    if(!(before < angle_bound) || !(ln > 0.)) return false;
+    for(int j = 0; j < 3; ++j) n[j] /= ln;
+    const V3 d = tangential_move(x, faces, n);
+    const V3 p = pos[x];
+    bool kept = false;
+    for(double step = 1.; step > 0.1 && !kept; step *= 0.5) {
+      pos[x] = V3{p[0] + step * d[0], p[1] + step * d[1], p[2] + step * d[2]};
+      double after = 4., worst_after = 0.;
+      bool folds = false;
+      for(std::size_t i = 0; i < faces.size(); ++i) {
+        after = (std::min)(after, angle(polygons[faces[i]]));
+        if(has_shape[faces[i] - first_region]) worst_after = (std::max)(worst_after, distortion(faces[i]));
+        if(!(dot(normal(polygons[faces[i]]), old_normals[i]) > 0.)) folds = true;
+      }
+      kept = !folds && after > before * (1. + 1e-9) && worst_after <= worst_before;
+    }
+    if(!kept) pos[x] = p;
+    return kept;
+  }
+
+  // the move of free vertex x (faces `faces`, unit normal `n`) to its goal, in its tangent plane:
+  // the mean over its faces of the apex that makes each face similar to its source triangle on
+  // its current opposite edge (the centroid of the neighbours if no face has a source triangle)
+  V3 tangential_move(std::size_t x, const std::vector<std::size_t>& faces, const V3& n) const
+  {
+    V3 goal = {0, 0, 0}, centroid = {0, 0, 0};
+    std::size_t n_goal = 0, n_centroid = 0;
+    for(std::size_t f : faces) {
+      const auto& t = polygons[f];
+      const int i = t[0] == x ? 0 : t[1] == x ? 1 : 2;
+      const V3 &y = pos[t[(i + 1) % 3]], &z = pos[t[(i + 2) % 3]];
+      for(int j = 0; j < 3; ++j) centroid[j] += y[j] + z[j];
+      n_centroid += 2;
+      if(!has_shape[f - first_region]) continue;
+      const auto& S = shape[f - first_region];
+      const V3 e = sub(S[(i + 2) % 3], S[(i + 1) % 3]), h = sub(S[i], S[(i + 1) % 3]);
+      const V3 ns = cross(e, cross(h, e)); // in the source plane, across e towards the apex
+      const double le2 = dot(e, e), lns = std::sqrt(dot(ns, ns));
+      if(!(le2 > 0.) || !(lns > 0.)) continue;
+      const double alpha = dot(h, e) / le2, beta = dot(h, ns) / (lns * std::sqrt(le2)); // in units of |e|
+      const V3 et = sub(z, y), across = cross(n, et);
+      for(int j = 0; j < 3; ++j) goal[j] += y[j] + alpha * et[j] + beta * across[j];
+      ++n_goal;
+    }
+    V3 d;
+    for(int j = 0; j < 3; ++j) d[j] = (n_goal ? goal[j] / double(n_goal) : centroid[j] / double(n_centroid)) - pos[x][j];
+    const double dn = dot(d, n);
+    for(int j = 0; j < 3; ++j) d[j] -= dn * n[j];
+    return d;
+  }
+
+  // the region faces without a fixed vertex at the seam or around a free vertex
+  std::vector<std::size_t> flippable_faces()
+  {
+    flippable.assign(polygons.size(), 0);
+    std::vector<std::size_t> faces;
+    for(std::size_t f = first_region; f < polygons.size(); ++f) {
+      const auto& t = polygons[f];
+      if(fixed[t[0]] || fixed[t[1]] || fixed[t[2]]) continue;
+      for(std::size_t x : t)
+        if(seam[x] || movable[x]) flippable[f] = 1;
+      if(flippable[f]) faces.push_back(f);
+    }
+    return faces;
+  }
+
+  static std::pair<std::size_t, std::size_t> key(std::size_t a, std::size_t b)
+  {
+    return std::make_pair((std::min)(a, b), (std::max)(a, b));
+  }
+  struct Pair_hash
+  {
+    std::size_t operator()(const std::pair<std::size_t, std::size_t>& e) const
+    {
+      return std::hash<std::uint64_t>()(static_cast<std::uint64_t>(e.first) * 0x9E3779B97F4A7C15ull ^ e.second);
+    }
+  };
+
+  // the edges of the soup at the flippable faces' vertices (a flip's new edge joins two of them),
+  // and the flippable face of each directed edge
+  void index_edges(const std::vector<std::size_t>& faces)
+  {
+    std::vector<char> near(pos.size(), 0);
+    for(std::size_t f : faces)
+      for(std::size_t x : polygons[f]) near[x] = 1;
+    for(std::size_t f = 0; f < polygons.size(); ++f) {
+      const auto& t = polygons[f];
+      if(!(near[t[0]] || near[t[1]] || near[t[2]])) continue;
+      for(int j = 0; j < 3; ++j) {
+        edges.insert(key(t[j], t[(j + 1) % 3]));
+        if(flippable[f]) face_of[{t[j], t[(j + 1) % 3]}] = f;
+      }
+    }
+  }
+
+  // flips edge j of flippable face f with the flippable face across it if that increases the
+  // pair's smallest angle below `angle_bound`, creates no existing edge and keeps both new normals
+  // within 60 degrees of the pair's mean normal; true if flipped
+  bool flip(std::size_t f, int j)
+  {
+    const std::size_t a = polygons[f][j], b = polygons[f][(j + 1) % 3], c = polygons[f][(j + 2) % 3];
+    const auto it = face_of.find({b, a});
+    if(it == face_of.end()) return false;
+    const std::size_t g = it->second;
+    std::size_t d = polygons[g][0];
+    for(std::size_t y : polygons[g])
+      if(y != a && y != b) d = y;
+    const double old_angle = (std::min)(angle(polygons[f]), angle(polygons[g]));
+    if(!(old_angle < angle_bound) || c == d || edges.count(key(c, d))) return false;
+    const Triangle nf = {a, d, c}, ng = {b, c, d};
+    if(!((std::min)(angle(nf), angle(ng)) > old_angle * (1. + 1e-9))) return false;
+    V3 mean = normal(polygons[f]);
+    const V3 ngl = normal(polygons[g]);
+    for(int i = 0; i < 3; ++i) mean[i] += ngl[i];
+    const V3 n1 = normal(nf), n2 = normal(ng);
+    const double lm = std::sqrt(dot(mean, mean));
+    if(!(dot(n1, mean) >= 0.5 * lm * std::sqrt(dot(n1, n1))) ||
+       !(dot(n2, mean) >= 0.5 * lm * std::sqrt(dot(n2, n2))))
+      return false;
+    for(int i = 0; i < 3; ++i) {
+      face_of.erase({polygons[f][i], polygons[f][(i + 1) % 3]});
+      face_of.erase({polygons[g][i], polygons[g][(i + 1) % 3]});
+    }
+    edges.erase(key(a, b));
+    edges.insert(key(c, d));
+    polygons[f] = nf;
+    polygons[g] = ng;
+    for(int i = 0; i < 3; ++i) {
+      face_of[{nf[i], nf[(i + 1) % 3]}] = f;
+      face_of[{ng[i], ng[(i + 1) % 3]}] = g;
+    }
+    return true;
+  }
+
+  std::vector<V3>& pos;
+  std::vector<Triangle>& polygons;
+  const std::size_t first_region;
+  const std::vector<char>& seam;
+  const std::vector<char>& fixed;
+  const std::vector<std::array<V3, 3> >& shape;
+  const std::vector<char>& has_shape;
+  const double angle_bound;
+  std::vector<char> movable; // the free vertices of the region faces at the seam
+  std::unordered_map<std::size_t, std::vector<std::size_t> > star; // movable vertex -> its faces
+  std::vector<std::size_t> free_vertices; // sorted
+  std::vector<char> flippable;
+  std::unordered_set<std::pair<std::size_t, std::size_t>, Pair_hash> edges;
+  std::unordered_map<std::pair<std::size_t, std::size_t>, std::size_t, Pair_hash> face_of; // directed edge -> flippable face
+};
+
 /// Relaxes the faces `polygons[first_region ..]` (the region's side) next to the seam, see the
 /// file comment. `pos`: double coordinates of every point (updated for the moved ones);
 /// `seam[x]` / `fixed[x]`: point `x` is a seam vertex / may not move and its faces may not change;
@@ -98,179 +350,11 @@ inline Seam_relaxation_counts relax_region_seam(std::vector<std::array<double, 3
                                                 const std::vector<std::array<std::array<double, 3>, 3> >& shape,
                                                 const std::vector<char>& has_shape, const double angle_bound)
 {
-  using V3 = std::array<double, 3>;
   Seam_relaxation_counts counts;
-  auto sub = [](const V3& a, const V3& b) { return V3{a[0] - b[0], a[1] - b[1], a[2] - b[2]}; };
-  auto dot = [](const V3& a, const V3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; };
-  auto cross = [](const V3& u, const V3& w) {
-    return V3{u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0]};
-  };
-  auto normal = [&](const std::array<std::size_t, 3>& f) { return cross(sub(pos[f[1]], pos[f[0]]), sub(pos[f[2]], pos[f[0]])); };
-  auto angle = [&](const std::array<std::size_t, 3>& f) { return smallest_angle(pos[f[0]], pos[f[1]], pos[f[2]]); };
-  auto distortion = [&](std::size_t f) { // of a region face with a source shape
-    const auto& t = polygons[f];
-    return conformal_distortion(shape[f - first_region], {pos[t[0]], pos[t[1]], pos[t[2]]});
-  };
-
-  // the region faces at the seam without a fixed vertex, and their free vertices
-  bool any_ring_face = false;
-  std::vector<char> movable(pos.size(), 0);
-  for(std::size_t f = first_region; f < polygons.size(); ++f) {
-    const auto& t = polygons[f];
-    if(fixed[t[0]] || fixed[t[1]] || fixed[t[2]] || !(seam[t[0]] || seam[t[1]] || seam[t[2]])) continue;
-    any_ring_face = true;
-    for(std::size_t x : t)
-      if(!seam[x]) movable[x] = 1;
-  }
-  if(!any_ring_face) return counts;
-  std::unordered_map<std::size_t, std::vector<std::size_t> > star; // movable vertex -> its faces
-  for(std::size_t f = first_region; f < polygons.size(); ++f)
-    for(std::size_t x : polygons[f])
-      if(movable[x]) star[x].push_back(f);
-  std::vector<std::size_t> free_vertices;
-  for(const auto& kv : star) free_vertices.push_back(kv.first);
-  std::sort(free_vertices.begin(), free_vertices.end()); // a deterministic order
-
-  // ---- 1. tangential relaxation ----
-  // The goal of a move: the mean over the vertex's faces of the apex that makes each face similar
-  // to its source triangle on its current opposite edge (the centroid of the neighbours if no
-  // face has a source triangle).
-  std::vector<char> moved(pos.size(), 0);
-  for(int pass = 0; pass < 10; ++pass) {
-    bool any = false;
-    for(std::size_t x : free_vertices) {
-      const std::vector<std::size_t>& faces = star[x];
-      V3 n = {0, 0, 0};
-      double before = 4., worst_before = 0.;
-      std::vector<V3> old_normals;
-      for(std::size_t f : faces) {
-        before = (std::min)(before, angle(polygons[f]));
-        if(has_shape[f - first_region]) worst_before = (std::max)(worst_before, distortion(f));
-        old_normals.push_back(normal(polygons[f]));
-        for(int j = 0; j < 3; ++j) n[j] += old_normals.back()[j];
-      }
-      const double ln = std::sqrt(dot(n, n));
-      if(!(before < angle_bound) || !(ln > 0.)) continue;
-      for(int j = 0; j < 3; ++j) n[j] /= ln;
-      V3 goal = {0, 0, 0}, centroid = {0, 0, 0};
-      std::size_t n_goal = 0, n_centroid = 0;
-      for(std::size_t f : faces) {
-        const auto& t = polygons[f];
-        const int i = t[0] == x ? 0 : t[1] == x ? 1 : 2;
-        const V3 &y = pos[t[(i + 1) % 3]], &z = pos[t[(i + 2) % 3]];
-        for(int j = 0; j < 3; ++j) centroid[j] += y[j] + z[j];
-        n_centroid += 2;
-        if(!has_shape[f - first_region]) continue;
-        const auto& S = shape[f - first_region];
-        const V3 e = sub(S[(i + 2) % 3], S[(i + 1) % 3]), h = sub(S[i], S[(i + 1) % 3]);
-        const V3 ns = cross(e, cross(h, e)); // in the source plane, across e towards the apex
-        const double le2 = dot(e, e), lns = std::sqrt(dot(ns, ns));
-        if(!(le2 > 0.) || !(lns > 0.)) continue;
-        const double alpha = dot(h, e) / le2, beta = dot(h, ns) / (lns * std::sqrt(le2)); // in units of |e|
-        const V3 et = sub(z, y), across = cross(n, et);
-        for(int j = 0; j < 3; ++j) goal[j] += y[j] + alpha * et[j] + beta * across[j];
-        ++n_goal;
-      }
-      V3 d;
-      for(int j = 0; j < 3; ++j) d[j] = (n_goal ? goal[j] / double(n_goal) : centroid[j] / double(n_centroid)) - pos[x][j];
-      const double dn = dot(d, n);
-      for(int j = 0; j < 3; ++j) d[j] -= dn * n[j];
-      const V3 p = pos[x];
-      bool kept = false;
-      for(double step = 1.; step > 0.1 && !kept; step *= 0.5) {
-        pos[x] = V3{p[0] + step * d[0], p[1] + step * d[1], p[2] + step * d[2]};
-        double after = 4., worst_after = 0.;
-        bool folds = false;
-        for(std::size_t i = 0; i < faces.size(); ++i) {
-          after = (std::min)(after, angle(polygons[faces[i]]));
-          if(has_shape[faces[i] - first_region]) worst_after = (std::max)(worst_after, distortion(faces[i]));
-          if(!(dot(normal(polygons[faces[i]]), old_normals[i]) > 0.)) folds = true;
-        }
-        kept = !folds && after > before * (1. + 1e-9) && worst_after <= worst_before;
-      }
-      if(!kept) pos[x] = p;
-      else { any = true; moved[x] = 1; }
-    }
-    if(!any) break;
-  }
-  for(std::size_t x : free_vertices)
-    if(moved[x]) counts.moved_vertices.push_back(x);
-
-  // ---- 2. flips between two region faces of the ring or around its free vertices ----
-  std::vector<char> flippable(polygons.size(), 0);
-  std::vector<std::size_t> flippable_faces;
-  for(std::size_t f = first_region; f < polygons.size(); ++f) {
-    const auto& t = polygons[f];
-    if(fixed[t[0]] || fixed[t[1]] || fixed[t[2]]) continue;
-    for(std::size_t x : t)
-      if(seam[x] || movable[x]) flippable[f] = 1;
-    if(flippable[f]) flippable_faces.push_back(f);
-  }
-  auto key = [](std::size_t a, std::size_t b) { return std::make_pair((std::min)(a, b), (std::max)(a, b)); };
-  struct Pair_hash
-  {
-    std::size_t operator()(const std::pair<std::size_t, std::size_t>& e) const
-    {
-      return std::hash<std::uint64_t>()(static_cast<std::uint64_t>(e.first) * 0x9E3779B97F4A7C15ull ^ e.second);
-    }
-  };
-  // the edges of the soup at the flippable faces' vertices (a flip's new edge joins two of them)
-  std::vector<char> near(pos.size(), 0);
-  for(std::size_t f : flippable_faces)
-    for(std::size_t x : polygons[f]) near[x] = 1;
-  std::unordered_set<std::pair<std::size_t, std::size_t>, Pair_hash> edges;
-  std::unordered_map<std::pair<std::size_t, std::size_t>, std::size_t, Pair_hash> face_of; // directed edge -> flippable face
-  for(std::size_t f = 0; f < polygons.size(); ++f) {
-    const auto& t = polygons[f];
-    if(!(near[t[0]] || near[t[1]] || near[t[2]])) continue;
-    for(int j = 0; j < 3; ++j) {
-      edges.insert(key(t[j], t[(j + 1) % 3]));
-      if(flippable[f]) face_of[{t[j], t[(j + 1) % 3]}] = f;
-    }
-  }
-  // each flip increases the pair's smallest angle; the cap only guards against cycling
-  const std::size_t max_flips = 10 * flippable_faces.size();
-  for(bool changed = true; changed && counts.flips < max_flips;) {
-    changed = false;
-    for(std::size_t f : flippable_faces) {
-      for(int j = 0; j < 3; ++j) {
-        const std::size_t a = polygons[f][j], b = polygons[f][(j + 1) % 3], c = polygons[f][(j + 2) % 3];
-        const auto it = face_of.find({b, a});
-        if(it == face_of.end()) continue;
-        const std::size_t g = it->second;
-        std::size_t d = polygons[g][0];
-        for(std::size_t y : polygons[g])
-          if(y != a && y != b) d = y;
-        const double old_angle = (std::min)(angle(polygons[f]), angle(polygons[g]));
-        if(!(old_angle < angle_bound) || c == d || edges.count(key(c, d))) continue;
-        const std::array<std::size_t, 3> nf = {a, d, c}, ng = {b, c, d};
-        if(!((std::min)(angle(nf), angle(ng)) > old_angle * (1. + 1e-9))) continue;
-        V3 mean = normal(polygons[f]);
-        const V3 ngl = normal(polygons[g]);
-        for(int i = 0; i < 3; ++i) mean[i] += ngl[i];
-        const V3 n1 = normal(nf), n2 = normal(ng);
-        const double lm = std::sqrt(dot(mean, mean));
-        if(!(dot(n1, mean) >= 0.5 * lm * std::sqrt(dot(n1, n1))) ||
-           !(dot(n2, mean) >= 0.5 * lm * std::sqrt(dot(n2, n2))))
-          continue;
-        for(int i = 0; i < 3; ++i) {
-          face_of.erase({polygons[f][i], polygons[f][(i + 1) % 3]});
-          face_of.erase({polygons[g][i], polygons[g][(i + 1) % 3]});
-        }
-        edges.erase(key(a, b));
-        edges.insert(key(c, d));
-        polygons[f] = nf;
-        polygons[g] = ng;
-        for(int i = 0; i < 3; ++i) {
-          face_of[{nf[i], nf[(i + 1) % 3]}] = f;
-          face_of[{ng[i], ng[(i + 1) % 3]}] = g;
-        }
-        ++counts.flips;
-        changed = true;
-        break; // polygons[f] changed: look at its new edges in the next sweep
-      }
-    }
-  }
+  Region_seam_relaxer relaxer(pos, polygons, first_region, seam, fixed, shape, has_shape, angle_bound);
+  if(!relaxer.find_free_vertices()) return counts;
+  relaxer.relax_vertices(counts); // 1. tangential relaxation
+  relaxer.flip_edges(counts);     // 2. flips
   return counts;
 }
 
