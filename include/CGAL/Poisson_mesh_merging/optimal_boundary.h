@@ -27,6 +27,7 @@
 #include <functional>
 #include <map>
 #include <queue>
+#include <type_traits>
 #include <unordered_map>
 #include <unordered_set>
 #include <vector>
@@ -183,6 +184,202 @@ std::vector<double> feature_proximity_factors(const TriangleMesh& tm, const Band
   return factor;
 }
 
+// The boundary alternation of compute_optimal_boundary_of_band() on one band: the loop searcher
+// of the band, the edge vectors e, e* and lengths |e| of every band edge (once), the factors of
+// the feature proximity, and the weighted edge costs w of the current fit
+template <typename TriangleMesh, typename K, typename VertexPointMap, typename CorrespondenceMap>
+class Boundary_alternation
+{
+  using GT = boost::graph_traits<TriangleMesh>;
+  using Vector_3 = typename K::Vector_3;
+  using Point_3 = typename K::Point_3;
+  using halfedge_descriptor = typename GT::halfedge_descriptor;
+  using vertex_descriptor = typename GT::vertex_descriptor;
+
+public:
+  using Result = Optimal_boundary<TriangleMesh, K>;
+
+  Boundary_alternation(const TriangleMesh& tm, const Band<TriangleMesh>& band, const VertexPointMap& vpm,
+                       const CorrespondenceMap& correspondence, Loop_search mode, double alpha)
+    : tm(tm), band(band), vpm(vpm), correspondence(correspondence), mode(mode),
+      searcher(tm, band.faces, band.inner_border.front()), m(searcher.number_of_edges()), e_src(m), e_tgt(m),
+      length(m), w(m)
+  {
+    for(std::size_t i = 0; i < m; ++i) {
+      const halfedge_descriptor h = halfedge(searcher.edges()[i], tm);
+      e_src[i] = point(target(h, tm)) - point(source(h, tm));
+      e_tgt[i] = corresponding(target(h, tm)) - corresponding(source(h, tm));
+      length[i] = std::sqrt(CGAL::to_double(e_src[i].squared_length()));
+    }
+    factor = feature_proximity_factors(tm, band, searcher, alpha, [this](vertex_descriptor v) { return point(v); });
+    if(mode == Loop_search::PAPER) cut_lengths = length;
+  }
+
+  /// the similarity fitted on the loop's points and their correspondents; throws for a loop of
+  /// zero length
+  Similarity_transformation_3<K> fit(const std::vector<vertex_descriptor>& loop) const
+  {
+    std::vector<Point_3> p, q;
+    double loop_length = 0.;
+    for(vertex_descriptor v : loop) { p.push_back(point(v)); q.push_back(corresponding(v)); }
+    for(std::size_t i = 0; i < p.size(); ++i) loop_length += std::sqrt(CGAL::squared_distance(p[i], p[(i + 1) % p.size()]));
+    if(!(loop_length > 0.))
+      throw Invalid_input(Error_code::DEGENERATE_INPUT, "a loop of the band (" + std::to_string(loop.size()) +
+                          " vertices) has zero length: its vertices coincide; the band's geometry is degenerate");
+    return fit_similarity_transformation(p, q, parameters::geom_traits(K()));
+  }
+
+  /// the alternation from ∂Ω0 into `result`: up to `max_iterations` loop searches, each on the
+  /// weights of the similarity fitted on the previous loop, the cheapest loop kept, until a loop
+  /// comes back; with no iteration, ∂Ω0 with the T fitted on it
+  template <typename Visitor>
+  void alternate(std::size_t max_iterations, const Visitor& visitor, Result& result)
+  {
+    double weighted_energy = (std::numeric_limits<double>::infinity)(); // of the reported pair
+    std::vector<halfedge_descriptor> loop = band.outer_border; // Ω0 on their left
+    std::vector<vertex_descriptor> loop_vertices;
+    for(halfedge_descriptor h : loop) loop_vertices.push_back(source(h, tm));
+    std::map<std::vector<int>, std::size_t> seen;
+    seen.emplace(loop_key(searcher, tm, loop), 0);
+
+    if(max_iterations == 0) { // the unoptimized boundary: ∂Ω0 with the T fitted on it
+      result.transform = fit(loop_vertices);
+      set_weights(result.transform);
+      result.halfedges = loop;
+      result.vertices = loop_vertices;
+      result.fitted_on = loop_vertices;
+      weighted_energy = energy_of(loop);
+    }
+    for(std::size_t it = 1; it <= max_iterations; ++it) {
+      const Similarity_transformation_3<K> T = fit(loop_vertices);
+      set_weights(T);
+      std::vector<halfedge_descriptor> next_loop = search_from(loop);
+      const double E = energy_of(next_loop);
+      result.energy_history.push_back(E);
+      result.iterations = it;
+      visitor(it, E);
+      if(E < weighted_energy) {
+        weighted_energy = E;
+        result.transform = T;
+        result.halfedges = next_loop;
+        result.fitted_on = loop_vertices;
+        result.vertices.clear();
+        for(halfedge_descriptor h : next_loop) result.vertices.push_back(source(h, tm));
+      }
+      const std::vector<int> key = loop_key(searcher, tm, next_loop);
+      auto previous = seen.find(key);
+      if(previous != seen.end()) {
+        if(previous->second + 1 == it) result.converged = true; // same loop as the one fitted on
+        else result.cycle_detected = true;
+        break;
+      }
+      seen.emplace(key, it);
+      loop = std::move(next_loop);
+      loop_vertices.clear();
+      for(halfedge_descriptor h : loop) loop_vertices.push_back(source(h, tm));
+    }
+  }
+
+  /// the paper's energy of the loop `hs` under `T`, unweighted
+  double paper_energy(const Similarity_transformation_3<K>& T, const std::vector<halfedge_descriptor>& hs) const
+  {
+    double energy = 0.;
+    for(halfedge_descriptor h : hs) {
+      const std::size_t i = searcher.edge_id(edge(h, tm));
+      energy += T.edge_deviation(e_src[i], e_tgt[i]) * length[i];
+    }
+    return energy;
+  }
+
+private:
+  Point_3 point(vertex_descriptor v) const
+  {
+    const auto& p = get(vpm, v);
+    return Point_3(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
+  }
+  Point_3 corresponding(vertex_descriptor v) const
+  {
+    const auto& q = get(correspondence, v);
+    return Point_3(CGAL::to_double(q.x()), CGAL::to_double(q.y()), CGAL::to_double(q.z()));
+  }
+  // w: the weighted edge costs the search minimises (the paper's with alpha = 0)
+  void set_weights(const Similarity_transformation_3<K>& T)
+  {
+    for(std::size_t i = 0; i < m; ++i) w[i] = T.edge_deviation(e_src[i], e_tgt[i]) * length[i] * factor[i];
+  }
+  double energy_of(const std::vector<halfedge_descriptor>& hs) const
+  {
+    double E = 0.;
+    for(halfedge_descriptor h : hs) E += w[searcher.edge_id(edge(h, tm))];
+    return E;
+  }
+  // the cheapest enclosing loop on the current weights
+  std::vector<halfedge_descriptor> search_from(const std::vector<halfedge_descriptor>& loop)
+  {
+    if(mode == Loop_search::EXACT) {
+      // The current loop is feasible: only a strictly cheaper one may replace it, which also
+      // keeps the alternation from jumping between loops of equal energy.
+      Enclosing_loop<TriangleMesh> found = searcher.search(w, w, energy_of(loop));
+      return found.halfedges.empty() ? loop : std::move(found.halfedges);
+    }
+    return searcher.search(w, cut_lengths).halfedges;
+  }
+
+  const TriangleMesh& tm;
+  const Band<TriangleMesh>& band;
+  const VertexPointMap vpm;
+  const CorrespondenceMap correspondence;
+  const Loop_search mode;
+  Annulus_loop_searcher<TriangleMesh> searcher;
+  const std::size_t m;
+  std::vector<Vector_3> e_src, e_tgt;
+  std::vector<double> length, w, factor, cut_lengths;
+};
+
+// Clips the ears of `result`'s loop. An ear: a band face with two consecutive loop edges
+// a -> b -> c on its side (Ω is on the left of the loop). Its three corners are pinned, so it
+// takes the shape of their target points, however thin; the loop is shortened to a -> c (b leaves
+// Ω: the face was its only one inside), until no ear is left.
+template <typename TriangleMesh, typename FaceRange, typename K>
+void clip_optimal_loop_ears(const TriangleMesh& tm, const FaceRange& feature_faces,
+                            Optimal_boundary<TriangleMesh, K>& result)
+{
+  using face_descriptor = typename boost::graph_traits<TriangleMesh>::face_descriptor;
+  const Face_set<TriangleMesh> feature(tm, feature_faces);
+  auto& hs = result.halfedges;
+  for(bool clipped = true; clipped && hs.size() > 3;) {
+    clipped = false;
+    for(std::size_t i = 0; i < hs.size() && hs.size() > 3; ++i) {
+      const std::size_t j = (i + 1) % hs.size();
+      const face_descriptor f = face(hs[i], tm);
+      if(f != face(hs[j], tm) || feature.contains(f)) continue;
+      hs[i] = opposite(next(hs[j], tm), tm); // a -> c
+      hs.erase(hs.begin() + static_cast<std::ptrdiff_t>(j));
+      clipped = true;
+    }
+  }
+  result.vertices.clear();
+  for(auto h : hs) result.vertices.push_back(source(h, tm));
+}
+
+// Ω into `result.enclosed_faces`: the feature and the band faces reached from it without
+// crossing the loop
+template <typename TriangleMesh, typename FaceRange1, typename FaceRange2, typename K>
+void enclose_optimal_loop(const TriangleMesh& tm, const FaceRange1& roi_faces, const FaceRange2& feature_faces,
+                          Optimal_boundary<TriangleMesh, K>& result)
+{
+  using GT = boost::graph_traits<TriangleMesh>;
+  using halfedge_descriptor = typename GT::halfedge_descriptor;
+  using face_descriptor = typename GT::face_descriptor;
+  Face_set<TriangleMesh> roi(tm, roi_faces), enclosed(tm, feature_faces);
+  std::unordered_set<typename GT::edge_descriptor> wall;
+  for(halfedge_descriptor h : result.halfedges) wall.insert(edge(h, tm));
+  flood_fill(tm, enclosed, enclosed.faces(), [&](halfedge_descriptor h, face_descriptor g) {
+    return !wall.count(edge(h, tm)) && roi.contains(g);
+  });
+  result.enclosed_faces = enclosed.faces();
+}
+
 // compute_optimal_boundary() on `band`, the band of `roi_faces` and `feature_faces` that
 // extract_band() returned: callers that search many boundaries of the same band (the rotation
 // search, the automatic choice's candidates) extract it once
@@ -195,13 +392,7 @@ compute_optimal_boundary_of_band(const TriangleMesh& tm, const Band<TriangleMesh
 {
   using parameters::choose_parameter;
   using parameters::get_parameter;
-  using GT = boost::graph_traits<TriangleMesh>;
   using K = typename GetGeomTraits<TriangleMesh, NamedParameters>::type;
-  using Vector_3 = typename K::Vector_3;
-  using Point_3 = typename K::Point_3;
-  using halfedge_descriptor = typename GT::halfedge_descriptor;
-  using vertex_descriptor = typename GT::vertex_descriptor;
-  using face_descriptor = typename GT::face_descriptor;
   using Result = Optimal_boundary<TriangleMesh, K>;
 
   const auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
@@ -223,139 +414,15 @@ compute_optimal_boundary_of_band(const TriangleMesh& tm, const Band<TriangleMesh
                         number_to_string(max_feature_proximity) + ", not " +
                         number_to_string(alpha));
 
-  auto point = [&](vertex_descriptor v) -> Point_3 {
-    const auto& p = get(vpm, v);
-    return Point_3(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
-  };
   check_correspondence(tm, band, correspondence, np);
-  Annulus_loop_searcher<TriangleMesh> searcher(tm, band.faces, band.inner_border.front());
-  auto corresponding = [&](vertex_descriptor v) -> Point_3 {
-    const auto& q = get(correspondence, v);
-    return Point_3(CGAL::to_double(q.x()), CGAL::to_double(q.y()), CGAL::to_double(q.z()));
-  };
-  // the edge vectors e, e* and lengths |e| of every band edge, once
-  const std::size_t m = searcher.number_of_edges();
-  std::vector<Vector_3> e_src(m), e_tgt(m);
-  std::vector<double> length(m);
-  for(std::size_t i = 0; i < m; ++i) {
-    const halfedge_descriptor h = halfedge(searcher.edges()[i], tm);
-    e_src[i] = point(target(h, tm)) - point(source(h, tm));
-    e_tgt[i] = corresponding(target(h, tm)) - corresponding(source(h, tm));
-    length[i] = std::sqrt(CGAL::to_double(e_src[i].squared_length()));
-  }
-  auto fit = [&](const std::vector<vertex_descriptor>& loop) {
-    std::vector<Point_3> p, q;
-    double loop_length = 0.;
-    for(vertex_descriptor v : loop) { p.push_back(point(v)); q.push_back(corresponding(v)); }
-    for(std::size_t i = 0; i < p.size(); ++i) loop_length += std::sqrt(CGAL::squared_distance(p[i], p[(i + 1) % p.size()]));
-    if(!(loop_length > 0.))
-      throw Invalid_input(Error_code::DEGENERATE_INPUT, "a loop of the band (" + std::to_string(loop.size()) +
-                          " vertices) has zero length: its vertices coincide; the band's geometry is degenerate");
-    return fit_similarity_transformation(p, q, parameters::geom_traits(K()));
-  };
-  const std::vector<double> factor = feature_proximity_factors(tm, band, searcher, alpha, point);
-  // w: the weighted edge costs the search minimises (the paper's with alpha = 0)
-  std::vector<double> w(m);
-  auto set_weights = [&](const Similarity_transformation_3<K>& T) {
-    for(std::size_t i = 0; i < m; ++i) w[i] = T.edge_deviation(e_src[i], e_tgt[i]) * length[i] * factor[i];
-  };
-  auto energy_of = [&](const std::vector<halfedge_descriptor>& hs) {
-    double E = 0.;
-    for(halfedge_descriptor h : hs) E += w[searcher.edge_id(edge(h, tm))];
-    return E;
-  };
-  double weighted_energy = (std::numeric_limits<double>::infinity)(); // of the reported pair
-  const std::vector<double> cut_lengths =
-    mode == Loop_search::PAPER ? length : std::vector<double>();
-
+  Boundary_alternation<TriangleMesh, K, std::remove_const_t<decltype(vpm)>, CorrespondenceMap> alternation(
+    tm, band, vpm, correspondence, mode, alpha);
   Result result;
-  std::vector<halfedge_descriptor> loop = band.outer_border; // Ω0 on their left
-  std::vector<vertex_descriptor> loop_vertices;
-  for(halfedge_descriptor h : loop) loop_vertices.push_back(source(h, tm));
-  std::map<std::vector<int>, std::size_t> seen;
-  seen.emplace(loop_key(searcher, tm, loop), 0);
-
-  if(max_iterations == 0) { // the unoptimized boundary: ∂Ω0 with the T fitted on it
-    result.transform = fit(loop_vertices);
-    set_weights(result.transform);
-    result.halfedges = loop;
-    result.vertices = loop_vertices;
-    result.fitted_on = loop_vertices;
-    weighted_energy = energy_of(loop);
-  }
-  for(std::size_t it = 1; it <= max_iterations; ++it) {
-    const Similarity_transformation_3<K> T = fit(loop_vertices);
-    set_weights(T);
-    std::vector<halfedge_descriptor> next_loop;
-    if(mode == Loop_search::EXACT) {
-      // The current loop is feasible: only a strictly cheaper one may replace it, which also
-      // keeps the alternation from jumping between loops of equal energy.
-      Enclosing_loop<TriangleMesh> found = searcher.search(w, w, energy_of(loop));
-      next_loop = found.halfedges.empty() ? loop : std::move(found.halfedges);
-    } else {
-      next_loop = searcher.search(w, cut_lengths).halfedges;
-    }
-    const double E = energy_of(next_loop);
-    result.energy_history.push_back(E);
-    result.iterations = it;
-    visitor(it, E);
-    if(E < weighted_energy) {
-      weighted_energy = E;
-      result.transform = T;
-      result.halfedges = next_loop;
-      result.fitted_on = loop_vertices;
-      result.vertices.clear();
-      for(halfedge_descriptor h : next_loop) result.vertices.push_back(source(h, tm));
-    }
-    const std::vector<int> key = loop_key(searcher, tm, next_loop);
-    auto previous = seen.find(key);
-    if(previous != seen.end()) {
-      if(previous->second + 1 == it) result.converged = true; // same loop as the one fitted on
-      else result.cycle_detected = true;
-      break;
-    }
-    seen.emplace(key, it);
-    loop = std::move(next_loop);
-    loop_vertices.clear();
-    for(halfedge_descriptor h : loop) loop_vertices.push_back(source(h, tm));
-  }
-
-  if(clip_ears && max_iterations > 0) {
-    // An ear: a band face with two consecutive loop edges a -> b -> c on its side (Ω is on the
-    // left of the loop). Its three corners are pinned, so it takes the shape of their target
-    // points, however thin; the loop is shortened to a -> c (b leaves Ω: the face was its only
-    // one inside), until no ear is left.
-    const Face_set<TriangleMesh> feature(tm, feature_faces);
-    auto& hs = result.halfedges;
-    for(bool clipped = true; clipped && hs.size() > 3;) {
-      clipped = false;
-      for(std::size_t i = 0; i < hs.size() && hs.size() > 3; ++i) {
-        const std::size_t j = (i + 1) % hs.size();
-        const face_descriptor f = face(hs[i], tm);
-        if(f != face(hs[j], tm) || feature.contains(f)) continue;
-        hs[i] = opposite(next(hs[j], tm), tm); // a -> c
-        hs.erase(hs.begin() + static_cast<std::ptrdiff_t>(j));
-        clipped = true;
-      }
-    }
-    result.vertices.clear();
-    for(halfedge_descriptor h : hs) result.vertices.push_back(source(h, tm));
-  }
-  result.loop_transform = result.fitted_on == result.vertices ? result.transform : fit(result.vertices);
-  result.energy = 0.; // the paper's energy, unweighted
-  for(halfedge_descriptor h : result.halfedges) {
-    const std::size_t i = searcher.edge_id(edge(h, tm));
-    result.energy += result.transform.edge_deviation(e_src[i], e_tgt[i]) * length[i];
-  }
-
-  // Ω: the feature and the band faces reached from it without crossing the loop
-  Face_set<TriangleMesh> roi(tm, roi_faces), enclosed(tm, feature_faces);
-  std::unordered_set<typename GT::edge_descriptor> wall;
-  for(halfedge_descriptor h : result.halfedges) wall.insert(edge(h, tm));
-  flood_fill(tm, enclosed, enclosed.faces(), [&](halfedge_descriptor h, face_descriptor g) {
-    return !wall.count(edge(h, tm)) && roi.contains(g);
-  });
-  result.enclosed_faces = enclosed.faces();
+  alternation.alternate(max_iterations, visitor, result);
+  if(clip_ears && max_iterations > 0) clip_optimal_loop_ears(tm, feature_faces, result);
+  result.loop_transform = result.fitted_on == result.vertices ? result.transform : alternation.fit(result.vertices);
+  result.energy = alternation.paper_energy(result.transform, result.halfedges); // the paper's energy, unweighted
+  enclose_optimal_loop(tm, roi_faces, feature_faces, result);
   return result;
 }
 
