@@ -652,8 +652,8 @@ private:
   // thin band, where it may crumple): while it does not converge and its last step is above
   // `crumpled_step` (an iteration that only creeps to its fixed point is as good), it is redone
   // with the stiffness divided by 10, down to 1, and the one that distorts the feature least is
-  // kept. Returns the stiffness kept. It writes only
-  // to `candidate` and `timings`: candidates are deformed on several threads.
+  // kept. Returns the stiffness kept. It writes only to `candidate` and `timings`: candidates are
+  // deformed on several threads.
   double deform(const Merge_state& run, Result& candidate, double w0, Merge_timings& timings) const
   {
     const Deformation deformer = run.options.deformer;
