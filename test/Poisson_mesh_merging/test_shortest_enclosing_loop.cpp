@@ -935,8 +935,11 @@ BOOST_AUTO_TEST_CASE(bad_inputs_are_reported)
 BOOST_AUTO_TEST_CASE(same_loop_as_the_reference_search)
 {
   using Mesh = Surface_mesh;
-  struct Case { int rings, sectors; double zero_probability; bool unit; };
-  const Case cases[] = {{30, 90, 0., false}, {60, 150, 0., false}, {40, 120, 0.4, false}, {25, 80, 0., true}};
+  // smooth weights (length times a function of the position: 1, the cheapest loops at the inner
+  // border; 2, in a valley inside the band) are those where the goal-directed searches suffice
+  struct Case { int rings, sectors; double zero_probability; bool unit; int smooth; };
+  const Case cases[] = {{30, 90, 0., false, 0}, {60, 150, 0., false, 0}, {40, 120, 0.4, false, 0},
+                        {25, 80, 0., true, 0},  {40, 160, 0., false, 1}, {40, 160, 0., false, 2}};
   unsigned seed = 101;
   for(const Case& c : cases) {
     Mesh m = pmm_test::make_polar_annulus<Mesh>(c.rings, c.sectors, seed,
@@ -950,13 +953,22 @@ BOOST_AUTO_TEST_CASE(same_loop_as_the_reference_search)
       const Weights<Mesh> wm = random_weights(m, seed, c.zero_probability);
       std::vector<double> w, len;
       for(auto e : fast.edges()) {
-        w.push_back(c.unit ? 1. : wm(e));
         auto h = halfedge(e, m);
         len.push_back(std::sqrt(CGAL::squared_distance(m.point(source(h, m)), m.point(target(h, m)))));
+        const auto p = CGAL::midpoint(m.point(source(h, m)), m.point(target(h, m)));
+        const double r = std::hypot(p.x(), p.y()), bump = 1. + 0.2 * std::sin(5. * p.x() + trial);
+        if(c.smooth == 1) w.push_back(len.back() * r * bump);
+        else if(c.smooth == 2) w.push_back(len.back() * (1. + 4. * (r - 1.4) * (r - 1.4)) * bump);
+        else w.push_back(c.unit ? 1. : wm(e));
       }
-      BOOST_TEST_CONTEXT("rings " << c.rings << " sectors " << c.sectors << " seed " << seed) {
-        for(const std::vector<double>* cut_w : {&w, &len}) {
-          const auto a = fast.search(w, *cut_w), b = slow.search(w, *cut_w);
+      for(const std::vector<double>* cut_w : {&w, &len}) {
+        const auto b = slow.search(w, *cut_w);
+        // budget 0: the divide and conquer alone; 1: the default; 1e30: the A* searches alone
+        for(double budget : {0., 1., 1e30})
+        BOOST_TEST_CONTEXT("rings " << c.rings << " sectors " << c.sectors << " seed " << seed
+                           << " budget " << budget << (cut_w == &w ? "" : " paper cut")) {
+          fast.set_goal_directed_budget(budget);
+          const auto a = fast.search(w, *cut_w);
           BOOST_CHECK(a.cut == b.cut);
           if(c.zero_probability == 0. && !c.unit) {
             BOOST_CHECK(a.vertices == b.vertices);

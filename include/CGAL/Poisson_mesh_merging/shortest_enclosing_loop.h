@@ -5,11 +5,15 @@
 //
 // The cheapest simple cycle of an annulus that separates its two borders, for non-negative edge
 // weights. The search opens the annulus along a cut path and joins the two copies of every cut
-// vertex by a shortest path (the paper, §4.2), by divide and conquer on the cut (Reif 1983). With
-// the cut taken as a shortest path under the loop weights themselves, some optimal loop crosses
-// the cut once (Itai and Shiloach 1979), so the search is globally optimal. Written by hand: no
-// library offers the cut-open search, and Boost.Graph's Dijkstra cannot stop at its target or be
-// rerun on a sub-region without re-initialising every vertex.
+// vertex by a shortest path (the paper, §4.2). With the cut taken as a shortest path under the
+// loop weights themselves, some optimal loop crosses the cut once (Itai and Shiloach 1979), so the
+// search is globally optimal. The shortest paths are goal-directed (A* with the landmark bounds
+// of Goldberg and Harrelson 2005, the landmarks being the ends of the cut), and only those of the
+// cut vertices whose lower bound does not exceed the best loop are searched; where that would
+// cost more than a fraction of the band, a divide and conquer on the cut (Reif 1983) finishes
+// the search with the same bounds. Written by hand: no library offers the cut-open search, and
+// Boost.Graph's Dijkstra cannot stop at its target or be rerun on a sub-region without
+// re-initialising every vertex.
 
 #ifndef CGAL_POISSON_MESH_MERGING_SHORTEST_ENCLOSING_LOOP_H
 #define CGAL_POISSON_MESH_MERGING_SHORTEST_ENCLOSING_LOOP_H
@@ -30,6 +34,7 @@
 #include <limits>
 #include <queue>
 #include <string>
+#include <type_traits>
 #include <unordered_map>
 #include <utility>
 #include <vector>
@@ -58,11 +63,11 @@ struct Enclosing_loop
 
 namespace internal {
 
-// Dijkstra on a compressed (CSR) graph, with a 4-ary heap that holds each node once (decrease-key:
-// a heap of at most n entries, about half the work of a heap of stale entries). The per-node state
-// carries the stamp of the run that wrote it, so that a run starts in O(1) instead of O(n): the
-// divide and conquer of the loop search runs it once per cut vertex on sub-regions of one graph,
-// and each run must cost only what it visits.
+// Dijkstra (or A*, with a heuristic) on a compressed (CSR) graph, with a 4-ary heap that holds
+// each node once (decrease-key: a heap of at most n entries, about half the work of a heap of
+// stale entries). The per-node state carries the stamp of the run that wrote it, so that a run
+// starts in O(1) instead of O(n): the loop search runs it once per cut vertex on one graph (or on
+// sub-regions of it), and each run must cost only what it visits.
 class Bounded_dijkstra
 {
 public:
@@ -74,31 +79,53 @@ public:
     if(m_state.size() < n) m_state.resize(n, Node_state{infinity, -1, 0, -1});
   }
 
+  // no heuristic: a plain Dijkstra
+  struct No_heuristic {};
+  // nothing to do when a node gets a new predecessor
+  struct No_relax_visitor {};
+
   // Distances from the sources, stopping when `target` is settled (target < 0: never) or when
-  // the smallest tentative distance reaches `bound`, through the arcs `a` with `allowed(a)`.
-  // Returns dist(target), infinity if not reached below the bound. Ties are settled by node id.
-  template <typename Graph, typename ArcFilter>
-  double run(const Graph& g, const std::vector<int>& sources, int target, double bound,
-             const ArcFilter& allowed)
+  // the smallest key reaches `bound`, through the arcs `a` with `allowed(a)`. Returns
+  // dist(target), infinity if not reached below the bound. Ties are settled by node id.
+  // With a heuristic h (a lower bound on the distance from each node to `target`), the key of a
+  // node is its distance plus h (A*); a node whose distance decreases after it was settled is
+  // queued again, so that an admissible h that is not exactly consistent (rounding) stays exact.
+  // `relaxed(u, v)` is called whenever node v gets settled node u as its predecessor.
+  template <typename Graph, typename ArcFilter, typename Heuristic = No_heuristic,
+            typename RelaxVisitor = No_relax_visitor>
+  double run(const Graph& g, const int* sources_begin, const int* sources_end, int target,
+             double bound, const ArcFilter& allowed, const Heuristic& h = Heuristic(),
+             const RelaxVisitor& relaxed = RelaxVisitor())
   {
+    constexpr bool plain = std::is_same<Heuristic, No_heuristic>::value;
     if(++m_stamp == 0) { // wrapped around: forget every stamp
       for(Node_state& s : m_state) s.stamp = 0;
       m_stamp = 1;
     }
     m_heap.clear();
-    for(int s : sources) {
+    m_settled = 0;
+    m_stopped = false;
+    const std::size_t settle_limit = m_settle_limit;
+    m_settle_limit = (std::numeric_limits<std::size_t>::max)();
+    for(const int* it = sources_begin; it != sources_end; ++it) {
+      const int s = *it;
       Node_state& st = state(s);
       if(st.dist == 0.) continue; // a repeated source
       st.dist = 0.;
       st.pred_arc = -1;
-      push(0., s);
+      if constexpr(plain) push(0., s);
+      else push(h(s), s);
     }
     while(!m_heap.empty()) {
       const Entry top = m_heap.front();
       pop();
-      const double d = top.dist;
+      if(top.dist >= bound) break;
       const int u = top.node;
-      if(d >= bound) break;
+      const double d = plain ? top.dist : m_state[u].dist;
+      if(++m_settled > settle_limit) {
+        m_stopped = true;
+        break;
+      }
       if(u == target) return d;
       const int end = g.offsets[u + 1];
       for(int a = g.offsets[u]; a < end; ++a) {
@@ -106,16 +133,25 @@ public:
         const int v = g.heads[a];
         const double nd = d + g.weights[a];
         Node_state& sv = state(v);
-        if(nd < sv.dist) { // v is not settled: weights are non-negative
-          const bool queued = sv.dist < infinity;
+        if(nd < sv.dist) { // without a heuristic, v is not settled: weights are non-negative
           sv.dist = nd;
           sv.pred_arc = a;
-          if(queued) sift_up(sv.heap_position, Entry{nd, v});
-          else push(nd, v);
+          if constexpr(!std::is_same<RelaxVisitor, No_relax_visitor>::value) relaxed(u, v);
+          double key = nd;
+          if constexpr(!plain) key += h(v);
+          if(sv.heap_position >= 0) sift_up(std::size_t(sv.heap_position), Entry{key, v});
+          else push(key, v);
         }
       }
     }
-    return target >= 0 && distance(target) < bound ? distance(target) : infinity;
+    return infinity;
+  }
+
+  template <typename Graph, typename ArcFilter, typename Heuristic = No_heuristic>
+  double run(const Graph& g, const std::vector<int>& sources, int target, double bound,
+             const ArcFilter& allowed, const Heuristic& h = Heuristic())
+  {
+    return run(g, sources.data(), sources.data() + sources.size(), target, bound, allowed, h);
   }
 
   template <typename Graph>
@@ -127,6 +163,12 @@ public:
   // the state of the last run; nodes it did not reach are at infinity
   double distance(int v) const { return m_state[v].stamp == m_stamp ? m_state[v].dist : infinity; }
   int predecessor_arc(int v) const { return m_state[v].stamp == m_stamp ? m_state[v].pred_arc : -1; }
+  // the number of nodes the last run settled (a node settled again counts again)
+  std::size_t settled_in_last_run() const { return m_settled; }
+  // the next run stops (returning infinity, with stopped() true) when it would settle more than
+  // `limit` nodes
+  void set_settle_limit(std::size_t limit) { m_settle_limit = limit; }
+  bool stopped() const { return m_stopped; }
 
 private:
   struct Node_state
@@ -140,7 +182,7 @@ private:
   {
     double dist;
     int node;
-    // the heap's order: by distance, ties by node id
+    // the heap's order: by key (the distance, plus the heuristic if any), ties by node id
     bool operator<(const Entry& o) const { return dist < o.dist || (dist == o.dist && node < o.node); }
   };
 
@@ -174,6 +216,7 @@ private:
   // removes the root
   void pop()
   {
+    m_state[m_heap.front().node].heap_position = -1;
     const Entry last = m_heap.back();
     m_heap.pop_back();
     const std::size_t n = m_heap.size();
@@ -196,6 +239,9 @@ private:
   std::vector<Node_state> m_state;
   std::vector<Entry> m_heap;
   unsigned m_stamp = 0;
+  std::size_t m_settled = 0;
+  std::size_t m_settle_limit = (std::numeric_limits<std::size_t>::max)();
+  bool m_stopped = false;
 };
 
 // A compressed sparse row graph; `arc_tails` and `arc_edges` describe each arc for path recovery.
@@ -355,6 +401,7 @@ public:
           throw Invalid_input(Error_code::BAND_NOT_ANNULUS,
                               "a band vertex lies twice on the band's borders (pinched band)");
         s = mark;
+        m_border_edges[c == inner ? 1 : 0].push_back(edge_id(edge(h, tm)));
       }
 
     // primal graph of the band, for the cut
@@ -364,14 +411,20 @@ public:
       halfedge_descriptor h = halfedge(m_edges[e], tm);
       primal.push_back({vertex_id(source(h, tm)), vertex_id(target(h, tm)), int(e)});
     }
-    // built once: a search only writes its weights (the arc's edge id is the band edge)
+    // built once: a search only writes its weights (the arc's edge id is the band edge) and
+    // patches it at the cut into the graph of the opened band (build_opened_graph())
     m_primal.build(int(m_vertices.size()), primal, std::vector<double>(primal.size(), 0.));
-    std::vector<unsigned char>().swap(m_primal.arc_forward); // not needed for the cut
+    m_corner_node = m_corner_vertex;
+    m_cut_index.assign(m_vertices.size(), -1);
   }
 
   const std::vector<edge_descriptor>& edges() const { return m_edges; }
   const std::vector<vertex_descriptor>& vertices() const { return m_vertices; }
   std::size_t number_of_edges() const { return m_edges.size(); }
+  // Scales the work allowed to the goal-directed searches before the divide and conquer takes
+  // over (1 by default; for tests: 0 leaves every search to the divide and conquer, a huge
+  // value none). The loop found does not depend on it where the cheapest loop is unique.
+  void set_goal_directed_budget(double scale) { m_budget_scale = scale; }
   int edge_id(edge_descriptor e) const
   {
     halfedge_descriptor h = halfedge(e, m_tm);
@@ -399,32 +452,17 @@ public:
               double upper_bound = Bounded_dijkstra::infinity)
   {
     check_weights(weights);
-    check_weights(cut_weights);
+    if(&cut_weights != &weights) check_weights(cut_weights);
+    restore_band_graph(); // after an exception in the last search
     m_weights = &weights;
     m_cut = shortest_cut(cut_weights);
-    const int N = int(m_vertices.size());
     const int K = int(m_cut.size());
     const int F = int(m_faces.size());
 
     // Node of every face corner in the band opened along the cut: the left copy of a cut
     // vertex keeps the vertex's id, the right copy is N + (its index on the cut).
-    m_corner_node = m_corner_vertex;
-    for(int i = 0; i < K; ++i) assign_sides(m_cut, i, N + i, m_corner_node);
-    // neighbours of the faces in the opened band (-1 across its border and across the cut)
-    m_neighbor.assign(3 * F, -1);
-    for(std::size_t e = 0; e < m_edges.size(); ++e) {
-      const auto& c = m_edge_corners[e];
-      if(c[0] >= 0 && c[2] >= 0 && m_corner_node[c[0]] == m_corner_node[c[2]] &&
-         m_corner_node[c[1]] == m_corner_node[c[3]]) {
-        m_neighbor[c[0]] = c[2] / 3; // the corner of a halfedge's source names that halfedge
-        m_neighbor[c[3]] = c[0] / 3;
-      }
-    }
-    build_opened_graph(N + K);
-    m_in_region.assign(F, 0);
-    m_blocked.assign(m_edges.size(), 0);
-    m_paths.assign(K, {});
-    m_path_cost.assign(K, Bounded_dijkstra::infinity);
+    for(int i = 0; i < K; ++i) assign_sides(i);
+    build_opened_graph(&cut_weights == &weights);
     m_rank.assign(K, 0);
     int next_rank = 0;
     rank_in_recursion(0, K - 1, next_rank);
@@ -435,18 +473,27 @@ public:
     }
     m_best = upper_bound;
     m_best_index = -1;
+    m_best_path.clear();
+    m_landmarks = 0;
 
-    // Shortest paths from right to left copies of the cut vertices, by divide and conquer on the
-    // cut (Reif 1983): the paths of two cut vertices can be taken non-crossing, so once the path
-    // of the middle cut vertex is known, each half searches only on its side of that path.
-    std::vector<int> all(F);
-    for(int f = 0; f < F; ++f) all[f] = f;
-    solve(0, K - 1, std::move(all), -1, -1);
+    // Goal-directed searches first (landmark_search()); if they would cost more than the divide
+    // and conquer, the divide and conquer finishes (with their lower bounds and heuristics).
+    if(!landmark_search()) {
+      prepare_divide_and_conquer();
+      // Shortest paths from right to left copies of the cut vertices, by divide and conquer on
+      // the cut (Reif 1983): the paths of two cut vertices can be taken non-crossing, so once the
+      // path of the middle cut vertex is known, each half searches only on its side of that path.
+      std::vector<int> all(F);
+      for(int f = 0; f < F; ++f) all[f] = f;
+      solve(0, K - 1, std::move(all), -1, -1);
+    }
+
+    restore_band_graph();
 
     Loop loop;
     for(int v : m_cut) loop.cut.push_back(m_vertices[v]);
     if(m_best_index < 0) return loop;
-    make_simple_loop(m_paths[m_best_index], N, loop);
+    make_simple_loop(m_best_path, int(m_vertices.size()), loop);
     loop.cost = 0.;
     for(halfedge_descriptor h : loop.halfedges) loop.cost += weights[edge_id(edge(h, m_tm))];
     return loop;
@@ -491,12 +538,14 @@ private:
     return path;
   }
 
-  // Gives the corners of cut vertex `cut[i]` on the right of the cut (directed from the outer to
-  // the inner border) the node `right_node`; those on the left keep the vertex's own node.
-  void assign_sides(const std::vector<int>& cut, int i, int right_node,
-                    std::vector<int>& corner_node) const
+  // Gives the corners of cut vertex `m_cut[i]` on the right of the cut (directed from the outer
+  // to the inner border) the node N + i, its right copy; those on the left keep the vertex's own
+  // node (restore_band_graph() undoes it).
+  void assign_sides(int i)
   {
+    const std::vector<int>& cut = m_cut;
     const int K = int(cut.size());
+    const int right_node = int(m_vertices.size()) + i;
     const bool on_border = (i == 0 || i + 1 == K);
     const vertex_descriptor c = m_vertices[cut[i]];
     const vertex_descriptor back = i > 0 ? m_vertices[cut[i - 1]] : GT::null_vertex();
@@ -519,7 +568,10 @@ private:
         if(right) {
           halfedge_descriptor fh = halfedge(f, m_tm);
           for(int j = 0; j < 3; ++j, fh = next(fh, m_tm))
-            if(source(fh, m_tm) == c) corner_node[3 * fid + j] = right_node;
+            if(source(fh, m_tm) == c) {
+              m_corner_node[3 * fid + j] = right_node;
+              m_patched_corners.push_back(3 * fid + j);
+            }
         }
       }
       h = opposite(prev(h, m_tm), m_tm);
@@ -536,46 +588,139 @@ private:
     int piece;
   };
 
-  // The graph of the whole opened band, once per search (its nodes depend on the cut): one piece
-  // per band edge, two for an edge of the cut (one per side), each with the band faces beside it.
-  // Every region of the divide and conquer is a subgraph: its pieces are those beside one of its
-  // faces and those of its bounding paths, so that find_path() filters arcs instead of building
-  // a graph of its own.
-  void build_opened_graph(int number_of_nodes)
+  // The graph of the opened band, once per search (its nodes depend on the cut), made from the
+  // band's graph m_primal by patching its arcs at the cut (restore_band_graph() undoes it): the
+  // nodes are the band's vertices (a cut vertex stands for its left copy) and N + i, the right
+  // copy of cut vertex i; the arcs are those of the band in place (an arc leaving a cut vertex on
+  // the right side of the cut disabled by an infinite weight, an arc entering it there led to
+  // the right copy), then the arcs leaving the right copies. Each band edge is one piece of the
+  // opened band, an edge of the cut two (one per side: the right one is piece E + k); the arcs of
+  // a piece carry its id in `arc_edges`.
+  void build_opened_graph(bool same_weights)
   {
-    std::vector<std::array<int, 3> > pieces;
-    std::vector<double> piece_weights;
-    pieces.reserve(m_edges.size() + m_cut.size());
-    piece_weights.reserve(m_edges.size() + m_cut.size());
-    std::vector<std::array<int, 2> > piece_faces; // band faces beside each piece, -1: none
-    piece_faces.reserve(m_edges.size() + m_cut.size());
-    m_piece_edge.clear();
-    auto add = [&](int e, int source_corner, int target_corner, int f, int g) {
-      const int id = int(pieces.size());
-      const int u = m_corner_node[source_corner], v = m_corner_node[target_corner];
-      pieces.push_back({u, v, id});
-      piece_weights.push_back((*m_weights)[e]);
-      m_piece_edge.push_back(e);
-      piece_faces.push_back({f, g});
+    const int N = int(m_vertices.size()), K = int(m_cut.size()), E = int(m_edges.size());
+    const int M = 2 * E;
+    Csr_graph& g = m_primal;
+    const std::vector<double>& w = *m_weights;
+    if(!same_weights) // the cut was found with other weights
+      for(int a = 0; a < M; ++a) g.weights[a] = w[g.arc_edges[a]];
+    for(int i = 0; i < K; ++i) m_cut_index[m_cut[i]] = i;
+    // the band edges at the cut, once each, before any patch
+    m_cut_edges.clear();
+    for(int i = 0; i < K; ++i)
+      for(int a = g.offsets[m_cut[i]]; a < g.offsets[m_cut[i] + 1]; ++a) {
+        const int j = m_cut_index[g.heads[a]];
+        if(j < 0 || j > i) m_cut_edges.push_back(g.arc_edges[a]);
+      }
+    for(int i = 0; i < K; ++i)
+      for(int a = g.offsets[m_cut[i]]; a < g.offsets[m_cut[i] + 1]; ++a) g.weights[a] = Bounded_dijkstra::infinity;
+    m_extra_arcs.clear();
+    m_second_piece_edge.clear();
+    // arc tail -> head of piece `piece` of edge e: in place if the tail is a band vertex
+    auto place = [&](int e, int piece, int tail, int head, bool forward) {
+      if(tail < N) {
+        int a = g.offsets[tail];
+        while(g.arc_edges[a] != e) ++a;
+        m_patched_heads.push_back({a, g.heads[a]});
+        g.heads[a] = head;
+        g.weights[a] = w[e];
+      } else {
+        m_extra_arcs.push_back(Extra_arc{tail, head, piece, forward});
+      }
     };
-    for(std::size_t e = 0; e < m_edges.size(); ++e) {
+    for(int e : m_cut_edges) {
       const auto& c = m_edge_corners[e];
       // c[0], c[1] (c[2], c[3]): the ends of the reference halfedge in its face (the other face)
-      const bool joined = c[0] >= 0 && m_neighbor[c[0]] >= 0;
-      if(c[0] >= 0) add(int(e), c[0], c[1], c[0] / 3, joined ? c[2] / 3 : -1);
-      if(c[2] >= 0 && !joined) add(int(e), c[2], c[3], c[2] / 3, -1);
+      const int* nd = m_corner_node.data();
+      const bool joined = c[0] >= 0 && c[2] >= 0 && nd[c[0]] == nd[c[2]] && nd[c[1]] == nd[c[3]];
+      for(int k = 0; k < 2; ++k) {
+        if(c[2 * k] < 0 || (k == 1 && joined)) continue;
+        const int x = nd[c[2 * k]], y = nd[c[2 * k + 1]];
+        // an edge of the cut is two pieces: the left one (between band vertices) keeps the
+        // edge's arcs and id, the right one (between right copies) gets a new id
+        int piece = e;
+        if(!joined && c[0] >= 0 && c[2] >= 0 && x >= N) {
+          piece = E + int(m_second_piece_edge.size());
+          m_second_piece_edge.push_back(e);
+        }
+        place(e, piece, x, y, true);
+        place(e, piece, y, x, false);
+      }
     }
-    m_opened.build(number_of_nodes, pieces, piece_weights);
-    // the faces beside each arc, next to it for the region filter (a piece beside one face only
-    // names it twice)
-    m_arc_faces.resize(m_opened.heads.size());
-    for(std::size_t a = 0; a < m_arc_faces.size(); ++a) {
-      const std::array<int, 2>& f = piece_faces[m_opened.arc_edges[a]];
-      m_arc_faces[a] = {f[0], f[1] >= 0 ? f[1] : f[0]};
+    // the arcs leaving the right copies, by copy
+    std::sort(m_extra_arcs.begin(), m_extra_arcs.end(),
+              [](const Extra_arc& a, const Extra_arc& b) { return a.tail < b.tail || (a.tail == b.tail && a.piece < b.piece); });
+    const int X = int(m_extra_arcs.size());
+    g.offsets.resize(N + K + 1);
+    std::fill(g.offsets.begin() + N + 1, g.offsets.end(), 0);
+    for(const Extra_arc& x : m_extra_arcs) ++g.offsets[x.tail + 1];
+    for(int i = 0; i < K; ++i) g.offsets[N + i + 1] += g.offsets[N + i];
+    g.heads.resize(M + X); g.tails.resize(M + X); g.arc_edges.resize(M + X);
+    g.weights.resize(M + X); g.arc_forward.resize(M + X);
+    for(int k = 0; k < X; ++k) {
+      const Extra_arc& x = m_extra_arcs[k];
+      g.heads[M + k] = x.head; g.tails[M + k] = x.tail; g.arc_edges[M + k] = x.piece;
+      g.weights[M + k] = w[piece_edge(x.piece)]; g.arc_forward[M + k] = x.forward;
     }
-    m_piece_stamp.assign(pieces.size(), -1);
+    m_dijkstra.resize(N + K);
+  }
+
+  int piece_edge(int piece) const
+  {
+    const int E = int(m_edges.size());
+    return piece < E ? piece : m_second_piece_edge[piece - E];
+  }
+
+  // undoes build_opened_graph() and assign_sides(): the band's graph and corner nodes again
+  void restore_band_graph()
+  {
+    Csr_graph& g = m_primal;
+    for(auto it = m_patched_heads.rbegin(); it != m_patched_heads.rend(); ++it) g.heads[it->first] = it->second;
+    m_patched_heads.clear();
+    for(int c : m_patched_corners) m_corner_node[c] = m_corner_vertex[c];
+    m_patched_corners.clear();
+    for(int v : m_cut) m_cut_index[v] = -1;
+    const std::size_t N = m_vertices.size(), M = 2 * m_edges.size();
+    g.offsets.resize(N + 1);
+    g.heads.resize(M); g.tails.resize(M); g.arc_edges.resize(M); g.weights.resize(M); g.arc_forward.resize(M);
+  }
+
+  // the state of the divide and conquer, for the current cut
+  void prepare_divide_and_conquer()
+  {
+    const int K = int(m_cut.size()), F = int(m_faces.size());
+    const int* nd = m_corner_node.data();
+    // neighbours of the faces in the opened band (-1 across its border and across the cut)
+    m_neighbor.assign(3 * F, -1);
+    for(std::size_t e = 0; e < m_edges.size(); ++e) {
+      const auto& c = m_edge_corners[e];
+      if(c[0] >= 0 && c[2] >= 0 && nd[c[0]] == nd[c[2]] && nd[c[1]] == nd[c[3]]) {
+        m_neighbor[c[0]] = c[2] / 3; // the corner of a halfedge's source names that halfedge
+        m_neighbor[c[3]] = c[0] / 3;
+      }
+    }
+    // the faces beside each arc, for the region filter (a piece beside one face only names it
+    // twice): both faces of a joined edge, else the face whose corners are the piece's nodes
+    const Csr_graph& g = m_primal;
+    m_arc_faces.resize(g.heads.size());
+    for(std::size_t a = 0; a < g.heads.size(); ++a) {
+      const auto& c = m_edge_corners[piece_edge(g.arc_edges[a])];
+      std::array<int, 2>& f = m_arc_faces[a];
+      if(c[0] < 0) f = {c[2] / 3, c[2] / 3};
+      else if(c[2] < 0) f = {c[0] / 3, c[0] / 3};
+      else if(nd[c[0]] == nd[c[2]] && nd[c[1]] == nd[c[3]]) f = {c[0] / 3, c[2] / 3};
+      else {
+        const int t = g.tails[a], h = g.heads[a];
+        const bool first = (nd[c[0]] == t && nd[c[1]] == h) || (nd[c[0]] == h && nd[c[1]] == t);
+        f = first ? std::array<int, 2>{c[0] / 3, c[0] / 3} : std::array<int, 2>{c[2] / 3, c[2] / 3};
+      }
+    }
+    m_piece_stamp.assign(m_edges.size() + m_second_piece_edge.size(), -1);
     m_region_stamp = -1;
-    m_dijkstra.resize(number_of_nodes);
+    m_in_region.assign(F, 0);
+    m_blocked.assign(m_edges.size(), 0);
+    m_paths.assign(K, {});
+    m_path_cost.assign(K, Bounded_dijkstra::infinity);
   }
 
   // The shortest path (into m_paths[mid]) from the right to the left copy of cut vertex `mid` in
@@ -587,33 +732,199 @@ private:
     for(int b : {low, high})
       if(b >= 0)
         for(const Arc& a : m_paths[b]) m_piece_stamp[a.piece] = stamp;
-    const Csr_graph& g = m_opened;
+    const Csr_graph& g = m_primal;
     auto in_region = [&](int a) {
       const std::array<int, 2>& f = m_arc_faces[a];
       return m_in_region[f[0]] == 1 || m_in_region[f[1]] == 1 || m_piece_stamp[g.arc_edges[a]] == stamp;
     };
     const int from = N + mid, to = m_cut[mid];
     std::vector<Arc>& path = m_paths[mid];
+    const Landmark_heuristic h = heuristic(mid);
     // the first region is the whole opened band: no filter
     const double d = (low < 0 && high < 0)
-                       ? m_dijkstra.run(g, {from}, to, Bounded_dijkstra::infinity)
-                       : m_dijkstra.run(g, {from}, to, Bounded_dijkstra::infinity, in_region);
+                       ? m_dijkstra.run(g, &from, &from + 1, to, Bounded_dijkstra::infinity,
+                                        [](int) { return true; }, h)
+                       : m_dijkstra.run(g, &from, &from + 1, to, Bounded_dijkstra::infinity, in_region, h);
     m_path_cost[mid] = d;
     if(d < Bounded_dijkstra::infinity) {
-      for(int v = to; v != from;) {
-        const int a = m_dijkstra.predecessor_arc(v);
-        const int p = g.arc_edges[a];
-        path.push_back(Arc{g.tails[a], g.heads[a], m_piece_edge[p], bool(g.arc_forward[a]), p});
-        v = g.tails[a];
-      }
-      std::reverse(path.begin(), path.end());
-      // among equal costs (a loop along the cut passes through several cut vertices), the first
-      // cut vertex in the order of the unpruned recursion, so that pruning never changes the loop
-      if(d < m_best || (d == m_best && m_best_index >= 0 && m_rank[mid] < m_rank[m_best_index])) {
+      read_path(mid, path);
+      if(improves(mid, d)) {
         m_best = d;
         m_best_index = mid;
+        m_best_path = path;
       }
     }
+  }
+
+  // A* heuristic towards the left copy of cut vertex `i` from the landmarks (ALT: the distance
+  // from v to the target is at least dist(landmark, v) - dist(landmark, target)), lowered by a
+  // margin that covers the rounding of the distances, so that it stays a lower bound.
+  struct Landmark_heuristic
+  {
+    const double* distance[2];
+    double offset[2];
+    int number;
+    double margin;
+    double operator()(int v) const
+    {
+      if(number == 0) return 0.;
+      double h = distance[0][v] - offset[0];
+      if(number > 1) h = (std::max)(h, distance[1][v] - offset[1]);
+      return (std::max)(h - margin, 0.);
+    }
+  };
+  Landmark_heuristic heuristic(int i) const
+  {
+    Landmark_heuristic h{{nullptr, nullptr}, {0., 0.}, m_landmarks, m_landmark_margin};
+    for(int k = 0; k < m_landmarks; ++k) {
+      h.distance[k] = m_landmark[k].data();
+      h.offset[k] = m_landmark[k][m_cut[i]];
+    }
+    return h;
+  }
+  // no loop costing more than this can be the one to return: the best one so far, or the
+  // landmarks' trees' upper bound (raised by the rounding margin)
+  double pruning_bound() const { return (std::min)(m_best, m_tree_bound + 2. * m_landmark_margin); }
+  // a lower bound on the cost of the loop through cut vertex i (the heuristic at its right copy)
+  double lower_bound(int i) const { return heuristic(i)(int(m_vertices.size()) + i); }
+
+  // Distances from `node` (the left copy of an end of the cut) over the whole opened band, and the
+  // upper bound of their shortest-path tree: a tree path from a left copy l_j to a right copy r_k
+  // with no cut vertex in between, closed along the cut, is a separating closed walk, so that
+  // the loops of j and k cost at most d(l_j, r_k) + |position(k) - position(j)|.
+  void add_landmark(int node)
+  {
+    const int N = int(m_vertices.size()), K = int(m_cut.size()), n = N + K;
+    // the last cut vertex copy before each node on its tree path
+    m_label.resize(n);
+    m_label[node] = -1;
+    auto relaxed = [this, N](int u, int v) {
+      m_label[v] = (u >= N || m_cut_index[u] >= 0) ? u : m_label[u];
+    };
+    m_dijkstra.run(m_primal, &node, &node + 1, -1, Bounded_dijkstra::infinity, [](int) { return true; },
+                   Bounded_dijkstra::No_heuristic(), relaxed);
+    std::vector<double>& d = m_landmark[m_landmarks++];
+    d.resize(n);
+    double largest = m_cut_position.back();
+    for(int v = 0; v < n; ++v) {
+      d[v] = m_dijkstra.distance(v);
+      if(d[v] < Bounded_dijkstra::infinity) largest = (std::max)(largest, d[v]);
+    }
+    // A path has at most n arcs and each addition rounds by at most eps times the partial sum;
+    // the distances, their differences, the positions on the cut and the costs of the paths
+    // compared with them are below twice `largest` (every node is within `largest` of the
+    // landmark), so that 8 (n + 2) eps times `largest` bounds the rounding of a heuristic, of an
+    // upper bound and of a path's cost.
+    m_landmark_margin = (std::max)(m_landmark_margin,
+                                   8. * (n + 2) * std::numeric_limits<double>::epsilon() * largest);
+    for(int k = 0; k < K; ++k) {
+      const int l = m_label[N + k];
+      if(l < 0 || l >= N || !(d[N + k] < Bounded_dijkstra::infinity)) continue; // after a right copy
+      const int j = m_cut_index[l];
+      const double bound = d[N + k] - d[l] + std::abs(m_cut_position[k] - m_cut_position[j]);
+      if(bound < m_tree_bound) {
+        m_tree_bound = bound;
+        m_tree_candidate = j;
+      }
+    }
+  }
+
+  // records the path found by the last run from the right copy of cut vertex `i` to its left copy
+  void read_path(int i, std::vector<Arc>& path) const
+  {
+    const Csr_graph& g = m_primal;
+    const int from = int(m_vertices.size()) + i, to = m_cut[i];
+    path.clear();
+    for(int v = to; v != from;) {
+      const int a = m_dijkstra.predecessor_arc(v);
+      const int p = g.arc_edges[a];
+      path.push_back(Arc{g.tails[a], g.heads[a], piece_edge(p), bool(g.arc_forward[a]), p});
+      v = g.tails[a];
+    }
+    std::reverse(path.begin(), path.end());
+  }
+
+  // the loop of cut vertex i costs d: whether it is the best so far; among equal costs (a loop
+  // along the cut passes through several cut vertices), the first cut vertex in the order of the
+  // unpruned recursion of solve(), so that neither pruning nor the order of the searches changes
+  // the loop
+  bool improves(int i, double d) const
+  {
+    return d < m_best || (d == m_best && m_best_index >= 0 && m_rank[i] < m_rank[m_best_index]);
+  }
+
+  // The loop of every cut vertex that may be the cheapest, by A* from its right copy to its left
+  // copy over the whole opened band (an exact shortest path, as the divide and conquer's, without
+  // its regions): the trees' candidate first, then in the order of the lower bounds, each bounded
+  // by the best loop so far and the trees' bound (most searches end at once, or follow their
+  // loop). The heuristics come from the distances of one end of the cut (the outer one if the
+  // inner border is the cheaper loop: where the loops get cheaper towards the inner border, the
+  // outer end's bounds are exact), then also of the other end once the searches have settled one
+  // unit of nodes (see `budget`). Returns false, leaving the search to the divide and conquer,
+  // once they have settled two units: the landmarks' bounds cannot be tight everywhere (a spiral
+  // around the band is not closed, and may be cheaper than every loop).
+  bool landmark_search()
+  {
+    const int N = int(m_vertices.size()), K = int(m_cut.size());
+    m_landmark_margin = 0.;
+    m_tree_bound = Bounded_dijkstra::infinity;
+    m_tree_candidate = -1;
+    double border_cost[2] = {0., 0.};
+    for(int c = 0; c < 2; ++c)
+      for(int e : m_border_edges[c]) border_cost[c] += (*m_weights)[e];
+    const bool outer_first = border_cost[1] <= border_cost[0];
+    add_landmark(m_cut[outer_first ? 0 : K - 1]);
+    std::vector<int> pending(K); // not yet searched nor pruned, by decreasing lower bound
+    std::vector<double> bound(K);
+    for(int i = 0; i < K; ++i) pending[i] = i;
+    auto sort_pending = [&] {
+      for(int i : pending) bound[i] = lower_bound(i);
+      std::sort(pending.begin(), pending.end(), [&](int a, int b) {
+        return bound[a] > bound[b] || (bound[a] == bound[b] && m_rank[a] > m_rank[b]);
+      });
+    };
+    // The nodes the searches may settle with one landmark, and in all: a search with a tight
+    // heuristic settles about the nodes of its loop, so the unit is the borders' length (at
+    // least a twentieth of the band).
+    const double border_vertices = double(m_border_edges[0].size() + m_border_edges[1].size());
+    const double unit = m_budget_scale * (std::max)(N / 20., 8. * border_vertices);
+    const std::size_t budget[2] = {std::size_t((std::min)(unit, 1e18)), std::size_t((std::min)(2. * unit, 1e18))};
+    std::size_t work = 0;
+    // the loop of cut vertex i if it costs at most the best loop so far or the trees' bound;
+    // false if the search stopped at the budget
+    auto search_loop = [&](int i) {
+      const int from = N + i;
+      const double limit = std::nextafter(pruning_bound(), Bounded_dijkstra::infinity);
+      const std::size_t allowed = budget[m_landmarks - 1];
+      m_dijkstra.set_settle_limit(work < allowed ? allowed - work : 0);
+      const double d = m_dijkstra.run(m_primal, &from, &from + 1, m_cut[i], limit,
+                                      [](int) { return true; }, heuristic(i));
+      work += m_dijkstra.settled_in_last_run();
+      if(m_dijkstra.stopped()) return false;
+      pending.erase(std::find(pending.begin(), pending.end(), i));
+      if(d < Bounded_dijkstra::infinity && improves(i, d)) {
+        m_best = d;
+        m_best_index = i;
+        read_path(i, m_best_path);
+      }
+      return true;
+    };
+    sort_pending();
+    while(!pending.empty()) {
+      const double limit = pruning_bound();
+      // the trees' candidate first (its loop costs at most their bound), then by lower bound
+      int i = pending.back();
+      if(m_tree_candidate >= 0 && bound[m_tree_candidate] <= limit &&
+         std::find(pending.begin(), pending.end(), m_tree_candidate) != pending.end())
+        i = m_tree_candidate;
+      // strictly above: a loop as cheap as the best one may still be the one to return
+      if(bound[i] > limit) break;
+      if(search_loop(i)) continue;
+      if(m_landmarks == 2) return false;
+      add_landmark(m_cut[outer_first ? K - 1 : 0]);
+      sort_pending();
+    }
+    return true;
   }
 
   // the rank of the cut vertices first..last in the pre-order of the unpruned recursion of solve()
@@ -634,11 +945,13 @@ private:
   // sums (the bound only prunes, so a weaker one costs time, never exactness).
   bool cannot_improve(int i, int low, int high) const
   {
+    const double limit = pruning_bound();
+    // strictly above: a loop as cheap as the best one may still be the one to return
+    if(m_landmarks > 0 && lower_bound(i) > limit) return true;
     for(int b : {low, high}) {
       if(b < 0 || !(m_path_cost[b] < Bounded_dijkstra::infinity)) continue;
       const double walk = 2. * std::abs(m_cut_position[i] - m_cut_position[b]);
-      // strictly above: a loop as cheap as the best one may still be the one to return
-      if(m_path_cost[b] - walk - 1e-9 * (m_path_cost[b] + walk) > m_best) return true;
+      if(m_path_cost[b] - walk - 1e-9 * (m_path_cost[b] + walk) > limit) return true;
     }
     return false;
   }
@@ -785,7 +1098,8 @@ private:
   std::vector<edge_descriptor> m_edges;
   std::vector<int> m_corner_vertex;                  // local vertex of each face corner
   std::vector<std::array<int, 4> > m_edge_corners;   // see the constructor
-  Csr_graph m_primal;                                // the band's graph, for the cut
+  Csr_graph m_primal;                                // the band's graph, for the cut; during a
+                                                     // search, the opened band's (build_opened_graph())
   std::vector<int> m_side;                           // 0 interior, 1 outer border, 2 inner border
   std::vector<int> m_corner_edge;                    // local edge of each face corner's halfedge
   // state of the current search
@@ -793,9 +1107,14 @@ private:
   std::vector<int> m_cut;                            // the cut (vertex ids)
   std::vector<int> m_corner_node;                    // node of each corner in the opened band
   std::vector<int> m_neighbor;                       // face across each corner's halfedge
-  Csr_graph m_opened;                                // the opened band (build_opened_graph())
-  std::vector<int> m_piece_edge;                     // band edge of each piece of m_opened
-  std::vector<std::array<int, 2> > m_arc_faces;      // band faces beside each arc of m_opened
+  std::vector<int> m_cut_index;                      // index on the cut of each vertex, or -1
+  std::vector<int> m_cut_edges;                      // the band edges at the cut
+  struct Extra_arc { int tail, head, piece; bool forward; };
+  std::vector<Extra_arc> m_extra_arcs;               // the arcs leaving the right copies
+  std::vector<int> m_second_piece_edge;              // band edge of piece E + k
+  std::vector<std::pair<int, int> > m_patched_heads; // arcs led to a right copy, old head
+  std::vector<int> m_patched_corners;                // corners of right copies
+  std::vector<std::array<int, 2> > m_arc_faces;      // band faces beside each arc of m_primal
   std::vector<int> m_piece_stamp;                    // pieces of the current bounding paths
   int m_region_stamp = -1;
   std::vector<unsigned char> m_in_region;            // 1: in the region; 2, 3: left, right
@@ -806,6 +1125,15 @@ private:
   std::vector<double> m_cut_position;                // distance from cut[0] along the cut
   double m_best = 0.;
   int m_best_index = -1;
+  std::vector<Arc> m_best_path;                      // the path of m_best_index
+  std::vector<int> m_border_edges[2];                // edges of the outer, inner border
+  std::vector<double> m_landmark[2];                 // see add_landmark()
+  int m_landmarks = 0;
+  double m_landmark_margin = 0.;
+  std::vector<int> m_label;                          // see add_landmark()
+  double m_tree_bound = 0.;                          // the landmarks' trees' upper bound
+  int m_tree_candidate = -1;                         // a cut vertex whose loop costs at most that
+  double m_budget_scale = 1.;                        // see set_goal_directed_budget()
   Bounded_dijkstra m_dijkstra;
 };
 
@@ -829,10 +1157,11 @@ std::vector<double> edge_lengths(const TriangleMesh& tm, VertexPointMap vpm, con
 /// computes the cheapest simple cycle of band edges that separates the two borders of an
 /// annulus, for non-negative edge weights.
 ///
-/// The band is opened along a cut from one border to the other and, for every cut vertex, a
-/// shortest path joins the vertex's two copies (divide and conquer on the cut: the paths of two
-/// cut vertices can be taken non-crossing, so each half of the cut is searched on its side of
-/// the middle one's path). With `Loop_search::EXACT` the cut is a
+/// The band is opened along a cut from one border to the other and, for every cut vertex whose
+/// lower bound does not exceed the best loop found, a shortest path joins the vertex's two copies
+/// (goal-directed searches, or a divide and conquer on the cut where they would be slow: the
+/// paths of two cut vertices can be taken non-crossing, so each half of the cut is searched on
+/// its side of the middle one's path). With `Loop_search::EXACT` the cut is a
 /// shortest path under `weight_map` itself; then some optimal loop crosses the cut once
 /// (Itai and Shiloach 1979), so the result is a globally cheapest separating cycle. With
 /// `Loop_search::PAPER` the cut is a shortest path by Euclidean edge length, as in the paper;
