@@ -308,7 +308,6 @@ public:
     // only on the region's shape (CGAL's default pins are extremes along a world axis), so that
     // the chart, and the merge, do not depend on where the mesh sits in space; then CGAL's
     // default and the others
-    Two_pins diameter_pins;
     for(std::size_t k : {1, 0, 2, 3, 4, 5}) {
       std::pair<vertex_descriptor, vertex_descriptor> p;
       Two_pins border_param;
@@ -321,22 +320,21 @@ public:
         if(seen) continue;
         tried.push_back(p);
         border_param = Two_pins(p.first, p.second);
-        if(k == 1) diameter_pins = border_param;
       }
       reset();
       const SMP::Error_code status = lscm(border_param);
-      if(++lscm_attempts == 1) { // the diameter's chart, kept for the MVC post-processing below
+      if(++lscm_attempts == 1) { // the diameter's chart (else the default pins'), kept for the MVC post-processing
         first_status = status;
         for(vertex_descriptor v : vertices(mesh)) first_chart.push_back(get(uv, v));
       }
       if(accept(status)) return done("LSCM");
     }
     reset();
-    if(lscm_attempts > 0) {
+    { // (the loop always tries k = 0, so there was a first attempt)
       std::size_t i = 0;
       for(vertex_descriptor v : vertices(mesh)) put(uv, v, first_chart[i++]);
     }
-    if((lscm_attempts > 0 ? first_status : lscm(diameter_pins)) == SMP::OK &&
+    if(first_status == SMP::OK &&
        accept(SMP::MVC_post_processor_3<Mesh>().parameterize(mesh, bh, uv, vimap)))
       return done("LSCM with MVC post-processing");
     reset();
