@@ -1,7 +1,7 @@
 // Copyright (c) 2026 Poisson_mesh_merging contributors.
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
-// Benchmark: dual Laplacian editing (deform_dual_laplacian) vs CGAL's SR-ARAP
+// Benchmark: dual Laplacian editing (deform_region) vs CGAL's SR-ARAP
 // (Surface_mesh_deformation, behind Deformation::ARAP) on geodesic disks of a Loop-subdivided
 // elephant.off, the border moved by a similarity and by a similarity + a bend.
 //
@@ -134,7 +134,7 @@ int main(int argc, char** argv)
         row.method = method == PMM::Deformation::ARAP ? "SR-ARAP" : "dual Laplacian";
         row.vertices = rv.size();
         std::map<vertex_descriptor, Point> out;
-        row.res = PMM::deform_dual_laplacian(
+        row.res = PMM::deform_region(
           m, fs, cons, boost::make_assoc_property_map(out),
           PMM::parameters::deformation(method,
             PMM::parameters::scale(s, CGAL::parameters::number_of_iterations(max_it))));

@@ -1,7 +1,7 @@
 // Copyright (c) 2026 Poisson_mesh_merging contributors.
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
-// Tests of deform_dual_laplacian(): closed-form cases (similarities are reproduced exactly,
+// Tests of deform_region() and deform_dual_laplacian(): closed-form cases (similarities are reproduced exactly,
 // rigid motions keep the shape), large rotations without shear, non-rigid borders give valid
 // surfaces, the scale parameter, the ARAP alternative, error paths.
 
@@ -112,7 +112,7 @@ deform(const Mesh& m, const std::vector<face_t<Mesh> >& fs, F border_map,
   for(auto v : region_border(m, fs)) cons.emplace_back(v, border_map(pt(m, v)));
   Out<Mesh> out;
   PMM::Deformation_result r =
-    PMM::deform_dual_laplacian(m, fs, cons, boost::make_assoc_property_map(out), np);
+    PMM::deform_region(m, fs, cons, boost::make_assoc_property_map(out), np);
   return {r, out};
 }
 
@@ -429,7 +429,7 @@ void errors_leave_inputs_unchanged()
   expect(PMM::Error_code::INVALID_CORRESPONDENCE, [&] { PMM::deform_dual_laplacian(m, fs, nan, pm); });
   auto inf = cons; inf[0].second = Point(0, std::numeric_limits<double>::infinity(), 0);
   expect(PMM::Error_code::INVALID_CORRESPONDENCE, [&] {
-    PMM::deform_dual_laplacian(m, fs, inf, pm, PMM::parameters::deformation(PMM::Deformation::ARAP)); });
+    PMM::deform_region(m, fs, inf, pm, PMM::parameters::deformation(PMM::Deformation::ARAP)); });
   // an interior vertex constrained
   std::set<V> bset(border.begin(), border.end());
   auto interior = cons;
@@ -587,4 +587,27 @@ BOOST_AUTO_TEST_CASE(epick_similarity)
     err = (std::max)(err, (Eigen::Vector3d(out[v].x(), out[v].y(), out[v].z()) - q).norm());
   }
   BOOST_TEST(err < 1e-8);
+}
+
+// deform_dual_laplacian() runs dual Laplacian editing whatever `deformation` says; deform_region()
+// runs the deformer asked for: on a bent border the two deformers give different surfaces
+BOOST_AUTO_TEST_CASE(deform_dual_laplacian_is_dual_laplacian)
+{
+  SM m = pmm_test::make_grid<SM>(12, 12, 1., 1., bump, 0.2, 5);
+  auto fs = disk_faces(m, 0.5, 0.5, 0.45);
+  std::vector<std::pair<vertex_t<SM>, Point> > cons;
+  for(auto v : region_border(m, fs)) {
+    const Point p = pt(m, v);
+    cons.emplace_back(v, Point(p.x(), p.y(), p.z() + 0.3 * (p.x() - 0.5) * (p.x() - 0.5)));
+  }
+  auto run = [&](bool region, PMM::Deformation d) {
+    Out<SM> out;
+    if(region) PMM::deform_region(m, fs, cons, boost::make_assoc_property_map(out), PMM::parameters::deformation(d));
+    else PMM::deform_dual_laplacian(m, fs, cons, boost::make_assoc_property_map(out), PMM::parameters::deformation(d));
+    return out;
+  };
+  const Out<SM> dl = run(true, PMM::Deformation::DUAL_LAPLACIAN), arap = run(true, PMM::Deformation::ARAP);
+  BOOST_TEST((run(false, PMM::Deformation::ARAP) == dl));
+  BOOST_TEST((run(false, PMM::Deformation::DUAL_LAPLACIAN) == dl));
+  BOOST_TEST(!(arap == dl));
 }

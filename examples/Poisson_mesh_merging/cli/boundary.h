@@ -43,10 +43,9 @@ inline double get_proximity(const Arguments& args, double fallback)
 
 inline CGAL::Poisson_mesh_merging::Loop_search parse_loop_search(const Arguments& args)
 {
-  const std::string s = args.get("--loop-search", "exact");
-  if(s == "exact") return CGAL::Poisson_mesh_merging::Loop_search::EXACT;
-  if(s == "paper") return CGAL::Poisson_mesh_merging::Loop_search::PAPER;
-  throw Usage_error("option --loop-search needs 'exact' or 'paper', not '" + s + "'");
+  namespace PMM = CGAL::Poisson_mesh_merging;
+  return args.get_choice("--loop-search", PMM::Enclosing_loop_defaults::loop_search,
+                         {{"exact", PMM::Loop_search::EXACT}, {"paper", PMM::Loop_search::PAPER}});
 }
 
 /// reads the `vertex_index x y z` lines of `text` (blank lines and `#` comments skipped), the
@@ -158,8 +157,9 @@ inline int run_boundary(const Arguments& args)
                     feature_file = args.get("--feature"), corr_file = args.get("--correspondence"),
                     report_file = args.get("--report");
   const PMM::Loop_search mode = parse_loop_search(args);
-  const long max_iterations = args.get_integer("--max-iterations", 50, 0, max_iterations_bound);
-  const double proximity = get_proximity(args, 0.);
+  const long max_iterations = args.get_integer(
+    "--max-iterations", long(PMM::Optimal_boundary_defaults::number_of_iterations), 0, max_iterations_bound);
+  const double proximity = get_proximity(args, PMM::Optimal_boundary_defaults::feature_proximity);
   Output_files files({{"--mesh", mesh_file}, {"--source-roi", roi_file}, {"--feature", feature_file},
                       {"--correspondence", corr_file}},
                      {{"--report", report_file}});

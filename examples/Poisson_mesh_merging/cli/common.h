@@ -92,6 +92,22 @@ public:
     return v;
   }
 
+  /// one of the named values `choices` (in the order of the usage message), `fallback` when the
+  /// option is not given
+  template <typename Value>
+  Value get_choice(const std::string& key, Value fallback,
+                   const std::vector<std::pair<std::string, Value> >& choices) const
+  {
+    if(!has(key)) return fallback;
+    const std::string s = get(key);
+    std::string names;
+    for(std::size_t i = 0; i < choices.size(); ++i) {
+      if(choices[i].first == s) return choices[i].second;
+      names += (i == 0 ? "'" : i + 1 == choices.size() ? " or '" : ", '") + choices[i].first + "'";
+    }
+    throw Usage_error("option " + key + " needs " + names + ", not '" + s + "'");
+  }
+
   /// a finite number in the interval from `lo` to `hi` (`lo` excluded if `open_lo`)
   double get_number(const std::string& key, double fallback, double lo, double hi, bool open_lo = false) const
   {

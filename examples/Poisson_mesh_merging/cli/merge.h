@@ -68,19 +68,21 @@ inline const char* demo_usage()
          "  pmm_demo) and prints a table";
 }
 
+// the library's defaults, but for the alignment: automatic (the library's `Chart_alignment()`)
 struct Merge_options
 {
-  CGAL::Poisson_mesh_merging::Boundary_choice boundary = CGAL::Poisson_mesh_merging::Boundary_choice::OPTIMAL;
-  CGAL::Poisson_mesh_merging::Loop_search loop_search = CGAL::Poisson_mesh_merging::Loop_search::EXACT;
-  std::size_t max_iterations = 50;
-  double feature_proximity = -1.; // automatic
+  using Merge = CGAL::Poisson_mesh_merging::Merge_defaults;
+  CGAL::Poisson_mesh_merging::Boundary_choice boundary = Merge::boundary;
+  CGAL::Poisson_mesh_merging::Loop_search loop_search = CGAL::Poisson_mesh_merging::Enclosing_loop_defaults::loop_search;
+  std::size_t max_iterations = CGAL::Poisson_mesh_merging::Optimal_boundary_defaults::number_of_iterations;
+  double feature_proximity = Merge::feature_proximity;
   CGAL::Poisson_mesh_merging::Chart_alignment alignment;
-  CGAL::Poisson_mesh_merging::Deformation deformation = CGAL::Poisson_mesh_merging::Deformation::DUAL_LAPLACIAN;
-  CGAL::Poisson_mesh_merging::Seam_triangulation seam = CGAL::Poisson_mesh_merging::Seam_triangulation::REMESHED;
-  CGAL::Poisson_mesh_merging::Seam_continuity continuity = CGAL::Poisson_mesh_merging::Seam_continuity::TANGENT;
-  double feature_stiffness = 100.;
-  CGAL::Poisson_mesh_merging::Seam_fairing fairing = CGAL::Poisson_mesh_merging::Seam_fairing::ACROSS_SEAM;
-  unsigned threads = 0; // all cores
+  CGAL::Poisson_mesh_merging::Deformation deformation = CGAL::Poisson_mesh_merging::Deformation_defaults::deformation;
+  CGAL::Poisson_mesh_merging::Seam_triangulation seam = CGAL::Poisson_mesh_merging::Stitch_defaults::seam_triangulation;
+  CGAL::Poisson_mesh_merging::Seam_continuity continuity = Merge::seam_continuity;
+  double feature_stiffness = Merge::feature_stiffness;
+  CGAL::Poisson_mesh_merging::Seam_fairing fairing = Merge::seam_fairing;
+  unsigned threads = Merge::number_of_threads;
 };
 
 using Merger = CGAL::Poisson_mesh_merging::Mesh_merger<Mesh, Mesh>;
@@ -289,31 +291,23 @@ inline Merge_options parse_merge_options(const Arguments& args)
 {
   namespace PMM = CGAL::Poisson_mesh_merging;
   Merge_options o;
-  const std::string b = args.get("--boundary", "optimal");
-  if(b == "unoptimized") o.boundary = PMM::Boundary_choice::UNOPTIMIZED;
-  else if(b != "optimal") throw Usage_error("option --boundary needs 'optimal' or 'unoptimized', not '" + b + "'");
+  o.boundary = args.get_choice("--boundary", o.boundary,
+                               {{"optimal", PMM::Boundary_choice::OPTIMAL}, {"unoptimized", PMM::Boundary_choice::UNOPTIMIZED}});
   o.loop_search = parse_loop_search(args);
-  o.max_iterations = std::size_t(args.get_integer("--max-iterations", 50, 0, max_iterations_bound));
+  o.max_iterations = std::size_t(args.get_integer("--max-iterations", long(o.max_iterations), 0, max_iterations_bound));
   if(args.get("--feature-proximity", "auto") != "auto") o.feature_proximity = get_proximity(args, 0.);
   o.alignment = parse_alignment(args.get("--alignment", "auto"));
-  const std::string d = args.get("--deformation", "dual-laplacian");
-  if(d == "arap") o.deformation = PMM::Deformation::ARAP;
-  else if(d != "dual-laplacian")
-    throw Usage_error("option --deformation needs 'dual-laplacian' or 'arap', not '" + d + "'");
-  const std::string seam = args.get("--seam", "remeshed");
-  if(seam == "embedded") o.seam = PMM::Seam_triangulation::EMBEDDED;
-  else if(seam != "remeshed") throw Usage_error("option --seam needs 'remeshed' or 'embedded', not '" + seam + "'");
-  const std::string continuity = args.get("--seam-continuity", "tangent");
-  if(continuity == "position") o.continuity = PMM::Seam_continuity::POSITION;
-  else if(continuity != "tangent")
-    throw Usage_error("option --seam-continuity needs 'tangent' or 'position', not '" + continuity + "'");
-  o.feature_stiffness = args.get_number("--feature-stiffness", 100., 0., 1e6, true);
-  const std::string fairing = args.get("--seam-fairing", "across");
-  if(fairing == "region") o.fairing = PMM::Seam_fairing::REGION_SIDE;
-  else if(fairing == "none") o.fairing = PMM::Seam_fairing::NONE;
-  else if(fairing != "across")
-    throw Usage_error("option --seam-fairing needs 'across', 'region' or 'none', not '" + fairing + "'");
-  o.threads = unsigned(args.get_integer("--threads", 0, 0, 1024));
+  o.deformation = args.get_choice("--deformation", o.deformation,
+                                  {{"dual-laplacian", PMM::Deformation::DUAL_LAPLACIAN}, {"arap", PMM::Deformation::ARAP}});
+  o.seam = args.get_choice("--seam", o.seam, {{"remeshed", PMM::Seam_triangulation::REMESHED},
+                                              {"embedded", PMM::Seam_triangulation::EMBEDDED}});
+  o.continuity = args.get_choice("--seam-continuity", o.continuity, {{"tangent", PMM::Seam_continuity::TANGENT},
+                                                                     {"position", PMM::Seam_continuity::POSITION}});
+  o.feature_stiffness = args.get_number("--feature-stiffness", o.feature_stiffness, 0., 1e6, true);
+  o.fairing = args.get_choice("--seam-fairing", o.fairing, {{"across", PMM::Seam_fairing::ACROSS_SEAM},
+                                                            {"region", PMM::Seam_fairing::REGION_SIDE},
+                                                            {"none", PMM::Seam_fairing::NONE}});
+  o.threads = unsigned(args.get_integer("--threads", long(o.threads), 0, 1024));
   return o;
 }
 

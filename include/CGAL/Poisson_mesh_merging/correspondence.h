@@ -191,6 +191,16 @@ public:
   /// the step of the automatic rotation's coarse sweep, and the finest step of its refinement,
   /// in degrees
   static constexpr double sweep_step_degrees = 30., finest_step_degrees = 1.;
+  /// two angles closer than this (degrees) are the same trial: far below the finest step, far
+  /// above the rounding of sums of steps
+  static constexpr double same_angle_degrees = 1e-9;
+  /// the automatic 3D scale is reached when the band's measured scale is within this fraction of
+  /// the one asked for (the figures print 4 digits), else after this many updates of the chart scale
+  static constexpr double scale_tolerance = 1e-6;
+  static constexpr int max_scale_updates = 20;
+  /// a point of the target chart this close to a face (relative to the square root of Ω1's
+  /// area) is on it: rounding of the location, far below any face size
+  static constexpr double inside_tolerance = 1e-9;
 
   /// resolves the automatic parts of `requested` (a chart similarity,
   /// `Chart_alignment::chart_similarity()`, is returned as it is):
@@ -233,17 +243,17 @@ public:
     std::size_t expected = 1; // angles: the sweep's and two per refinement step
     if(al.automatic_angle) {
       expected = 0;
-      for(double a = 0.; a < 360. - 1e-9; a += sweep_step_degrees) ++expected;
-      for(double h = sweep_step_degrees / 2.; h >= finest_step_degrees - 1e-9; h /= 2.) expected += 2;
+      for(double a = 0.; a < 360. - same_angle_degrees; a += sweep_step_degrees) ++expected;
+      for(double h = sweep_step_degrees / 2.; h >= finest_step_degrees - same_angle_degrees; h /= 2.) expected += 2;
     }
     // the placements at `angles` (on up to `threads` threads), recorded in their order
     auto consider = [&](const std::vector<double>& angles) {
       std::vector<double> todo;
       auto seen = [&](double angle) {
         for(const auto& t : out.trials)
-          if(std::abs(std::remainder(t.angle_degrees - angle, 360.)) < 1e-9) return true;
+          if(std::abs(std::remainder(t.angle_degrees - angle, 360.)) < same_angle_degrees) return true;
         for(double a : todo)
-          if(std::abs(std::remainder(a - angle, 360.)) < 1e-9) return true;
+          if(std::abs(std::remainder(a - angle, 360.)) < same_angle_degrees) return true;
         return false;
       };
       for(double angle : angles)
@@ -269,9 +279,9 @@ public:
     else {
       const double base = m_target_axis_degrees - m_source_axis_degrees;
       std::vector<double> sweep;
-      for(double a = 0.; a < 360. - 1e-9; a += sweep_step_degrees) sweep.push_back(base + a);
+      for(double a = 0.; a < 360. - same_angle_degrees; a += sweep_step_degrees) sweep.push_back(base + a);
       consider(sweep);
-      for(double h = sweep_step_degrees / 2.; best.fits && h >= finest_step_degrees - 1e-9; h /= 2.) {
+      for(double h = sweep_step_degrees / 2.; best.fits && h >= finest_step_degrees - same_angle_degrees; h /= 2.) {
         const double centre = best.angle_degrees;
         consider({centre - h, centre + h});
       }
@@ -516,7 +526,7 @@ private:
       for(int i = 0;; ++i) {
         if(!located(c) || (searching && !border_fits(similarity(al, c)))) return short_by(c);
         const double ratio = al.scale / band_scale(entries);
-        if(std::abs(ratio - 1.) <= 1e-6 || i == 20) break;
+        if(std::abs(ratio - 1.) <= scale_tolerance || i == max_scale_updates) break;
         c *= ratio;
       }
       p.chart_scale = c;
@@ -641,7 +651,7 @@ private:
       put(m_uv3, v, typename Target_traits::Point_3(p.x(), p.y(), 0));
     }
     Polygon_mesh_processing::build_AABB_tree(m_tgt.mesh, m_tree, CGAL::parameters::vertex_point_map(m_uv3));
-    m_inside_tolerance = 1e-9 * std::sqrt(m_tgt.area_3);
+    m_inside_tolerance = inside_tolerance * std::sqrt(m_tgt.area_3);
     m_timings.aabb = seconds(t4, clock::now());
 
     // what the alignment search needs: ∂Ω0 and the band's edges in the chart, the principal axes

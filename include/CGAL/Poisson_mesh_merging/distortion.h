@@ -13,6 +13,7 @@
 
 #include <CGAL/Poisson_mesh_merging/Error.h>
 #include <CGAL/Poisson_mesh_merging/internal/face_set.h>
+#include <CGAL/Poisson_mesh_merging/internal/geometry.h>
 #include <CGAL/Poisson_mesh_merging/parameters.h>
 
 #include <CGAL/IO/Color.h>
@@ -74,70 +75,34 @@ struct Distortion_statistics
 
 namespace internal {
 
-using Dist_vec = std::array<double, 3>;
-
-inline Dist_vec dist_sub(const Dist_vec& a, const Dist_vec& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
-inline double dist_dot(const Dist_vec& a, const Dist_vec& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-inline Dist_vec dist_cross(const Dist_vec& a, const Dist_vec& b)
-{
-  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
-}
-
-/// the triangle (p0, p1, p2) in its own orthonormal 2D frame (e1 along p0p1, e2 = n x e1):
-/// the upper-triangular matrix [[a, b], [0, d]] whose columns are p1 - p0 and p2 - p0;
-/// returns false if degenerate (relative to the longest edge)
-inline bool dist_triangle_frame(const Dist_vec& p0, const Dist_vec& p1, const Dist_vec& p2,
-                                double& a, double& b, double& d)
-{
-  const Dist_vec u = dist_sub(p1, p0), v = dist_sub(p2, p0);
-  const double lu2 = dist_dot(u, u), lv2 = dist_dot(v, v), lw2 = dist_dot(dist_sub(v, u), dist_sub(v, u));
-  const Dist_vec n = dist_cross(u, v);
-  const double twice_area = std::sqrt(dist_dot(n, n));
-  const double lmax2 = (std::max)({lu2, lv2, lw2});
-  a = std::sqrt(lu2);
-  if(!(twice_area > 1e-12 * lmax2) || !(a > 0.)) { b = d = 0.; return false; }
-  b = dist_dot(u, v) / a;  // e1 . v
-  d = twice_area / a;      // e2 . v  (> 0: e2 = n x e1 points to the side of p2)
-  return true;
-}
-
-/// singular values of the 2x2 matrix [[a, b], [c, d]] (closed form: sigma = Q +- R)
-inline void dist_singular_values(double a, double b, double c, double d, double& s1, double& s2)
-{
-  const double E = (a + d) / 2., F = (a - d) / 2., G = (c + b) / 2., H = (c - b) / 2.;
-  const double Q = std::sqrt(E * E + H * H), R = std::sqrt(F * F + G * G);
-  s1 = Q + R;
-  s2 = std::abs(Q - R);
-}
-
 /// the distortion of the map from triangle p to triangle q, divided by `scale`; `area_out` gets the
 /// original area
-inline Face_distortion dist_face(const std::array<Dist_vec, 3>& p, const std::array<Dist_vec, 3>& q,
+inline Face_distortion dist_face(const std::array<Vec3, 3>& p, const std::array<Vec3, 3>& q,
                                  double scale, double& area_out)
 {
   Face_distortion fd;
   double a, b, d;
-  if(!dist_triangle_frame(p[0], p[1], p[2], a, b, d)) {
+  if(!triangle_frame(p[0], p[1], p[2], a, b, d)) {
     fd.degenerate = true;
     area_out = 0.;
     return fd;
   }
   area_out = a * d / 2.;
   double A, B, D;
-  if(!dist_triangle_frame(q[0], q[1], q[2], A, B, D)) {
+  if(!triangle_frame(q[0], q[1], q[2], A, B, D)) {
     // deformed triangle degenerate (no 2D frame): singular values of the 3x2 map
     // J = [q1 - q0, q2 - q0] * inverse([[a, b], [0, d]]) through its 2x2 Gram matrix
-    const Dist_vec u = dist_sub(q[1], q[0]), v = dist_sub(q[2], q[0]);
-    const Dist_vec c0 = {u[0] / a, u[1] / a, u[2] / a};
-    const Dist_vec c1 = {(v[0] - b * c0[0]) / d, (v[1] - b * c0[1]) / d, (v[2] - b * c0[2]) / d};
-    const double g00 = dist_dot(c0, c0), g01 = dist_dot(c0, c1), g11 = dist_dot(c1, c1);
+    const Vec3 u = sub(q[1], q[0]), v = sub(q[2], q[0]);
+    const Vec3 c0 = {u[0] / a, u[1] / a, u[2] / a};
+    const Vec3 c1 = {(v[0] - b * c0[0]) / d, (v[1] - b * c0[1]) / d, (v[2] - b * c0[2]) / d};
+    const double g00 = dot(c0, c0), g01 = dot(c0, c1), g11 = dot(c1, c1);
     const double tr = g00 + g11, det = g00 * g11 - g01 * g01;
     const double l1 = (tr + std::sqrt((std::max)(0., tr * tr - 4. * det))) / 2.;
     fd.sigma1 = std::sqrt(l1) / scale;
     fd.sigma2 = l1 > 0. ? std::sqrt((std::max)(0., det / l1)) / scale : 0.;
   } else {
     // J = [[A, B], [0, D]] * inverse([[a, b], [0, d]]) = [[A/a, (B - A b/a)/d], [0, D/d]]
-    dist_singular_values(A / a, (B - A * b / a) / d, 0., D / d, fd.sigma1, fd.sigma2);
+    frame_map_singular_values(a, b, d, A, B, D, fd.sigma1, fd.sigma2);
     fd.sigma1 /= scale;
     fd.sigma2 /= scale;
   }
@@ -145,12 +110,6 @@ inline Face_distortion dist_face(const std::array<Dist_vec, 3>& p, const std::ar
   fd.area = fd.sigma1 * fd.sigma2;
   fd.similarity_deviation = (fd.sigma1 - 1.) * (fd.sigma1 - 1.) + (fd.sigma2 - 1.) * (fd.sigma2 - 1.);
   return fd;
-}
-
-template <typename Point>
-Dist_vec dist_point(const Point& p)
-{
-  return {CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())};
 }
 
 } // namespace internal
@@ -169,7 +128,7 @@ Dist_vec dist_point(const Point& p)
 /// \tparam FaceRange a range of `boost::graph_traits<TriangleMesh>::face_descriptor`
 /// \tparam DeformedPointMap a model of `ReadablePropertyMap` from vertex descriptors to points
 ///         (the deformed positions of the vertices of the region, e.g. the output map of
-///         `deform_dual_laplacian()`)
+///         `deform_region()`)
 /// \tparam FaceDistortionMap a model of `WritablePropertyMap` from face descriptors to `Face_distortion`
 /// \tparam NamedParameters a sequence of named parameters
 ///
@@ -225,11 +184,11 @@ Distortion_statistics measure_face_distortions(const TriangleMesh& tm,
   double total_area = 0.;
   st.min_area = std::numeric_limits<double>::infinity();
   for(face_descriptor f : faces) {
-    std::array<internal::Dist_vec, 3> p, q;
+    std::array<internal::Vec3, 3> p, q;
     int k = 0;
     for(vertex_descriptor v : CGAL::vertices_around_face(halfedge(f, tm), tm)) {
-      p[k] = internal::dist_point(get(vpm, v));
-      q[k] = internal::dist_point(get(deformed_point_map, v));
+      p[k] = internal::to_vec3(get(vpm, v));
+      q[k] = internal::to_vec3(get(deformed_point_map, v));
       if(!std::isfinite(q[k][0]) || !std::isfinite(q[k][1]) || !std::isfinite(q[k][2]))
         throw Invalid_input(Error_code::INVALID_CORRESPONDENCE, "the deformed position of vertex " +
                             std::to_string(get(vim, v)) + " is not finite", std::size_t(get(vim, v)));

@@ -47,7 +47,7 @@ namespace CGAL {
 namespace Poisson_mesh_merging {
 
 /// \ingroup PkgPoissonMeshMergingRef
-/// What `deform_dual_laplacian()` did.
+/// What `deform_region()` (and `deform_dual_laplacian()`) did.
 struct Deformation_result
 {
   /// number of iterations done (linear solves for dual Laplacian editing, ARAP iterations for ARAP)
@@ -69,6 +69,20 @@ struct Deformation_result
   double preprocessing_seconds = 0.;
   /// time spent iterating (seconds); divide by `number_of_iterations` for the time per iteration
   double iteration_seconds = 0.;
+};
+
+/// \ingroup PkgPoissonMeshMergingRef
+/// The defaults of the named parameters of `deform_region()` and `deform_dual_laplacian()`.
+struct Deformation_defaults
+{
+  /// `number_of_iterations`: the cap of the alternation of the linear solve and the rotations
+  static constexpr unsigned int number_of_iterations = 50;
+  /// `convergence_threshold`: the step, relative to the region's size, at which it has converged
+  static constexpr double convergence_threshold = 1e-5;
+  /// `scale`
+  static constexpr double scale = 1.;
+  /// `deformation`
+  static constexpr Deformation deformation = Deformation::DUAL_LAPLACIAN;
 };
 
 namespace internal {
@@ -114,7 +128,7 @@ inline double dl_bbox_diagonal(const std::vector<Eigen::Vector3d>& x)
 }
 
 
-// the region of `deform_dual_laplacian()` by local vertex index: its vertices, triangles and
+// the region of `deform_region()` by local vertex index: its vertices, triangles and
 // border, the rest positions, and in `x` the border vertices' targets (then the result)
 template <typename TriangleMesh>
 struct Deformation_region
@@ -465,11 +479,11 @@ void deform_region_by_arap(const TriangleMesh& tm, const std::vector<FaceDescrip
 template <typename TriangleMesh, typename FaceRange, typename ConstraintRange,
           typename VertexPositionOutputMap,
           typename NamedParameters = CGAL::parameters::Default_named_parameters>
-Deformation_result deform_dual_laplacian(const TriangleMesh& tm,
-                                         const FaceRange& region_faces,
-                                         const ConstraintRange& constraints,
-                                         VertexPositionOutputMap new_positions,
-                                         const NamedParameters& np = CGAL::parameters::default_values())
+Deformation_result deform_region(const TriangleMesh& tm,
+                                 const FaceRange& region_faces,
+                                 const ConstraintRange& constraints,
+                                 VertexPositionOutputMap new_positions,
+                                 const NamedParameters& np = CGAL::parameters::default_values())
 {
   using CGAL::parameters::choose_parameter;
   using CGAL::parameters::get_parameter;
@@ -484,11 +498,13 @@ Deformation_result deform_dual_laplacian(const TriangleMesh& tm,
 
   // ---- options
   const unsigned int max_iterations =
-    choose_parameter(get_parameter(np, CGAL::internal_np::number_of_iterations), 50u);
-  const double threshold = choose_parameter(get_parameter(np, internal_np::convergence_threshold), 1e-5);
-  const double s = choose_parameter(get_parameter(np, internal_np::scale), 1.);
+    choose_parameter(get_parameter(np, CGAL::internal_np::number_of_iterations),
+                     Deformation_defaults::number_of_iterations);
+  const double threshold = choose_parameter(get_parameter(np, internal_np::convergence_threshold),
+                                            Deformation_defaults::convergence_threshold);
+  const double s = choose_parameter(get_parameter(np, internal_np::scale), Deformation_defaults::scale);
   const Deformation method = choose_parameter(get_parameter(np, internal_np::deformation),
-                                              Deformation::DUAL_LAPLACIAN);
+                                              Deformation_defaults::deformation);
   if(max_iterations == 0)
     throw Invalid_input(Error_code::INVALID_PARAMETER, "number_of_iterations must be at least 1");
   if(!std::isfinite(threshold) || threshold < 0.)
@@ -524,6 +540,25 @@ Deformation_result deform_dual_laplacian(const TriangleMesh& tm,
       result.constraint_residual = (std::max)(result.constraint_residual, (internal::dl_to_eigen(p) - r.x[i]).norm());
   }
   return result;
+}
+
+/// \ingroup PkgPoissonMeshMergingRef
+///
+/// dual Laplacian editing of the region `region_faces` of `tm` with its border vertices on their
+/// target points: `deform_region()` with `deformation = Deformation::DUAL_LAPLACIAN` (a
+/// `deformation` in `np` is overridden); the parameters, named parameters, result and exceptions
+/// are those of `deform_region()`.
+template <typename TriangleMesh, typename FaceRange, typename ConstraintRange,
+          typename VertexPositionOutputMap,
+          typename NamedParameters = CGAL::parameters::Default_named_parameters>
+Deformation_result deform_dual_laplacian(const TriangleMesh& tm,
+                                         const FaceRange& region_faces,
+                                         const ConstraintRange& constraints,
+                                         VertexPositionOutputMap new_positions,
+                                         const NamedParameters& np = CGAL::parameters::default_values())
+{
+  return deform_region(tm, region_faces, constraints, new_positions,
+                       parameters::deformation(Deformation::DUAL_LAPLACIAN, np));
 }
 
 } // namespace Poisson_mesh_merging

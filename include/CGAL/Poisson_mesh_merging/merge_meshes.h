@@ -126,6 +126,26 @@ struct Merge_result
 };
 
 /// \ingroup PkgPoissonMeshMergingRef
+/// The defaults of the named parameters of `Mesh_merger::merge()` and `merge_meshes()` that are
+/// their own; the others are those of the step that reads them (`Enclosing_loop_defaults`,
+/// `Optimal_boundary_defaults`, `Deformation_defaults`, `Stitch_defaults`).
+struct Merge_defaults
+{
+  /// `boundary`
+  static constexpr Boundary_choice boundary = Boundary_choice::OPTIMAL;
+  /// `feature_proximity`: negative, automatic (`Mesh_merger::automatic_feature_proximities()`)
+  static constexpr double feature_proximity = -1.;
+  /// `feature_stiffness`: the feature's faces weigh 100 times the band's in the deformation
+  static constexpr double feature_stiffness = 100.;
+  /// `seam_continuity`
+  static constexpr Seam_continuity seam_continuity = Seam_continuity::TANGENT;
+  /// `seam_fairing`
+  static constexpr Seam_fairing seam_fairing = Seam_fairing::ACROSS_SEAM;
+  /// `number_of_threads`: 0, all cores
+  static constexpr unsigned number_of_threads = 0;
+};
+
+/// \ingroup PkgPoissonMeshMergingRef
 /// Merges the feature of a source mesh into a target mesh, keeping what does not depend on the
 /// alignment (both canonical LSCM charts and the AABB tree of the target chart) so that a caller
 /// can change the alignment, the boundary choice or the deformer and merge again cheaply.
@@ -242,13 +262,13 @@ public:
   ///   \cgalParamNBegin{seam_continuity}
   ///     \cgalParamDescription{what the deformation keeps continuous across the seam: the positions,
   ///       or the positions and the target's tangent plane (`border_neighbors` of
-  ///       `deform_dual_laplacian()`)}
+  ///       `deform_region()`)}
   ///     \cgalParamType{`Seam_continuity`}
   ///     \cgalParamDefault{`Seam_continuity::TANGENT`}
   ///   \cgalParamNEnd
   ///   \cgalParamNBegin{feature_stiffness}
   ///     \cgalParamDescription{the weight of the feature's faces in the dual Laplacian's least
-  ///       squares (`face_weight_map` of `deform_dual_laplacian()`): larger keeps the feature's shape
+  ///       squares (`face_weight_map` of `deform_region()`): larger keeps the feature's shape
   ///       and leaves the bending to the rest of the region, 1 weighs all faces alike as the paper
   ///       does. While the iteration does not converge and its last step stays above
   ///       `crumpled_step`, the deformation is redone with the weight divided by 10, down to 1
@@ -462,21 +482,22 @@ private:
     using parameters::choose_parameter;
     using parameters::get_parameter;
     Merge_options o;
-    o.choice = choose_parameter(get_parameter(np, internal_np::boundary), Boundary_choice::OPTIMAL);
-    o.mode = choose_parameter(get_parameter(np, internal_np::loop_search), Loop_search::EXACT);
-    o.iterations = choose_parameter(get_parameter(np, CGAL::internal_np::number_of_iterations), 50);
-    o.deformer = choose_parameter(get_parameter(np, internal_np::deformation), Deformation::DUAL_LAPLACIAN);
-    o.threads = choose_parameter(get_parameter(np, internal_np::number_of_threads), 0u);
-    o.seam = choose_parameter(get_parameter(np, internal_np::seam_triangulation), Seam_triangulation::REMESHED);
-    o.snap_tolerance = choose_parameter(get_parameter(np, internal_np::snap_tolerance), 0.1);
-    o.relax_seam = choose_parameter(get_parameter(np, internal_np::relax_seam), true);
-    o.continuity = choose_parameter(get_parameter(np, internal_np::seam_continuity), Seam_continuity::TANGENT);
-    o.fairing = choose_parameter(get_parameter(np, internal_np::seam_fairing), Seam_fairing::ACROSS_SEAM);
-    o.proximity = choose_parameter(get_parameter(np, internal_np::feature_proximity), -1.);
+    o.choice = choose_parameter(get_parameter(np, internal_np::boundary), Merge_defaults::boundary);
+    o.mode = choose_parameter(get_parameter(np, internal_np::loop_search), Enclosing_loop_defaults::loop_search);
+    o.iterations = choose_parameter(get_parameter(np, CGAL::internal_np::number_of_iterations),
+                                    static_cast<long long>(Optimal_boundary_defaults::number_of_iterations));
+    o.deformer = choose_parameter(get_parameter(np, internal_np::deformation), Deformation_defaults::deformation);
+    o.threads = choose_parameter(get_parameter(np, internal_np::number_of_threads), Merge_defaults::number_of_threads);
+    o.seam = choose_parameter(get_parameter(np, internal_np::seam_triangulation), Stitch_defaults::seam_triangulation);
+    o.snap_tolerance = choose_parameter(get_parameter(np, internal_np::snap_tolerance), Stitch_defaults::snap_tolerance);
+    o.relax_seam = choose_parameter(get_parameter(np, internal_np::relax_seam), Stitch_defaults::relax_seam);
+    o.continuity = choose_parameter(get_parameter(np, internal_np::seam_continuity), Merge_defaults::seam_continuity);
+    o.fairing = choose_parameter(get_parameter(np, internal_np::seam_fairing), Merge_defaults::seam_fairing);
+    o.proximity = choose_parameter(get_parameter(np, internal_np::feature_proximity), Merge_defaults::feature_proximity);
     if(!(o.proximity <= max_feature_proximity)) // NaN or too large; negative: automatic
       throw Invalid_input(Error_code::INVALID_PARAMETER, "feature_proximity must be at most " +
                           internal::number_to_string(max_feature_proximity) + " (negative: automatic)");
-    o.feature_weight = choose_parameter(get_parameter(np, internal_np::feature_stiffness), 100.);
+    o.feature_weight = choose_parameter(get_parameter(np, internal_np::feature_stiffness), Merge_defaults::feature_stiffness);
     return o;
   }
 
@@ -671,7 +692,7 @@ private:
     for(double w = w0;; w = (std::max)(1., w / 10.)) {
       positions.clear();
       Clock::time_point start = Clock::now();
-      const Deformation_result deformation = deform_dual_laplacian(
+      const Deformation_result deformation = deform_region(
         m_source, candidate.boundary.enclosed_faces, constraints, boost::make_assoc_property_map(positions),
         parameters::scale(s, parameters::deformation(deformer, parameters::border_neighbors(neighbors,
           parameters::face_weight_map(boost::make_function_property_map<source_face>(
@@ -959,7 +980,7 @@ private:
 /// merges the feature `Ωf` of `source` into `target`: correspondence (`compute_correspondence()`),
 /// optimal boundary (`compute_optimal_boundary()`, or `∂Ω0` with
 /// `boundary = Boundary_choice::UNOPTIMIZED`), deformation of the region inside the boundary
-/// (`deform_dual_laplacian()`), stitching (`stitch_into_target()`) and the fairing of the seam
+/// (`deform_region()`), stitching (`stitch_into_target()`) and the fairing of the seam
 /// (`fair_seam()`), writing one mesh to `out`: `Mesh_merger(source, roi_faces, feature_faces,
 /// target, target_roi_faces).merge(out, np)`.
 ///

@@ -87,6 +87,10 @@ public:
     const std::size_t N = static_cast<std::size_t>(n);
     const double inf = std::numeric_limits<double>::infinity();
     static const int FORBIDDEN = 1 << 29;
+    // The degeneracy filter: a triangle whose squared cross product is above `filter_ratio` times
+    // the product of its squared edges (plus the rounding of the coordinates, `rounding`) is not
+    // collinear; below, the exact predicate decides. 1e-20 is a sine of 1e-10, far above rounding.
+    constexpr double filter_ratio = 1e-20, rounding = 1e-13;
     triangles.clear();
     std::vector<double> W(N * N, 0.);
     std::vector<int> arg(N * N, -1);
@@ -96,7 +100,7 @@ public:
     for(int i = 0; i < n; ++i)
       max_abs = (std::max)(max_abs, (std::max)(std::abs(m_x[i]),
                                                (std::max)(std::abs(m_y[i]), std::abs(m_z[i]))));
-    const double delta2 = (1e-13 * max_abs) * (1e-13 * max_abs);
+    const double delta2 = (rounding * max_abs) * (rounding * max_abs);
 
     // The costs of all splits j of (i,k) are evaluated with Eigen array expressions (explicitly
     // vectorized: sqrt included), then scanned for the argmin.
@@ -146,7 +150,7 @@ public:
           // floating-point filter; the exact predicate decides the doubtful cases
           const double ajx = X[j] - xi, ajy = Y[j] - yi, ajz = Z[j] - zi;
           const double a2 = ajx * ajx + ajy * ajy + ajz * ajz;
-          if(cc[t] <= 1e-20 * (a2 + delta2) * (b2 + delta2) && collinear(i, j, k)) ++d;
+          if(cc[t] <= filter_ratio * (a2 + delta2) * (b2 + delta2) && collinear(i, j, k)) ++d;
           if(d > best_d) continue;
           if(d < best_d || v[t] < best) { best_d = d; best = v[t]; best_j = j; }
         }

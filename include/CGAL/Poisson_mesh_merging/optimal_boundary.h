@@ -82,6 +82,20 @@ struct Optimal_boundary
 };
 
 /// \ingroup PkgPoissonMeshMergingRef
+/// The defaults of the named parameters of `compute_optimal_boundary()`, shared by `merge_meshes()`
+/// and the command-line tool.
+struct Optimal_boundary_defaults
+{
+  /// `number_of_iterations`: the cap of the alternation, which stops earlier at its fixed point
+  /// or a cycle
+  static constexpr std::size_t number_of_iterations = 50;
+  /// `clip_loop_ears`
+  static constexpr bool clip_loop_ears = false;
+  /// `feature_proximity`: the paper's energy
+  static constexpr double feature_proximity = 0.;
+};
+
+/// \ingroup PkgPoissonMeshMergingRef
 /// The largest accepted `feature_proximity`: its factor next to the feature, 11^64 (about 4e66),
 /// keeps every weighted loop cost far from overflow.
 constexpr double max_feature_proximity = 64.;
@@ -398,17 +412,20 @@ compute_optimal_boundary_of_band(const TriangleMesh& tm, const Band<TriangleMesh
   const auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
                                     get_const_property_map(CGAL::vertex_point, tm));
   const long long requested_iterations =
-    choose_parameter(get_parameter(np, CGAL::internal_np::number_of_iterations), 50);
+    choose_parameter(get_parameter(np, CGAL::internal_np::number_of_iterations),
+                     static_cast<long long>(Optimal_boundary_defaults::number_of_iterations));
   if(requested_iterations < 0)
     throw Invalid_input(Error_code::INVALID_PARAMETER, "number_of_iterations must be >= 0");
   const std::size_t max_iterations = static_cast<std::size_t>(requested_iterations);
   const Loop_search mode =
-    choose_parameter(get_parameter(np, internal_np::loop_search), Loop_search::EXACT);
+    choose_parameter(get_parameter(np, internal_np::loop_search), Enclosing_loop_defaults::loop_search);
   const auto visitor = choose_parameter(get_parameter(np, CGAL::internal_np::visitor),
                                         No_progress_visitor());
 
-  const bool clip_ears = choose_parameter(get_parameter(np, internal_np::clip_loop_ears), false);
-  const double alpha = choose_parameter(get_parameter(np, internal_np::feature_proximity), 0.);
+  const bool clip_ears = choose_parameter(get_parameter(np, internal_np::clip_loop_ears),
+                                          Optimal_boundary_defaults::clip_loop_ears);
+  const double alpha = choose_parameter(get_parameter(np, internal_np::feature_proximity),
+                                        Optimal_boundary_defaults::feature_proximity);
   if(!(alpha >= 0. && alpha <= max_feature_proximity))
     throw Invalid_input(Error_code::INVALID_PARAMETER, "feature_proximity must be from 0 to " +
                         number_to_string(max_feature_proximity) + ", not " +

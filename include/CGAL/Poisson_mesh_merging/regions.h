@@ -12,6 +12,7 @@
 
 #include <CGAL/Poisson_mesh_merging/Error.h>
 #include <CGAL/Poisson_mesh_merging/internal/face_set.h>
+#include <CGAL/Poisson_mesh_merging/internal/geometry.h>
 #include <CGAL/Poisson_mesh_merging/internal/input_checks.h>
 
 #include <CGAL/Heat_method_3/Surface_mesh_geodesic_distances_3.h>
@@ -128,6 +129,14 @@ constexpr double disk_margin = 1.2;
 /// having no cancellation, componentwise accurate.
 constexpr double max_ball_radius_in_time_steps = 400.;
 
+/// The check of the heat distances allows them this much (in units of the disk's radius) beyond
+/// their bounds: rounding of the solve, far below the distances' discretisation error.
+constexpr double heat_check_slack = 1e-6;
+
+/// A ball grows from the heat distance of its cut border; below this fraction of the radius (a
+/// border next to the center) that distance is taken as this fraction, so that the growth is finite.
+constexpr double min_cut_distance = 1e-3;
+
 /// The faces around `center` whose three vertices are within graph distance `bound` of it
 /// (Dijkstra along the edges, through vertices of finite coordinates only), in the order met;
 /// `d` receives the graph distance of the vertices reached.
@@ -140,10 +149,7 @@ graph_distance_ball(const TriangleMesh& tm, typename boost::graph_traits<Triangl
   using GT = boost::graph_traits<TriangleMesh>;
   using vertex_descriptor = typename GT::vertex_descriptor;
   using face_descriptor = typename GT::face_descriptor;
-  auto point = [&](vertex_descriptor v) {
-    const auto& p = get(vpm, v);
-    return std::array<double, 3>{{CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())}};
-  };
+  auto point = [&](vertex_descriptor v) { return internal::to_vec3(get(vpm, v)); };
   d.clear();
   using Entry = std::pair<double, vertex_descriptor>;
   auto later = [](const Entry& a, const Entry& b) { return a.first > b.first; };
@@ -263,7 +269,7 @@ bool heat_distances_on_ball(const TriangleMesh& tm,
   for(const auto& p : v2v) {
     if(!heat_ok) break;
     const double x = get(dist, p.second), g = graph_distance.at(p.first);
-    const double slack = 1e-6 * radius;
+    const double slack = heat_check_slack * radius;
     heat_ok = std::isfinite(x) &&
               x >= 0.5 * std::sqrt(CGAL::squared_distance(copy.point(p.second), pc)) - slack &&
               x <= 2. * g + slack;
@@ -757,8 +763,7 @@ void check_correspondence(const TriangleMesh& tm, const Band<TriangleMesh>& band
                                                 get_const_property_map(CGAL::vertex_point, tm));
   internal::Extent_check q_extent, p_extent;
   for(auto v : band.vertices) {
-    const auto p = get(correspondence, v);
-    const double c[3] = {CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())};
+    const internal::Vec3 c = internal::to_vec3(get(correspondence, v));
     const std::size_t id = static_cast<std::size_t>(get(vim, v));
     for(int i = 0; i < 3; ++i) {
       if(std::isnan(c[i]))
@@ -936,7 +941,7 @@ select_geodesic_disk(const TriangleMesh& tm,
       }
     if(!(cut < internal::disk_margin * radius)) break; // also when nothing was cut: a whole component
     // grow at least by half, and enough to reach the margin if the distances scale like the graph's
-    factor *= (std::max)(1.5, 1.1 * internal::disk_margin * radius / (std::max)(cut, 1e-3 * radius));
+    factor *= (std::max)(1.5, 1.1 * internal::disk_margin * radius / (std::max)(cut, internal::min_cut_distance * radius));
   }
 
   // faces within the radius

@@ -15,6 +15,7 @@
 #include <CGAL/Poisson_mesh_merging/parameters.h>
 #include <CGAL/Poisson_mesh_merging/stitch.h>
 #include <CGAL/Poisson_mesh_merging/internal/sparse_solver.h>
+#include <CGAL/Poisson_mesh_merging/internal/geometry.h>
 
 #include <CGAL/Polygon_mesh_processing/fair.h>
 #include <CGAL/Polygon_mesh_processing/measure.h>
@@ -81,11 +82,10 @@ struct Reference_cotangent_weights
   {
     const out_vertex v = target(h, *out);
     if(from_source) {
-      const auto& p = get(CGAL::vertex_point, *source, to_source->at(v));
-      return {{scale * CGAL::to_double(p.x()), scale * CGAL::to_double(p.y()), scale * CGAL::to_double(p.z())}};
+      const Vec3 p = to_vec3(get(CGAL::vertex_point, *source, to_source->at(v)));
+      return {{scale * p[0], scale * p[1], scale * p[2]}};
     }
-    const auto& p = get(CGAL::vertex_point, *out, v);
-    return {{CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())}};
+    return to_vec3(get(CGAL::vertex_point, *out, v));
   }
   // the corners of the face of `h` (h's target, then the next two), in the reference shape
   std::array<std::array<double, 3>, 3> corners(out_halfedge h) const
@@ -100,15 +100,6 @@ struct Reference_cotangent_weights
     const bool from_source = spans_face(*source, sv[0], sv[1], sv[2], f);
     return {{point(hs[0], from_source), point(hs[1], from_source), point(hs[2], from_source)}};
   }
-  static std::array<double, 3> minus(const std::array<double, 3>& a, const std::array<double, 3>& b)
-  {
-    return {{a[0] - b[0], a[1] - b[1], a[2] - b[2]}};
-  }
-  static std::array<double, 3> cross(const std::array<double, 3>& a, const std::array<double, 3>& b)
-  {
-    return {{a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]}};
-  }
-  static double norm(const std::array<double, 3>& a) { return std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]); }
 
   double w_ij(out_halfedge h) const
   {
@@ -117,8 +108,8 @@ struct Reference_cotangent_weights
       if(is_border(k, *out)) continue;
       // the corner opposite to k's edge: target(next(k)), between k's source and target
       const auto c = corners(next(k, *out)); // c[0]: the opposite corner, c[1]: k's source, c[2]: k's target
-      const auto a = minus(c[1], c[0]), b = minus(c[2], c[0]);
-      const double sine = norm(cross(a, b)), cosine = a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+      const Vec3 a = sub(c[1], c[0]), b = sub(c[2], c[0]);
+      const double sine = norm(cross(a, b)), cosine = dot(a, b);
       w += sine > 0. ? (std::min)(1e3, (std::max)(0., cosine / sine)) : 1e3;
     }
     return w;
@@ -129,7 +120,7 @@ struct Reference_cotangent_weights
     for(out_halfedge h : halfedges_around_target(halfedge(v, *out), *out)) {
       if(is_border(h, *out)) continue;
       const auto c = corners(h);
-      area += 0.5 * norm(cross(minus(c[1], c[0]), minus(c[2], c[0]))) / 3.;
+      area += 0.5 * norm(cross(sub(c[1], c[0]), sub(c[2], c[0]))) / 3.;
     }
     return area > 0. ? 1. / area : 1.;
   }

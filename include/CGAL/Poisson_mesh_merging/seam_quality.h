@@ -12,6 +12,7 @@
 #define CGAL_POISSON_MESH_MERGING_SEAM_QUALITY_H
 
 #include <CGAL/Poisson_mesh_merging/stitch.h>
+#include <CGAL/Poisson_mesh_merging/internal/geometry.h>
 
 #include <CGAL/Polygon_mesh_processing/self_intersections.h>
 #include <CGAL/boost/graph/helpers.h>
@@ -71,51 +72,6 @@ struct Seam_statistics
 #ifndef DOXYGEN_RUNNING
 namespace internal {
 
-template <typename P>
-std::array<double, 3> seam_point(const P& p)
-{
-  return {{CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())}};
-}
-
-inline std::array<double, 3> seam_sub(const std::array<double, 3>& a, const std::array<double, 3>& b)
-{
-  return {{a[0] - b[0], a[1] - b[1], a[2] - b[2]}};
-}
-
-inline std::array<double, 3> seam_cross(const std::array<double, 3>& a, const std::array<double, 3>& b)
-{
-  return {{a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]}};
-}
-
-inline double seam_dot(const std::array<double, 3>& a, const std::array<double, 3>& b)
-{
-  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-}
-
-/// the angle in degrees between the normals of two triangles (0 for a degenerate one)
-inline double normal_angle_degrees(const std::array<std::array<double, 3>, 3>& s,
-                                   const std::array<std::array<double, 3>, 3>& t)
-{
-  const auto n = seam_cross(seam_sub(s[1], s[0]), seam_sub(s[2], s[0]));
-  const auto m = seam_cross(seam_sub(t[1], t[0]), seam_sub(t[2], t[0]));
-  const double l = std::sqrt(seam_dot(n, n) * seam_dot(m, m));
-  if(!(l > 0.)) return 0.;
-  return std::acos((std::max)(-1., (std::min)(1., seam_dot(n, m) / l))) * 180. / CGAL_PI;
-}
-
-/// the smallest angle in degrees of a triangle (0 if degenerate)
-inline double smallest_angle_degrees(const std::array<std::array<double, 3>, 3>& t)
-{
-  double smallest = 180.;
-  for(int i = 0; i < 3; ++i) {
-    const auto a = seam_sub(t[(i + 1) % 3], t[i]), b = seam_sub(t[(i + 2) % 3], t[i]);
-    const double l = std::sqrt(seam_dot(a, a) * seam_dot(b, b));
-    const double angle = l > 0. ? std::acos((std::max)(-1., (std::min)(1., seam_dot(a, b) / l))) * 180. / CGAL_PI : 0.;
-    smallest = (std::min)(smallest, angle);
-  }
-  return smallest;
-}
-
 /// the value at fraction `q` of the sorted values (nearest rank); 0 for none
 inline double seam_quantile(std::vector<double> v, double q)
 {
@@ -134,7 +90,7 @@ std::vector<double> dihedral_angles(const Mesh& m, const InFace& in, const SkipE
   auto corners = [&](typename boost::graph_traits<Mesh>::face_descriptor f) {
     std::array<std::array<double, 3>, 3> t;
     int i = 0;
-    for(auto v : vertices_around_face(halfedge(f, m), m)) t[i++] = seam_point(get(vpm, v));
+    for(auto v : vertices_around_face(halfedge(f, m), m)) t[i++] = to_vec3(get(vpm, v));
     return t;
   };
   std::vector<double> out;
@@ -233,7 +189,7 @@ Seam_statistics measure_seam(const OutputMesh& out, const Stitch_result& stitch,
   auto corners = [&](out_face f) {
     std::array<std::array<double, 3>, 3> t;
     int i = 0;
-    for(out_vertex v : vertices_around_face(halfedge(f, out), out)) t[i++] = internal::seam_point(get(vpm, v));
+    for(out_vertex v : vertices_around_face(halfedge(f, out), out)) t[i++] = internal::to_vec3(get(vpm, v));
     return t;
   };
   // the seam's dihedral angles, and the smallest angle of the faces at the seam

@@ -61,6 +61,15 @@ struct Enclosing_loop
   std::vector<vertex_descriptor> cut;
 };
 
+/// \ingroup PkgPoissonMeshMergingRef
+/// The defaults of the named parameters of `shortest_enclosing_loop()`, which the functions that
+/// call it (`compute_optimal_boundary()`, `merge_meshes()`) and the command-line tool share.
+struct Enclosing_loop_defaults
+{
+  /// `loop_search`: the globally optimal search
+  static constexpr Loop_search loop_search = Loop_search::EXACT;
+};
+
 namespace internal {
 
 // Dijkstra (or A*, with a heuristic) on a compressed (CSR) graph, with a 4-ary heap that holds
@@ -943,6 +952,7 @@ private:
   //   cost(i) >= cost(b) - 2 |position(i) - position(b)|
   // with positions along the cut under the loop weights. The slack covers the rounding of the
   // sums (the bound only prunes, so a weaker one costs time, never exactness).
+  static constexpr double relative_rounding_slack = 1e-9;
   bool cannot_improve(int i, int low, int high) const
   {
     const double limit = pruning_bound();
@@ -951,7 +961,7 @@ private:
     for(int b : {low, high}) {
       if(b < 0 || !(m_path_cost[b] < Bounded_dijkstra::infinity)) continue;
       const double walk = 2. * std::abs(m_cut_position[i] - m_cut_position[b]);
-      if(m_path_cost[b] - walk - 1e-9 * (m_path_cost[b] + walk) > limit) return true;
+      if(m_path_cost[b] - walk - relative_rounding_slack * (m_path_cost[b] + walk) > limit) return true;
     }
     return false;
   }
@@ -1204,7 +1214,7 @@ shortest_enclosing_loop(const TriangleMesh& tm, const FaceRange& band_faces,
   using parameters::choose_parameter;
   using parameters::get_parameter;
   const Loop_search mode = choose_parameter(get_parameter(np, internal_np::loop_search),
-                                            Loop_search::EXACT);
+                                            Enclosing_loop_defaults::loop_search);
   const auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
                                     get_const_property_map(CGAL::vertex_point, tm));
   internal::Annulus_loop_searcher<TriangleMesh> searcher(tm, band_faces, inner_border_halfedge);

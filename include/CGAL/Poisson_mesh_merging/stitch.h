@@ -12,6 +12,7 @@
 #include <CGAL/Poisson_mesh_merging/Error.h>
 #include <CGAL/Poisson_mesh_merging/parameters.h>
 #include <CGAL/Poisson_mesh_merging/internal/face_set.h>
+#include <CGAL/Poisson_mesh_merging/internal/geometry.h>
 #include <CGAL/Poisson_mesh_merging/internal/stitch_chart_grid.h>
 #include <CGAL/Poisson_mesh_merging/internal/stitch_chart_triangulation.h>
 #include <CGAL/Poisson_mesh_merging/internal/stitch_embed.h>
@@ -83,14 +84,20 @@ struct Stitch_result
   double snap_tolerance_used = 0;
 };
 
+/// \ingroup PkgPoissonMeshMergingRef
+/// The defaults of the named parameters of `stitch_into_target()`, shared by `merge_meshes()`.
+struct Stitch_defaults
+{
+  /// `snap_tolerance`: a tenth of the local edge length
+  static constexpr double snap_tolerance = 0.1;
+  /// `relax_seam`
+  static constexpr bool relax_seam = true;
+  /// `seam_triangulation`
+  static constexpr Seam_triangulation seam_triangulation = Seam_triangulation::REMESHED;
+};
+
 #ifndef DOXYGEN_RUNNING
 namespace internal {
-
-template <typename P>
-std::array<double, 3> to_double3(const P& p)
-{
-  return {CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())};
-}
 
 inline bool is_finite3(const std::array<double, 3>& p)
 {
@@ -312,7 +319,7 @@ private:
   {
     for(t_vertex v : vertices(target_mesh)) {
       Stitch_vertex sv;
-      sv.p = to_double3(get(tvpm, v));
+      sv.p = to_vec3(get(tvpm, v));
       sv.target_index = static_cast<long>(tverts.size());
       tindex.emplace(v, ct.add_vertex(sv));
       tverts.push_back(v);
@@ -422,14 +429,15 @@ private:
     result.number_of_flips = rc.flips;
     result.number_of_relaxed_strip_vertices = rc.relaxed_steiner_vertices;
     result.snap_tolerance_used = 0;
-    removed.assign(ct.ts.size(), 0);
   }
 
   void embed_loop(const Chart_face_grid& grid)
   {
     auto ui = [this](std::size_t i) { return user_index(i); };
     Seam_embedder<decltype(ui)> embedder(ct, grid, cpt, ui, loop_cv, chains);
-    const Embed_counts ec = embedder.run(tol, removed);
+    removed_vertex.assign(n_target_vertices, 0);
+    const Embed_counts ec = embedder.run(tol, removed_vertex);
+    result.number_of_removed_target_faces = ec.removed_faces;
     result.number_of_loop_points_on_target_vertices = ec.loop_points_on_target_vertices;
     result.number_of_loop_points_on_target_edges = ec.loop_points_on_target_edges;
     result.number_of_snapped_points = ec.snapped_points;
@@ -445,14 +453,13 @@ private:
   void output_target_vertices()
   {
     cv_out.assign(ct.vs.size(), -1);
-    std::vector<char> in_kept(ct.vs.size(), 0), in_removed(ct.vs.size(), 0);
-    for(std::size_t t = 0; t < ct.ts.size(); ++t)
-      if(ct.ts[t].alive)
-        for(int x : ct.ts[t].v) (removed[t] ? in_removed : in_kept)[x] = 1;
-    for(std::size_t x = 0; x < removed_vertex.size(); ++x)
-      if(removed_vertex[x]) in_removed[x] = 1;
-    for(std::size_t x = 0; x < ct.vs.size(); ++x) // a vertex is removed iff only removed faces use it
-      if(in_kept[x] || ct.vs[x].on_chain || (x < n_target_vertices && !in_removed[x])) {
+    std::vector<char> in_kept(ct.vs.size(), 0);
+    for(const auto& t : ct.ts)
+      if(t.alive)
+        for(int x : t.v) in_kept[x] = 1;
+    // a vertex is removed iff no kept face uses it and, for a target vertex, the strategy removed it
+    for(std::size_t x = 0; x < ct.vs.size(); ++x)
+      if(in_kept[x] || ct.vs[x].on_chain || (x < n_target_vertices && !removed_vertex[x])) {
         cv_out[x] = static_cast<std::ptrdiff_t>(points.size());
         points.push_back(make_point(ct.vs[x].p));
       }
@@ -465,7 +472,7 @@ private:
     for(std::size_t i = 0; i < n; ++i) s_out[loop[i]] = static_cast<std::size_t>(cv_out[loop_cv[i]]);
     for(s_vertex v : region.vertices()) {
       if(loop_pos.count(v)) continue;
-      const std::array<double, 3> p = to_double3(get(deformed_positions, v));
+      const std::array<double, 3> p = to_vec3(get(deformed_positions, v));
       if(!is_finite3(p))
         throw Invalid_input(Error::DEGENERATE_INPUT, "the deformed position of a region vertex is not finite");
       s_out[v] = points.size();
@@ -482,7 +489,6 @@ private:
   {
     for(std::size_t t = 0; t < ct.ts.size(); ++t) {
       if(!ct.ts[t].alive) continue;
-      if(removed[t]) { ++result.number_of_removed_target_faces; continue; }
       const auto& v = ct.ts[t].v;
       polygons.push_back({static_cast<std::size_t>(cv_out[v[0]]), static_cast<std::size_t>(cv_out[v[1]]),
                           static_cast<std::size_t>(cv_out[v[2]])});
@@ -529,7 +535,7 @@ private:
       if(n_split == 0) {
         polygons.push_back(c);
         std::array<std::array<double, 3>, 3> st;
-        for(int j = 0; j < 3; ++j) st[j] = to_double3(get(svpm, source(hs[j], source_mesh)));
+        for(int j = 0; j < 3; ++j) st[j] = to_vec3(get(svpm, source(hs[j], source_mesh)));
         region_shape.push_back(st);
         region_has_shape.push_back(1);
       } else {
@@ -545,7 +551,7 @@ private:
   {
     if(!relax) return;
     std::vector<std::array<double, 3> > pos(points.size());
-    for(std::size_t x = 0; x < points.size(); ++x) pos[x] = to_double3(points[x]);
+    for(std::size_t x = 0; x < points.size(); ++x) pos[x] = to_vec3(points[x]);
     std::vector<char> on_seam(points.size(), 0), fixed(points.size(), 0);
     for(std::size_t x : result.seam) on_seam[x] = 1;
     for(s_vertex v : region.vertices())
@@ -596,8 +602,7 @@ private:
   // the seam in ct
   std::vector<int> loop_cv; // chart vertex of each loop point
   std::vector<std::vector<std::pair<int, int> > > chains;
-  std::vector<char> removed;        // per triangle of ct: on the region's side of the embedded loop
-  std::vector<char> removed_vertex; // per target vertex: replaced by the remeshed strip
+  std::vector<char> removed_vertex; // per target vertex: removed by the seam strategy
   // the output
   Stitch_result result;
   std::vector<Out_point> points;
@@ -810,8 +815,8 @@ Stitch_result stitch_into_target(
   using CGAL::parameters::get_parameter;
   using s_vertex = typename boost::graph_traits<SourceMesh>::vertex_descriptor;
 
-  const double tol = choose_parameter(get_parameter(np1, internal_np::snap_tolerance), 0.1);
-  const bool relax = choose_parameter(get_parameter(np1, internal_np::relax_seam), true);
+  const double tol = choose_parameter(get_parameter(np1, internal_np::snap_tolerance), Stitch_defaults::snap_tolerance);
+  const bool relax = choose_parameter(get_parameter(np1, internal_np::relax_seam), Stitch_defaults::relax_seam);
   auto constrained = choose_parameter(get_parameter(np1, CGAL::internal_np::vertex_is_constrained),
                                       CGAL::Static_boolean_property_map<s_vertex, false>());
   if(!(tol >= 0) || !std::isfinite(tol))
@@ -821,7 +826,7 @@ Stitch_result stitch_into_target(
   auto tvpm = choose_parameter(get_parameter(np2, CGAL::internal_np::vertex_point),
                                get_const_property_map(CGAL::vertex_point, target_mesh));
   const Seam_triangulation seam_mode =
-    choose_parameter(get_parameter(np1, internal_np::seam_triangulation), Seam_triangulation::REMESHED);
+    choose_parameter(get_parameter(np1, internal_np::seam_triangulation), Stitch_defaults::seam_triangulation);
   internal::Seam_stitcher<SourceMesh, DeformedPointMap, TargetMesh, TargetChartMap, OutputMesh,
                           decltype(constrained), decltype(svpm), decltype(tvpm)>
     stitcher(source_mesh, deformed_positions, target_mesh, target_chart, constrained, svpm, tvpm, tol, relax,

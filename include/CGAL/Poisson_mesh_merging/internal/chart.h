@@ -153,7 +153,7 @@ public:
     if(!(area_3 > 0.) || !std::isfinite(area_3))
       throw Invalid_input(Error_code::DEGENERATE_INPUT,
                           region_name + " has zero 3D area; select faces of positive area");
-    if(!(nl > 1e-12 * area_3))
+    if(!(nl > flat_normal_fraction * area_3))
       throw Invalid_input(Error_code::DEGENERATE_INPUT,
                           region_name + " has a zero area-weighted normal (it folds onto itself); "
                           "select a flatter, disk-like region");
@@ -199,11 +199,17 @@ public:
     return out.first != out.second;
   }
 
+  /// a chart face whose |area| is below this fraction of the mean face area is degenerate (an
+  /// input sliver, which LSCM maps to nearly zero area with either sign), not flipped
+  static constexpr double sliver_area_fraction = 1e-4;
+  /// a region whose area-weighted normal is shorter than this fraction of its area folds onto
+  /// itself (no plane to project it on): the rounding of the sum, far below any real region
+  static constexpr double flat_normal_fraction = 1e-12;
+
   /// classifies the faces of the region (filled faces are not counted: they are only there to
   /// lower the distortion, and no point is ever located in them) by their uv orientation against
   /// the chart's total signed area: `flipped` (opposite orientation), `degenerate` (|area| below
-  /// 1e-4 times the mean face area: input slivers, which LSCM maps to nearly zero area with
-  /// either sign), the others are appended to `good` if given.
+  /// `sliver_area_fraction` times the mean face area), the others are appended to `good` if given.
   void classify_faces(std::size_t& flipped, std::size_t& degenerate,
                       std::vector<face_descriptor>* good = nullptr) const
   {
@@ -213,7 +219,7 @@ public:
       total += signed_uv_area(f);
       ++n;
     }
-    const double tol = 1e-4 * std::abs(total) / static_cast<double>(n == 0 ? 1 : n);
+    const double tol = sliver_area_fraction * std::abs(total) / static_cast<double>(n == 0 ? 1 : n);
     flipped = degenerate = 0;
     for(face_descriptor f : faces(mesh)) {
       if(is_filled(f)) continue;

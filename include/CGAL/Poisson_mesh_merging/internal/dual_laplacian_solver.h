@@ -15,6 +15,7 @@
 #ifndef CGAL_POISSON_MESH_MERGING_INTERNAL_DUAL_LAPLACIAN_SOLVER_H
 #define CGAL_POISSON_MESH_MERGING_INTERNAL_DUAL_LAPLACIAN_SOLVER_H
 
+#include <CGAL/Poisson_mesh_merging/internal/geometry.h>
 #include <CGAL/Poisson_mesh_merging/internal/sparse_solver.h>
 
 #include <Eigen/Dense>
@@ -64,6 +65,12 @@ class Dual_laplacian_system
 public:
   using Vec3 = Eigen::Vector3d;
   using SpMat = Eigen::SparseMatrix<double>;
+
+  /// below this reciprocal condition number the normal matrix is taken as singular (its
+  /// factorisation would amplify rounding by more than 1e10) and regularised
+  static constexpr double min_reciprocal_condition = 1e-10;
+  /// `mu` relative to the largest diagonal entry: far above rounding, far below the entries
+  static constexpr double regularization = 1e-6;
 
   /// `faces`: vertex index triples (indices in [0, n)); `fixed[v]`: whether vertex v is constrained;
   /// `rest[v]`: rest positions; `outside[{a, b}]`: for a border edge run from `a` to `b` by its
@@ -169,7 +176,7 @@ public:
       const double l2 = (std::max)({(p[1] - p[0]).squaredNorm(), (p[2] - p[1]).squaredNorm(),
                                     (p[0] - p[2]).squaredNorm()});
       std::array<double, 3> w = {1. / 3., 1. / 3., 1. / 3.};
-      if(cr.norm() > 1e-12 * l2) {
+      if(cr.norm() > degenerate_triangle_ratio * l2) {
         const Vec3 n = cr.normalized();
         m_height[f] = (c - p[0]).dot(n);
         const Vec3 q = c - m_height[f] * n; // projection on the plane of the slots
@@ -201,9 +208,9 @@ public:
       double max_diag = 0.;
       for(int i = 0; i < A.rows(); ++i) max_diag = (std::max)(max_diag, A.coeff(i, i));
       bool ok = m_factorization.compute(A) && max_diag > 0. &&
-                m_factorization.reciprocal_condition() > 1e-10;
+                m_factorization.reciprocal_condition() > min_reciprocal_condition;
       if(!ok) {
-        m_mu = 1e-6 * (max_diag > 0. ? max_diag : 1.);
+        m_mu = regularization * (max_diag > 0. ? max_diag : 1.);
         SpMat I(A.rows(), A.cols());
         I.setIdentity();
         SpMat Ar = A + m_mu * I;

@@ -12,6 +12,7 @@
 #define CGAL_POISSON_MESH_MERGING_INTERNAL_INPUT_CHECKS_H
 
 #include <CGAL/Poisson_mesh_merging/Error.h>
+#include <CGAL/Poisson_mesh_merging/internal/geometry.h>
 
 #include <CGAL/number_utils.h>
 
@@ -79,7 +80,8 @@ public:
   template <typename Point>
   void add_point(const Point& p)
   {
-    add(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
+    const Vec3 c = to_vec3(p);
+    add(c[0], c[1], c[2]);
   }
 
   double diagonal() const
@@ -134,8 +136,7 @@ void check_vertex_points(const VertexRange& vertices, const VertexPointMap& vpm,
 {
   Extent_check extent;
   for(const auto& v : vertices) {
-    const auto& p = get(vpm, v);
-    const double c[3] = {CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())};
+    const Vec3 c = to_vec3(get(vpm, v));
     for(int i = 0; i < 3; ++i) {
       const std::string d = coordinate_defect(c[i]);
       if(!d.empty()) {

@@ -4,7 +4,8 @@
 // Author(s): Poisson_mesh_merging founding engineers
 //
 // A bucket grid over the target region's chart triangles, shared by the two seam strategies of
-// stitch.h (stitch_embed.h locates the loop points with it, stitch_remesh.h the loop segments).
+// stitch.h (stitch_embed.h locates the loop points with it, stitch_remesh.h the loop segments),
+// and the lift of chart points back onto the target through it.
 
 #ifndef CGAL_POISSON_MESH_MERGING_INTERNAL_STITCH_CHART_GRID_H
 #define CGAL_POISSON_MESH_MERGING_INTERNAL_STITCH_CHART_GRID_H
@@ -84,6 +85,32 @@ private:
   int G = 1;
   std::vector<std::vector<int> > cells;
 };
+
+/// The piecewise-linear image on the target of the chart point `c`, through the triangles `t`
+/// of `grid` with `faces[t]` set: the barycentric coordinates in the triangle that contains `c`
+/// best (its smallest coordinate is the largest), clamped to it; false if no such triangle is near.
+inline bool lift_chart_point(const Stitch_chart_triangulation& ct, const Chart_face_grid& grid,
+                             const std::vector<char>& faces, const Stitch_chart_triangulation::Point_2& c,
+                             std::array<double, 3>& p)
+{
+  int best = -1;
+  double best_min = -std::numeric_limits<double>::infinity();
+  std::array<double, 3> best_b = {0, 0, 0};
+  grid.for_each_in_box(c.x(), c.y(), c.x(), c.y(), [&](int t) {
+    if(!faces[t]) return;
+    const auto& v = ct.ts[t].v;
+    const std::array<double, 3> b = barycentric_coordinates(c, ct.vs[v[0]].uv, ct.vs[v[1]].uv, ct.vs[v[2]].uv);
+    const double m = (std::min)({b[0], b[1], b[2]});
+    if(m > best_min) { best_min = m; best = t; best_b = b; }
+  });
+  if(best < 0) return false;
+  for(double& b : best_b) b = (std::max)(0., b);
+  const double s = best_b[0] + best_b[1] + best_b[2];
+  const auto& v = ct.ts[best].v;
+  for(int k = 0; k < 3; ++k)
+    p[k] = (best_b[0] * ct.vs[v[0]].p[k] + best_b[1] * ct.vs[v[1]].p[k] + best_b[2] * ct.vs[v[2]].p[k]) / s;
+  return true;
+}
 
 } // namespace internal
 } // namespace Poisson_mesh_merging

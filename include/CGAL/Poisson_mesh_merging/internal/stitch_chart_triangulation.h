@@ -16,6 +16,7 @@
 #define CGAL_POISSON_MESH_MERGING_INTERNAL_STITCH_CHART_TRIANGULATION_H
 
 #include <CGAL/Poisson_mesh_merging/Error.h>
+#include <CGAL/Poisson_mesh_merging/internal/geometry.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 
@@ -78,6 +79,17 @@ public:
   std::unordered_set<std::uint64_t> target_edges;        // undirected (pieces of) edges of the target
 
   double snap_tolerance = 0;
+
+  /// A flip (or a point move of the remeshed strip) must lower the largest angle cosine of its
+  /// triangles by more than this: far above the rounding of a cosine (within [-1, 1]), far below
+  /// any gain worth a change, so that the improvements never cycle.
+  static constexpr double min_cosine_gain = 1e-12;
+  /// The cap of one run of `improve_by_flips()`: each flip raises a smallest angle, so the run
+  /// ends by itself; 100 flips per triangle is far more than seen and only guards a bug.
+  std::size_t flip_budget() const { return 100 * ts.size() + 1000; }
+  /// The cap of the walk along one loop segment: it meets each triangle, edge and vertex at most
+  /// once, so more steps than 8 per triangle mean a walk in circles (a chart that is not one-to-one).
+  std::size_t trace_step_budget() const { return 8 * ts.size() + 1000; }
   double segment_length = std::numeric_limits<double>::infinity(); // chart length of the traced loop segment
   std::size_t number_of_split_edges = 0, number_of_split_faces = 0;
   std::size_t number_of_vertices_passed_through = 0, number_of_tolerance_snaps = 0;
@@ -189,24 +201,6 @@ public:
     ++number_of_split_edges;
   }
 
-  static double min_angle_cos_max(const std::array<double, 3>& a, const std::array<double, 3>& b,
-                                  const std::array<double, 3>& c)
-  { // the largest cosine of the three angles (the smallest angle has the largest cosine)
-    const std::array<const std::array<double, 3>*, 3> p = {&a, &b, &c};
-    double worst = -1;
-    for(int i = 0; i < 3; ++i) {
-      const auto &o = *p[i], &x = *p[(i + 1) % 3], &y = *p[(i + 2) % 3];
-      double u[3], v[3], uu = 0, vv = 0, uv = 0;
-      for(int k = 0; k < 3; ++k) {
-        u[k] = x[k] - o[k]; v[k] = y[k] - o[k];
-        uu += u[k] * u[k]; vv += v[k] * v[k]; uv += u[k] * v[k];
-      }
-      const double d = std::sqrt(uu * vv);
-      worst = (std::max)(worst, d > 0 ? uv / d : 1.);
-    }
-    return worst;
-  }
-
   /// Improves the triangles made by the refinement: flips the new edges between two triangles of
   /// the same origin (the pieces of one target face, or two triangles of a remeshed strip, whose
   /// origin is -1), not pieces of target edges nor on the polyline, when that increases the
@@ -239,9 +233,9 @@ public:
       // without chart point: its pieces are left as they are)
       if(!vs[a].has_chart || !vs[b].has_chart || !vs[c].has_chart || !vs[d].has_chart) continue;
       if(orient(vs[a].uv, vs[d].uv, vs[c].uv) <= 0 || orient(vs[b].uv, vs[c].uv, vs[d].uv) <= 0) continue;
-      const double before = (std::max)(min_angle_cos_max(vs[a].p, vs[b].p, vs[c].p), min_angle_cos_max(vs[b].p, vs[a].p, vs[d].p));
-      const double after = (std::max)(min_angle_cos_max(vs[a].p, vs[d].p, vs[c].p), min_angle_cos_max(vs[b].p, vs[c].p, vs[d].p));
-      if(!(after < before - 1e-12)) continue;
+      const double before = (std::max)(largest_angle_cosine(vs[a].p, vs[b].p, vs[c].p), largest_angle_cosine(vs[b].p, vs[a].p, vs[d].p));
+      const double after = (std::max)(largest_angle_cosine(vs[a].p, vs[d].p, vs[c].p), largest_angle_cosine(vs[b].p, vs[c].p, vs[d].p));
+      if(!(after < before - min_cosine_gain)) continue;
       const bool r = ts[t1].in_region;
       const int o = ts[t1].origin;
       kill(t1);
@@ -282,10 +276,6 @@ public:
   {
     return static_cast<int>(EPICK::Orientation_2()(a, b, c));
   }
-  static double cross(const Point_2& a, const Point_2& b, const Point_2& c)
-  {
-    return (b.x() - a.x()) * (c.y() - a.y()) - (b.y() - a.y()) * (c.x() - a.x());
-  }
 
   /// the side of vertex `x` of the directed line `u -> b`: exact orientation, except that a vertex
   /// strictly between them within its snapping radius of the line counts as on it (0), unless it
@@ -301,10 +291,9 @@ public:
     // never snap onto the loop itself: that would make the seam touch itself
     const double radius = snap_tolerance * (std::min)(vs[x].radius, segment_length);
     if(o == 0 || !(radius > 0) || vs[x].reserved || vs[x].on_chain) return o;
-    const double dx = pb.x() - pu.x(), dy = pb.y() - pu.y();
-    const double l2 = dx * dx + dy * dy;
-    const double t = ((px.x() - pu.x()) * dx + (px.y() - pu.y()) * dy) / l2;
-    const double d = std::abs(cross(pu, pb, px)) / std::sqrt(l2);
+    const double l2 = CGAL::squared_distance(pu, pb);
+    const double t = segment_parameter(px, pu, pb);
+    const double d = std::abs(orientation_determinant(pu, pb, px)) / std::sqrt(l2);
     if(t > 0 && t < 1 && d < radius) {
       snapped = true;
       return 0;
@@ -353,7 +342,7 @@ public:
     const std::string where = "segment " + std::to_string(segment) + " of the loop in the target chart";
     segment_length = std::sqrt(CGAL::squared_distance(vs[a].uv, vs[b].uv));
     int u = a; // start of the current sub-segment (a vertex on the polyline)
-    const std::size_t max_steps = 8 * ts.size() + 1000;
+    const std::size_t max_steps = trace_step_budget();
     std::size_t steps = 0;
     auto step_to_vertex = [&](int from, int x) {
       if(x != b && (vs[x].on_chain || vs[x].reserved))
@@ -410,7 +399,8 @@ public:
           fail(Error_code::OUTSIDE_TARGET_REGION, where + " crosses the border of the target "
                "region Ω1: enlarge Ω1 or move the loop inside it", segment);
         const int r = third(far, w, v);
-        const double ov = cross(vs[u].uv, vs[b].uv, vs[v].uv), ow = cross(vs[u].uv, vs[b].uv, vs[w].uv);
+        const double ov = orientation_determinant(vs[u].uv, vs[b].uv, vs[v].uv),
+                     ow = orientation_determinant(vs[u].uv, vs[b].uv, vs[w].uv);
         double l = ov / (ov - ow);
         if(!(l > 0)) l = 0;
         if(!(l < 1)) l = 1;

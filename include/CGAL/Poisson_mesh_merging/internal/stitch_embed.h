@@ -7,8 +7,9 @@
 // polyline is embedded exactly in the chart triangulation of the target region (its points
 // inserted, snapped to nearby vertices and edges, its segments traced through the triangulation),
 // the new edges inside split target faces are flipped for better angles, and the faces on the
-// region's side of the loop are marked removed. The other seam strategy, `remesh_seam_strip()`,
-// is in stitch_remesh.h.
+// region's side of the loop are removed. The other seam strategy, `remesh_seam_strip()`, is in
+// stitch_remesh.h; both remove faces from the chart triangulation and mark the target vertices
+// they remove in the same way.
 
 #ifndef CGAL_POISSON_MESH_MERGING_INTERNAL_STITCH_EMBED_H
 #define CGAL_POISSON_MESH_MERGING_INTERNAL_STITCH_EMBED_H
@@ -34,14 +35,15 @@ namespace internal {
 struct Embed_counts
 {
   std::size_t loop_points_on_target_vertices = 0, loop_points_on_target_edges = 0, snapped_points = 0;
-  std::size_t flips = 0;
+  std::size_t flips = 0, removed_faces = 0;
   double snap_tolerance_used = 0;
 };
 
 /// Embeds the loop `cpt` (chart points, counterclockwise, simple) exactly in `ct` (the unrefined
 /// chart triangulation of the target, located through `grid`); see stitch_into_target(). On return
 /// of `run()`, `loop_cv[i]` is the vertex of loop point `i`, `chains[i]` the directed edges of loop
-/// segment `i`, and `removed[t]` tells which triangles of `ct` are on the region's side.
+/// segment `i`; the triangles of `ct` on the region's side are removed (dead), and
+/// `removed_vertex[x]` (one entry per target vertex) is set for the target vertices they used.
 template <typename UserIndex>
 class Seam_embedder
 {
@@ -56,7 +58,7 @@ public:
     : ct(ct), grid(grid), cpt(cpt), n(cpt.size()), user_index(user_index), loop_cv(loop_cv), chains(chains) {}
 
   /// steps 1 to 4 with the snap tolerance `tol`
-  Embed_counts run(const double tol, std::vector<char>& removed)
+  Embed_counts run(const double tol, std::vector<char>& removed_vertex)
   {
     const CT ct0 = ct; // the unrefined copy, for a retry without snapping
 
@@ -75,10 +77,10 @@ public:
     }
 
     // ---- 3. better triangles inside the split target faces (same surface) ----
-    counts.flips = ct.improve_by_flips(100 * ct.ts.size() + 1000);
+    counts.flips = ct.improve_by_flips(ct.flip_budget());
 
     // ---- 4. remove the faces on the left of the chain ----
-    remove_faces_left_of_loop(removed);
+    remove_faces_left_of_loop(removed_vertex);
     return counts;
   }
 
@@ -168,10 +170,10 @@ private:
       for(int j = 0; j < 3; ++j) {
         const Point_2 &a = ct.vs[v[j]].uv, &b = ct.vs[v[(j + 1) % 3]].uv;
         const double l2 = CGAL::squared_distance(a, b);
-        const double t = ((c.x() - a.x()) * (b.x() - a.x()) + (c.y() - a.y()) * (b.y() - a.y())) / l2;
+        const double t = segment_parameter(c, a, b);
         if(pl.on_edge == j) { pl.edge_param = (std::max)(0., (std::min)(1., t)); break; }
         if(pl.on_edge >= 0) continue;
-        const double d = std::abs(CT::cross(a, b, c)) / std::sqrt(l2);
+        const double d = std::abs(orientation_determinant(a, b, c)) / std::sqrt(l2);
         if(t > 0 && t < 1 && d < tol_used * (std::min)(std::sqrt(l2), loop_len) && d < best) {
           best = d; pl.on_edge = j; pl.edge_param = t; pl.snapped = true;
         }
@@ -201,13 +203,10 @@ private:
       x.uv = c;
       x.has_chart = true;
       // barycentric coordinates in the (sub)triangle: the piecewise-linear image of c
-      const double A = CT::cross(ct.vs[v[0]].uv, ct.vs[v[1]].uv, ct.vs[v[2]].uv);
-      const double b0 = CT::cross(c, ct.vs[v[1]].uv, ct.vs[v[2]].uv) / A;
-      const double b1 = CT::cross(ct.vs[v[0]].uv, c, ct.vs[v[2]].uv) / A;
-      const double b2 = 1 - b0 - b1;
+      const std::array<double, 3> w = barycentric_coordinates(c, ct.vs[v[0]].uv, ct.vs[v[1]].uv, ct.vs[v[2]].uv);
       double lmin = std::numeric_limits<double>::infinity();
       for(int j = 0; j < 3; ++j) {
-        x.p[j] = b0 * ct.vs[v[0]].p[j] + b1 * ct.vs[v[1]].p[j] + b2 * ct.vs[v[2]].p[j];
+        x.p[j] = w[0] * ct.vs[v[0]].p[j] + w[1] * ct.vs[v[1]].p[j] + w[2] * ct.vs[v[2]].p[j];
         lmin = (std::min)(lmin, std::sqrt(CGAL::squared_distance(ct.vs[v[j]].uv, ct.vs[v[(j + 1) % 3]].uv)));
       }
       x.radius = lmin;
@@ -218,9 +217,9 @@ private:
   }
 
   /// step 4: a flood fill from the triangles on the left of the chains, bounded by them
-  void remove_faces_left_of_loop(std::vector<char>& removed) const
+  void remove_faces_left_of_loop(std::vector<char>& removed_vertex)
   {
-    removed.assign(ct.ts.size(), 0);
+    std::vector<char> removed(ct.ts.size(), 0);
     std::vector<int> stack;
     for(const auto& ch : chains)
       for(const auto& e : ch) {
@@ -254,6 +253,13 @@ private:
           throw Internal_error("the embedded loop does not separate the target region Ω1 (both sides "
                                "of a seam edge would be removed)");
       }
+    for(std::size_t t = 0; t < removed.size(); ++t) {
+      if(!removed[t]) continue;
+      for(int x : ct.ts[t].v)
+        if(static_cast<std::size_t>(x) < removed_vertex.size()) removed_vertex[x] = 1;
+      ct.kill(static_cast<int>(t));
+      ++counts.removed_faces;
+    }
   }
 
   CT& ct;

@@ -3,7 +3,10 @@
 //
 // Author(s): Poisson_mesh_merging founding engineers
 //
-// The region's side of the seam (stitch.h). The deformation pins the loop at its target points
+// The relaxations of the seam (stitch.h): the region's side, and the 3D angles of the remeshed
+// strip on the target's side (`Strip_relaxer`, step 8 of stitch_remesh.h).
+//
+// The region's side. The deformation pins the loop at its target points
 // and the region's faces next to it follow: where the target points of two loop vertices are
 // closer together than their source edge (a wrinkled band pasted on a smooth target: the chart
 // shortens the wrinkles), the region vertex between them lands almost on the loop segment and its
@@ -29,6 +32,8 @@
 #ifndef CGAL_POISSON_MESH_MERGING_INTERNAL_STITCH_RELAX_H
 #define CGAL_POISSON_MESH_MERGING_INTERNAL_STITCH_RELAX_H
 
+#include <CGAL/Poisson_mesh_merging/internal/geometry.h>
+#include <CGAL/Poisson_mesh_merging/internal/stitch_chart_grid.h>
 #include <CGAL/Poisson_mesh_merging/internal/stitch_chart_triangulation.h>
 
 #include <algorithm>
@@ -51,40 +56,6 @@ struct Seam_relaxation_counts
   std::vector<std::size_t> moved_vertices; ///< the points moved (indices into `pos`)
   std::size_t flips = 0;
 };
-
-/// the smallest angle (radians) of triangle `abc`; 0 if degenerate
-inline double smallest_angle(const std::array<double, 3>& a, const std::array<double, 3>& b,
-                             const std::array<double, 3>& c)
-{
-  return std::acos((std::min)(1., Stitch_chart_triangulation::min_angle_cos_max(a, b, c)));
-}
-
-/// `σ1/σ2` of the linear map from triangle `s` to triangle `t` (each in its own plane, both taken
-/// counterclockwise), infinity if either is flat
-inline double conformal_distortion(const std::array<std::array<double, 3>, 3>& s,
-                                   const std::array<std::array<double, 3>, 3>& t)
-{
-  using V3 = std::array<double, 3>;
-  auto frame = [](const std::array<V3, 3>& p, double m[2][2]) { // columns: the two edges in 2D
-    const V3 e = {p[1][0] - p[0][0], p[1][1] - p[0][1], p[1][2] - p[0][2]};
-    const V3 f = {p[2][0] - p[0][0], p[2][1] - p[0][1], p[2][2] - p[0][2]};
-    const double le = std::sqrt(e[0] * e[0] + e[1] * e[1] + e[2] * e[2]);
-    const V3 c = {e[1] * f[2] - e[2] * f[1], e[2] * f[0] - e[0] * f[2], e[0] * f[1] - e[1] * f[0]};
-    m[0][0] = le; m[1][0] = 0.;
-    m[0][1] = (e[0] * f[0] + e[1] * f[1] + e[2] * f[2]) / le;
-    m[1][1] = std::sqrt(c[0] * c[0] + c[1] * c[1] + c[2] * c[2]) / le;
-  };
-  double S[2][2], T[2][2];
-  frame(s, S);
-  frame(t, T);
-  const double det = S[0][0] * S[1][1] - S[0][1] * S[1][0];
-  if(!(std::abs(det) > 0.) || !(T[1][1] > 0.)) return std::numeric_limits<double>::infinity();
-  const double Si[2][2] = {{S[1][1] / det, -S[0][1] / det}, {-S[1][0] / det, S[0][0] / det}};
-  const double a = T[0][0] * Si[0][0] + T[0][1] * Si[1][0], b = T[0][0] * Si[0][1] + T[0][1] * Si[1][1];
-  const double c = T[1][0] * Si[0][0] + T[1][1] * Si[1][0], d = T[1][0] * Si[0][1] + T[1][1] * Si[1][1];
-  const double q = std::hypot(0.5 * (a + d), 0.5 * (c - b)), r = std::hypot(0.5 * (a - d), 0.5 * (c + b));
-  return q - r > 0. ? (q + r) / (q - r) : std::numeric_limits<double>::infinity();
-}
 
 /// The two passes of `relax_region_seam()` on the merged polygon soup, see the file comment:
 /// `find_free_vertices()`, then `relax_vertices()` and `flip_edges()`.
@@ -158,12 +129,10 @@ public:
   }
 
 private:
-  static V3 sub(const V3& a, const V3& b) { return V3{a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
-  static double dot(const V3& a, const V3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-  static V3 cross(const V3& u, const V3& w)
-  {
-    return V3{u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0]};
-  }
+  // a move or flip counts only if it raises the smallest angle by more than this fraction: far
+  // above the rounding of an angle, so that rounding never makes a pair of flips cycle
+  static constexpr double min_relative_gain = 1e-9;
+
   V3 normal(const Triangle& f) const { return cross(sub(pos[f[1]], pos[f[0]]), sub(pos[f[2]], pos[f[0]])); }
   double angle(const Triangle& f) const { return smallest_angle(pos[f[0]], pos[f[1]], pos[f[2]]); }
   double distortion(std::size_t f) const // of a region face with a source shape
@@ -202,7 +171,7 @@ private:
         if(has_shape[faces[i] - first_region]) worst_after = (std::max)(worst_after, distortion(faces[i]));
         if(!(dot(normal(polygons[faces[i]]), old_normals[i]) > 0.)) folds = true;
       }
-      kept = !folds && after > before * (1. + 1e-9) && worst_after <= worst_before;
+      kept = !folds && after > before * (1. + min_relative_gain) && worst_after <= worst_before;
     }
     if(!kept) pos[x] = p;
     return kept;
@@ -298,7 +267,7 @@ private:
     const double old_angle = (std::min)(angle(polygons[f]), angle(polygons[g]));
     if(!(old_angle < angle_bound) || c == d || edges.count(key(c, d))) return false;
     const Triangle nf = {a, d, c}, ng = {b, c, d};
-    if(!((std::min)(angle(nf), angle(ng)) > old_angle * (1. + 1e-9))) return false;
+    if(!((std::min)(angle(nf), angle(ng)) > old_angle * (1. + min_relative_gain))) return false;
     V3 mean = normal(polygons[f]);
     const V3 ngl = normal(polygons[g]);
     for(int i = 0; i < 3; ++i) mean[i] += ngl[i];
@@ -357,6 +326,126 @@ inline Seam_relaxation_counts relax_region_seam(std::vector<std::array<double, 3
   relaxer.flip_edges(counts);     // 2. flips
   return counts;
 }
+
+/// Step 8 of the remeshed strip (stitch_remesh.h): its 3D angles. The strip is refined in the
+/// chart; where the chart stretches (steep parts of the target), a point well placed in the chart
+/// can make a cap in 3D. After the flips of `Stitch_chart_triangulation::improve_by_flips()`, each
+/// Steiner point may move towards the point of the target nearest to the 3D centroid of its
+/// neighbours (its chart step through the lift's Jacobian) or towards the chart centroid of its
+/// neighbours, by 1, 1/2 or 1/4 of the way, lifted back onto the target (through the triangles
+/// `faces` of `grid`); the best move is kept when it increases the smallest 3D angle of the
+/// point's triangles and keeps them counterclockwise in the chart. Points whose triangles all
+/// have a largest angle cosine below `good_cosine` are left where they are.
+class Strip_relaxer
+{
+  using CT = Stitch_chart_triangulation;
+  using Point_2 = CT::Point_2;
+
+  // the chart step of the lift's Jacobian by differences, relative to the shortest ring edge
+  static constexpr double jacobian_step = 1e-3;
+  // below this relative determinant the Jacobian's normal equations are singular (a flat lift)
+  static constexpr double singular_jacobian = 1e-12;
+  // the sweeps over the Steiner points, each followed by flips
+  static constexpr int max_sweeps = 5;
+
+public:
+  Strip_relaxer(CT& ct, const Chart_face_grid& grid, const std::vector<char>& faces, const double good_cosine)
+    : ct(ct), grid(grid), faces(faces), good_cosine(good_cosine) {}
+
+  /// flips, then (if `move_points`) sweeps over the Steiner points `steiner`; returns the number of
+  /// flips and adds the number of moved points to `moved_points`
+  std::size_t run(const std::vector<int>& steiner, const bool move_points, std::size_t& moved_points)
+  {
+    const std::size_t max_flips = ct.flip_budget();
+    std::size_t flips = ct.improve_by_flips(max_flips);
+    std::vector<char> moved(ct.vs.size(), 0);
+    for(int sweep = 0, moved_in_sweep = move_points ? 1 : 0; sweep < max_sweeps && moved_in_sweep > 0; ++sweep) {
+      moved_in_sweep = 0;
+      for(const int x : steiner)
+        if(move_steiner_point(x)) { ++moved_in_sweep; moved[x] = 1; }
+      if(moved_in_sweep > 0) flips += ct.improve_by_flips(max_flips);
+    }
+    for(char m : moved) moved_points += m;
+    return flips;
+  }
+
+private:
+  const Point_2& uv(int x) const { return ct.vs[x].uv; }
+  bool lift(const Point_2& c, std::array<double, 3>& p) const { return lift_chart_point(ct, grid, faces, c, p); }
+
+  /// the largest cosine of the smallest angles of the triangles `st` (lower is better), infinite
+  /// if one of them is not counterclockwise in the chart
+  double worst_cos(const std::vector<int>& st) const
+  {
+    double w = -1;
+    for(int t : st) {
+      const auto& v = ct.ts[t].v;
+      if(CT::orient(uv(v[0]), uv(v[1]), uv(v[2])) <= 0) return std::numeric_limits<double>::infinity();
+      w = (std::max)(w, largest_angle_cosine(ct.vs[v[0]].p, ct.vs[v[1]].p, ct.vs[v[2]].p));
+    }
+    return w;
+  }
+
+  /// moves Steiner point `x` to the best of the tried points; whether its star got better
+  bool move_steiner_point(const int x)
+  {
+    const std::vector<int> st = ct.star(x);
+    std::vector<int> ring;
+    for(int t : st) ring.push_back(ct.next_in(t, x));
+    const Point_2 c0 = ct.vs[x].uv;
+    const std::array<double, 3> p0 = ct.vs[x].p;
+    const double w0 = worst_cos(st);
+    if(st.size() < 3 || w0 < good_cosine) return false;
+    double best = w0;
+    Point_2 best_c = c0;
+    std::array<double, 3> best_p = p0;
+    for(const Point_2& goal : steiner_goals(ring, c0, p0))
+      for(double step : {1., 0.5, 0.25}) {
+        const Point_2 c(c0.x() + step * (goal.x() - c0.x()), c0.y() + step * (goal.y() - c0.y()));
+        std::array<double, 3> p;
+        if(!lift(c, p)) continue;
+        ct.vs[x].uv = c;
+        ct.vs[x].p = p;
+        const double w = worst_cos(st);
+        if(w < best - CT::min_cosine_gain) { best = w; best_c = c; best_p = p; }
+      }
+    ct.vs[x].uv = best_c;
+    ct.vs[x].p = best_p;
+    return best < w0;
+  }
+
+  /// the goals of a Steiner point at `c0`, `p0` with neighbours `ring`: the chart centroid, and the
+  /// chart step du minimizing |J du - (g - p0)| for the 3D centroid g of the ring, J the lift's
+  /// Jacobian (by differences over a small chart step)
+  std::vector<Point_2> steiner_goals(const std::vector<int>& ring, const Point_2& c0,
+                                     const std::array<double, 3>& p0) const
+  {
+    double gx = 0, gy = 0, h = std::numeric_limits<double>::infinity();
+    std::array<double, 3> g = {0, 0, 0};
+    for(int y : ring) {
+      gx += uv(y).x() / ring.size(); gy += uv(y).y() / ring.size();
+      for(int k = 0; k < 3; ++k) g[k] += ct.vs[y].p[k] / ring.size();
+      h = (std::min)(h, std::sqrt(CGAL::to_double(CGAL::squared_distance(uv(y), c0))));
+    }
+    std::vector<Point_2> goals = {Point_2(gx, gy)};
+    h *= jacobian_step;
+    std::array<double, 3> px, py;
+    if(lift(Point_2(c0.x() + h, c0.y()), px) && lift(Point_2(c0.x(), c0.y() + h), py)) {
+      std::array<double, 3> ju, jv, d;
+      for(int k = 0; k < 3; ++k) { ju[k] = (px[k] - p0[k]) / h; jv[k] = (py[k] - p0[k]) / h; d[k] = g[k] - p0[k]; }
+      const double a11 = dot(ju, ju), a12 = dot(ju, jv), a22 = dot(jv, jv), b1 = dot(ju, d), b2 = dot(jv, d);
+      const double det = a11 * a22 - a12 * a12;
+      if(det > singular_jacobian * a11 * a22)
+        goals.emplace_back(c0.x() + (a22 * b1 - a12 * b2) / det, c0.y() + (a11 * b2 - a12 * b1) / det);
+    }
+    return goals;
+  }
+
+  CT& ct;
+  const Chart_face_grid& grid;
+  const std::vector<char>& faces;
+  const double good_cosine;
+};
 
 } // namespace internal
 } // namespace Poisson_mesh_merging

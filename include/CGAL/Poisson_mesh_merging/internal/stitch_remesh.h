@@ -22,6 +22,7 @@
 #include <CGAL/Poisson_mesh_merging/Error.h>
 #include <CGAL/Poisson_mesh_merging/internal/stitch_chart_grid.h>
 #include <CGAL/Poisson_mesh_merging/internal/stitch_chart_triangulation.h>
+#include <CGAL/Poisson_mesh_merging/internal/stitch_relax.h>
 
 #include <CGAL/Constrained_Delaunay_triangulation_2.h>
 #include <CGAL/Delaunay_mesh_face_base_2.h>
@@ -236,8 +237,13 @@ class Strip_remesher
   // than the kept face itself, the kept face joins the strip instead and the strip is redone (at
   // most `max_rounds` times; the last refinement is kept as it is).
   static constexpr int max_rounds = 3;
+  // the smallest angle of those pieces below which the kept face joins the strip
+  static constexpr double piece_angle_bound_degrees = 20.;
   // the refinement's bound on the squared sine of the smallest angle (20.7 degrees)
   static constexpr double sine2_bound = 0.125;
+  // The cap of the refinement's steps: Delaunay refinement with a 20.7 degree bound ends by itself
+  // (Shewchuk); 50 insertions per vertex only guard a strip whose input angles keep it from ending.
+  static std::size_t refinement_step_budget(std::size_t vertices) { return 50 * vertices + 10000; }
 
 public:
   Strip_remesher(Stitch_chart_triangulation& ct, const std::size_t n_target_faces,
@@ -472,9 +478,7 @@ private:
   }
   static double param(const Point_2& a, const Point_2& b, const Point_2& c) // projection of c on ab, in [0, 1]
   {
-    const double dx = b.x() - a.x(), dy = b.y() - a.y();
-    const double t = ((c.x() - a.x()) * dx + (c.y() - a.y()) * dy) / (dx * dx + dy * dy);
-    return (std::max)(0., (std::min)(1., t));
+    return (std::max)(0., (std::min)(1., segment_parameter(c, a, b)));
   }
 
   void triangulate_and_refine_strip()
@@ -586,7 +590,7 @@ private:
     counts.quality_reached = true;
     using Criteria = Strip_criteria<CDT>;
     Strip_mesher<CDT, Criteria> mesher(cdt, Criteria(sine2_bound, whole_segments), L, keep_whole);
-    const std::size_t max_steps = 50 * cdt.number_of_vertices() + 10000;
+    const std::size_t max_steps = refinement_step_budget(cdt.number_of_vertices());
     std::size_t steps = 0;
     while(mesher.step())
       if(++steps > max_steps) { counts.quality_reached = false; break; }
@@ -596,7 +600,7 @@ private:
   /// returns how many
   std::size_t join_kept_faces_split_thin()
   {
-    const double piece_cos_bound = std::cos(20. * CGAL_PI / 180);
+    const double piece_cos_bound = std::cos(piece_angle_bound_degrees * CGAL_PI / 180);
     std::size_t enlarged = 0;
     for(const auto& e : kept_border) {
       FH f;
@@ -617,10 +621,10 @@ private:
           const double t = param(uv(e.first), uv(e.second), inner[k]->point());
           for(int d = 0; d < 3; ++d) q[d] = pa[d] + t * (pb[d] - pa[d]);
         }
-        worst = (std::max)(worst, CT::min_angle_cos_max(pc, prev, q));
+        worst = (std::max)(worst, largest_angle_cosine(pc, prev, q));
         prev = q;
       }
-      if(worst > piece_cos_bound && worst > CT::min_angle_cos_max(pa, pb, pc)) {
+      if(worst > piece_cos_bound && worst > largest_angle_cosine(pa, pb, pc)) {
         in_R[g] = joined;
         ++enlarged;
       }
@@ -629,28 +633,7 @@ private:
   }
 
   // ---- 6. back to the target: the new vertices ----
-  bool lift(const Point_2& c, std::array<double, 3>& p) const // piecewise-linear image of a chart point
-  {
-    int best = -1;
-    double best_min = -std::numeric_limits<double>::infinity();
-    std::array<double, 3> best_b = {0, 0, 0};
-    grid.for_each_in_box(c.x(), c.y(), c.x(), c.y(), [&](int t) {
-      if(!in_R[t]) return;
-      const auto& v = ct.ts[t].v;
-      const double A = CT::cross(uv(v[0]), uv(v[1]), uv(v[2]));
-      std::array<double, 3> b = {CT::cross(c, uv(v[1]), uv(v[2])) / A, CT::cross(uv(v[0]), c, uv(v[2])) / A, 0};
-      b[2] = 1 - b[0] - b[1];
-      const double m = (std::min)({b[0], b[1], b[2]});
-      if(m > best_min) { best_min = m; best = t; best_b = b; }
-    });
-    if(best < 0) return false;
-    for(double& b : best_b) b = (std::max)(0., b);
-    const double s = best_b[0] + best_b[1] + best_b[2];
-    const auto& v = ct.ts[best].v;
-    for(int k = 0; k < 3; ++k)
-      p[k] = (best_b[0] * ct.vs[v[0]].p[k] + best_b[1] * ct.vs[v[1]].p[k] + best_b[2] * ct.vs[v[2]].p[k]) / s;
-    return true;
-  }
+  bool lift(const Point_2& c, std::array<double, 3>& p) const { return lift_chart_point(ct, grid, in_R, c, p); }
   int new_vertex(const Point_2& c, const std::array<double, 3>& p) // (never snapped to: no radius)
   {
     Stitch_vertex x;
@@ -761,94 +744,11 @@ private:
     }
   }
 
-  // ---- 8. 3D angles: flips, and the Steiner points moved on the target ----
-  // The strip is refined in the chart; where the chart stretches (steep parts of the target), a
-  // point well placed in the chart can make a cap in 3D. Each Steiner point may move towards the
-  // point of the target nearest to the 3D centroid of its neighbours (its chart step through the
-  // lift's Jacobian) or towards the chart centroid of its neighbours, by 1, 1/2 or 1/4 of the way,
-  // lifted back onto the target; the best move is kept when it increases the smallest 3D angle of
-  // the point's triangles and keeps them counterclockwise in the chart.
+  // ---- 8. 3D angles: flips, and the Steiner points moved on the target (stitch_relax.h) ----
   void improve_3d_angles()
   {
-    const std::size_t max_flips = 100 * ct.ts.size() + 1000;
-    counts.flips = ct.improve_by_flips(max_flips);
-    std::vector<char> moved(ct.vs.size(), 0);
-    for(int sweep = 0, moved_in_sweep = relax ? 1 : 0; sweep < 5 && moved_in_sweep > 0; ++sweep) {
-      moved_in_sweep = 0;
-      for(const int x : steiner)
-        if(move_steiner_point(x)) { ++moved_in_sweep; moved[x] = 1; }
-      if(moved_in_sweep > 0) counts.flips += ct.improve_by_flips(max_flips);
-    }
-    for(char m : moved) counts.relaxed_steiner_vertices += m;
-  }
-
-  /// the largest cosine of the smallest angles of the triangles `st` (lower is better), infinite
-  /// if one of them is not counterclockwise in the chart
-  double worst_cos(const std::vector<int>& st) const
-  {
-    double w = -1;
-    for(int t : st) {
-      const auto& v = ct.ts[t].v;
-      if(orient(uv(v[0]), uv(v[1]), uv(v[2])) <= 0) return std::numeric_limits<double>::infinity();
-      w = (std::max)(w, CT::min_angle_cos_max(ct.vs[v[0]].p, ct.vs[v[1]].p, ct.vs[v[2]].p));
-    }
-    return w;
-  }
-
-  /// moves Steiner point `x` to the best of the tried points; whether its star got better
-  bool move_steiner_point(const int x)
-  {
-    const std::vector<int> st = ct.star(x);
-    std::vector<int> ring;
-    for(int t : st) ring.push_back(ct.next_in(t, x));
-    const Point_2 c0 = ct.vs[x].uv;
-    const std::array<double, 3> p0 = ct.vs[x].p;
-    const double w0 = worst_cos(st);
-    if(st.size() < 3 || w0 < std::sqrt(1 - sine2_bound)) return false; // (as good as the refinement's bound)
-    double best = w0;
-    Point_2 best_c = c0;
-    std::array<double, 3> best_p = p0;
-    for(const Point_2& goal : steiner_goals(ring, c0, p0))
-      for(double step : {1., 0.5, 0.25}) {
-        const Point_2 c(c0.x() + step * (goal.x() - c0.x()), c0.y() + step * (goal.y() - c0.y()));
-        std::array<double, 3> p;
-        if(!lift(c, p)) continue;
-        ct.vs[x].uv = c;
-        ct.vs[x].p = p;
-        const double w = worst_cos(st);
-        if(w < best - 1e-12) { best = w; best_c = c; best_p = p; }
-      }
-    ct.vs[x].uv = best_c;
-    ct.vs[x].p = best_p;
-    return best < w0;
-  }
-
-  /// the goals of a Steiner point at `c0`, `p0` with neighbours `ring`: the chart centroid, and the
-  /// chart step du minimizing |J du - (g - p0)| for the 3D centroid g of the ring, J the lift's
-  /// Jacobian (by differences over a small chart step)
-  std::vector<Point_2> steiner_goals(const std::vector<int>& ring, const Point_2& c0,
-                                     const std::array<double, 3>& p0) const
-  {
-    double gx = 0, gy = 0, h = std::numeric_limits<double>::infinity();
-    std::array<double, 3> g = {0, 0, 0};
-    for(int y : ring) {
-      gx += uv(y).x() / ring.size(); gy += uv(y).y() / ring.size();
-      for(int k = 0; k < 3; ++k) g[k] += ct.vs[y].p[k] / ring.size();
-      h = (std::min)(h, std::sqrt(CGAL::to_double(CGAL::squared_distance(uv(y), c0))));
-    }
-    std::vector<Point_2> goals = {Point_2(gx, gy)};
-    h *= 1e-3;
-    std::array<double, 3> px, py;
-    if(lift(Point_2(c0.x() + h, c0.y()), px) && lift(Point_2(c0.x(), c0.y() + h), py)) {
-      std::array<double, 3> ju, jv, d;
-      for(int k = 0; k < 3; ++k) { ju[k] = (px[k] - p0[k]) / h; jv[k] = (py[k] - p0[k]) / h; d[k] = g[k] - p0[k]; }
-      auto dot = [](const std::array<double, 3>& a, const std::array<double, 3>& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; };
-      const double a11 = dot(ju, ju), a12 = dot(ju, jv), a22 = dot(jv, jv), b1 = dot(ju, d), b2 = dot(jv, d);
-      const double det = a11 * a22 - a12 * a12;
-      if(det > 1e-12 * a11 * a22)
-        goals.emplace_back(c0.x() + (a22 * b1 - a12 * b2) / det, c0.y() + (a11 * b2 - a12 * b1) / det);
-    }
-    return goals;
+    Strip_relaxer strip(ct, grid, in_R, std::sqrt(1 - sine2_bound));
+    counts.flips = strip.run(steiner, relax, counts.relaxed_steiner_vertices);
   }
 
   // inputs

@@ -12,6 +12,8 @@
 #ifndef CGAL_POISSON_MESH_MERGING_INTERNAL_STITCH_SPLIT_FACE_H
 #define CGAL_POISSON_MESH_MERGING_INTERNAL_STITCH_SPLIT_FACE_H
 
+#include <CGAL/Poisson_mesh_merging/internal/geometry.h>
+
 #include <CGAL/Constrained_Delaunay_triangulation_2.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Triangulation_face_base_2.h>
@@ -27,6 +29,13 @@
 namespace CGAL {
 namespace Poisson_mesh_merging {
 namespace internal {
+
+/// The seam points on an edge keep increasing parameters, at least this far apart and from the
+/// corners (in units of the edge): rounding of the projection, never a real distance.
+constexpr double min_edge_parameter_gap = 1e-9;
+/// A Steiner row point is dropped over seam points closer than this fraction of the face's first
+/// edge: a vanishing seam segment (rounding) would give a point on top of them.
+constexpr double min_row_spacing = 1e-6;
 
 /// Triangulates the face with corners `corner` (output indices, in the face's orientation) and
 /// the seam points `side[j]` inside its edge `j` (from `corner[j]` to `corner[j+1]`, in order), all
@@ -46,12 +55,7 @@ std::size_t triangulate_split_face(const std::array<std::size_t, 3>& corner,
   using CDT = CGAL::Constrained_Delaunay_triangulation_2<K, Tds, CGAL::No_constraint_intersection_tag>;
   using V3 = std::array<double, 3>;
 
-  auto get = [&](std::size_t i) -> V3 {
-    const Point_3& p = points[i];
-    return {CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())};
-  };
-  auto sub = [](const V3& a, const V3& b) { return V3{a[0] - b[0], a[1] - b[1], a[2] - b[2]}; };
-  auto dot = [](const V3& a, const V3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; };
+  auto get = [&](std::size_t i) { return to_vec3(points[i]); };
 
   // the face's plane: A at the origin, B on the x axis, C above it
   const std::array<V3, 3> P = {get(corner[0]), get(corner[1]), get(corner[2])};
@@ -86,14 +90,12 @@ std::size_t triangulate_split_face(const std::array<std::size_t, 3>& corner,
   std::vector<std::pair<P2, std::size_t> > border; // counterclockwise, with the edges' points
   for(int j = 0; j < 3; ++j) {
     border.emplace_back(Q[j], corner[j]);
-    const V3 e = sub(P[(j + 1) % 3], P[j]);
-    const double le2 = dot(e, e);
     double last_t = 0.;
     for(std::size_t i = 0; i < side[j].size(); ++i) {
       // the seam point on the edge at the parameter of its projection (kept increasing)
       const double remaining = double(side[j].size() - i);
-      double t = dot(sub(get(side[j][i]), P[j]), e) / le2;
-      t = (std::min)((std::max)(t, last_t + 1e-9), 1. - 1e-9 * remaining);
+      double t = segment_parameter(get(side[j][i]), P[j], P[(j + 1) % 3]);
+      t = (std::min)((std::max)(t, last_t + min_edge_parameter_gap), 1. - min_edge_parameter_gap * remaining);
       last_t = t;
       const P2 q(Q[j].x() + t * (Q[(j + 1) % 3].x() - Q[j].x()), Q[j].y() + t * (Q[(j + 1) % 3].y() - Q[j].y()));
       border.emplace_back(q, side[j][i]);
@@ -127,7 +129,7 @@ std::size_t triangulate_split_face(const std::array<std::size_t, 3>& corner,
         const double h = 0.5 * std::sqrt(3.);
         const P2 q(0.5 * (a.x() + b.x()) - h * dy, 0.5 * (a.y() + b.y()) + h * dx);
         const double spacing = std::sqrt(dx * dx + dy * dy);
-        bool keep = spacing > 1e-6 * lab; // not over a vanishing seam segment (rounding)
+        bool keep = spacing > min_row_spacing * lab;
         for(int k = 0; k < 3; ++k)
           if(inside_distance(q, k) < 0.5 * spacing) keep = false;
         if(keep) next.push_back(q);
