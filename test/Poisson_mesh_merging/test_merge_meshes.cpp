@@ -18,6 +18,7 @@
 
 #include <CGAL/Poisson_mesh_merging/merge_meshes.h>
 
+#include "pmm_test_geometry.h"
 #include "pmm_test_meshes.h"
 
 #include <algorithm>
@@ -52,23 +53,8 @@ std::vector<Mesh::Face_index> disk(const Mesh& m, std::size_t center, double rad
   return out;
 }
 
-long euler(const Mesh& m)
-{
-  return long(num_vertices(m)) - long(num_edges(m)) + long(num_faces(m));
-}
-
-double min_angle_deg(const Mesh& m, Mesh::Face_index f)
-{
-  std::vector<K::Point_3> p;
-  for(auto v : vertices_around_face(halfedge(f, m), m)) p.push_back(m.point(v));
-  double a = 180;
-  for(int i = 0; i < 3; ++i) {
-    const K::Vector_3 u = p[(i + 1) % 3] - p[i], w = p[(i + 2) % 3] - p[i];
-    const double c = CGAL::to_double(u * w) / std::sqrt(CGAL::to_double(u.squared_length() * w.squared_length()));
-    a = (std::min)(a, std::acos((std::max)(-1., (std::min)(1., c))) * 180 / CGAL_PI);
-  }
-  return a;
-}
+using pmm_test::euler;
+using pmm_test::min_angle_deg;
 
 /// the output faces that are in neither input (the seam's), as sorted vertex triples
 template <typename FaceRange>
