@@ -12,7 +12,9 @@
 
 #include <CGAL/Poisson_mesh_merging/stitch.h>
 
+#include "pmm_test_geometry.h"
 #include "pmm_test_meshes.h"
+#include "pmm_test_stitch_flat.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/measure.h>
@@ -47,108 +49,19 @@ namespace {
 
 const double pi = std::acos(-1.);
 
-template <typename Mesh>
-std::vector<typename boost::graph_traits<Mesh>::vertex_descriptor> vertex_list(const Mesh& m)
-{
-  return std::vector<typename boost::graph_traits<Mesh>::vertex_descriptor>(vertices(m).begin(), vertices(m).end());
-}
-
-template <typename Mesh>
-long euler(const Mesh& m)
-{
-  return static_cast<long>(num_vertices(m)) - static_cast<long>(num_edges(m)) + static_cast<long>(num_faces(m));
-}
-
-template <typename P>
-std::array<double, 3> d3(const P& p)
-{
-  return {CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())};
-}
-
-/// a disk from a closed border polygon (ccw seen from +z), star-shaped around `c`:
-/// rings k/R of the way from c, lifted by lift(k/R); the border ring is exactly `border`
-template <typename Mesh>
-Mesh make_disk(const std::vector<Point_3>& border, const Point_3& c, int R, double lift_height)
-{
-  using P = typename boost::property_traits<typename boost::property_map<Mesh, CGAL::vertex_point_t>::type>::value_type;
-  const int N = static_cast<int>(border.size());
-  std::vector<P> pts;
-  pts.emplace_back(c.x(), c.y(), c.z() + lift_height);
-  for(int k = 1; k <= R; ++k)
-    for(int j = 0; j < N; ++j) {
-      const double s = double(k) / R;
-      if(k == R) { pts.emplace_back(border[j].x(), border[j].y(), border[j].z()); continue; }
-      const double lift = lift_height * (1 - s * s);
-      pts.emplace_back(c.x() + s * (border[j].x() - c.x()), c.y() + s * (border[j].y() - c.y()),
-                       c.z() + s * (border[j].z() - c.z()) + lift);
-    }
-  auto id = [N](int k, int j) { return k == 0 ? 0 : 1 + (k - 1) * N + ((j % N) + N) % N; };
-  std::vector<std::array<int, 3> > tris;
-  for(int j = 0; j < N; ++j) tris.push_back({0, id(1, j), id(1, j + 1)});
-  for(int k = 1; k < R; ++k)
-    for(int j = 0; j < N; ++j) {
-      tris.push_back({id(k, j), id(k + 1, j), id(k + 1, j + 1)});
-      tris.push_back({id(k, j), id(k + 1, j + 1), id(k, j + 1)});
-    }
-  Mesh m;
-  pmm_test::build_mesh(pts, tris, m);
-  return m;
-}
-
-/// the border ring of make_disk, in order
-template <typename Mesh>
-std::vector<typename boost::graph_traits<Mesh>::vertex_descriptor> disk_border(const Mesh& m, int N, int R)
-{
-  auto vl = vertex_list(m);
-  std::vector<typename boost::graph_traits<Mesh>::vertex_descriptor> b;
-  for(int j = 0; j < N; ++j) b.push_back(vl[1 + (R - 1) * N + j]);
-  return b;
-}
+using pmm_test::d3;
+using pmm_test::euler;
+using pmm_test::min_angle_deg;
+using pmm_test::tri_area;
 
 using pmm_test::all_faces;
-
-template <typename Mesh, typename Pred>
-std::vector<typename boost::graph_traits<Mesh>::face_descriptor> faces_where(const Mesh& m, Pred pred)
-{
-  std::vector<typename boost::graph_traits<Mesh>::face_descriptor> out;
-  for(auto f : faces(m)) {
-    double x = 0, y = 0, z = 0;
-    for(auto h : halfedges_around_face(halfedge(f, m), m)) {
-      auto p = get(CGAL::vertex_point, m, target(h, m));
-      x += CGAL::to_double(p.x()) / 3; y += CGAL::to_double(p.y()) / 3; z += CGAL::to_double(p.z()) / 3;
-    }
-    if(pred(x, y, z)) out.push_back(f);
-  }
-  return out;
-}
-
-/// chart (x, y) of a target
-template <typename Mesh>
-auto xy_chart(const Mesh& m)
-{
-  auto vpm = get(CGAL::vertex_point, m);
-  return boost::make_function_property_map<typename boost::graph_traits<Mesh>::vertex_descriptor>(
-    [vpm](typename boost::graph_traits<Mesh>::vertex_descriptor v) {
-      auto p = get(vpm, v);
-      return Point_2(CGAL::to_double(p.x()), CGAL::to_double(p.y()));
-    });
-}
-
-double tri_area(const std::array<double, 3>& a, const std::array<double, 3>& b, const std::array<double, 3>& c)
-{
-  const double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]}, v[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
-  const double w[3] = {u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]};
-  return 0.5 * std::sqrt(w[0] * w[0] + w[1] * w[1] + w[2] * w[2]);
-}
-double min_angle_deg(const std::array<double, 3>& a, const std::array<double, 3>& b, const std::array<double, 3>& c)
-{
-  auto ang = [](const std::array<double, 3>& p, const std::array<double, 3>& q, const std::array<double, 3>& r) {
-    double u[3], v[3], uu = 0, vv = 0, uv = 0;
-    for(int i = 0; i < 3; ++i) { u[i] = q[i] - p[i]; v[i] = r[i] - p[i]; uu += u[i] * u[i]; vv += v[i] * v[i]; uv += u[i] * v[i]; }
-    return std::acos((std::max)(-1., (std::min)(1., uv / std::sqrt(uu * vv)))) * 180 / pi;
-  };
-  return (std::min)({ang(a, b, c), ang(b, c, a), ang(c, a, b)});
-}
+using pmm_test::disk_border;
+using pmm_test::faces_where;
+using pmm_test::make_disk;
+using pmm_test::Seam_quality;
+using pmm_test::seam_quality;
+using pmm_test::vertex_list;
+using pmm_test::xy_chart;
 
 struct Quality { double min_area = 1e300, min_angle = 1e300; };
 
@@ -221,72 +134,29 @@ void check_seam(const Mesh& out, const PMM::Stitch_result& r)
   BOOST_TEST(bad == 0u);
 }
 
-/// what the flat test needs to know
-struct Flat_case
-{
-  std::vector<Point_2> chart;
-  double r;
-};
-
-struct Seam_quality
-{
-  double target_side = 1e300, region_side = 1e300, target_area = 1e300, region_area = 1e300;
-  std::size_t faces = 0, below_1deg = 0, below_5deg = 0;
-};
-
-/// min angle (degrees) and area of the output faces touching the seam, separately for the faces that
-/// come from the target (all vertices from the target copy) and from the region
+/// the vertex count of a stitch output, computed from its parts: the kept target vertices, the seam
+/// vertices that are not kept target vertices, the region's vertices off the loop, the Steiner
+/// vertices and (remeshed) the points put on kept target edges
 template <typename Mesh>
-Seam_quality seam_quality(const Mesh& out, const PMM::Stitch_result& r)
+std::size_t expected_vertex_count(const PMM::Stitch_result& res, const Mesh& disk, std::size_t loop_size, Seam mode)
 {
-  auto vl = vertex_list(out);
-  std::map<typename boost::graph_traits<Mesh>::vertex_descriptor, std::size_t> idx;
-  for(std::size_t i = 0; i < vl.size(); ++i) idx[vl[i]] = i;
-  // output order: the target copy (kept vertices, seam, points of the remeshed strip), then the
-  // region's other vertices, then the Steiner vertices of split region faces
-  std::set<std::size_t> seam(r.seam.begin(), r.seam.end());
-  std::size_t first_region = vl.size();
-  for(auto x : r.source_to_output)
-    if(x >= 0 && !seam.count(static_cast<std::size_t>(x))) first_region = (std::min)(first_region, static_cast<std::size_t>(x));
-  Seam_quality q;
-  for(auto f : faces(out)) {
-    std::vector<std::array<double, 3> > p;
-    bool touch = false, target_side = true;
-    for(auto h : halfedges_around_face(halfedge(f, out), out)) {
-      const std::size_t i = idx[target(h, out)];
-      p.push_back(d3(get(CGAL::vertex_point, out, target(h, out))));
-      touch = touch || seam.count(i);
-      target_side = target_side && i < first_region;
-    }
-    if(!touch) continue;
-    const double a = min_angle_deg(p[0], p[1], p[2]), ar = tri_area(p[0], p[1], p[2]);
-    ++q.faces;
-    if(a < 1) ++q.below_1deg;
-    if(a < 5) ++q.below_5deg;
-    if(target_side) { q.target_side = (std::min)(q.target_side, a); q.target_area = (std::min)(q.target_area, ar); }
-    else { q.region_side = (std::min)(q.region_side, a); q.region_area = (std::min)(q.region_area, ar); }
-  }
-  return q;
+  std::set<std::ptrdiff_t> kept;
+  for(auto x : res.target_to_output) if(x >= 0) kept.insert(x);
+  std::size_t new_seam = 0;
+  for(auto x : res.seam) if(!kept.count(static_cast<std::ptrdiff_t>(x))) ++new_seam;
+  return kept.size() + new_seam + (num_vertices(disk) - loop_size) + res.number_of_steiner_vertices +
+         (mode == REMESHED ? res.number_of_split_target_edges : 0u);
 }
 
 template <typename Mesh, typename OutMesh = Mesh>
-Seam_quality run_flat(double tolerance, int nloop, unsigned seed, bool check_exact_area, Seam mode = REMESHED)
+Seam_quality run_flat(double tolerance, int nloop, unsigned seed, bool check_exact_area, Seam mode = REMESHED,
+                      PMM::Stitch_result* res_out = nullptr)
 {
-  Mesh target = pmm_test::make_flat_grid<Mesh>(24, 24, 1., 1., 0.2, seed); // jitter 0.2: no flipped triangle
-  const double cx = 0.5, cy = 0.5, r = 0.27;
-  auto omega = faces_where(target, [&](double x, double y, double) { return std::hypot(x - cx, y - cy) < 0.42; });
-  std::vector<Point_3> border;
-  std::vector<Point_2> chart;
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> u(-0.3, 0.3);
-  for(int j = 0; j < nloop; ++j) {
-    const double a = 2 * pi * (j + u(rng)) / nloop;
-    border.emplace_back(cx + r * std::cos(a), cy + r * std::sin(a), 0.);
-    chart.emplace_back(border.back().x(), border.back().y());
-  }
-  const int R = 6;
-  Mesh disk = make_disk<Mesh>(border, Point_3(cx, cy, 0), R, 0.2);
-  auto loop = disk_border(disk, nloop, R);
+  pmm_test::Flat_case<Mesh> fc(nloop, seed);
+  const Mesh &target = fc.target, &disk = fc.disk;
+  const auto &omega = fc.omega;
+  const auto &chart = fc.chart;
+  const auto &loop = fc.loop;
   const double target_area = PMP::area(target), disk_area = PMP::area(disk);
   const long target_euler = euler(target);
   const Quality q_in_t = quality(target), q_in_d = quality(disk);
@@ -332,6 +202,16 @@ Seam_quality run_flat(double tolerance, int nloop, unsigned seed, bool check_exa
   check_seam(out, res);
   BOOST_TEST(res.number_of_removed_target_faces > 0u);
   if(!remeshed) BOOST_TEST(res.number_of_split_target_edges > 0u);
+  // the counts: the output's vertices are its parts'; embedded, each loop point is a target
+  // vertex, a point of a split edge or the centre of a split face; remeshed, nothing is snapped
+  BOOST_TEST(num_vertices(out) == expected_vertex_count(res, disk, loop.size(), mode));
+  if(remeshed)
+    BOOST_TEST(res.number_of_snapped_points + res.number_of_split_target_faces == 0u);
+  else
+    BOOST_TEST(res.number_of_loop_points_on_target_vertices + res.number_of_loop_points_on_target_edges +
+               res.number_of_split_target_faces == loop.size());
+  if(!remeshed && tolerance == 0) BOOST_TEST(res.number_of_snapped_points == 0u);
+  if(!remeshed) BOOST_TEST((res.snap_tolerance_used == tolerance || res.snap_tolerance_used == 0.)); // 0: retried
 
   // target vertices: exact coordinates outside, removed inside
   auto tl = vertex_list(target), ol = vertex_list(out);
@@ -375,14 +255,14 @@ Seam_quality run_flat(double tolerance, int nloop, unsigned seed, bool check_exa
   // quality at the seam
   std::set<std::size_t> seam(res.seam.begin(), res.seam.end());
   const Quality qs = quality(out, &seam), qa = quality(out);
-  std::cout << "flat " << (remeshed ? "remeshed" : "embedded") << " (tol " << tolerance << ", " << nloop << " loop points): V=" << num_vertices(out)
+  BOOST_TEST_MESSAGE("flat " << (remeshed ? "remeshed" : "embedded") << " (tol " << tolerance << ", " << nloop << " loop points): V=" << num_vertices(out)
             << " F=" << num_faces(out) << " seam=" << res.number_of_seam_vertices
             << " removed=" << res.number_of_removed_target_faces << " split edges=" << res.number_of_split_target_edges
             << " split faces=" << res.number_of_split_target_faces << " snapped=" << res.number_of_snapped_points
             << " | area rel err " << std::abs(got - expected) / expected
             << " | min area in: target " << q_in_t.min_area << " region " << q_in_d.min_area
             << " seam " << qs.min_area << " | min angle in: target " << q_in_t.min_angle << " region "
-            << q_in_d.min_angle << " seam " << qs.min_angle << " all " << qa.min_angle << std::endl;
+            << q_in_d.min_angle << " seam " << qs.min_angle << " all " << qa.min_angle);
   BOOST_TEST(qs.min_area > 0);
   const Seam_quality sq = seam_quality(out, res);
   if(remeshed) {
@@ -402,6 +282,7 @@ Seam_quality run_flat(double tolerance, int nloop, unsigned seed, bool check_exa
     // equilateral, area (sqrt(3)/4) (tolerance h)^2, and the rows coarsen away from it)
     BOOST_TEST(qs.min_area >= 0.1 * tolerance * tolerance * h * h);
   }
+  if(res_out) *res_out = res;
   return sq;
 }
 
@@ -427,24 +308,27 @@ BOOST_AUTO_TEST_CASE(flat_surface_mesh_with_snapping)
   run_flat<SM>(-1, 7, 6u, false, EMBEDDED);   // loop much coarser than the target
   for(unsigned seed : {1u, 4u}) run_flat<SM>(1e-3, 40, seed, false, EMBEDDED);
 }
+// The snap tolerances and loop sizes of the sweep of bench_stitch (which prints the smallest seam
+// angles of the table in benchmark/README.md), on fewer loops: for every tolerance, each run_flat
+// check (a valid triangle mesh with the target's Euler characteristic, a closed seam, the target
+// kept exactly away from the loop and removed inside it, the region's vertices where they were,
+// loop points moved by at most 0.1 x the tolerance, the area to within 0.2 x the tolerance, the
+// output's vertex count from its parts, every loop point placed once; remeshed: the strip's angles
+// on the target side at least 20.7 degrees or the target's smallest; embedded: the seam triangles
+// no smaller than the tolerance allows); and at every tolerance at least one seam face.
 BOOST_AUTO_TEST_CASE(tolerance_sweep)
 {
-  // the smallest angle at the seam against the snap tolerance of the embedding, and with the
-  // remeshed strip (tolerance -1 below) (10 random loops each), for the record
   for(int nloop : {12, 40, 150})
-  for(double tol : {-1., 0., 1e-3, 1e-2, 0.05, 0.1, 0.2}) {
-    Seam_quality w;
-    for(unsigned seed = 20; seed < 30; ++seed) {
-      const Seam_quality q = tol < 0 ? run_flat<SM>(0., nloop, seed, true, REMESHED)
-                                     : run_flat<SM>(tol, nloop, seed, tol == 0, EMBEDDED);
-      w.target_side = (std::min)(w.target_side, q.target_side);
-      w.region_side = (std::min)(w.region_side, q.region_side);
-      w.faces += q.faces; w.below_1deg += q.below_1deg; w.below_5deg += q.below_5deg;
-    }
-    std::cout << "SWEEP loop points " << nloop << (tol < 0 ? std::string(" remeshed") : " embedded tol " + std::to_string(tol)) << ": min seam angle, target side " << w.target_side << " deg, region side "
-              << w.region_side << " deg; seam faces " << w.faces << ", below 1 deg " << w.below_1deg
-              << ", below 5 deg " << w.below_5deg << std::endl;
-  }
+    for(double tol : {-1., 0., 1e-3, 1e-2, 0.05, 0.1, 0.2})
+      for(unsigned seed = 20; seed < 24; ++seed) { // (bench_stitch: 20 to 29)
+        BOOST_TEST_CONTEXT("loop points " << nloop << ", tolerance " << tol << ", seed " << seed) {
+          PMM::Stitch_result r;
+          const Seam_quality q = tol < 0 ? run_flat<SM>(0., nloop, seed, true, REMESHED, &r)
+                                         : run_flat<SM>(tol, nloop, seed, tol == 0, EMBEDDED, &r);
+          BOOST_TEST(q.faces > 0u);
+          BOOST_TEST(r.number_of_seam_vertices >= std::size_t(nloop));
+        }
+      }
 }
 
 BOOST_AUTO_TEST_CASE(flat_polyhedron)
