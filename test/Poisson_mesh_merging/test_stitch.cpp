@@ -1288,19 +1288,20 @@ BOOST_AUTO_TEST_CASE(strip_relaxation_on_a_steep_target)
 // The seam relaxation on the region's side (internal::relax_region_seam), on its own: a jittered
 // grid, the target outside a square seam, the region inside it with a fixed block (the feature)
 // in its middle, and region vertices next to the seam pushed almost onto it (caps and needles, as
-// the deformation makes them). Flat (z = 0), on a paraboloid, and flat with the pushed vertices
-// made seam vertices (a zigzag seam: nothing can move, only flips repair). The soup must stay an oriented
-// 2-manifold with the same vertices; the seam, the target's faces, the fixed vertices and their
+// the deformation makes them). Flat (z = 0), on a paraboloid, and flat and on the paraboloid with
+// the pushed vertices made seam vertices (a zigzag seam: nothing can move, only flips repair).
+// The soup must stay an oriented 2-manifold with the same vertices; the seam, the target's faces, the fixed vertices and their
 // faces must not change; flat, every vertex stays in the plane and the region keeps its area with
 // no folded face; the smallest angle at the seam must increase, the largest distortion of a source
-// triangle must not; and no flip that the rule allows may be left (checked here independently on
-// the result).
+// triangle must not; and no flip that would improve a pair is left (checked on the result by brute
+// force with the test's own geometry: the pair's smallest angle from the law of cosines, and flat,
+// the empty-circle property that such flips converge to).
 BOOST_AUTO_TEST_CASE(seam_relaxation)
 {
   using V3 = std::array<double, 3>;
   using Tri = std::array<std::size_t, 3>;
-  for(int scenario = 0; scenario < 3; ++scenario) {
-    const bool curved = scenario == 1, zigzag = scenario == 2;
+  for(int scenario = 0; scenario < 4; ++scenario) {
+    const bool curved = scenario == 1 || scenario == 3, zigzag = scenario >= 2;
     std::mt19937 gen(curved ? 11 : 5);
     std::uniform_real_distribution<double> jitter(-0.15, 0.15);
     const int N = 14, lo = 3, hi = 10; // the seam: the border of the square [lo, hi]^2
@@ -1355,7 +1356,8 @@ BOOST_AUTO_TEST_CASE(seam_relaxation)
     const std::vector<Tri> polygons0 = polygons;
     const std::vector<V3> pos0 = pos;
 
-    auto angle = [&](const Tri& t) { return PMM::internal::smallest_angle(pos[t[0]], pos[t[1]], pos[t[2]]); };
+    // (radians, the test's own code: never the relaxer's helpers)
+    auto angle = [&](const Tri& t) { return min_angle_deg(pos[t[0]], pos[t[1]], pos[t[2]]) * pi / 180; };
     auto normal = [&](const Tri& t) {
       const V3 u = {pos[t[1]][0] - pos[t[0]][0], pos[t[1]][1] - pos[t[0]][1], pos[t[1]][2] - pos[t[0]][2]};
       const V3 w = {pos[t[2]][0] - pos[t[0]][0], pos[t[2]][1] - pos[t[0]][1], pos[t[2]][2] - pos[t[0]][2]};
@@ -1399,7 +1401,7 @@ BOOST_AUTO_TEST_CASE(seam_relaxation)
     BOOST_TEST_MESSAGE("  largest sigma1/sigma2 of a source triangle " << worst_before << " -> " << worst_after);
     BOOST_TEST(worst_after <= worst_before); // a move never makes its faces' worst distortion larger
     const double after = at_seam_min(polygons);
-    BOOST_TEST_MESSAGE((curved ? "paraboloid" : zigzag ? "zigzag" : "flat") << ": smallest angle at the seam " << before * 180 / pi
+    BOOST_TEST_MESSAGE((zigzag ? (curved ? "zigzag on the paraboloid" : "zigzag") : curved ? "paraboloid" : "flat") << ": smallest angle at the seam " << before * 180 / pi
                        << " -> " << after * 180 / pi << " degrees, " << counts.moved_vertices.size()
                        << " vertices moved, " << counts.flips << " flips");
     const std::size_t below_after = below(polygons, bound);
@@ -1446,8 +1448,16 @@ BOOST_AUTO_TEST_CASE(seam_relaxation)
       BOOST_TEST_MESSAGE("paraboloid: largest distance of a vertex to the surface " << off);
       BOOST_TEST(off < 0.05);
     }
-    // no allowed flip is left: a pair of free region faces at the seam (or around a moved
-    // vertex) below the bound that a flip would improve without folding or duplicating an edge
+    // no improving flip is left, by brute force on the result. The relaxer's scope: the region
+    // faces without a fixed vertex that have a seam vertex or a free vertex (a vertex off the seam
+    // of a region face at the seam without a fixed vertex, before the relaxation); only pairs with
+    // an angle below the bound are repaired. For every edge between two such faces, whose other
+    // diagonal is no edge yet and whose flip is sound (both new triangles non-degenerate, their
+    // normals within 50 degrees of the pair's mean normal: the relaxer allows 60), the flip must
+    // not increase the pair's smallest angle beyond rounding. The angles here come from the edge
+    // lengths (law of cosines); flat, independently of any angle, each such edge with a strictly
+    // convex quadrilateral must be locally Delaunay (Lawson: a flip increases the smallest angle of
+    // a convex quadrilateral exactly when the fourth vertex is inside the first face's circumcircle).
     std::vector<char> movable(pos.size(), 0);
     for(std::size_t f = first_region; f < polygons0.size(); ++f) {
       const Tri& t = polygons0[f];
@@ -1462,32 +1472,65 @@ BOOST_AUTO_TEST_CASE(seam_relaxation)
         face_of[{a, b}] = f;
         edges.insert({(std::min)(a, b), (std::max)(a, b)});
       }
-    auto free_face = [&](std::size_t f) {
+    auto in_scope = [&](std::size_t f) {
       const Tri& t = polygons[f];
       if(f < first_region || fixed[t[0]] || fixed[t[1]] || fixed[t[2]]) return false;
       return bool(seam[t[0]] || seam[t[1]] || seam[t[2]] || movable[t[0]] || movable[t[1]] || movable[t[2]]);
     };
-    std::size_t left = 0;
+    auto length = [&](std::size_t x, std::size_t y) {
+      return std::sqrt(CGAL::square(pos[x][0] - pos[y][0]) + CGAL::square(pos[x][1] - pos[y][1]) +
+                       CGAL::square(pos[x][2] - pos[y][2]));
+    };
+    auto smallest_by_lengths = [&](std::size_t x, std::size_t y, std::size_t z) { // radians, 0 if degenerate
+      std::array<double, 3> l = {length(y, z), length(z, x), length(x, y)};
+      std::sort(l.begin(), l.end()); // the smallest angle is opposite the shortest side
+      if(!(l[0] > 0.) || !(l[0] + l[1] > l[2])) return 0.;
+      return std::acos((std::min)(1., (l[1] * l[1] + l[2] * l[2] - l[0] * l[0]) / (2 * l[1] * l[2])));
+    };
+    auto cosine = [](const V3& u, const V3& w) {
+      return (u[0] * w[0] + u[1] * w[1] + u[2] * w[2]) /
+             std::sqrt((u[0] * u[0] + u[1] * u[1] + u[2] * u[2]) * (w[0] * w[0] + w[1] * w[1] + w[2] * w[2]));
+    };
+    auto orient = [&](std::size_t x, std::size_t y, std::size_t z) { // twice the signed area in the plane
+      return (pos[y][0] - pos[x][0]) * (pos[z][1] - pos[x][1]) - (pos[y][1] - pos[x][1]) * (pos[z][0] - pos[x][0]);
+    };
+    auto incircle = [&](std::size_t a, std::size_t b, std::size_t c, std::size_t d) { // > 0: d inside (abc ccw)
+      double m[3][3];
+      const std::size_t p[3] = {a, b, c};
+      for(int r = 0; r < 3; ++r) {
+        const double x = pos[p[r]][0] - pos[d][0], y = pos[p[r]][1] - pos[d][1];
+        m[r][0] = x; m[r][1] = y; m[r][2] = x * x + y * y;
+      }
+      return m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) +
+             m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
+    };
+    std::size_t pairs = 0, improvable = 0, not_delaunay = 0;
     for(std::size_t f = first_region; f < polygons.size(); ++f)
       for(int k = 0; k < 3; ++k) {
         const std::size_t a = polygons[f][k], b = polygons[f][(k + 1) % 3], c = polygons[f][(k + 2) % 3];
         auto it = face_of.find({b, a});
-        if(it == face_of.end() || !free_face(f) || !free_face(it->second)) continue;
+        if(it == face_of.end() || !in_scope(f) || !in_scope(it->second)) continue;
         const Tri& g = polygons[it->second];
         const std::size_t d = g[0] + g[1] + g[2] - a - b;
-        const double old_angle = (std::min)(angle(polygons[f]), angle(g));
-        if(!(old_angle < bound) || edges.count({(std::min)(c, d), (std::max)(c, d)})) continue;
+        const double old_angle = (std::min)(smallest_by_lengths(a, b, c), smallest_by_lengths(b, a, d));
+        if(!(old_angle < bound * (1 - 1e-9)) || edges.count({(std::min)(c, d), (std::max)(c, d)})) continue;
         const Tri nf = {a, d, c}, ng = {b, c, d};
-        if(!((std::min)(angle(nf), angle(ng)) > old_angle * (1 + 1e-9))) continue;
-        const V3 m1 = normal(polygons[f]), m2 = normal(g), n1 = normal(nf), n2 = normal(ng);
+        const V3 m1 = normal(polygons[f]), m2 = normal(g);
         const V3 mean = {m1[0] + m2[0], m1[1] + m2[1], m1[2] + m2[2]};
-        auto cosine = [](const V3& u, const V3& w) {
-          return (u[0] * w[0] + u[1] * w[1] + u[2] * w[2]) /
-                 std::sqrt((u[0] * u[0] + u[1] * u[1] + u[2] * u[2]) * (w[0] * w[0] + w[1] * w[1] + w[2] * w[2]));
-        };
-        if(cosine(n1, mean) >= 0.5 && cosine(n2, mean) >= 0.5) ++left;
+        const double cos50 = std::cos(50 * pi / 180);
+        const double new_angle = (std::min)(smallest_by_lengths(a, d, c), smallest_by_lengths(b, c, d));
+        if(!(new_angle > 0.) || !(cosine(normal(nf), mean) >= cos50) || !(cosine(normal(ng), mean) >= cos50)) continue;
+        ++pairs;
+        if(new_angle > old_angle * (1 + 1e-6)) ++improvable;
+        if(!curved && orient(a, d, c) > 0. && orient(b, c, d) > 0.) {
+          double L = 0.;
+          for(std::size_t x : {a, b, c, d}) for(std::size_t y : {a, b, c, d}) L = (std::max)(L, length(x, y));
+          if(incircle(a, b, c, d) > 1e-6 * L * L * L * L) ++not_delaunay;
+        }
       }
-    BOOST_TEST(left == 0u);
+    BOOST_TEST_MESSAGE("  " << pairs << " flippable pairs below the bound left");
+    BOOST_TEST(improvable == 0u);
+    BOOST_TEST(not_delaunay == 0u);
   }
 }
 
