@@ -383,10 +383,13 @@ void run_sphere(int nloop, Seam mode = REMESHED)
   BOOST_TEST(removed > 0u);
   std::set<std::size_t> seam(res.seam.begin(), res.seam.end());
   const Quality qs = quality(out, &seam);
-  std::cout << "sphere (" << nloop << " loop points): V=" << num_vertices(out) << " F=" << num_faces(out)
+  BOOST_TEST_MESSAGE("sphere (" << nloop << " loop points): V=" << num_vertices(out) << " F=" << num_faces(out)
             << " seam=" << res.number_of_seam_vertices << " removed faces=" << res.number_of_removed_target_faces
             << " target min angle " << quality(target).min_angle << " cap min angle " << quality(cap).min_angle
-            << " seam min angle " << qs.min_angle << " seam min area " << qs.min_area << std::endl;
+            << " seam min angle " << qs.min_angle << " seam min area " << qs.min_area);
+  BOOST_TEST(num_vertices(out) == expected_vertex_count(res, cap, loop.size(), mode));
+  BOOST_TEST(num_faces(out) == 2 * num_vertices(out) - 4); // a closed triangle mesh of genus 0
+  BOOST_TEST(res.number_of_removed_target_faces > 0u);
   BOOST_TEST(qs.min_area > 0);
 }
 
@@ -436,13 +439,7 @@ BOOST_AUTO_TEST_CASE(region_face_with_two_split_border_edges)
     BOOST_TEST(res.number_of_steiner_vertices >= 1u);
     // vertex count: kept target vertices + new seam vertices + region interior vertices + Steiner
     // vertices (+ remeshed: the points put on kept target edges)
-    std::set<std::ptrdiff_t> kept;
-    for(auto x : res.target_to_output) if(x >= 0) kept.insert(x);
-    std::size_t new_seam = 0;
-    for(auto x : res.seam) if(!kept.count(static_cast<std::ptrdiff_t>(x))) ++new_seam;
-    BOOST_TEST(num_vertices(out) == kept.size() + new_seam + (num_vertices(disk) - loop.size()) +
-                                    res.number_of_steiner_vertices +
-                                    (mode == REMESHED ? res.number_of_split_target_edges : 0u));
+    BOOST_TEST(num_vertices(out) == expected_vertex_count(res, disk, loop.size(), mode));
     const double expected = PMP::area(target) - polygon_area(chart) + PMP::area(disk);
     BOOST_TEST(std::abs(PMP::area(out) - expected) <= 1e-12 * expected);
   }
@@ -544,12 +541,17 @@ void run_real(const std::string& name, std::size_t seed_vertex, int rings, Seam 
   BOOST_TEST(wrong == 0u);
   std::set<std::size_t> seam(res.seam.begin(), res.seam.end());
   const Seam_quality q = seam_quality(out, res);
-  std::cout << name << (mode == REMESHED ? " remeshed" : " embedded") << ": target V=" << num_vertices(tm) << " chi=" << euler(tm) << ", Ω1 " << omega.size()
+  BOOST_TEST_MESSAGE(name << (mode == REMESHED ? " remeshed" : " embedded") << ": target V=" << num_vertices(tm) << " chi=" << euler(tm) << ", Ω1 " << omega.size()
             << " faces, removed " << res.number_of_removed_target_faces << ", seam " << res.number_of_seam_vertices
             << ", snapped " << res.number_of_snapped_points << ", flips " << res.number_of_flips
             << " | min seam angle target side " << q.target_side << " region side " << q.region_side
-            << " (target min angle " << quality(tm).min_angle << ", dome " << quality(dome).min_angle << ")"
-            << std::endl;
+            << " (target min angle " << quality(tm).min_angle << ", dome " << quality(dome).min_angle << ")");
+  BOOST_TEST(num_vertices(out) == expected_vertex_count(res, dome, loop.size(), mode));
+  BOOST_TEST(res.number_of_seam_vertices >= loop.size());
+  BOOST_TEST(res.number_of_removed_target_faces > 0u);
+  if(mode == REMESHED) BOOST_TEST(res.number_of_snapped_points == 0u);
+  else BOOST_TEST(res.number_of_loop_points_on_target_vertices + res.number_of_loop_points_on_target_edges +
+                  res.number_of_split_target_faces == loop.size());
 }
 
 BOOST_AUTO_TEST_CASE(real_meshes)
@@ -619,12 +621,17 @@ Quality run_snap(int kind, double eps, double tolerance, PMM::Stitch_result* res
   const double expected = PMP::area(target) - polygon_area(chart) + PMP::area(disk);
   BOOST_TEST(std::abs(PMP::area(out) - expected) <= 1e-6);
   const Quality q = quality(out), qt = quality(target), qd = quality(disk);
-  std::cout << (mode == REMESHED ? "remeshed" : "embedded") << " snap kind " << kind << " eps " << eps << " tol " << tolerance << ": on vertices "
+  BOOST_TEST_MESSAGE((mode == REMESHED ? "remeshed" : "embedded") << " snap kind " << kind << " eps " << eps << " tol " << tolerance << ": on vertices "
             << res.number_of_loop_points_on_target_vertices << ", on edges " << res.number_of_loop_points_on_target_edges
             << ", passed through " << res.number_of_vertices_passed_through << ", snapped " << res.number_of_snapped_points
             << ", split faces " << res.number_of_split_target_faces << " | min area out " << q.min_area << " (inputs "
             << (std::min)(qt.min_area, qd.min_area) << "), min angle out " << q.min_angle << " (inputs "
-            << (std::min)(qt.min_angle, qd.min_angle) << ")" << std::endl;
+            << (std::min)(qt.min_angle, qd.min_angle) << ")");
+  BOOST_TEST(num_vertices(out) == expected_vertex_count(res, disk, loop.size(), mode));
+  if(mode == EMBEDDED)
+    BOOST_TEST(res.number_of_loop_points_on_target_vertices + res.number_of_loop_points_on_target_edges +
+               res.number_of_split_target_faces == loop.size());
+  else BOOST_TEST(res.number_of_snapped_points == 0u);
   if(mode == REMESHED) { // the strip is refined to 20.7 degrees; the other faces are the inputs'
     BOOST_TEST(res.remeshed_strip_quality_reached);
     BOOST_TEST(q.min_angle >= (std::min)({20., qt.min_angle, qd.min_angle}) - 1e-9);
@@ -692,7 +699,7 @@ BOOST_AUTO_TEST_CASE(two_loop_points_on_one_vertex)
       } catch(const PMM::Invalid_input& e) {
         BOOST_TEST((e.code() == PMM::Error_code::DEGENERATE_INPUT));
         BOOST_TEST(e.index() == 4u);
-        std::cout << "expected: " << e.what() << std::endl;
+        BOOST_TEST_MESSAGE("expected: " << e.what());
       }
       BOOST_TEST(num_vertices(out) == 0u);
       continue;
@@ -747,8 +754,8 @@ BOOST_AUTO_TEST_CASE(two_loop_points_on_one_vertex)
       BOOST_TEST(std::hypot(p4[0] - chart[4].x(), p4[1] - chart[4].y()) < 2e-9);
       BOOST_TEST(std::hypot(p4[0] - g.x(), p4[1] - g.y()) > 0.5e-9);
       const Quality q = quality(out), qd = quality(disk);
-      std::cout << "two points near one vertex (variant " << variant << ", tol " << tol << "): min area out "
-                << q.min_area << " (region input " << qd.min_area << ")" << std::endl;
+      BOOST_TEST_MESSAGE("two points near one vertex (variant " << variant << ", tol " << tol << "): min area out "
+                         << q.min_area << " (region input " << qd.min_area << ")");
       BOOST_TEST(q.min_area > 0);
     }
   }
@@ -874,7 +881,7 @@ void expect_error(F f, PMM::Error_code code, const Error_setup& s)
     BOOST_ERROR("no exception");
   } catch(const PMM::Invalid_input& e) {
     BOOST_TEST((e.code() == code), "got " << e.what());
-    std::cout << "expected: " << e.what() << std::endl;
+    BOOST_TEST_MESSAGE("expected: " << e.what());
   }
   BOOST_TEST((snapshot(s.target) == ts));
   BOOST_TEST((snapshot(s.disk) == ds));
@@ -1181,10 +1188,12 @@ BOOST_AUTO_TEST_CASE(constrained_region_faces_stay_whole)
       if(on_loop && !found) ++(all ? split_left : split_right);
     }
     const Seam_quality sq = seam_quality(out, res);
-    std::cout << "constrained region faces " << (constrained ? "whole" : "free") << ": points on loop segments "
+    BOOST_TEST_MESSAGE("constrained region faces " << (constrained ? "whole" : "free") << ": points on loop segments "
               << res.number_of_points_on_loop_segments << ", split loop faces left " << split_left << " right "
-              << split_right << ", seam min angle target side " << sq.target_side << " region side " << sq.region_side
-              << std::endl;
+              << split_right << ", seam min angle target side " << sq.target_side << " region side " << sq.region_side);
+    // the segments are about 5 target edges long: the refinement puts points on them
+    BOOST_TEST(res.number_of_points_on_loop_segments > 0u);
+    BOOST_TEST(num_vertices(out) == expected_vertex_count(res, disk, loop.size(), REMESHED));
     // the right half is split in both runs (its faces are free), the left half only without constraints
     BOOST_TEST(split_right > 0u);
     if(constrained) {
@@ -1278,9 +1287,12 @@ BOOST_AUTO_TEST_CASE(strip_relaxation_on_a_steep_target)
       }
       if(at_steiner) strip_min[relax] = (std::min)(strip_min[relax], min_angle_deg(p[0], p[1], p[2]));
     }
-    std::cout << "steep target, relax_seam " << relax << ": smallest angle at Steiner points " << strip_min[relax]
+    BOOST_TEST_MESSAGE("steep target, relax_seam " << relax << ": smallest angle at Steiner points " << strip_min[relax]
               << " degrees, " << res.number_of_relaxed_strip_vertices << " strip points moved, "
-              << res.number_of_flips << " flips, " << res.number_of_steiner_vertices << " Steiner points" << std::endl;
+              << res.number_of_flips << " flips, " << res.number_of_steiner_vertices << " Steiner points");
+    // the strip's Steiner points found here are among the stitch's Steiner vertices
+    BOOST_TEST(steiner.size() <= res.number_of_steiner_vertices);
+    BOOST_TEST(num_vertices(out) == expected_vertex_count(res, disk, loop.size(), REMESHED));
   }
   BOOST_TEST(strip_min[1] > strip_min[0] + 3.); // (measured: 9.3 -> 18.6 degrees)
 }
