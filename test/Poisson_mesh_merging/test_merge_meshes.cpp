@@ -242,7 +242,7 @@ Merge_check check_merge(const Mesh& source, const std::vector<Mesh::Face_index>&
     for(auto f : r.boundary.enclosed_faces)
       for(auto v : vertices_around_face(halfedge(f, source), source))
         if(!loop.count(v)) first_region = (std::min)(first_region, r.stitch.source_to_output[std::size_t(v)]);
-    std::size_t n_new = 0, below_target_side = 0, below_region_side = 0;
+    std::size_t n_new = 0, n_new_region = 0, below_target_side = 0, below_region_side = 0;
     for(auto f : faces(out)) {
       std::array<std::ptrdiff_t, 3> t;
       int k = 0;
@@ -250,19 +250,31 @@ Merge_check check_merge(const Mesh& source, const std::vector<Mesh::Face_index>&
       std::sort(t.begin(), t.end());
       if(old.count(t)) continue;
       ++n_new;
+      n_new_region += t[2] >= first_region;
       const double a = min_angle_deg(out, f);
       seam = (std::min)(seam, a);
       if(a < inputs) ++(t[2] >= first_region ? below_region_side : below_target_side);
     }
-    BOOST_TEST_MESSAGE("seam: " << n_new << " new faces, min angle " << seam << " degrees (inputs' regions "
+    BOOST_TEST_MESSAGE("seam: " << n_new << " new faces (" << n_new_region << " on the region side, "
+                       << r.stitch.number_of_split_source_edges << " split source edges), min angle "
+                       << seam << " degrees (inputs' regions "
                        << inputs << "), below: " << below_target_side << " on the target side, "
                        << below_region_side << " on the region side");
     BOOST_CHECK(n_new > 0u);
     // the remeshed strip is Delaunay refined and flipped for 3D angles; a split region face keeps
     // the source's corner angles and can halve its apex angle (cow onto camel: one face of 3.2
-    // degrees where the inputs have 4.4), so that side is only reported; the fairing moves the
-    // strip off the target (cow onto camel: one face of 2.2 degrees), the faired side too
+    // degrees where the inputs have 4.4), so that side's count is bounded by its new faces only;
+    // the fairing moves the strip off the target (cow onto camel: one face of 2.2 degrees)
     if(!r.fairing.faired) BOOST_CHECK_EQUAL(below_target_side, 0u);
+    // the region side's new faces (and so its faces below the inputs' angle) are pieces of split
+    // region faces or faces of region flips: none without either, the region's faces are zipped
+    // whole otherwise; and a source border edge that received seam points makes pieces with a
+    // Steiner vertex (the first row: one on each of its seam segments, two at least)
+    if(r.stitch.number_of_split_source_edges == 0 && r.stitch.number_of_region_flips == 0) {
+      BOOST_CHECK_EQUAL(n_new_region, 0u);
+      BOOST_CHECK_EQUAL(below_region_side, 0u);
+    }
+    BOOST_CHECK(n_new_region >= r.stitch.number_of_split_source_edges);
   }
   // the automatic choice: the paper's optimum (exponent 0) first, the user's ∂Ω0 last unless its
   // loop was tried already, every loop once; the boundary kept is the first candidate whose
