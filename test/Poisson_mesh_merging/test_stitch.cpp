@@ -1057,13 +1057,7 @@ BOOST_AUTO_TEST_CASE(split_face_triangulation)
   std::mt19937 gen(7);
   std::uniform_real_distribution<double> u(0., 1.);
   using P = K::Point_3;
-  auto angle_min = [](const P& a, const P& b, const P& c) {
-    auto ang = [](const P& o, const P& x, const P& y) {
-      const K::Vector_3 v = x - o, w = y - o;
-      return std::acos((std::max)(-1., (std::min)(1., v * w / std::sqrt(v.squared_length() * w.squared_length())))) * 180 / std::acos(-1.);
-    };
-    return (std::min)({ang(a, b, c), ang(b, c, a), ang(c, a, b)});
-  };
+  auto angle_min = [](const P& a, const P& b, const P& c) { return min_angle_deg(d3(a), d3(b), d3(c)); };
   int better = 0, compared = 0;
   for(int trial = 0; trial < 60; ++trial) {
     std::vector<P> pts;
