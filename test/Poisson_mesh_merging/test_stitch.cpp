@@ -12,7 +12,9 @@
 
 #include <CGAL/Poisson_mesh_merging/stitch.h>
 
+#include "pmm_test_geometry.h"
 #include "pmm_test_meshes.h"
+#include "pmm_test_stitch_flat.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/measure.h>
@@ -47,108 +49,19 @@ namespace {
 
 const double pi = std::acos(-1.);
 
-template <typename Mesh>
-std::vector<typename boost::graph_traits<Mesh>::vertex_descriptor> vertex_list(const Mesh& m)
-{
-  return std::vector<typename boost::graph_traits<Mesh>::vertex_descriptor>(vertices(m).begin(), vertices(m).end());
-}
-
-template <typename Mesh>
-long euler(const Mesh& m)
-{
-  return static_cast<long>(num_vertices(m)) - static_cast<long>(num_edges(m)) + static_cast<long>(num_faces(m));
-}
-
-template <typename P>
-std::array<double, 3> d3(const P& p)
-{
-  return {CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())};
-}
-
-/// a disk from a closed border polygon (ccw seen from +z), star-shaped around `c`:
-/// rings k/R of the way from c, lifted by lift(k/R); the border ring is exactly `border`
-template <typename Mesh>
-Mesh make_disk(const std::vector<Point_3>& border, const Point_3& c, int R, double lift_height)
-{
-  using P = typename boost::property_traits<typename boost::property_map<Mesh, CGAL::vertex_point_t>::type>::value_type;
-  const int N = static_cast<int>(border.size());
-  std::vector<P> pts;
-  pts.emplace_back(c.x(), c.y(), c.z() + lift_height);
-  for(int k = 1; k <= R; ++k)
-    for(int j = 0; j < N; ++j) {
-      const double s = double(k) / R;
-      if(k == R) { pts.emplace_back(border[j].x(), border[j].y(), border[j].z()); continue; }
-      const double lift = lift_height * (1 - s * s);
-      pts.emplace_back(c.x() + s * (border[j].x() - c.x()), c.y() + s * (border[j].y() - c.y()),
-                       c.z() + s * (border[j].z() - c.z()) + lift);
-    }
-  auto id = [N](int k, int j) { return k == 0 ? 0 : 1 + (k - 1) * N + ((j % N) + N) % N; };
-  std::vector<std::array<int, 3> > tris;
-  for(int j = 0; j < N; ++j) tris.push_back({0, id(1, j), id(1, j + 1)});
-  for(int k = 1; k < R; ++k)
-    for(int j = 0; j < N; ++j) {
-      tris.push_back({id(k, j), id(k + 1, j), id(k + 1, j + 1)});
-      tris.push_back({id(k, j), id(k + 1, j + 1), id(k, j + 1)});
-    }
-  Mesh m;
-  pmm_test::build_mesh(pts, tris, m);
-  return m;
-}
-
-/// the border ring of make_disk, in order
-template <typename Mesh>
-std::vector<typename boost::graph_traits<Mesh>::vertex_descriptor> disk_border(const Mesh& m, int N, int R)
-{
-  auto vl = vertex_list(m);
-  std::vector<typename boost::graph_traits<Mesh>::vertex_descriptor> b;
-  for(int j = 0; j < N; ++j) b.push_back(vl[1 + (R - 1) * N + j]);
-  return b;
-}
+using pmm_test::d3;
+using pmm_test::euler;
+using pmm_test::min_angle_deg;
+using pmm_test::tri_area;
 
 using pmm_test::all_faces;
-
-template <typename Mesh, typename Pred>
-std::vector<typename boost::graph_traits<Mesh>::face_descriptor> faces_where(const Mesh& m, Pred pred)
-{
-  std::vector<typename boost::graph_traits<Mesh>::face_descriptor> out;
-  for(auto f : faces(m)) {
-    double x = 0, y = 0, z = 0;
-    for(auto h : halfedges_around_face(halfedge(f, m), m)) {
-      auto p = get(CGAL::vertex_point, m, target(h, m));
-      x += CGAL::to_double(p.x()) / 3; y += CGAL::to_double(p.y()) / 3; z += CGAL::to_double(p.z()) / 3;
-    }
-    if(pred(x, y, z)) out.push_back(f);
-  }
-  return out;
-}
-
-/// chart (x, y) of a target
-template <typename Mesh>
-auto xy_chart(const Mesh& m)
-{
-  auto vpm = get(CGAL::vertex_point, m);
-  return boost::make_function_property_map<typename boost::graph_traits<Mesh>::vertex_descriptor>(
-    [vpm](typename boost::graph_traits<Mesh>::vertex_descriptor v) {
-      auto p = get(vpm, v);
-      return Point_2(CGAL::to_double(p.x()), CGAL::to_double(p.y()));
-    });
-}
-
-double tri_area(const std::array<double, 3>& a, const std::array<double, 3>& b, const std::array<double, 3>& c)
-{
-  const double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]}, v[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
-  const double w[3] = {u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]};
-  return 0.5 * std::sqrt(w[0] * w[0] + w[1] * w[1] + w[2] * w[2]);
-}
-double min_angle_deg(const std::array<double, 3>& a, const std::array<double, 3>& b, const std::array<double, 3>& c)
-{
-  auto ang = [](const std::array<double, 3>& p, const std::array<double, 3>& q, const std::array<double, 3>& r) {
-    double u[3], v[3], uu = 0, vv = 0, uv = 0;
-    for(int i = 0; i < 3; ++i) { u[i] = q[i] - p[i]; v[i] = r[i] - p[i]; uu += u[i] * u[i]; vv += v[i] * v[i]; uv += u[i] * v[i]; }
-    return std::acos((std::max)(-1., (std::min)(1., uv / std::sqrt(uu * vv)))) * 180 / pi;
-  };
-  return (std::min)({ang(a, b, c), ang(b, c, a), ang(c, a, b)});
-}
+using pmm_test::disk_border;
+using pmm_test::faces_where;
+using pmm_test::make_disk;
+using pmm_test::Seam_quality;
+using pmm_test::seam_quality;
+using pmm_test::vertex_list;
+using pmm_test::xy_chart;
 
 struct Quality { double min_area = 1e300, min_angle = 1e300; };
 
@@ -221,72 +134,29 @@ void check_seam(const Mesh& out, const PMM::Stitch_result& r)
   BOOST_TEST(bad == 0u);
 }
 
-/// what the flat test needs to know
-struct Flat_case
-{
-  std::vector<Point_2> chart;
-  double r;
-};
-
-struct Seam_quality
-{
-  double target_side = 1e300, region_side = 1e300, target_area = 1e300, region_area = 1e300;
-  std::size_t faces = 0, below_1deg = 0, below_5deg = 0;
-};
-
-/// min angle (degrees) and area of the output faces touching the seam, separately for the faces that
-/// come from the target (all vertices from the target copy) and from the region
+/// the vertex count of a stitch output, computed from its parts: the kept target vertices, the seam
+/// vertices that are not kept target vertices, the region's vertices off the loop, the Steiner
+/// vertices and (remeshed) the points put on kept target edges
 template <typename Mesh>
-Seam_quality seam_quality(const Mesh& out, const PMM::Stitch_result& r)
+std::size_t expected_vertex_count(const PMM::Stitch_result& res, const Mesh& disk, std::size_t loop_size, Seam mode)
 {
-  auto vl = vertex_list(out);
-  std::map<typename boost::graph_traits<Mesh>::vertex_descriptor, std::size_t> idx;
-  for(std::size_t i = 0; i < vl.size(); ++i) idx[vl[i]] = i;
-  // output order: the target copy (kept vertices, seam, points of the remeshed strip), then the
-  // region's other vertices, then the Steiner vertices of split region faces
-  std::set<std::size_t> seam(r.seam.begin(), r.seam.end());
-  std::size_t first_region = vl.size();
-  for(auto x : r.source_to_output)
-    if(x >= 0 && !seam.count(static_cast<std::size_t>(x))) first_region = (std::min)(first_region, static_cast<std::size_t>(x));
-  Seam_quality q;
-  for(auto f : faces(out)) {
-    std::vector<std::array<double, 3> > p;
-    bool touch = false, target_side = true;
-    for(auto h : halfedges_around_face(halfedge(f, out), out)) {
-      const std::size_t i = idx[target(h, out)];
-      p.push_back(d3(get(CGAL::vertex_point, out, target(h, out))));
-      touch = touch || seam.count(i);
-      target_side = target_side && i < first_region;
-    }
-    if(!touch) continue;
-    const double a = min_angle_deg(p[0], p[1], p[2]), ar = tri_area(p[0], p[1], p[2]);
-    ++q.faces;
-    if(a < 1) ++q.below_1deg;
-    if(a < 5) ++q.below_5deg;
-    if(target_side) { q.target_side = (std::min)(q.target_side, a); q.target_area = (std::min)(q.target_area, ar); }
-    else { q.region_side = (std::min)(q.region_side, a); q.region_area = (std::min)(q.region_area, ar); }
-  }
-  return q;
+  std::set<std::ptrdiff_t> kept;
+  for(auto x : res.target_to_output) if(x >= 0) kept.insert(x);
+  std::size_t new_seam = 0;
+  for(auto x : res.seam) if(!kept.count(static_cast<std::ptrdiff_t>(x))) ++new_seam;
+  return kept.size() + new_seam + (num_vertices(disk) - loop_size) + res.number_of_steiner_vertices +
+         (mode == REMESHED ? res.number_of_split_target_edges : 0u);
 }
 
 template <typename Mesh, typename OutMesh = Mesh>
-Seam_quality run_flat(double tolerance, int nloop, unsigned seed, bool check_exact_area, Seam mode = REMESHED)
+Seam_quality run_flat(double tolerance, int nloop, unsigned seed, bool check_exact_area, Seam mode = REMESHED,
+                      PMM::Stitch_result* res_out = nullptr)
 {
-  Mesh target = pmm_test::make_flat_grid<Mesh>(24, 24, 1., 1., 0.2, seed); // jitter 0.2: no flipped triangle
-  const double cx = 0.5, cy = 0.5, r = 0.27;
-  auto omega = faces_where(target, [&](double x, double y, double) { return std::hypot(x - cx, y - cy) < 0.42; });
-  std::vector<Point_3> border;
-  std::vector<Point_2> chart;
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> u(-0.3, 0.3);
-  for(int j = 0; j < nloop; ++j) {
-    const double a = 2 * pi * (j + u(rng)) / nloop;
-    border.emplace_back(cx + r * std::cos(a), cy + r * std::sin(a), 0.);
-    chart.emplace_back(border.back().x(), border.back().y());
-  }
-  const int R = 6;
-  Mesh disk = make_disk<Mesh>(border, Point_3(cx, cy, 0), R, 0.2);
-  auto loop = disk_border(disk, nloop, R);
+  pmm_test::Flat_case<Mesh> fc(nloop, seed);
+  const Mesh &target = fc.target, &disk = fc.disk;
+  const auto &omega = fc.omega;
+  const auto &chart = fc.chart;
+  const auto &loop = fc.loop;
   const double target_area = PMP::area(target), disk_area = PMP::area(disk);
   const long target_euler = euler(target);
   const Quality q_in_t = quality(target), q_in_d = quality(disk);
@@ -332,6 +202,16 @@ Seam_quality run_flat(double tolerance, int nloop, unsigned seed, bool check_exa
   check_seam(out, res);
   BOOST_TEST(res.number_of_removed_target_faces > 0u);
   if(!remeshed) BOOST_TEST(res.number_of_split_target_edges > 0u);
+  // the counts: the output's vertices are its parts'; embedded, each loop point is a target
+  // vertex, a point of a split edge or the centre of a split face; remeshed, nothing is snapped
+  BOOST_TEST(num_vertices(out) == expected_vertex_count(res, disk, loop.size(), mode));
+  if(remeshed)
+    BOOST_TEST(res.number_of_snapped_points + res.number_of_split_target_faces == 0u);
+  else
+    BOOST_TEST(res.number_of_loop_points_on_target_vertices + res.number_of_loop_points_on_target_edges +
+               res.number_of_split_target_faces == loop.size());
+  if(!remeshed && tolerance == 0) BOOST_TEST(res.number_of_snapped_points == 0u);
+  if(!remeshed) BOOST_TEST((res.snap_tolerance_used == tolerance || res.snap_tolerance_used == 0.)); // 0: retried
 
   // target vertices: exact coordinates outside, removed inside
   auto tl = vertex_list(target), ol = vertex_list(out);
@@ -375,14 +255,14 @@ Seam_quality run_flat(double tolerance, int nloop, unsigned seed, bool check_exa
   // quality at the seam
   std::set<std::size_t> seam(res.seam.begin(), res.seam.end());
   const Quality qs = quality(out, &seam), qa = quality(out);
-  std::cout << "flat " << (remeshed ? "remeshed" : "embedded") << " (tol " << tolerance << ", " << nloop << " loop points): V=" << num_vertices(out)
+  BOOST_TEST_MESSAGE("flat " << (remeshed ? "remeshed" : "embedded") << " (tol " << tolerance << ", " << nloop << " loop points): V=" << num_vertices(out)
             << " F=" << num_faces(out) << " seam=" << res.number_of_seam_vertices
             << " removed=" << res.number_of_removed_target_faces << " split edges=" << res.number_of_split_target_edges
             << " split faces=" << res.number_of_split_target_faces << " snapped=" << res.number_of_snapped_points
             << " | area rel err " << std::abs(got - expected) / expected
             << " | min area in: target " << q_in_t.min_area << " region " << q_in_d.min_area
             << " seam " << qs.min_area << " | min angle in: target " << q_in_t.min_angle << " region "
-            << q_in_d.min_angle << " seam " << qs.min_angle << " all " << qa.min_angle << std::endl;
+            << q_in_d.min_angle << " seam " << qs.min_angle << " all " << qa.min_angle);
   BOOST_TEST(qs.min_area > 0);
   const Seam_quality sq = seam_quality(out, res);
   if(remeshed) {
@@ -402,6 +282,7 @@ Seam_quality run_flat(double tolerance, int nloop, unsigned seed, bool check_exa
     // equilateral, area (sqrt(3)/4) (tolerance h)^2, and the rows coarsen away from it)
     BOOST_TEST(qs.min_area >= 0.1 * tolerance * tolerance * h * h);
   }
+  if(res_out) *res_out = res;
   return sq;
 }
 
@@ -427,24 +308,27 @@ BOOST_AUTO_TEST_CASE(flat_surface_mesh_with_snapping)
   run_flat<SM>(-1, 7, 6u, false, EMBEDDED);   // loop much coarser than the target
   for(unsigned seed : {1u, 4u}) run_flat<SM>(1e-3, 40, seed, false, EMBEDDED);
 }
+// The snap tolerances and loop sizes of the sweep of bench_stitch (which prints the smallest seam
+// angles of the table in benchmark/README.md), on fewer loops: for every tolerance, each run_flat
+// check (a valid triangle mesh with the target's Euler characteristic, a closed seam, the target
+// kept exactly away from the loop and removed inside it, the region's vertices where they were,
+// loop points moved by at most 0.1 x the tolerance, the area to within 0.2 x the tolerance, the
+// output's vertex count from its parts, every loop point placed once; remeshed: the strip's angles
+// on the target side at least 20.7 degrees or the target's smallest; embedded: the seam triangles
+// no smaller than the tolerance allows); and at every tolerance at least one seam face.
 BOOST_AUTO_TEST_CASE(tolerance_sweep)
 {
-  // the smallest angle at the seam against the snap tolerance of the embedding, and with the
-  // remeshed strip (tolerance -1 below) (10 random loops each), for the record
   for(int nloop : {12, 40, 150})
-  for(double tol : {-1., 0., 1e-3, 1e-2, 0.05, 0.1, 0.2}) {
-    Seam_quality w;
-    for(unsigned seed = 20; seed < 30; ++seed) {
-      const Seam_quality q = tol < 0 ? run_flat<SM>(0., nloop, seed, true, REMESHED)
-                                     : run_flat<SM>(tol, nloop, seed, tol == 0, EMBEDDED);
-      w.target_side = (std::min)(w.target_side, q.target_side);
-      w.region_side = (std::min)(w.region_side, q.region_side);
-      w.faces += q.faces; w.below_1deg += q.below_1deg; w.below_5deg += q.below_5deg;
-    }
-    std::cout << "SWEEP loop points " << nloop << (tol < 0 ? std::string(" remeshed") : " embedded tol " + std::to_string(tol)) << ": min seam angle, target side " << w.target_side << " deg, region side "
-              << w.region_side << " deg; seam faces " << w.faces << ", below 1 deg " << w.below_1deg
-              << ", below 5 deg " << w.below_5deg << std::endl;
-  }
+    for(double tol : {-1., 0., 1e-3, 1e-2, 0.05, 0.1, 0.2})
+      for(unsigned seed = 20; seed < 24; ++seed) { // (bench_stitch: 20 to 29)
+        BOOST_TEST_CONTEXT("loop points " << nloop << ", tolerance " << tol << ", seed " << seed) {
+          PMM::Stitch_result r;
+          const Seam_quality q = tol < 0 ? run_flat<SM>(0., nloop, seed, true, REMESHED, &r)
+                                         : run_flat<SM>(tol, nloop, seed, tol == 0, EMBEDDED, &r);
+          BOOST_TEST(q.faces > 0u);
+          BOOST_TEST(r.number_of_seam_vertices >= std::size_t(nloop));
+        }
+      }
 }
 
 BOOST_AUTO_TEST_CASE(flat_polyhedron)
@@ -499,10 +383,13 @@ void run_sphere(int nloop, Seam mode = REMESHED)
   BOOST_TEST(removed > 0u);
   std::set<std::size_t> seam(res.seam.begin(), res.seam.end());
   const Quality qs = quality(out, &seam);
-  std::cout << "sphere (" << nloop << " loop points): V=" << num_vertices(out) << " F=" << num_faces(out)
+  BOOST_TEST_MESSAGE("sphere (" << nloop << " loop points): V=" << num_vertices(out) << " F=" << num_faces(out)
             << " seam=" << res.number_of_seam_vertices << " removed faces=" << res.number_of_removed_target_faces
             << " target min angle " << quality(target).min_angle << " cap min angle " << quality(cap).min_angle
-            << " seam min angle " << qs.min_angle << " seam min area " << qs.min_area << std::endl;
+            << " seam min angle " << qs.min_angle << " seam min area " << qs.min_area);
+  BOOST_TEST(num_vertices(out) == expected_vertex_count(res, cap, loop.size(), mode));
+  BOOST_TEST(num_faces(out) == 2 * num_vertices(out) - 4); // a closed triangle mesh of genus 0
+  BOOST_TEST(res.number_of_removed_target_faces > 0u);
   BOOST_TEST(qs.min_area > 0);
 }
 
@@ -552,13 +439,7 @@ BOOST_AUTO_TEST_CASE(region_face_with_two_split_border_edges)
     BOOST_TEST(res.number_of_steiner_vertices >= 1u);
     // vertex count: kept target vertices + new seam vertices + region interior vertices + Steiner
     // vertices (+ remeshed: the points put on kept target edges)
-    std::set<std::ptrdiff_t> kept;
-    for(auto x : res.target_to_output) if(x >= 0) kept.insert(x);
-    std::size_t new_seam = 0;
-    for(auto x : res.seam) if(!kept.count(static_cast<std::ptrdiff_t>(x))) ++new_seam;
-    BOOST_TEST(num_vertices(out) == kept.size() + new_seam + (num_vertices(disk) - loop.size()) +
-                                    res.number_of_steiner_vertices +
-                                    (mode == REMESHED ? res.number_of_split_target_edges : 0u));
+    BOOST_TEST(num_vertices(out) == expected_vertex_count(res, disk, loop.size(), mode));
     const double expected = PMP::area(target) - polygon_area(chart) + PMP::area(disk);
     BOOST_TEST(std::abs(PMP::area(out) - expected) <= 1e-12 * expected);
   }
@@ -660,12 +541,17 @@ void run_real(const std::string& name, std::size_t seed_vertex, int rings, Seam 
   BOOST_TEST(wrong == 0u);
   std::set<std::size_t> seam(res.seam.begin(), res.seam.end());
   const Seam_quality q = seam_quality(out, res);
-  std::cout << name << (mode == REMESHED ? " remeshed" : " embedded") << ": target V=" << num_vertices(tm) << " chi=" << euler(tm) << ", Ω1 " << omega.size()
+  BOOST_TEST_MESSAGE(name << (mode == REMESHED ? " remeshed" : " embedded") << ": target V=" << num_vertices(tm) << " chi=" << euler(tm) << ", Ω1 " << omega.size()
             << " faces, removed " << res.number_of_removed_target_faces << ", seam " << res.number_of_seam_vertices
             << ", snapped " << res.number_of_snapped_points << ", flips " << res.number_of_flips
             << " | min seam angle target side " << q.target_side << " region side " << q.region_side
-            << " (target min angle " << quality(tm).min_angle << ", dome " << quality(dome).min_angle << ")"
-            << std::endl;
+            << " (target min angle " << quality(tm).min_angle << ", dome " << quality(dome).min_angle << ")");
+  BOOST_TEST(num_vertices(out) == expected_vertex_count(res, dome, loop.size(), mode));
+  BOOST_TEST(res.number_of_seam_vertices >= loop.size());
+  BOOST_TEST(res.number_of_removed_target_faces > 0u);
+  if(mode == REMESHED) BOOST_TEST(res.number_of_snapped_points == 0u);
+  else BOOST_TEST(res.number_of_loop_points_on_target_vertices + res.number_of_loop_points_on_target_edges +
+                  res.number_of_split_target_faces == loop.size());
 }
 
 BOOST_AUTO_TEST_CASE(real_meshes)
@@ -735,12 +621,17 @@ Quality run_snap(int kind, double eps, double tolerance, PMM::Stitch_result* res
   const double expected = PMP::area(target) - polygon_area(chart) + PMP::area(disk);
   BOOST_TEST(std::abs(PMP::area(out) - expected) <= 1e-6);
   const Quality q = quality(out), qt = quality(target), qd = quality(disk);
-  std::cout << (mode == REMESHED ? "remeshed" : "embedded") << " snap kind " << kind << " eps " << eps << " tol " << tolerance << ": on vertices "
+  BOOST_TEST_MESSAGE((mode == REMESHED ? "remeshed" : "embedded") << " snap kind " << kind << " eps " << eps << " tol " << tolerance << ": on vertices "
             << res.number_of_loop_points_on_target_vertices << ", on edges " << res.number_of_loop_points_on_target_edges
             << ", passed through " << res.number_of_vertices_passed_through << ", snapped " << res.number_of_snapped_points
             << ", split faces " << res.number_of_split_target_faces << " | min area out " << q.min_area << " (inputs "
             << (std::min)(qt.min_area, qd.min_area) << "), min angle out " << q.min_angle << " (inputs "
-            << (std::min)(qt.min_angle, qd.min_angle) << ")" << std::endl;
+            << (std::min)(qt.min_angle, qd.min_angle) << ")");
+  BOOST_TEST(num_vertices(out) == expected_vertex_count(res, disk, loop.size(), mode));
+  if(mode == EMBEDDED)
+    BOOST_TEST(res.number_of_loop_points_on_target_vertices + res.number_of_loop_points_on_target_edges +
+               res.number_of_split_target_faces == loop.size());
+  else BOOST_TEST(res.number_of_snapped_points == 0u);
   if(mode == REMESHED) { // the strip is refined to 20.7 degrees; the other faces are the inputs'
     BOOST_TEST(res.remeshed_strip_quality_reached);
     BOOST_TEST(q.min_angle >= (std::min)({20., qt.min_angle, qd.min_angle}) - 1e-9);
@@ -808,7 +699,7 @@ BOOST_AUTO_TEST_CASE(two_loop_points_on_one_vertex)
       } catch(const PMM::Invalid_input& e) {
         BOOST_TEST((e.code() == PMM::Error_code::DEGENERATE_INPUT));
         BOOST_TEST(e.index() == 4u);
-        std::cout << "expected: " << e.what() << std::endl;
+        BOOST_TEST_MESSAGE("expected: " << e.what());
       }
       BOOST_TEST(num_vertices(out) == 0u);
       continue;
@@ -863,8 +754,8 @@ BOOST_AUTO_TEST_CASE(two_loop_points_on_one_vertex)
       BOOST_TEST(std::hypot(p4[0] - chart[4].x(), p4[1] - chart[4].y()) < 2e-9);
       BOOST_TEST(std::hypot(p4[0] - g.x(), p4[1] - g.y()) > 0.5e-9);
       const Quality q = quality(out), qd = quality(disk);
-      std::cout << "two points near one vertex (variant " << variant << ", tol " << tol << "): min area out "
-                << q.min_area << " (region input " << qd.min_area << ")" << std::endl;
+      BOOST_TEST_MESSAGE("two points near one vertex (variant " << variant << ", tol " << tol << "): min area out "
+                         << q.min_area << " (region input " << qd.min_area << ")");
       BOOST_TEST(q.min_area > 0);
     }
   }
@@ -990,7 +881,7 @@ void expect_error(F f, PMM::Error_code code, const Error_setup& s)
     BOOST_ERROR("no exception");
   } catch(const PMM::Invalid_input& e) {
     BOOST_TEST((e.code() == code), "got " << e.what());
-    std::cout << "expected: " << e.what() << std::endl;
+    BOOST_TEST_MESSAGE("expected: " << e.what());
   }
   BOOST_TEST((snapshot(s.target) == ts));
   BOOST_TEST((snapshot(s.disk) == ds));
@@ -1166,13 +1057,7 @@ BOOST_AUTO_TEST_CASE(split_face_triangulation)
   std::mt19937 gen(7);
   std::uniform_real_distribution<double> u(0., 1.);
   using P = K::Point_3;
-  auto angle_min = [](const P& a, const P& b, const P& c) {
-    auto ang = [](const P& o, const P& x, const P& y) {
-      const K::Vector_3 v = x - o, w = y - o;
-      return std::acos((std::max)(-1., (std::min)(1., v * w / std::sqrt(v.squared_length() * w.squared_length())))) * 180 / std::acos(-1.);
-    };
-    return (std::min)({ang(a, b, c), ang(b, c, a), ang(c, a, b)});
-  };
+  auto angle_min = [](const P& a, const P& b, const P& c) { return min_angle_deg(d3(a), d3(b), d3(c)); };
   int better = 0, compared = 0;
   for(int trial = 0; trial < 60; ++trial) {
     std::vector<P> pts;
@@ -1297,10 +1182,12 @@ BOOST_AUTO_TEST_CASE(constrained_region_faces_stay_whole)
       if(on_loop && !found) ++(all ? split_left : split_right);
     }
     const Seam_quality sq = seam_quality(out, res);
-    std::cout << "constrained region faces " << (constrained ? "whole" : "free") << ": points on loop segments "
+    BOOST_TEST_MESSAGE("constrained region faces " << (constrained ? "whole" : "free") << ": points on loop segments "
               << res.number_of_points_on_loop_segments << ", split loop faces left " << split_left << " right "
-              << split_right << ", seam min angle target side " << sq.target_side << " region side " << sq.region_side
-              << std::endl;
+              << split_right << ", seam min angle target side " << sq.target_side << " region side " << sq.region_side);
+    // the segments are about 5 target edges long: the refinement puts points on them
+    BOOST_TEST(res.number_of_points_on_loop_segments > 0u);
+    BOOST_TEST(num_vertices(out) == expected_vertex_count(res, disk, loop.size(), REMESHED));
     // the right half is split in both runs (its faces are free), the left half only without constraints
     BOOST_TEST(split_right > 0u);
     if(constrained) {
@@ -1394,9 +1281,12 @@ BOOST_AUTO_TEST_CASE(strip_relaxation_on_a_steep_target)
       }
       if(at_steiner) strip_min[relax] = (std::min)(strip_min[relax], min_angle_deg(p[0], p[1], p[2]));
     }
-    std::cout << "steep target, relax_seam " << relax << ": smallest angle at Steiner points " << strip_min[relax]
+    BOOST_TEST_MESSAGE("steep target, relax_seam " << relax << ": smallest angle at Steiner points " << strip_min[relax]
               << " degrees, " << res.number_of_relaxed_strip_vertices << " strip points moved, "
-              << res.number_of_flips << " flips, " << res.number_of_steiner_vertices << " Steiner points" << std::endl;
+              << res.number_of_flips << " flips, " << res.number_of_steiner_vertices << " Steiner points");
+    // the strip's Steiner points found here are among the stitch's Steiner vertices
+    BOOST_TEST(steiner.size() <= res.number_of_steiner_vertices);
+    BOOST_TEST(num_vertices(out) == expected_vertex_count(res, disk, loop.size(), REMESHED));
   }
   BOOST_TEST(strip_min[1] > strip_min[0] + 3.); // (measured: 9.3 -> 18.6 degrees)
 }
@@ -1404,19 +1294,20 @@ BOOST_AUTO_TEST_CASE(strip_relaxation_on_a_steep_target)
 // The seam relaxation on the region's side (internal::relax_region_seam), on its own: a jittered
 // grid, the target outside a square seam, the region inside it with a fixed block (the feature)
 // in its middle, and region vertices next to the seam pushed almost onto it (caps and needles, as
-// the deformation makes them). Flat (z = 0), on a paraboloid, and flat with the pushed vertices
-// made seam vertices (a zigzag seam: nothing can move, only flips repair). The soup must stay an oriented
-// 2-manifold with the same vertices; the seam, the target's faces, the fixed vertices and their
+// the deformation makes them). Flat (z = 0), on a paraboloid, and flat and on the paraboloid with
+// the pushed vertices made seam vertices (a zigzag seam: nothing can move, only flips repair).
+// The soup must stay an oriented 2-manifold with the same vertices; the seam, the target's faces, the fixed vertices and their
 // faces must not change; flat, every vertex stays in the plane and the region keeps its area with
 // no folded face; the smallest angle at the seam must increase, the largest distortion of a source
-// triangle must not; and no flip that the rule allows may be left (checked here independently on
-// the result).
+// triangle must not; and no flip that would improve a pair is left (checked on the result by brute
+// force with the test's own geometry: the pair's smallest angle from the law of cosines, and flat,
+// the empty-circle property that such flips converge to).
 BOOST_AUTO_TEST_CASE(seam_relaxation)
 {
   using V3 = std::array<double, 3>;
   using Tri = std::array<std::size_t, 3>;
-  for(int scenario = 0; scenario < 3; ++scenario) {
-    const bool curved = scenario == 1, zigzag = scenario == 2;
+  for(int scenario = 0; scenario < 4; ++scenario) {
+    const bool curved = scenario == 1 || scenario == 3, zigzag = scenario >= 2;
     std::mt19937 gen(curved ? 11 : 5);
     std::uniform_real_distribution<double> jitter(-0.15, 0.15);
     const int N = 14, lo = 3, hi = 10; // the seam: the border of the square [lo, hi]^2
@@ -1471,7 +1362,8 @@ BOOST_AUTO_TEST_CASE(seam_relaxation)
     const std::vector<Tri> polygons0 = polygons;
     const std::vector<V3> pos0 = pos;
 
-    auto angle = [&](const Tri& t) { return PMM::internal::smallest_angle(pos[t[0]], pos[t[1]], pos[t[2]]); };
+    // (radians, the test's own code: never the relaxer's helpers)
+    auto angle = [&](const Tri& t) { return min_angle_deg(pos[t[0]], pos[t[1]], pos[t[2]]) * pi / 180; };
     auto normal = [&](const Tri& t) {
       const V3 u = {pos[t[1]][0] - pos[t[0]][0], pos[t[1]][1] - pos[t[0]][1], pos[t[1]][2] - pos[t[0]][2]};
       const V3 w = {pos[t[2]][0] - pos[t[0]][0], pos[t[2]][1] - pos[t[0]][1], pos[t[2]][2] - pos[t[0]][2]};
@@ -1515,7 +1407,7 @@ BOOST_AUTO_TEST_CASE(seam_relaxation)
     BOOST_TEST_MESSAGE("  largest sigma1/sigma2 of a source triangle " << worst_before << " -> " << worst_after);
     BOOST_TEST(worst_after <= worst_before); // a move never makes its faces' worst distortion larger
     const double after = at_seam_min(polygons);
-    BOOST_TEST_MESSAGE((curved ? "paraboloid" : zigzag ? "zigzag" : "flat") << ": smallest angle at the seam " << before * 180 / pi
+    BOOST_TEST_MESSAGE((zigzag ? (curved ? "zigzag on the paraboloid" : "zigzag") : curved ? "paraboloid" : "flat") << ": smallest angle at the seam " << before * 180 / pi
                        << " -> " << after * 180 / pi << " degrees, " << counts.moved_vertices.size()
                        << " vertices moved, " << counts.flips << " flips");
     const std::size_t below_after = below(polygons, bound);
@@ -1562,8 +1454,16 @@ BOOST_AUTO_TEST_CASE(seam_relaxation)
       BOOST_TEST_MESSAGE("paraboloid: largest distance of a vertex to the surface " << off);
       BOOST_TEST(off < 0.05);
     }
-    // no allowed flip is left: a pair of free region faces at the seam (or around a moved
-    // vertex) below the bound that a flip would improve without folding or duplicating an edge
+    // no improving flip is left, by brute force on the result. The relaxer's scope: the region
+    // faces without a fixed vertex that have a seam vertex or a free vertex (a vertex off the seam
+    // of a region face at the seam without a fixed vertex, before the relaxation); only pairs with
+    // an angle below the bound are repaired. For every edge between two such faces, whose other
+    // diagonal is no edge yet and whose flip is sound (both new triangles non-degenerate, their
+    // normals within 50 degrees of the pair's mean normal: the relaxer allows 60), the flip must
+    // not increase the pair's smallest angle beyond rounding. The angles here come from the edge
+    // lengths (law of cosines); flat, independently of any angle, each such edge with a strictly
+    // convex quadrilateral must be locally Delaunay (Lawson: a flip increases the smallest angle of
+    // a convex quadrilateral exactly when the fourth vertex is inside the first face's circumcircle).
     std::vector<char> movable(pos.size(), 0);
     for(std::size_t f = first_region; f < polygons0.size(); ++f) {
       const Tri& t = polygons0[f];
@@ -1578,32 +1478,65 @@ BOOST_AUTO_TEST_CASE(seam_relaxation)
         face_of[{a, b}] = f;
         edges.insert({(std::min)(a, b), (std::max)(a, b)});
       }
-    auto free_face = [&](std::size_t f) {
+    auto in_scope = [&](std::size_t f) {
       const Tri& t = polygons[f];
       if(f < first_region || fixed[t[0]] || fixed[t[1]] || fixed[t[2]]) return false;
       return bool(seam[t[0]] || seam[t[1]] || seam[t[2]] || movable[t[0]] || movable[t[1]] || movable[t[2]]);
     };
-    std::size_t left = 0;
+    auto length = [&](std::size_t x, std::size_t y) {
+      return std::sqrt(CGAL::square(pos[x][0] - pos[y][0]) + CGAL::square(pos[x][1] - pos[y][1]) +
+                       CGAL::square(pos[x][2] - pos[y][2]));
+    };
+    auto smallest_by_lengths = [&](std::size_t x, std::size_t y, std::size_t z) { // radians, 0 if degenerate
+      std::array<double, 3> l = {length(y, z), length(z, x), length(x, y)};
+      std::sort(l.begin(), l.end()); // the smallest angle is opposite the shortest side
+      if(!(l[0] > 0.) || !(l[0] + l[1] > l[2])) return 0.;
+      return std::acos((std::min)(1., (l[1] * l[1] + l[2] * l[2] - l[0] * l[0]) / (2 * l[1] * l[2])));
+    };
+    auto cosine = [](const V3& u, const V3& w) {
+      return (u[0] * w[0] + u[1] * w[1] + u[2] * w[2]) /
+             std::sqrt((u[0] * u[0] + u[1] * u[1] + u[2] * u[2]) * (w[0] * w[0] + w[1] * w[1] + w[2] * w[2]));
+    };
+    auto orient = [&](std::size_t x, std::size_t y, std::size_t z) { // twice the signed area in the plane
+      return (pos[y][0] - pos[x][0]) * (pos[z][1] - pos[x][1]) - (pos[y][1] - pos[x][1]) * (pos[z][0] - pos[x][0]);
+    };
+    auto incircle = [&](std::size_t a, std::size_t b, std::size_t c, std::size_t d) { // > 0: d inside (abc ccw)
+      double m[3][3];
+      const std::size_t p[3] = {a, b, c};
+      for(int r = 0; r < 3; ++r) {
+        const double x = pos[p[r]][0] - pos[d][0], y = pos[p[r]][1] - pos[d][1];
+        m[r][0] = x; m[r][1] = y; m[r][2] = x * x + y * y;
+      }
+      return m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) +
+             m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
+    };
+    std::size_t pairs = 0, improvable = 0, not_delaunay = 0;
     for(std::size_t f = first_region; f < polygons.size(); ++f)
       for(int k = 0; k < 3; ++k) {
         const std::size_t a = polygons[f][k], b = polygons[f][(k + 1) % 3], c = polygons[f][(k + 2) % 3];
         auto it = face_of.find({b, a});
-        if(it == face_of.end() || !free_face(f) || !free_face(it->second)) continue;
+        if(it == face_of.end() || !in_scope(f) || !in_scope(it->second)) continue;
         const Tri& g = polygons[it->second];
         const std::size_t d = g[0] + g[1] + g[2] - a - b;
-        const double old_angle = (std::min)(angle(polygons[f]), angle(g));
-        if(!(old_angle < bound) || edges.count({(std::min)(c, d), (std::max)(c, d)})) continue;
+        const double old_angle = (std::min)(smallest_by_lengths(a, b, c), smallest_by_lengths(b, a, d));
+        if(!(old_angle < bound * (1 - 1e-9)) || edges.count({(std::min)(c, d), (std::max)(c, d)})) continue;
         const Tri nf = {a, d, c}, ng = {b, c, d};
-        if(!((std::min)(angle(nf), angle(ng)) > old_angle * (1 + 1e-9))) continue;
-        const V3 m1 = normal(polygons[f]), m2 = normal(g), n1 = normal(nf), n2 = normal(ng);
+        const V3 m1 = normal(polygons[f]), m2 = normal(g);
         const V3 mean = {m1[0] + m2[0], m1[1] + m2[1], m1[2] + m2[2]};
-        auto cosine = [](const V3& u, const V3& w) {
-          return (u[0] * w[0] + u[1] * w[1] + u[2] * w[2]) /
-                 std::sqrt((u[0] * u[0] + u[1] * u[1] + u[2] * u[2]) * (w[0] * w[0] + w[1] * w[1] + w[2] * w[2]));
-        };
-        if(cosine(n1, mean) >= 0.5 && cosine(n2, mean) >= 0.5) ++left;
+        const double cos50 = std::cos(50 * pi / 180);
+        const double new_angle = (std::min)(smallest_by_lengths(a, d, c), smallest_by_lengths(b, c, d));
+        if(!(new_angle > 0.) || !(cosine(normal(nf), mean) >= cos50) || !(cosine(normal(ng), mean) >= cos50)) continue;
+        ++pairs;
+        if(new_angle > old_angle * (1 + 1e-6)) ++improvable;
+        if(!curved && orient(a, d, c) > 0. && orient(b, c, d) > 0.) {
+          double L = 0.;
+          for(std::size_t x : {a, b, c, d}) for(std::size_t y : {a, b, c, d}) L = (std::max)(L, length(x, y));
+          if(incircle(a, b, c, d) > 1e-6 * L * L * L * L) ++not_delaunay;
+        }
       }
-    BOOST_TEST(left == 0u);
+    BOOST_TEST_MESSAGE("  " << pairs << " flippable pairs below the bound left");
+    BOOST_TEST(improvable == 0u);
+    BOOST_TEST(not_delaunay == 0u);
   }
 }
 
