@@ -653,8 +653,8 @@ private:
 /// is placed exactly at the target point of `c_i`, and no target vertex is shared with the seam.
 /// The strip's triangles are chords of the target near the seam (their vertices are on the
 /// target surface). On jittered grids `test_stitch` checks that the target side of the seam has
-/// no angle below the smaller of 20.7 degrees and the target region's smallest; its
-/// `tolerance_sweep` prints the smallest seam angles of both ways (benchmark/README.md).
+/// no angle below the smaller of 20.7 degrees and the target region's smallest; the benchmark
+/// `bench_stitch` prints the smallest seam angles of both ways (benchmark/README.md).
 ///
 /// <b>Exact embedding (`Seam_triangulation::EMBEDDED`).</b> The polyline `c_0 c_1 .. c_{n-1} c_0`
 /// is embedded exactly in the chart triangulation of `Ω1`: each `c_i` becomes a vertex (a target
@@ -684,7 +684,7 @@ private:
 /// `snap_tolerance × min(ℓ(x), |c_i c_{i+1}|)` of a vertex (strictly between its ends) goes
 /// through it. So snapping moves the seam by at most that fraction of the local edge length of
 /// either mesh, and removes the thinnest triangles (the smallest seam angle grows with the
-/// tolerance: `test_stitch`'s `tolerance_sweep`). A vertex that is already on
+/// tolerance: `bench_stitch`). A vertex that is already on
 /// the loop is never snapped to (two loop points are never merged; a loop point close to a taken
 /// vertex is inserted where it is). If snapping makes the polyline touch itself (a loop that
 /// comes within the tolerance of itself), the embedding is redone without snapping
