@@ -270,7 +270,7 @@ Merge_check check_merge(const Mesh& source, const std::vector<Mesh::Face_index>&
     // region faces or faces of region flips: none without either, the region's faces are zipped
     // whole otherwise; and a source border edge that received seam points makes pieces with a
     // Steiner vertex (the first row: one on each of its seam segments, two at least)
-    if(r.stitch.number_of_split_source_edges == 0 && r.stitch.number_of_region_flips == 0) {
+    if(r.stitch.number_of_split_source_edges == 0 && r.stitch.region_relaxation.number_of_flips == 0) {
       BOOST_CHECK_EQUAL(n_new_region, 0u);
       BOOST_CHECK_EQUAL(below_region_side, 0u);
     }
@@ -490,8 +490,8 @@ BOOST_AUTO_TEST_CASE(seam_relaxation_on_a_wrinkled_band)
                                         angle0, PMM::parameters::feature_proximity(0.5, paper_parameters()))));
   BOOST_CHECK(CGAL::is_valid_polygon_mesh(relaxed) && CGAL::is_closed(relaxed));
   BOOST_CHECK_EQUAL(euler(relaxed), euler(target));
-  BOOST_CHECK(r0.stitch.number_of_relaxed_region_vertices == 0u && r0.stitch.number_of_region_flips == 0u);
-  BOOST_CHECK(r1.stitch.number_of_relaxed_region_vertices > 0u);
+  BOOST_CHECK(r0.stitch.region_relaxation.number_of_moved_vertices == 0u && r0.stitch.region_relaxation.number_of_flips == 0u);
+  BOOST_CHECK(r1.stitch.region_relaxation.number_of_moved_vertices > 0u);
   BOOST_REQUIRE((r1.boundary.vertices == r0.boundary.vertices));
   BOOST_CHECK_EQUAL(r1.feature_distortion.mean_conformal, r0.feature_distortion.mean_conformal);
   std::set<Mesh::Vertex_index> feature_vertices;
@@ -505,8 +505,8 @@ BOOST_AUTO_TEST_CASE(seam_relaxation_on_a_wrinkled_band)
   const Seam_side with = region_side_at_seam(relaxed, r1), without = region_side_at_seam(plain, r0);
   BOOST_TEST_MESSAGE("region side at the seam: smallest angle " << without.min_angle << " -> " << with.min_angle
                      << " degrees, below the inputs' " << inputs << ": " << without.below_inputs << " -> "
-                     << with.below_inputs << " (" << r1.stitch.number_of_relaxed_region_vertices << " vertices moved, "
-                     << r1.stitch.number_of_region_flips << " flips); region mean sigma1/sigma2 "
+                     << with.below_inputs << " (" << r1.stitch.region_relaxation.number_of_moved_vertices << " vertices moved, "
+                     << r1.stitch.region_relaxation.number_of_flips << " flips); region mean sigma1/sigma2 "
                      << r0.region_distortion.mean_conformal << " -> " << r1.region_distortion.mean_conformal);
   BOOST_CHECK(with.min_angle >= without.min_angle);
   BOOST_CHECK(with.below_inputs < without.below_inputs);

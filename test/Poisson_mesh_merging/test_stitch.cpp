@@ -137,6 +137,12 @@ void check_seam(const Mesh& out, const PMM::Stitch_result& r)
 /// the vertex count of a stitch output, computed from its parts: the kept target vertices, the seam
 /// vertices that are not kept target vertices, the region's vertices off the loop, the Steiner
 /// vertices and (remeshed) the points put on kept target edges
+/// the stitch's Steiner vertices: in split region faces and, remeshed, in the strip
+std::size_t steiner_vertices(const PMM::Stitch_result& res)
+{
+  return res.number_of_region_steiner_vertices + res.remeshed.number_of_steiner_vertices;
+}
+
 template <typename Mesh>
 std::size_t expected_vertex_count(const PMM::Stitch_result& res, const Mesh& disk, std::size_t loop_size, Seam mode)
 {
@@ -144,8 +150,8 @@ std::size_t expected_vertex_count(const PMM::Stitch_result& res, const Mesh& dis
   for(auto x : res.target_to_output) if(x >= 0) kept.insert(x);
   std::size_t new_seam = 0;
   for(auto x : res.seam) if(!kept.count(static_cast<std::ptrdiff_t>(x))) ++new_seam;
-  return kept.size() + new_seam + (num_vertices(disk) - loop_size) + res.number_of_steiner_vertices +
-         (mode == REMESHED ? res.number_of_split_target_edges : 0u);
+  return kept.size() + new_seam + (num_vertices(disk) - loop_size) + steiner_vertices(res) +
+         (mode == REMESHED ? res.remeshed.number_of_points_on_kept_edges : 0u);
 }
 
 template <typename Mesh, typename OutMesh = Mesh>
@@ -173,7 +179,7 @@ Seam_quality run_flat(double tolerance, int nloop, unsigned seed, bool check_exa
                                              omega, xy_chart(target), out,
                                              PMM::parameters::seam_triangulation(mode, PMM::parameters::relax_seam(false)));
     tolerance = 0.1;
-    BOOST_TEST(res.snap_tolerance_used == (remeshed ? 0. : tolerance));
+    BOOST_TEST(res.embedded.snap_tolerance_used == (remeshed ? 0. : tolerance));
   } else
     res = PMM::stitch_into_target(disk, all_faces(disk), get(CGAL::vertex_point, disk), loop, chart, target, omega,
                                   xy_chart(target), out,
@@ -201,17 +207,25 @@ Seam_quality run_flat(double tolerance, int nloop, unsigned seed, bool check_exa
   BOOST_TEST(euler(out) == target_euler);
   check_seam(out, res);
   BOOST_TEST(res.number_of_removed_target_faces > 0u);
-  if(!remeshed) BOOST_TEST(res.number_of_split_target_edges > 0u);
+  if(!remeshed) BOOST_TEST(res.embedded.number_of_split_target_edges > 0u);
+  // each mode fills its own group only
+  if(remeshed)
+    BOOST_TEST(res.embedded.number_of_split_target_edges + res.embedded.number_of_flips +
+               res.embedded.number_of_loop_points_on_target_vertices + res.embedded.number_of_vertices_passed_through == 0u);
+  else
+    BOOST_TEST((res.remeshed.number_of_steiner_vertices + res.remeshed.number_of_points_on_kept_edges +
+                res.remeshed.number_of_points_on_loop_segments + res.remeshed.number_of_flips == 0u &&
+                res.remeshed.quality_reached));
   // the counts: the output's vertices are its parts'; embedded, each loop point is a target
   // vertex, a point of a split edge or the centre of a split face; remeshed, nothing is snapped
   BOOST_TEST(num_vertices(out) == expected_vertex_count(res, disk, loop.size(), mode));
   if(remeshed)
-    BOOST_TEST(res.number_of_snapped_points + res.number_of_split_target_faces == 0u);
+    BOOST_TEST(res.embedded.number_of_snapped_points + res.embedded.number_of_split_target_faces == 0u);
   else
-    BOOST_TEST(res.number_of_loop_points_on_target_vertices + res.number_of_loop_points_on_target_edges +
-               res.number_of_split_target_faces == loop.size());
-  if(!remeshed && tolerance == 0) BOOST_TEST(res.number_of_snapped_points == 0u);
-  if(!remeshed) BOOST_TEST((res.snap_tolerance_used == tolerance || res.snap_tolerance_used == 0.)); // 0: retried
+    BOOST_TEST(res.embedded.number_of_loop_points_on_target_vertices + res.embedded.number_of_loop_points_on_target_edges +
+               res.embedded.number_of_split_target_faces == loop.size());
+  if(!remeshed && tolerance == 0) BOOST_TEST(res.embedded.number_of_snapped_points == 0u);
+  if(!remeshed) BOOST_TEST((res.embedded.snap_tolerance_used == tolerance || res.embedded.snap_tolerance_used == 0.)); // 0: retried
 
   // target vertices: exact coordinates outside, removed inside
   auto tl = vertex_list(target), ol = vertex_list(out);
@@ -257,8 +271,9 @@ Seam_quality run_flat(double tolerance, int nloop, unsigned seed, bool check_exa
   const Quality qs = quality(out, &seam), qa = quality(out);
   BOOST_TEST_MESSAGE("flat " << (remeshed ? "remeshed" : "embedded") << " (tol " << tolerance << ", " << nloop << " loop points): V=" << num_vertices(out)
             << " F=" << num_faces(out) << " seam=" << res.number_of_seam_vertices
-            << " removed=" << res.number_of_removed_target_faces << " split edges=" << res.number_of_split_target_edges
-            << " split faces=" << res.number_of_split_target_faces << " snapped=" << res.number_of_snapped_points
+            << " removed=" << res.number_of_removed_target_faces << " split edges=" << res.embedded.number_of_split_target_edges
+            << " points on kept edges=" << res.remeshed.number_of_points_on_kept_edges
+            << " split faces=" << res.embedded.number_of_split_target_faces << " snapped=" << res.embedded.number_of_snapped_points
             << " | area rel err " << std::abs(got - expected) / expected
             << " | min area in: target " << q_in_t.min_area << " region " << q_in_d.min_area
             << " seam " << qs.min_area << " | min angle in: target " << q_in_t.min_angle << " region "
@@ -266,7 +281,7 @@ Seam_quality run_flat(double tolerance, int nloop, unsigned seed, bool check_exa
   BOOST_TEST(qs.min_area > 0);
   const Seam_quality sq = seam_quality(out, res);
   if(remeshed) {
-    BOOST_TEST(res.remeshed_strip_quality_reached);
+    BOOST_TEST(res.remeshed.quality_reached);
     // the strip is Delaunay refined to 20.7 degrees except at sharp input corners; the loop's
     // corners here are above 90 degrees on the strip's side, the target's angles above 15
     BOOST_TEST(sq.target_side >= (std::min)(20.7, q_in_t.min_angle) - 1e-6);
@@ -436,7 +451,7 @@ BOOST_AUTO_TEST_CASE(region_face_with_two_split_border_edges)
     BOOST_TEST(CGAL::is_valid_polygon_mesh(out));
     BOOST_TEST(euler(out) == 1);
     check_seam(out, res);
-    BOOST_TEST(res.number_of_steiner_vertices >= 1u);
+    BOOST_TEST(steiner_vertices(res) >= 1u);
     // vertex count: kept target vertices + new seam vertices + region interior vertices + Steiner
     // vertices (+ remeshed: the points put on kept target edges)
     BOOST_TEST(num_vertices(out) == expected_vertex_count(res, disk, loop.size(), mode));
@@ -543,15 +558,15 @@ void run_real(const std::string& name, std::size_t seed_vertex, int rings, Seam 
   const Seam_quality q = seam_quality(out, res);
   BOOST_TEST_MESSAGE(name << (mode == REMESHED ? " remeshed" : " embedded") << ": target V=" << num_vertices(tm) << " chi=" << euler(tm) << ", Ω1 " << omega.size()
             << " faces, removed " << res.number_of_removed_target_faces << ", seam " << res.number_of_seam_vertices
-            << ", snapped " << res.number_of_snapped_points << ", flips " << res.number_of_flips
+            << ", snapped " << res.embedded.number_of_snapped_points << ", flips " << (mode == REMESHED ? res.remeshed.number_of_flips : res.embedded.number_of_flips)
             << " | min seam angle target side " << q.target_side << " region side " << q.region_side
             << " (target min angle " << quality(tm).min_angle << ", dome " << quality(dome).min_angle << ")");
   BOOST_TEST(num_vertices(out) == expected_vertex_count(res, dome, loop.size(), mode));
   BOOST_TEST(res.number_of_seam_vertices >= loop.size());
   BOOST_TEST(res.number_of_removed_target_faces > 0u);
-  if(mode == REMESHED) BOOST_TEST(res.number_of_snapped_points == 0u);
-  else BOOST_TEST(res.number_of_loop_points_on_target_vertices + res.number_of_loop_points_on_target_edges +
-                  res.number_of_split_target_faces == loop.size());
+  if(mode == REMESHED) BOOST_TEST(res.embedded.number_of_snapped_points == 0u);
+  else BOOST_TEST(res.embedded.number_of_loop_points_on_target_vertices + res.embedded.number_of_loop_points_on_target_edges +
+                  res.embedded.number_of_split_target_faces == loop.size());
 }
 
 BOOST_AUTO_TEST_CASE(real_meshes)
@@ -622,18 +637,18 @@ Quality run_snap(int kind, double eps, double tolerance, PMM::Stitch_result* res
   BOOST_TEST(std::abs(PMP::area(out) - expected) <= 1e-6);
   const Quality q = quality(out), qt = quality(target), qd = quality(disk);
   BOOST_TEST_MESSAGE((mode == REMESHED ? "remeshed" : "embedded") << " snap kind " << kind << " eps " << eps << " tol " << tolerance << ": on vertices "
-            << res.number_of_loop_points_on_target_vertices << ", on edges " << res.number_of_loop_points_on_target_edges
-            << ", passed through " << res.number_of_vertices_passed_through << ", snapped " << res.number_of_snapped_points
-            << ", split faces " << res.number_of_split_target_faces << " | min area out " << q.min_area << " (inputs "
+            << res.embedded.number_of_loop_points_on_target_vertices << ", on edges " << res.embedded.number_of_loop_points_on_target_edges
+            << ", passed through " << res.embedded.number_of_vertices_passed_through << ", snapped " << res.embedded.number_of_snapped_points
+            << ", split faces " << res.embedded.number_of_split_target_faces << " | min area out " << q.min_area << " (inputs "
             << (std::min)(qt.min_area, qd.min_area) << "), min angle out " << q.min_angle << " (inputs "
             << (std::min)(qt.min_angle, qd.min_angle) << ")");
   BOOST_TEST(num_vertices(out) == expected_vertex_count(res, disk, loop.size(), mode));
   if(mode == EMBEDDED)
-    BOOST_TEST(res.number_of_loop_points_on_target_vertices + res.number_of_loop_points_on_target_edges +
-               res.number_of_split_target_faces == loop.size());
-  else BOOST_TEST(res.number_of_snapped_points == 0u);
+    BOOST_TEST(res.embedded.number_of_loop_points_on_target_vertices + res.embedded.number_of_loop_points_on_target_edges +
+               res.embedded.number_of_split_target_faces == loop.size());
+  else BOOST_TEST(res.embedded.number_of_snapped_points == 0u);
   if(mode == REMESHED) { // the strip is refined to 20.7 degrees; the other faces are the inputs'
-    BOOST_TEST(res.remeshed_strip_quality_reached);
+    BOOST_TEST(res.remeshed.quality_reached);
     BOOST_TEST(q.min_angle >= (std::min)({20., qt.min_angle, qd.min_angle}) - 1e-9);
   }
   if(res_out) *res_out = res;
@@ -650,11 +665,11 @@ BOOST_AUTO_TEST_CASE(snapping)
       PMM::Stitch_result r;
       const Quality q = run_snap<SM>(kind, eps, 0.1, &r);
       BOOST_TEST(q.min_area >= 0.1 * input_min_area);
-      BOOST_TEST(r.number_of_split_target_faces == 0u); // every point is on a vertex or an edge
-      if(kind == 0) BOOST_TEST(r.number_of_loop_points_on_target_vertices == 16u);
-      if(kind == 1) BOOST_TEST(r.number_of_loop_points_on_target_edges == 16u);
-      if(kind == 1) BOOST_TEST(r.number_of_vertices_passed_through >= 12u); // 12 grid vertices on the square
-      if(kind == 0) BOOST_TEST(r.number_of_split_target_edges == 0u); // the square runs along grid edges
+      BOOST_TEST(r.embedded.number_of_split_target_faces == 0u); // every point is on a vertex or an edge
+      if(kind == 0) BOOST_TEST(r.embedded.number_of_loop_points_on_target_vertices == 16u);
+      if(kind == 1) BOOST_TEST(r.embedded.number_of_loop_points_on_target_edges == 16u);
+      if(kind == 1) BOOST_TEST(r.embedded.number_of_vertices_passed_through >= 12u); // 12 grid vertices on the square
+      if(kind == 0) BOOST_TEST(r.embedded.number_of_split_target_edges == 0u); // the square runs along grid edges
     }
     run_snap<PH>(kind, 1e-9, 0.1);
     run_snap<SM>(kind, 1e-9, 1e-3);
@@ -669,7 +684,7 @@ BOOST_AUTO_TEST_CASE(snapping)
       PMM::Stitch_result r;
       const Quality q = run_snap<SM>(kind, eps, 0.1, &r, REMESHED);
       BOOST_TEST(q.min_area >= 0.1 * 0.5 * 0.01 / 16);
-      BOOST_TEST(r.number_of_removed_target_vertices_near_seam > 0u);
+      BOOST_TEST(r.remeshed.number_of_removed_target_vertices > 0u);
     }
 }
 
@@ -734,11 +749,11 @@ BOOST_AUTO_TEST_CASE(two_loop_points_on_one_vertex)
       BOOST_TEST(euler(out) == 1);
       check_seam(out, res);
       const bool snaps = tol > 0;
-      BOOST_TEST(res.number_of_loop_points_on_target_vertices == (snaps ? 16u : 15u));
+      BOOST_TEST(res.embedded.number_of_loop_points_on_target_vertices == (snaps ? 16u : 15u));
       // variant 0: both on edges without snapping (exactly on y = 0.3); variant 1: point 4 in a face
       const std::size_t on_edges = variant == 0 ? (snaps ? 1u : 2u) : (snaps ? 1u : 1u);
-      BOOST_TEST(res.number_of_loop_points_on_target_edges == on_edges);
-      BOOST_TEST(res.number_of_split_target_faces == (variant == 1 && !snaps ? 1u : 0u));
+      BOOST_TEST(res.embedded.number_of_loop_points_on_target_edges == on_edges);
+      BOOST_TEST(res.embedded.number_of_split_target_faces == (variant == 1 && !snaps ? 1u : 0u));
       const auto vo = vertex_list(out);
       const auto loopd = disk_border(disk, static_cast<int>(border.size()), 3);
       const std::size_t grid_vertex = 3 * 11 + 6; // (0.6, 0.3)
@@ -782,7 +797,7 @@ BOOST_AUTO_TEST_CASE(snapping_conflict_retried_exactly)
     BOOST_TEST(CGAL::is_valid_polygon_mesh(out));
     BOOST_TEST(euler(out) == 1);
     check_seam(out, res);
-    BOOST_TEST(res.snap_tolerance_used == (tol == 0.3 ? 0. : tol));
+    BOOST_TEST(res.embedded.snap_tolerance_used == (tol == 0.3 ? 0. : tol));
     const double expected = PMP::area(target) - polygon_area(chart) + PMP::area(disk);
     BOOST_TEST(std::abs(PMP::area(out) - expected) <= 1e-12);
   }
@@ -1168,7 +1183,7 @@ BOOST_AUTO_TEST_CASE(constrained_region_faces_stay_whole)
     BOOST_TEST(CGAL::is_valid_polygon_mesh(out));
     BOOST_TEST(euler(out) == target_euler);
     check_seam(out, res);
-    BOOST_TEST(res.remeshed_strip_quality_reached);
+    BOOST_TEST(res.remeshed.quality_reached);
     const auto of = pmm_test::face_triples(out);
     std::size_t whole = 0, constrained_faces = 0, split_left = 0, split_right = 0;
     for(auto f : faces(disk)) {
@@ -1183,10 +1198,10 @@ BOOST_AUTO_TEST_CASE(constrained_region_faces_stay_whole)
     }
     const Seam_quality sq = seam_quality(out, res);
     BOOST_TEST_MESSAGE("constrained region faces " << (constrained ? "whole" : "free") << ": points on loop segments "
-              << res.number_of_points_on_loop_segments << ", split loop faces left " << split_left << " right "
+              << res.remeshed.number_of_points_on_loop_segments << ", split loop faces left " << split_left << " right "
               << split_right << ", seam min angle target side " << sq.target_side << " region side " << sq.region_side);
     // the segments are about 5 target edges long: the refinement puts points on them
-    BOOST_TEST(res.number_of_points_on_loop_segments > 0u);
+    BOOST_TEST(res.remeshed.number_of_points_on_loop_segments > 0u);
     BOOST_TEST(num_vertices(out) == expected_vertex_count(res, disk, loop.size(), REMESHED));
     // the right half is split in both runs (its faces are free), the left half only without constraints
     BOOST_TEST(split_right > 0u);
@@ -1240,7 +1255,7 @@ BOOST_AUTO_TEST_CASE(strip_relaxation_on_a_steep_target)
     BOOST_TEST(CGAL::is_valid_polygon_mesh(out));
     BOOST_TEST(euler(out) == euler(target));
     check_seam(out, res);
-    BOOST_TEST((res.number_of_relaxed_strip_vertices > 0u) == (relax == 1));
+    BOOST_TEST((res.remeshed.number_of_relaxed_steiner_vertices > 0u) == (relax == 1));
     // the output's target part: kept vertices (their exact points), then the seam and the strip's points
     auto vl = vertex_list(out);
     std::size_t kept = 0, wrong = 0;
@@ -1282,10 +1297,10 @@ BOOST_AUTO_TEST_CASE(strip_relaxation_on_a_steep_target)
       if(at_steiner) strip_min[relax] = (std::min)(strip_min[relax], min_angle_deg(p[0], p[1], p[2]));
     }
     BOOST_TEST_MESSAGE("steep target, relax_seam " << relax << ": smallest angle at Steiner points " << strip_min[relax]
-              << " degrees, " << res.number_of_relaxed_strip_vertices << " strip points moved, "
-              << res.number_of_flips << " flips, " << res.number_of_steiner_vertices << " Steiner points");
+              << " degrees, " << res.remeshed.number_of_relaxed_steiner_vertices << " strip points moved, "
+              << res.remeshed.number_of_flips << " flips, " << steiner_vertices(res) << " Steiner points");
     // the strip's Steiner points found here are among the stitch's Steiner vertices
-    BOOST_TEST(steiner.size() <= res.number_of_steiner_vertices);
+    BOOST_TEST(steiner.size() <= steiner_vertices(res));
     BOOST_TEST(num_vertices(out) == expected_vertex_count(res, disk, loop.size(), REMESHED));
   }
   BOOST_TEST(strip_min[1] > strip_min[0] + 3.); // (measured: 9.3 -> 18.6 degrees)

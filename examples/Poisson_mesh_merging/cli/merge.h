@@ -238,11 +238,11 @@ inline Merger::Result merge_and_write(const Merger& merger, const Mesh& source, 
         << "  \"seam\": {\"triangulation\": \""
         << (o.seam == PMM::Seam_triangulation::REMESHED ? "remeshed" : "embedded")
         << "\", \"vertices\": " << r.stitch.number_of_seam_vertices
-        << ", \"steiner_vertices\": " << r.stitch.number_of_steiner_vertices
+        << ", \"steiner_vertices\": " << (r.stitch.number_of_region_steiner_vertices + r.stitch.remeshed.number_of_steiner_vertices)
         << ", \"removed_target_faces\": " << r.stitch.number_of_removed_target_faces
-        << ", \"relaxed_strip_vertices\": " << r.stitch.number_of_relaxed_strip_vertices
-        << ", \"relaxed_region_vertices\": " << r.stitch.number_of_relaxed_region_vertices
-        << ", \"region_flips\": " << r.stitch.number_of_region_flips
+        << ", \"relaxed_strip_vertices\": " << r.stitch.remeshed.number_of_relaxed_steiner_vertices
+        << ", \"relaxed_region_vertices\": " << r.stitch.region_relaxation.number_of_moved_vertices
+        << ", \"region_flips\": " << r.stitch.region_relaxation.number_of_flips
         << ", \"edges\": " << r.seam.number_of_seam_edges
         << ", \"dihedral_degrees\": {\"median\": " << json_number(r.seam.median_dihedral)
         << ", \"p90\": " << json_number(r.seam.p90_dihedral) << ", \"max\": " << json_number(r.seam.max_dihedral)

@@ -118,7 +118,7 @@ struct Merge_result
   /// `feature_scale`, the one the deformation scales the Laplacian coordinates by
   Distortion_statistics region_distortion, feature_distortion;
   /// the position of every vertex of `Ω` in the output: the deformation's, but for the region
-  /// vertices next to the seam that the seam relaxation moved (`Stitch_result`) and those of the
+  /// vertices next to the seam that the seam relaxation moved (`Stitch_result::region_relaxation`) and those of the
   /// band that the fairing moved; the loop vertices are at their target points unless the fairing
   /// moved the seam (`Seam_fairing::ACROSS_SEAM`)
   std::unordered_map<vertex_descriptor, Point_3> deformed_positions;
@@ -930,7 +930,7 @@ private:
       c.boundary.vertices, loop_chart, m_target, m_target_roi, boost::make_assoc_property_map(corr.target_chart), out,
       parameters::seam_triangulation(seam, parameters::snap_tolerance(snap_tolerance, parameters::relax_seam(
         relax_seam, CGAL::parameters::vertex_is_constrained_map(CGAL::make_boolean_property_map(feature_vertices))))));
-    if(c.stitch.number_of_relaxed_region_vertices > 0) take_region_positions(c, out);
+    if(c.stitch.region_relaxation.number_of_moved_vertices > 0) take_region_positions(c, out);
   }
 
   /// fairs candidate `c`'s seam in `out` (`fair_seam()`, the feature's vertices fixed) and takes

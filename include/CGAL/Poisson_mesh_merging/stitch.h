@@ -53,35 +53,79 @@ struct Stitch_result
   std::vector<std::ptrdiff_t> source_to_output;
   /// the closed seam, in loop order (output indices), starting at the seam vertex of loop point 0
   std::vector<std::size_t> seam;
-  std::size_t number_of_seam_vertices = 0;        ///< `seam.size()`
-  std::size_t number_of_removed_target_faces = 0; ///< target faces (or pieces of them) removed
-  std::size_t number_of_split_target_edges = 0;   ///< target edge splits (embedded: crossings and loop points on edges; remeshed: points on kept edges)
-  std::size_t number_of_split_source_edges = 0;   ///< source border edges that received seam vertices
-  std::size_t number_of_steiner_vertices = 0;     ///< vertices added inside split region faces (graded rows) and, remeshed, inside the strip
-  /// \name With `Seam_triangulation::REMESHED`
+  /// \name Counts of both seam triangulations
   /// @{
-  std::size_t number_of_removed_target_vertices_near_seam = 0; ///< target vertices outside the loop removed for being too close to it
-  std::size_t number_of_points_on_loop_segments = 0;  ///< points put on loop segments by the refinement (seam vertices)
-  std::size_t number_of_relaxed_strip_vertices = 0;   ///< Steiner points of the strip moved on the target for 3D angles
-  bool remeshed_strip_quality_reached = true;     ///< `false` if the refinement hit its step cap (the output is still valid)
+  /// `seam.size()`
+  std::size_t number_of_seam_vertices = 0;
+  /// target faces (or pieces of them) removed on the region's side of the seam
+  std::size_t number_of_removed_target_faces = 0;
+  /// source border edges that received seam vertices
+  std::size_t number_of_split_source_edges = 0;
+  /// vertices added inside the region faces whose border edges received seam vertices (graded
+  /// rows); the remeshed strip's own are `Remeshed_seam::number_of_steiner_vertices`
+  std::size_t number_of_region_steiner_vertices = 0;
   /// @}
-  /// \name With `Seam_triangulation::EMBEDDED`
-  /// @{
-  std::size_t number_of_split_target_faces = 0;   ///< target faces split at a loop point inside them
-  std::size_t number_of_loop_points_on_target_vertices = 0; ///< loop points that are (or snapped to) a target vertex
-  std::size_t number_of_loop_points_on_target_edges = 0;    ///< loop points that are (or snapped to) a point of a target edge
-  std::size_t number_of_vertices_passed_through = 0;        ///< existing vertices that a chart segment goes through
-  std::size_t number_of_snapped_points = 0;       ///< points moved by the snap tolerance (not exactly degenerate)
-  /// @}
-  std::size_t number_of_flips = 0;                ///< edge flips for 3D angles (embedded: inside split target faces, the surface is unchanged; remeshed: in the strip)
-  /// \name Seam relaxation on the region's side (named parameter `relax_seam`)
-  /// @{
-  std::size_t number_of_relaxed_region_vertices = 0; ///< region vertices next to the seam moved in their tangent plane
-  std::size_t number_of_region_flips = 0;            ///< edges flipped between two region faces next to the seam
-  /// @}
-  /// the snap tolerance applied: the requested one, or 0 if snapping made the loop touch itself
-  /// and the embedding was redone exactly (0 when remeshed)
-  double snap_tolerance_used = 0;
+
+  /// What the remeshed strip did (`Seam_triangulation::REMESHED`; with `EMBEDDED` every count is 0
+  /// and `quality_reached` is `true`).
+  struct Remeshed_seam
+  {
+    /// target vertices outside the loop removed for being too close to it
+    std::size_t number_of_removed_target_vertices = 0;
+    /// points that the strip's refinement put on loop segments (they are seam vertices)
+    std::size_t number_of_points_on_loop_segments = 0;
+    /// points that the strip's refinement put on kept target edges (each one splits the kept
+    /// face behind it, into coplanar pieces)
+    std::size_t number_of_points_on_kept_edges = 0;
+    /// Steiner points added inside the strip
+    std::size_t number_of_steiner_vertices = 0;
+    /// the strip's Steiner points moved on the target for better 3D angles
+    std::size_t number_of_relaxed_steiner_vertices = 0;
+    /// edges of the strip flipped for better 3D angles
+    std::size_t number_of_flips = 0;
+    /// `false` if the refinement hit its step cap (the output is still valid)
+    bool quality_reached = true;
+  };
+  /// the remeshed strip's counts
+  Remeshed_seam remeshed;
+
+  /// What embedding the loop in the target did (`Seam_triangulation::EMBEDDED`; with `REMESHED`
+  /// every count is 0 and `snap_tolerance_used` is 0).
+  struct Embedded_seam
+  {
+    /// target faces split at a loop point inside them
+    std::size_t number_of_split_target_faces = 0;
+    /// target edge splits: where a loop segment crosses a target edge and where a loop point is
+    /// on (or snapped to) a point of a target edge
+    std::size_t number_of_split_target_edges = 0;
+    /// loop points that are (or snapped to) a target vertex
+    std::size_t number_of_loop_points_on_target_vertices = 0;
+    /// loop points that are (or snapped to) a point of a target edge
+    std::size_t number_of_loop_points_on_target_edges = 0;
+    /// existing vertices that a chart segment goes through
+    std::size_t number_of_vertices_passed_through = 0;
+    /// points moved by the snap tolerance (not exactly degenerate)
+    std::size_t number_of_snapped_points = 0;
+    /// edges flipped for better 3D angles inside the split target faces (the surface is unchanged)
+    std::size_t number_of_flips = 0;
+    /// the snap tolerance applied: the requested one, or 0 if snapping made the loop touch itself
+    /// and the embedding was redone exactly
+    double snap_tolerance_used = 0;
+  };
+  /// the embedded loop's counts
+  Embedded_seam embedded;
+
+  /// What the seam relaxation on the region's side did (named parameter `relax_seam`; all 0
+  /// without it).
+  struct Region_seam_relaxation
+  {
+    /// region vertices next to the seam moved in their tangent plane
+    std::size_t number_of_moved_vertices = 0;
+    /// edges flipped between two region faces next to the seam
+    std::size_t number_of_flips = 0;
+  };
+  /// the region's seam relaxation's counts
+  Region_seam_relaxation region_relaxation;
 };
 
 /// \ingroup PkgPoissonMeshMergingRef
@@ -419,16 +463,16 @@ private:
       ct, tfaces.size(), n_target_vertices, grid, cpt, keep_whole, relax, remesh_clearance,
       [this](std::size_t i) { return user_index(i); }, loop_cv, chains, removed_vertex);
     result.number_of_removed_target_faces = rc.removed_faces;
-    result.number_of_removed_target_vertices_near_seam = rc.removed_vertices_near_loop;
-    result.number_of_steiner_vertices = rc.steiner_vertices;
-    result.number_of_split_target_edges = rc.kept_edge_splits;
-    result.number_of_points_on_loop_segments = rc.loop_splits;
-    result.remeshed_strip_quality_reached = rc.quality_reached;
+    Stitch_result::Remeshed_seam& r = result.remeshed;
+    r.number_of_removed_target_vertices = rc.removed_vertices_near_loop;
+    r.number_of_steiner_vertices = rc.steiner_vertices;
+    r.number_of_points_on_kept_edges = rc.kept_edge_splits;
+    r.number_of_points_on_loop_segments = rc.loop_splits;
+    r.quality_reached = rc.quality_reached;
     // (the strip is Delaunay in the chart; angles in 3D differ where the chart stretches, hence the
     // strip's flips and moved Steiner points)
-    result.number_of_flips = rc.flips;
-    result.number_of_relaxed_strip_vertices = rc.relaxed_steiner_vertices;
-    result.snap_tolerance_used = 0;
+    r.number_of_flips = rc.flips;
+    r.number_of_relaxed_steiner_vertices = rc.relaxed_steiner_vertices;
   }
 
   void embed_loop(const Chart_face_grid& grid)
@@ -438,15 +482,15 @@ private:
     removed_vertex.assign(n_target_vertices, 0);
     const Embed_counts ec = embedder.run(tol, removed_vertex);
     result.number_of_removed_target_faces = ec.removed_faces;
-    result.number_of_loop_points_on_target_vertices = ec.loop_points_on_target_vertices;
-    result.number_of_loop_points_on_target_edges = ec.loop_points_on_target_edges;
-    result.number_of_snapped_points = ec.snapped_points;
-    result.number_of_flips = ec.flips;
-    result.snap_tolerance_used = ec.snap_tolerance_used;
-    result.number_of_split_target_edges = ct.number_of_split_edges;
-    result.number_of_split_target_faces = ct.number_of_split_faces;
-    result.number_of_vertices_passed_through = ct.number_of_vertices_passed_through;
-    result.number_of_snapped_points += ct.number_of_tolerance_snaps;
+    Stitch_result::Embedded_seam& e = result.embedded;
+    e.number_of_loop_points_on_target_vertices = ec.loop_points_on_target_vertices;
+    e.number_of_loop_points_on_target_edges = ec.loop_points_on_target_edges;
+    e.number_of_snapped_points = ec.snapped_points + ct.number_of_tolerance_snaps;
+    e.number_of_flips = ec.flips;
+    e.snap_tolerance_used = ec.snap_tolerance_used;
+    e.number_of_split_target_edges = ct.number_of_split_edges;
+    e.number_of_split_target_faces = ct.number_of_split_faces;
+    e.number_of_vertices_passed_through = ct.number_of_vertices_passed_through;
   }
 
   // ---- output: the vertices ----
@@ -539,7 +583,7 @@ private:
         region_shape.push_back(st);
         region_has_shape.push_back(1);
       } else {
-        result.number_of_steiner_vertices += triangulate_split_face(c, side_points, points, polygons);
+        result.number_of_region_steiner_vertices += triangulate_split_face(c, side_points, points, polygons);
         region_shape.resize(polygons.size() - first_region_polygon);
         region_has_shape.resize(polygons.size() - first_region_polygon, 0);
       }
@@ -560,8 +604,8 @@ private:
       relax_region_seam(pos, polygons, first_region_polygon, on_seam, fixed, region_shape,
                         region_has_shape, relax_angle_bound_degrees * CGAL_PI / 180.);
     for(std::size_t x : rc.moved_vertices) points[x] = make_point(pos[x]);
-    result.number_of_relaxed_region_vertices = rc.moved_vertices.size();
-    result.number_of_region_flips = rc.flips;
+    result.region_relaxation.number_of_moved_vertices = rc.moved_vertices.size();
+    result.region_relaxation.number_of_flips = rc.flips;
   }
 
   // ---- the output mesh ----
@@ -688,7 +732,7 @@ private:
 /// the loop is never snapped to (two loop points are never merged; a loop point close to a taken
 /// vertex is inserted where it is). If snapping makes the polyline touch itself (a loop that
 /// comes within the tolerance of itself), the embedding is redone without snapping
-/// (`Stitch_result::snap_tolerance_used` is then 0). With `snap_tolerance = 0` only exact
+/// (`Stitch_result::Embedded_seam::snap_tolerance_used` is then 0). With `snap_tolerance = 0` only exact
 /// degeneracies, decided by exact predicates, are handled this way. After the embedding, the new
 /// edges inside each split target face are flipped to increase the smallest angle (Lawson flips;
 /// the pieces of a target face are coplanar, so the surface does not change).

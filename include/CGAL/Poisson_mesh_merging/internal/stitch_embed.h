@@ -31,7 +31,7 @@ namespace CGAL {
 namespace Poisson_mesh_merging {
 namespace internal {
 
-/// What `Seam_embedder::run()` did, for `Stitch_result`.
+/// What `Seam_embedder::run()` did, for `Stitch_result` (its `embedded` counts).
 struct Embed_counts
 {
   std::size_t loop_points_on_target_vertices = 0, loop_points_on_target_edges = 0, snapped_points = 0;

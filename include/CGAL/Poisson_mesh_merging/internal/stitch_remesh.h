@@ -206,7 +206,7 @@ private:
   CGAL::Mesh_2::Refine_edges_visitor_from_faces<Faces_level> m_visitor;
 };
 
-/// What `remesh_seam_strip()` did, for `Stitch_result`.
+/// What `remesh_seam_strip()` did, for `Stitch_result` (its `remeshed` counts).
 struct Remesh_counts
 {
   std::size_t removed_faces = 0, removed_vertices_near_loop = 0, steiner_vertices = 0;
