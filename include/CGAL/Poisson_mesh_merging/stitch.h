@@ -55,8 +55,7 @@ struct Stitch_result
   std::vector<std::size_t> seam;
   /// \name Counts of both seam triangulations
   /// @{
-  /// `seam.size()`
-  std::size_t number_of_seam_vertices = 0;
+  std::size_t number_of_seam_vertices = 0; ///< `seam.size()`
   /// target faces (or pieces of them) removed on the region's side of the seam
   std::size_t number_of_removed_target_faces = 0;
   /// source border edges that received seam vertices
