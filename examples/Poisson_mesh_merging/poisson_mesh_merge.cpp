@@ -11,6 +11,9 @@
 #include "cli/merge.h"
 #include "cli/select.h"
 
+#include <dlfcn.h>
+
+#include <cstdlib>
 #include <cstring>
 #include <iostream>
 #include <new>
@@ -34,6 +37,18 @@ const Subcommand subcommands[] = {
   {"select", pmm_cli::run_select, pmm_cli::select_usage, {"--quiet"}},
 };
 
+// OpenBLAS's worker threads spin (sched_yield) between calls, while the merge runs its own
+// threads (`--threads`) and CHOLMOD's supernodes here are small: the BLAS threads only take the
+// cores from them (benchmark/README.md: 5 to 17% of a small merge, 70 to 60 s at 126K region
+// vertices). So unless OPENBLAS_NUM_THREADS is set, the BLAS runs on the calling thread. Looked
+// up with dlsym: without OpenBLAS (another BLAS, or no SuiteSparse) nothing is done.
+void use_single_threaded_blas()
+{
+  if(std::getenv("OPENBLAS_NUM_THREADS")) return;
+  using Set_num_threads = void (*)(int);
+  if(void* f = dlsym(RTLD_DEFAULT, "openblas_set_num_threads")) reinterpret_cast<Set_num_threads>(f)(1);
+}
+
 void print_usage(std::ostream& os)
 {
   os << "usage: poisson_mesh_merge SUBCOMMAND [options]\n\n";
@@ -44,6 +59,7 @@ void print_usage(std::ostream& os)
 
 int main(int argc, char** argv)
 {
+  use_single_threaded_blas();
   if(argc < 2 || !std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h")) {
     print_usage(argc < 2 ? std::cerr : std::cout);
     return argc < 2 ? 2 : 0;
