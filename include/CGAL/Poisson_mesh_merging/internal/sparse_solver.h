@@ -42,6 +42,9 @@ public:
   /// factors `A` (its lower triangle is read); false if it is not numerically positive definite
   bool compute(const Matrix& A)
   {
+#ifdef CGAL_POISSON_MESH_MERGING_USE_SUITESPARSE
+    m_solver.setMode(A.rows() < simplicial_below ? Eigen::CholmodLDLt : Eigen::CholmodAuto);
+#endif
     m_solver.compute(A);
     m_ok = m_solver.info() == Eigen::Success;
 #ifdef CGAL_POISSON_MESH_MERGING_USE_SUITESPARSE
@@ -83,8 +86,11 @@ public:
 private:
 #ifdef CGAL_POISSON_MESH_MERGING_USE_SUITESPARSE
   // CHOLMOD's own choice between its simplicial LDLT and its supernodal LLT (by the flops per
-  // nonzero of the factor): small systems, such as most regions of a few thousand vertices, stay
-  // off the BLAS, whose threads only cost there (and contend with the merge's own jobs)
+  // nonzero of the factor), but simplicial below `simplicial_below` unknowns: CHOLMOD picks
+  // supernodal for the dual Laplacian's normal matrices of a few thousand vertices already, whose
+  // supernodes are too small for the BLAS calls to pay (a merge of a 2K-vertex region: 0.50 ->
+  // 0.41 s, benchmark/README.md's peer comparison)
+  static constexpr Eigen::Index simplicial_below = 10000;
   struct Cholmod : Eigen::CholmodDecomposition<Matrix>
   {
     // cholmod_rcond: min |D| / max |D| for an LDLT factor, (min diag(L) / max diag(L))^2 for LLT
