@@ -5,7 +5,8 @@
 //
 // The sparse factorisations that the package's linear systems use. Symmetric positive definite
 // ones (the dual Laplacian's normal matrix, the LSCM normal equations): CHOLMOD's Cholesky,
-// simplicial or supernodal as it chooses (SuiteSparse, through Eigen's CholmodSupport) when
+// simplicial below 10,000 unknowns, above simplicial or supernodal as it chooses (SuiteSparse,
+// through Eigen's CholmodSupport) when
 // CGAL_POISSON_MESH_MERGING_USE_SUITESPARSE is defined (the CMake target defines it when it finds
 // SuiteSparse), else Eigen's SimplicialLDLT; general ones (the fairing's bi-Laplacian, through
 // `Polygon_mesh_processing::fair()`): UMFPACK, else Eigen's SparseLU (CGAL's default). With an
@@ -87,9 +88,9 @@ private:
 #ifdef CGAL_POISSON_MESH_MERGING_USE_SUITESPARSE
   // CHOLMOD's own choice between its simplicial LDLT and its supernodal LLT (by the flops per
   // nonzero of the factor), but simplicial below `simplicial_below` unknowns: CHOLMOD picks
-  // supernodal for the dual Laplacian's normal matrices of a few thousand vertices already, whose
-  // supernodes are too small for the BLAS calls to pay (a merge of a 2K-vertex region: 0.50 ->
-  // 0.41 s, benchmark/README.md's peer comparison)
+  // supernodal for the normal matrices of regions of a few thousand vertices already, whose
+  // supernodes are too small for the BLAS calls to pay (CHANGELOG: a merge of a 4K-face region
+  // 0.50 -> 0.41 s)
   static constexpr Eigen::Index simplicial_below = 10000;
   struct Cholmod : Eigen::CholmodDecomposition<Matrix>
   {
