@@ -571,15 +571,24 @@ BOOST_AUTO_TEST_CASE(degenerate_and_bad_band)
 BOOST_AUTO_TEST_CASE(nearly_closed_target_is_one_to_one)
 {
   // Ω1 = a sphere minus its south polar fan: a strongly distorted LSCM chart (the default pins
-  // may give folds; other pins are then tried). Whatever the attempts, the chart that is used
-  // must be one-to-one on Ω1: checked here on the returned target chart, face by face.
+  // may give folds; other pins are then tried); stretched 4x along z, no pin choice gives a
+  // one-to-one LSCM chart and mean value coordinates are taken. Whatever the attempts, the chart
+  // that is used must be one-to-one on Ω1: checked here on the returned target chart, face by
+  // face.
   const SMesh source = pmm_test::make_uv_sphere<SMesh>(1., 24, 32);
-  const SMesh target = pmm_test::make_uv_sphere<SMesh>(1., 20, 20);
   const auto roi = faces_where(source, [](const Point& c) { return c.z() > 0.6; });
   const auto feature = faces_where(source, [](const Point& c) { return c.z() > 0.9; });
-  for(double zmin : {-0.5, -0.95}) {
+  std::size_t max_attempts = 0;
+  for(const auto& zs : {std::make_pair(-0.5, 1.), std::make_pair(-0.95, 1.), std::make_pair(-0.5, 4.)}) {
+    const double zmin = zs.first;
+    const int res = zs.second > 1. ? 16 : 20;
+    SMesh target = pmm_test::make_uv_sphere<SMesh>(1., res, res);
     const auto troi = faces_where(target, [zmin](const Point& c) { return c.z() > zmin; });
-    PMM::Correspondence<SMesh, SMesh> c(source, roi, feature, target, troi);
+    for(auto v : vertices(target)) {
+      const Point p = target.point(v);
+      target.point(v) = Point(p.x(), p.y(), zs.second * p.z());
+    }
+    PMM::Correspondence<SMesh, SMesh> c(source, roi, feature, target, troi, 1u);
     const auto r = c.locate(PMM::Chart_alignment::identity());
     std::size_t flipped = 0;
     for(auto f : troi) {
@@ -588,11 +597,22 @@ BOOST_AUTO_TEST_CASE(nearly_closed_target_is_one_to_one)
                                   r.target_chart.at(target_of(next(h, target), target)));
       if(!(a > 0)) ++flipped;
     }
-    BOOST_TEST_MESSAGE("sphere minus z < " << zmin << ": " << troi.size() << " faces, LSCM attempts "
-                       << c.target_chart().lscm_attempts << ", flipped " << flipped);
+    BOOST_TEST_MESSAGE("sphere minus z < " << zmin << ", stretched " << zs.second << ": " << troi.size()
+                       << " faces, LSCM attempts " << c.target_chart().lscm_attempts << " (" << c.target_chart().method << "), flipped "
+                       << flipped);
     BOOST_TEST(flipped == 0u);
     BOOST_TEST(r.vertices.size() == band_vertices(source, roi, feature).size());
+    max_attempts = (std::max)(max_attempts, c.target_chart().lscm_attempts);
+    // the pin choices solved three at a time: the same attempts, the same chart, bit for bit
+    PMM::Correspondence<SMesh, SMesh> c3(source, roi, feature, target, troi, 3u);
+    BOOST_TEST(c3.target_chart().lscm_attempts == c.target_chart().lscm_attempts);
+    BOOST_TEST(c3.target_chart().method == c.target_chart().method);
+    const auto r3 = c3.locate(PMM::Chart_alignment::identity());
+    std::size_t differ = 0;
+    for(const auto& p : r.target_chart) differ += !(r3.target_chart.at(p.first) == p.second);
+    BOOST_TEST(differ == 0u);
   }
+  BOOST_TEST(max_attempts > 1u); // the parallel attempts were exercised
 }
 
 // The automatic scale makes Ω0 fill Ω1: the chart scale is the largest at which ∂Ω0's image

@@ -356,7 +356,7 @@ inline int run_merge(const Arguments& args)
     const auto target_roi =
       PMM::IO::faces_from_indices(target, PMM::IO::read_selection_file(args.get("--target-roi")).faces);
     Progress_log::instance().step("charts of the band and of the target region");
-    const Merger merger(source, roi, feature, target, target_roi);
+    const Merger merger(source, roi, feature, target, target_roi, o.threads);
     auto temporary = [&files](const std::string& f) { return f.empty() ? f : files.temporary(f); };
     const Merger::Result r = merge_and_write(merger, source, o, files.temporary(out_file), temporary(report_file),
                                              temporary(ply_file));

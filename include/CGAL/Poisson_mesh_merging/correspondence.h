@@ -145,6 +145,8 @@ public:
   /// \param target the target mesh
   /// \param target_roi_faces the faces of `Ω1`, a topological disk
   /// \param vpm1, vpm2 the vertex point maps of `source` and `target`
+  /// \param threads the number of threads that the charts' LSCM pin choices are solved on (0: all
+  ///        cores); the charts do not depend on it
   ///
   /// \throws Invalid_input `BAND_NOT_ANNULUS`, `FEATURE_NOT_INSIDE_ROI`, ... from `extract_band()`;
   ///         `REGION_NOT_A_DISK` (index: a face of Ω1, in `faces(target)` order) when Ω1 is not a
@@ -154,20 +156,20 @@ public:
   template <typename FaceRange1, typename FaceRange2, typename FaceRange3>
   Correspondence(const SourceMesh& source, const FaceRange1& roi_faces, const FaceRange2& feature_faces,
                  const TargetMesh& target, const FaceRange3& target_roi_faces,
-                 Source_vpm vpm1, Target_vpm vpm2)
+                 Source_vpm vpm1, Target_vpm vpm2, unsigned threads = 0)
     : m_source(source), m_target(target), m_vpm1(vpm1), m_vpm2(vpm2)
   {
-    build(roi_faces, feature_faces, target_roi_faces);
+    build(roi_faces, feature_faces, target_roi_faces, threads);
   }
 
   /// same as above with the internal vertex point maps
   template <typename FaceRange1, typename FaceRange2, typename FaceRange3>
   Correspondence(const SourceMesh& source, const FaceRange1& roi_faces, const FaceRange2& feature_faces,
-                 const TargetMesh& target, const FaceRange3& target_roi_faces)
+                 const TargetMesh& target, const FaceRange3& target_roi_faces, unsigned threads = 0)
     : m_source(source), m_target(target),
       m_vpm1(get(CGAL::vertex_point, source)), m_vpm2(get(CGAL::vertex_point, target))
   {
-    build(roi_faces, feature_faces, target_roi_faces);
+    build(roi_faces, feature_faces, target_roi_faces, threads);
   }
 
   Correspondence(const Correspondence&) = delete;
@@ -576,7 +578,8 @@ public:
 
 private:
   template <typename FaceRange1, typename FaceRange2, typename FaceRange3>
-  void build(const FaceRange1& roi_faces, const FaceRange2& feature_faces, const FaceRange3& target_roi_faces)
+  void build(const FaceRange1& roi_faces, const FaceRange2& feature_faces, const FaceRange3& target_roi_faces,
+             unsigned threads)
   {
     using clock = std::chrono::steady_clock;
     auto seconds = [](clock::time_point a, clock::time_point b) {
@@ -624,13 +627,13 @@ private:
     m_timings.copy_and_fill = seconds(t0, t1);
 
     m_src.compute_frame_basis("the source band with its filled hole");
-    m_src.parameterize("the source band with its filled hole", false);
+    m_src.parameterize("the source band with its filled hole", false, threads);
     auto t2 = clock::now();
     m_timings.source_lscm = seconds(t1, t2);
 
     m_tgt.copy_region(m_target, troi, m_vpm2, Error_code::REGION_NOT_A_DISK, "the target region");
     m_tgt.compute_frame_basis("the target region");
-    m_tgt.parameterize("the target region", true);
+    m_tgt.parameterize("the target region", true, threads);
     auto t3 = clock::now();
     m_timings.target_lscm = seconds(t2, t3);
 

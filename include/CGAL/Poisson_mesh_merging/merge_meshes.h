@@ -164,16 +164,17 @@ public:
   using target_face = typename boost::graph_traits<TargetMesh>::face_descriptor;
   using source_vertex = typename boost::graph_traits<SourceMesh>::vertex_descriptor;
 
-  /// builds the charts; throws `Invalid_input` as the constructor of `Correspondence`
+  /// builds the charts, their LSCM pin choices solved on up to `threads` threads (0: all cores;
+  /// the charts do not depend on it); throws `Invalid_input` as the constructor of `Correspondence`
   template <typename FaceRange1, typename FaceRange2, typename FaceRange3>
   Mesh_merger(const SourceMesh& source, const FaceRange1& roi_faces, const FaceRange2& feature_faces,
-              const TargetMesh& target, const FaceRange3& target_roi_faces)
+              const TargetMesh& target, const FaceRange3& target_roi_faces, unsigned threads = 0)
     : m_source(source), m_target(target),
       m_roi(std::begin(roi_faces), std::end(roi_faces)),
       m_feature(std::begin(feature_faces), std::end(feature_faces)),
       m_target_roi(std::begin(target_roi_faces), std::end(target_roi_faces)),
       m_build_start(std::chrono::steady_clock::now()),
-      m_correspondence(source, m_roi, m_feature, target, m_target_roi),
+      m_correspondence(source, m_roi, m_feature, target, m_target_roi, threads),
       m_chart_ms(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() -
                                                            m_build_start).count()),
       m_target_tree(m_target_roi.begin(), m_target_roi.end(), target)

@@ -13,12 +13,15 @@
 
 #include <CGAL/Poisson_mesh_merging/Error.h>
 #include <CGAL/Poisson_mesh_merging/internal/lscm.h>
+#include <CGAL/Poisson_mesh_merging/internal/parallel.h>
+#include <CGAL/Poisson_mesh_merging/internal/sparse_solver.h>
 
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/boost/graph/Face_filtered_graph.h>
 #include <CGAL/boost/graph/copy_face_graph.h>
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/iterator.h>
+#include <boost/property_map/property_map.hpp>
 #include <CGAL/Surface_mesh_parameterization/Barycentric_mapping_parameterizer_3.h>
 #include <CGAL/Surface_mesh_parameterization/Circular_border_parameterizer_3.h>
 #include <CGAL/Surface_mesh_parameterization/LSCM_parameterizer_3.h>
@@ -239,8 +242,10 @@ public:
   /// one-to-one by construction, further from conformal). `method` tells which one was taken.
   /// With `strict`, every face must also be positively oriented (exactly), flat images of input
   /// slivers included: the stitching traces segments through the target chart.
+  /// The LSCM pin choices are solved up to `threads` at a time (0: all cores) and taken in their
+  /// order: the chart does not depend on `threads`.
   /// Throws `PARAMETERIZATION_FAILED` when none gives a one-to-one map.
-  void parameterize(const std::string& region_name, bool strict)
+  void parameterize(const std::string& region_name, bool strict, unsigned threads = 1)
   {
     namespace SMP = CGAL::Surface_mesh_parameterization;
     using Two_pins = SMP::Two_vertices_parameterizer_3<Mesh>;
@@ -297,27 +302,17 @@ public:
     // our LSCM (internal/lscm.h: CGAL's system, assembled once for all the pin choices, factored
     // by CHOLMOD or Eigen); CGAL's own LSCM only if ours cannot solve it
     const LSCM_system<Mesh, decltype(vimap)> lscm_system(mesh, bh, vimap);
-    auto lscm = [&](Two_pins border_param) {
-      SMP::Error_code status = border_param.parameterize(mesh, bh, uv, vimap, pinned);
-      if(status != SMP::OK) return status;
-      status = lscm_system.solve(uv, pinned);
-      if(status == SMP::OK) return status;
-      reset();
-      return LSCM(border_param).parameterize(mesh, bh, uv, vimap, pinned);
-    };
 
-    std::vector<std::pair<vertex_descriptor, vertex_descriptor> > tried;
-    std::vector<Point_2> first_chart; // the first attempt's chart and status
-    SMP::Error_code first_status = SMP::OK;
-    lscm_attempts = 0;
-    // first the border's diameter: LSCM's chart depends on its two pins, and these two depend
-    // only on the region's shape (CGAL's default pins are extremes along a world axis), so that
-    // the chart, and the merge, do not depend on where the mesh sits in space; then CGAL's
-    // default and the others
-    for(std::size_t k : {1, 0, 2, 3, 4, 5}) {
-      std::pair<vertex_descriptor, vertex_descriptor> p;
-      Two_pins border_param;
-      if(k > 0) {
+    // the pin choices, in the order tried: first the border's diameter (LSCM's chart depends on
+    // its two pins, and these two depend only on the region's shape, whereas CGAL's default pins
+    // are extremes along a world axis), so that the chart, and the merge, do not depend on where
+    // the mesh sits in space; then CGAL's default (`Two_pins()`) and the others, each pair once
+    std::vector<Two_pins> choices;
+    {
+      std::vector<std::pair<vertex_descriptor, vertex_descriptor> > tried;
+      for(std::size_t k : {1, 0, 2, 3, 4, 5}) {
+        std::pair<vertex_descriptor, vertex_descriptor> p;
+        if(k == 0) { choices.emplace_back(); continue; }
         if(!pins(k, border, p)) continue;
         bool seen = false;
         for(const auto& q : tried)
@@ -325,15 +320,49 @@ public:
             seen = true;
         if(seen) continue;
         tried.push_back(p);
-        border_param = Two_pins(p.first, p.second);
+        choices.emplace_back(p.first, p.second);
       }
-      reset();
-      const SMP::Error_code status = lscm(border_param);
-      if(++lscm_attempts == 1) { // the diameter's chart (else the default pins'), kept for the MVC post-processing
-        first_status = status;
-        for(vertex_descriptor v : vertices(mesh)) first_chart.push_back(get(uv, v));
+    }
+    // the attempts are solved `threads` at a time, each into its own maps, and then looked at in
+    // the order above, as a sequential loop would: the chart does not depend on `threads`
+    struct Attempt
+    {
+      std::vector<Point_2> uv;
+      std::vector<char> pinned;
+      SMP::Error_code status = SMP::OK;
+    };
+    const std::size_t n = num_vertices(mesh), batch = resolve_threads(threads);
+    std::vector<Point_2> first_chart; // the first attempt's chart and status
+    SMP::Error_code first_status = SMP::OK;
+    lscm_attempts = 0;
+    for(std::size_t start = 0; start < choices.size(); start += batch) {
+      std::vector<Attempt> attempts((std::min)(batch, choices.size() - start));
+      rethrow_first(run_jobs(attempts.size(), threads, [&](std::size_t j) {
+        Attempt& a = attempts[j];
+        a.uv.assign(n, Point_2(0, 0));
+        a.pinned.assign(n, 0);
+        auto uv_j = boost::make_iterator_property_map(a.uv.begin(), vimap);
+        auto pinned_j = boost::make_iterator_property_map(a.pinned.begin(), vimap);
+        a.status = choices[start + j].parameterize(mesh, bh, uv_j, vimap, pinned_j);
+        if(a.status == SMP::OK) a.status = lscm_system.solve(uv_j, pinned_j);
+      }));
+      for(std::size_t j = 0; j < attempts.size(); ++j) {
+        for(vertex_descriptor v : vertices(mesh)) {
+          put(uv, v, attempts[j].uv[get(vimap, v)]);
+          put(pinned, v, attempts[j].pinned[get(vimap, v)] != 0);
+        }
+        SMP::Error_code status = attempts[j].status;
+        if(status != SMP::OK) { // CGAL's LSCM, from the pins again
+          reset();
+          status = choices[start + j].parameterize(mesh, bh, uv, vimap, pinned);
+          if(status == SMP::OK) status = LSCM(choices[start + j]).parameterize(mesh, bh, uv, vimap, pinned);
+        }
+        if(++lscm_attempts == 1) { // the diameter's chart (else the default pins'), kept for the MVC post-processing
+          first_status = status;
+          for(vertex_descriptor v : vertices(mesh)) first_chart.push_back(get(uv, v));
+        }
+        if(accept(status)) return done("LSCM");
       }
-      if(accept(status)) return done("LSCM");
     }
     reset();
     { // (the loop always tries k = 0, so there was a first attempt)
@@ -341,13 +370,13 @@ public:
       for(vertex_descriptor v : vertices(mesh)) put(uv, v, first_chart[i++]);
     }
     if(first_status == SMP::OK &&
-       accept(SMP::MVC_post_processor_3<Mesh>().parameterize(mesh, bh, uv, vimap)))
+       accept(SMP::MVC_post_processor_3<Mesh, Sparse_lu_traits>().parameterize(mesh, bh, uv, vimap)))
       return done("LSCM with MVC post-processing");
     reset();
-    if(accept(SMP::Mean_value_coordinates_parameterizer_3<Mesh, Circle>().parameterize(mesh, bh, uv, vimap, pinned)))
+    if(accept(SMP::Mean_value_coordinates_parameterizer_3<Mesh, Circle, Sparse_lu_traits>().parameterize(mesh, bh, uv, vimap, pinned)))
       return done("mean value coordinates");
     reset();
-    if(accept(SMP::Barycentric_mapping_parameterizer_3<Mesh, Circle>().parameterize(mesh, bh, uv, vimap, pinned)))
+    if(accept(SMP::Barycentric_mapping_parameterizer_3<Mesh, Circle, Sparse_lu_traits>().parameterize(mesh, bh, uv, vimap, pinned)))
       return done("Tutte barycentric mapping");
     mesh.remove_property_map(pinned);
     std::string why;
