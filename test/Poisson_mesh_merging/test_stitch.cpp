@@ -19,6 +19,7 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/measure.h>
 #include <CGAL/Polygon_mesh_processing/orientation.h>
+#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/Polyhedron_3.h>
 #include <CGAL/Simple_cartesian.h>
 #include <CGAL/Surface_mesh.h>
@@ -1579,4 +1580,76 @@ BOOST_AUTO_TEST_CASE(conformal_distortion_closed_form)
   BOOST_TEST(PMM::internal::conformal_distortion(s, {V3{0, 0, 0}, V3{1, 0, 0}, V3{1, 1, 0}}) == golden * golden,
              boost::test_tools::tolerance(1e-12));
   BOOST_TEST(std::isinf(PMM::internal::conformal_distortion(s, {V3{0, 0, 0}, V3{1, 0, 0}, V3{2, 0, 0}})));
+}
+
+// The stitch's check of its soup (internal/polygon_soup.h) against CGAL's
+// is_polygon_soup_a_polygon_mesh(), on the faces of meshes with and without border (a grid, a
+// sphere, a torus) and on random mutations of them: a face flipped, removed or repeated, two
+// vertices merged (pinches and folds), a face with a repeated vertex, a quad, a fan split in
+// two around a vertex (two closed umbrellas sharing a vertex: two spheres' faces glued at a point).
+BOOST_AUTO_TEST_CASE(polygon_soup_check_equals_cgal)
+{
+  using Soup = std::vector<std::vector<std::size_t> >;
+  auto soup_of = [](const SM& m) {
+    Soup s;
+    for(auto f : faces(m)) {
+      std::vector<std::size_t> p;
+      for(auto v : vertices_around_face(halfedge(f, m), m)) p.push_back(std::size_t(v));
+      s.push_back(p);
+    }
+    return s;
+  };
+  std::vector<Soup> bases = {soup_of(pmm_test::make_flat_grid<SM>(5, 4, 1., 1.)),
+                             soup_of(pmm_test::make_uv_sphere<SM>(1., 6, 8)),
+                             soup_of(pmm_test::make_torus<SM>(2., 0.5, 8, 6))};
+  { // two closed spheres sharing one vertex: each umbrella closed, the vertex singular
+    const Soup a = bases[1];
+    std::size_t n = 0;
+    for(const auto& p : a)
+      for(std::size_t i : p) n = (std::max)(n, i + 1);
+    Soup two = a;
+    const std::size_t shared = a[0][0];
+    for(auto p : a) {
+      for(std::size_t& i : p) i = i == shared ? shared : i + n;
+      two.push_back(p);
+    }
+    bases.push_back(two);
+  }
+  std::mt19937 rng(7);
+  std::size_t valid = 0, invalid = 0;
+  for(std::size_t b = 0; b < bases.size(); ++b)
+    for(int trial = 0; trial < 300; ++trial) {
+      Soup s = bases[b];
+      std::size_t n = 0;
+      for(const auto& p : s)
+        for(std::size_t i : p) n = (std::max)(n, i + 1);
+      const int mutations = trial == 0 ? 0 : 1 + int(rng() % 3);
+      for(int m = 0; m < mutations && !s.empty(); ++m) {
+        const std::size_t f = rng() % s.size();
+        switch(rng() % 7) {
+          case 0: std::reverse(s[f].begin(), s[f].end()); break;
+          case 1: s.erase(s.begin() + std::ptrdiff_t(f)); break;
+          case 2: s.push_back(s[f]); break;
+          case 3: { // merge two vertices
+            const std::size_t from = rng() % n, to = rng() % n;
+            for(auto& p : s)
+              for(std::size_t& i : p) if(i == from) i = to;
+            break;
+          }
+          case 4: s[f][1] = s[f][0]; break;
+          case 5: s[f].push_back(n++); break; // a quad with a new vertex
+          default: { // rotate a face's vertices: the same polygon
+            std::rotate(s[f].begin(), s[f].begin() + 1, s[f].end());
+          }
+        }
+      }
+      const bool ours = PMM::internal::is_oriented_manifold_polygon_soup(s);
+      const bool cgal = PMP::is_polygon_soup_a_polygon_mesh(s);
+      BOOST_TEST(ours == cgal, "base " << b << " trial " << trial << ": ours " << ours << ", CGAL's " << cgal);
+      (cgal ? valid : invalid) += 1;
+    }
+  BOOST_TEST_MESSAGE("soups: " << valid << " mesh, " << invalid << " not");
+  BOOST_TEST(valid > 100u);
+  BOOST_TEST(invalid > 100u);
+  BOOST_TEST(!PMM::internal::is_oriented_manifold_polygon_soup(bases.back())); // the pinched spheres
 }

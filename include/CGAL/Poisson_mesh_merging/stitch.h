@@ -13,6 +13,7 @@
 #include <CGAL/Poisson_mesh_merging/parameters.h>
 #include <CGAL/Poisson_mesh_merging/internal/face_set.h>
 #include <CGAL/Poisson_mesh_merging/internal/geometry.h>
+#include <CGAL/Poisson_mesh_merging/internal/polygon_soup.h>
 #include <CGAL/Poisson_mesh_merging/internal/stitch_chart_grid.h>
 #include <CGAL/Poisson_mesh_merging/internal/stitch_chart_triangulation.h>
 #include <CGAL/Poisson_mesh_merging/internal/stitch_embed.h>
@@ -610,7 +611,7 @@ private:
   // ---- the output mesh ----
   void build(OutputMesh& out) const
   {
-    if(!Polygon_mesh_processing::is_polygon_soup_a_polygon_mesh(polygons))
+    if(!is_oriented_manifold_polygon_soup(polygons))
       throw Internal_error("the merged faces do not form a 2-manifold oriented mesh");
     OutputMesh local;
     Polygon_mesh_processing::polygon_soup_to_polygon_mesh(points, polygons, local);
