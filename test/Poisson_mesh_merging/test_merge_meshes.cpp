@@ -12,6 +12,7 @@
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
+#include <CGAL/Polygon_mesh_processing/fair.h>
 #include <CGAL/Polygon_mesh_processing/measure.h>
 #include <CGAL/Polygon_mesh_processing/orientation.h>
 #include <CGAL/boost/graph/helpers.h>
@@ -744,6 +745,63 @@ BOOST_AUTO_TEST_CASE(fairing_blends_the_seam)
   // the feature's distortion is the deformation's (the fairing does not touch it)
   BOOST_CHECK_EQUAL(across.feature_distortion.mean_conformal, none.feature_distortion.mean_conformal);
   for(const Mesh* m : {&out_region, &out_across}) BOOST_CHECK(CGAL::is_valid_polygon_mesh(*m) && CGAL::is_closed(*m));
+}
+
+// The fairing's own solver (internal/bilaplacian_fairing.h: the symmetric system) against CGAL's
+// Polygon_mesh_processing::fair() (its unsymmetric rows, LU): the same points to 1e-8 of the
+// mesh's size, with CGAL's default cotangent weights and with uniform ones, on a disk of free
+// vertices of a wavy sphere and of CGAL's elephant; a repeated free vertex is refused, as fair()
+// refuses it.
+BOOST_AUTO_TEST_CASE(bilaplacian_fairing_equals_cgal_fair)
+{
+  std::vector<std::pair<std::string, Mesh> > meshes;
+  meshes.emplace_back("wavy sphere", pmm_test::make_open_wavy_sphere<Mesh>(1., 30, 40, 0.15));
+  meshes.emplace_back("elephant.off", pmm_test::read_cgal_mesh<Mesh>("elephant.off"));
+  for(const auto& named : meshes) {
+    const Mesh& m = named.second;
+    CGAL::Bbox_3 box;
+    for(auto v : vertices(m)) box += m.point(v).bbox();
+    const double size = std::sqrt(CGAL::square(box.xmax() - box.xmin()) + CGAL::square(box.ymax() - box.ymin()) +
+                                  CGAL::square(box.zmax() - box.zmin()));
+    // the free vertices: those within 0.25 of the size of the first vertex, moved off the surface
+    // by a bump first so that the fairing has something to do
+    const K::Point_3 centre = m.point(*vertices(m).begin());
+    std::vector<Mesh::Vertex_index> free;
+    Mesh bumped = m;
+    for(auto v : vertices(m))
+      if(!is_border(v, m) && std::sqrt(CGAL::to_double(CGAL::squared_distance(m.point(v), centre))) < 0.25 * size) {
+        free.push_back(v);
+        bumped.point(v) = m.point(v) + K::Vector_3(0., 0., 0.05 * size * std::sin(double(free.size())));
+      }
+    BOOST_REQUIRE(free.size() > 50u);
+    auto compare = [&](const char* name, auto weights_of) {
+      Mesh ours = bumped, cgal = bumped;
+      BOOST_REQUIRE(PMM::internal::fair_bilaplacian(ours, free, weights_of(ours)));
+      BOOST_REQUIRE(CGAL::Polygon_mesh_processing::fair(
+        cgal, free, CGAL::parameters::weight_calculator(weights_of(cgal)).fairing_continuity(1)));
+      double worst = 0., moved = 0.;
+      for(auto v : free) {
+        worst = (std::max)(worst, std::sqrt(CGAL::to_double(CGAL::squared_distance(ours.point(v), cgal.point(v)))));
+        moved = (std::max)(moved, std::sqrt(CGAL::to_double(CGAL::squared_distance(ours.point(v), bumped.point(v)))));
+      }
+      BOOST_TEST_MESSAGE(named.first << ", " << free.size() << " free vertices, " << name << " weights: moved up to "
+                         << moved / size << ", differs from fair() by " << worst / size << " of the size");
+      BOOST_TEST(moved > 1e-3 * size);
+      BOOST_TEST(worst <= 1e-8 * size);
+    };
+    compare("cotangent", [](const Mesh& mm) {
+      return CGAL::Weights::Secure_cotangent_weight_with_voronoi_area<Mesh, decltype(get(CGAL::vertex_point, mm))>(
+        mm, get(CGAL::vertex_point, mm));
+    });
+    compare("uniform", [](const Mesh&) { return PMM::internal::Uniform_fairing_weights<Mesh>(); });
+    std::vector<Mesh::Vertex_index> twice = free;
+    twice.push_back(free.front());
+    Mesh untouched = bumped;
+    BOOST_TEST(!PMM::internal::fair_bilaplacian(untouched, twice, PMM::internal::Uniform_fairing_weights<Mesh>()));
+    std::size_t moved = 0;
+    for(auto v : vertices(bumped)) moved += untouched.point(v) != bumped.point(v);
+    BOOST_TEST(moved == 0u);
+  }
 }
 
 BOOST_AUTO_TEST_CASE(fairing_a_flat_merge_keeps_it_flat)

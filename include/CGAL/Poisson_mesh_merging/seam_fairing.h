@@ -5,19 +5,20 @@
 //
 // The blend of a merged mesh across its seam: the pasted region between the feature and the
 // target (the band), the seam and the seam's strip are replaced by the smoothest surface that
-// meets the target and the feature with their tangent planes, CGAL's
+// meets the target and the feature with their tangent planes: the system of CGAL's
 // Polygon_mesh_processing::fair() (a discrete bi-Laplacian with cotangent weights, C1 at the
-// fixed vertices). The feature and every target vertex stay where they are.
+// fixed vertices), solved as the symmetric system it is (internal/bilaplacian_fairing.h). The
+// feature and every target vertex stay where they are.
 
 #ifndef CGAL_POISSON_MESH_MERGING_SEAM_FAIRING_H
 #define CGAL_POISSON_MESH_MERGING_SEAM_FAIRING_H
 
 #include <CGAL/Poisson_mesh_merging/parameters.h>
 #include <CGAL/Poisson_mesh_merging/stitch.h>
-#include <CGAL/Poisson_mesh_merging/internal/sparse_solver.h>
+#include <CGAL/Poisson_mesh_merging/internal/bilaplacian_fairing.h>
 #include <CGAL/Poisson_mesh_merging/internal/geometry.h>
 
-#include <CGAL/Polygon_mesh_processing/fair.h>
+#include <CGAL/Weights/cotangent_weights.h>
 #include <CGAL/Polygon_mesh_processing/measure.h>
 #include <CGAL/boost/graph/iterator.h>
 
@@ -160,7 +161,8 @@ struct Seam_fairing_result
 ///   towards the region where the band is too thin to turn alone; the target outside `Ω1` and
 ///   `Ω1`'s border never move.
 ///
-/// They are moved by `Polygon_mesh_processing::fair()` with `fairing_continuity` 1 and the
+/// They are moved as `Polygon_mesh_processing::fair()` with `fairing_continuity` 1 moves them (its
+/// system, solved by Cholesky: the result is `fair()`'s to rounding, several times faster), with the
 /// cotangent weights `weights` (or, if their result is out of the faired zone's envelope, uniform
 /// weights, `Seam_fairing_result::weights`; if those fail too, nothing moves): the faired
 /// surface meets the fixed vertices with their tangent planes (it needs the fixed vertices'
@@ -276,18 +278,13 @@ Seam_fairing_result fair_seam(OutputMesh& out, const Stitch_result& stitch, cons
   result.weights = weights;
   if(!attempt([&] {
        return weights == Seam_fairing_weights::SOURCE
-                ? Polygon_mesh_processing::fair(out, free_vertices, CGAL::parameters::weight_calculator(reference)
-                                                                      .sparse_linear_solver(internal::Sparse_lu_traits()))
-                : Polygon_mesh_processing::fair(out, free_vertices,
-                                                CGAL::parameters::sparse_linear_solver(internal::Sparse_lu_traits()));
+                ? internal::fair_bilaplacian(out, free_vertices, reference)
+                : internal::fair_bilaplacian(out, free_vertices,
+                                             CGAL::Weights::Secure_cotangent_weight_with_voronoi_area<OutputMesh, decltype(vpm)>(out, vpm));
      })) {
     // the cotangent weights of folded or needle triangles (a source that intersects itself in
     // the band) can throw the faired surface far out; the uniform (umbrella) weights cannot
-    if(!attempt([&] {
-         return Polygon_mesh_processing::fair(
-           out, free_vertices, CGAL::parameters::weight_calculator(internal::Uniform_fairing_weights<OutputMesh>())
-                                 .sparse_linear_solver(internal::Sparse_lu_traits()));
-       }))
+    if(!attempt([&] { return internal::fair_bilaplacian(out, free_vertices, internal::Uniform_fairing_weights<OutputMesh>()); }))
       return result;
     result.weights = Seam_fairing_weights::UNIFORM;
   }

@@ -4,12 +4,14 @@
 // Author(s): Poisson_mesh_merging contributors
 //
 // The sparse factorisations that the package's linear systems use. Symmetric positive definite
-// ones (the dual Laplacian's normal matrix, the LSCM normal equations): CHOLMOD's Cholesky,
+// ones (the dual Laplacian's normal matrix, the LSCM normal equations, the fairing's
+// bi-Laplacian): CHOLMOD's Cholesky,
 // simplicial below 10,000 unknowns, above simplicial or supernodal as it chooses (SuiteSparse,
 // through Eigen's CholmodSupport) when
 // CGAL_POISSON_MESH_MERGING_USE_SUITESPARSE is defined (the CMake target defines it when it finds
-// SuiteSparse), else Eigen's SimplicialLDLT; general ones (the fairing's bi-Laplacian, through
-// `Polygon_mesh_processing::fair()`): UMFPACK, else Eigen's SparseLU (CGAL's default). With an
+// SuiteSparse), else Eigen's SimplicialLDLT; general ones (the mean value coordinates and Tutte
+// charts, the MVC post-processing, through CGAL's parameterizers, whose default is an iterative
+// BiCGSTAB: 2.9 s against 0.3 s at a 96K-vertex chart): UMFPACK, else Eigen's SparseLU. With an
 // optimised BLAS (OpenBLAS) the SuiteSparse factorisations are several times faster on the
 // package's mesh systems (benchmark/README.md: how to compare the two builds).
 
@@ -105,7 +107,7 @@ private:
   bool m_ok = false;
 };
 
-/// the solver traits for `Polygon_mesh_processing::fair()` (`sparse_linear_solver`)
+/// the solver traits for CGAL's fixed-border parameterizers and `MVC_post_processor_3`
 #ifdef CGAL_POISSON_MESH_MERGING_USE_SUITESPARSE
 using Sparse_lu_traits = CGAL::Eigen_solver_traits<Eigen::UmfPackLU<Eigen::SparseMatrix<double> > >;
 #else
