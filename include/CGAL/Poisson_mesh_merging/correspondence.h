@@ -34,6 +34,7 @@
 
 #include <array>
 #include <chrono>
+#include <memory>
 #include <cmath>
 #include <functional>
 #include <limits>
@@ -248,6 +249,10 @@ public:
       for(double a = 0.; a < 360. - same_angle_degrees; a += sweep_step_degrees) ++expected;
       for(double h = sweep_step_degrees / 2.; h >= finest_step_degrees - same_angle_degrees; h /= 2.) expected += 2;
     }
+    // the band's loop searcher, built once for the optimal boundaries of all the angles
+    std::unique_ptr<internal::Annulus_loop_searcher<SourceMesh> > searcher;
+    if(al.automatic_angle)
+      searcher.reset(new internal::Annulus_loop_searcher<SourceMesh>(internal::band_loop_searcher(m_source, m_band)));
     // the placements at `angles` (on up to `threads` threads), recorded in their order
     auto consider = [&](const std::vector<double>& angles) {
       std::vector<double> todo;
@@ -262,7 +267,7 @@ public:
         if(!seen(std::remainder(angle, 360.))) todo.push_back(std::remainder(angle, 360.));
       std::vector<Placement> placed(todo.size());
       internal::rethrow_first(internal::run_jobs(todo.size(), threads, [&](std::size_t i) {
-        placed[i] = place(al, todo[i], al.automatic_angle);
+        placed[i] = place(al, todo[i], al.automatic_angle, searcher.get());
       }));
       if(progress) progress(out.trials.size() + placed.size(), expected);
       for(const Placement& p : placed) {
@@ -491,7 +496,8 @@ private:
     double angle_degrees = 0., chart_scale = 0., scale = 0., energy = 0., radius_factor = 0.;
     bool fits = false;
   };
-  Placement place(Chart_alignment al, double angle, bool searching) const
+  Placement place(Chart_alignment al, double angle, bool searching,
+                  const internal::Annulus_loop_searcher<SourceMesh>* searcher) const
   {
     Placement p;
     al.angle_degrees = p.angle_degrees = angle;
@@ -540,7 +546,7 @@ private:
       for(const auto& e : entries) q.emplace(e.source_vertex, e.point);
       const auto b = internal::compute_optimal_boundary_of_band(m_source, m_band, m_roi, m_feature,
                                                                 boost::make_assoc_property_map(q),
-                                                                CGAL::parameters::vertex_point_map(m_vpm1));
+                                                                CGAL::parameters::vertex_point_map(m_vpm1), searcher);
       p.energy = b.energy / b.transform.scale();
     }
     return p;

@@ -619,14 +619,20 @@ private:
     const Merge_options& o = run.options;
     std::atomic<std::size_t> done(0);
     const Clock::time_point t = Clock::now();
-    const std::vector<std::exception_ptr> errors =
-      internal::run_jobs(trials.size(), o.threads, [&](std::size_t i) {
+    std::vector<std::exception_ptr> errors(trials.size());
+    try { // the band's loop searcher, built once for all the trials
+      const auto searcher = internal::band_loop_searcher(m_source, m_correspondence.band());
+      errors = internal::run_jobs(trials.size(), o.threads, [&](std::size_t i) {
         const Job_done count{run.progress, "boundaries", done, trials.size()};
         tried[i].boundary = internal::compute_optimal_boundary_of_band(
           m_source, m_correspondence.band(), m_roi, m_feature, boost::make_assoc_property_map(run.q),
           parameters::loop_search(o.mode, parameters::feature_proximity(trials[i].proximity, parameters::clip_loop_ears(true,
-            CGAL::parameters::number_of_iterations(trials[i].unoptimized ? 0 : o.iterations).visitor(visitor)))));
+            CGAL::parameters::number_of_iterations(trials[i].unoptimized ? 0 : o.iterations).visitor(visitor)))),
+          &searcher);
       });
+    } catch(...) { // the band has no searcher: every trial fails with that error
+      for(std::exception_ptr& e : errors) e = std::current_exception();
+    }
     timings.boundary += ms_since(t);
     return errors;
   }

@@ -213,10 +213,15 @@ class Boundary_alternation
 public:
   using Result = Optimal_boundary<TriangleMesh, K>;
 
+  // `prototype`, if not null, is the band's searcher as built and not yet searched (copied: the
+  // copy is much cheaper than building it again)
   Boundary_alternation(const TriangleMesh& tm, const Band<TriangleMesh>& band, const VertexPointMap& vpm,
-                       const CorrespondenceMap& correspondence, Loop_search mode, double alpha)
+                       const CorrespondenceMap& correspondence, Loop_search mode, double alpha,
+                       const Annulus_loop_searcher<TriangleMesh>* prototype)
     : tm(tm), band(band), vpm(vpm), correspondence(correspondence), mode(mode),
-      searcher(tm, band.faces, band.inner_border.front()), m(searcher.number_of_edges()), e_src(m), e_tgt(m),
+      searcher(prototype ? Annulus_loop_searcher<TriangleMesh>(*prototype)
+                         : Annulus_loop_searcher<TriangleMesh>(tm, band.faces, band.inner_border.front())),
+      m(searcher.number_of_edges()), e_src(m), e_tgt(m),
       length(m), w(m)
   {
     for(std::size_t i = 0; i < m; ++i) {
@@ -394,15 +399,25 @@ void enclose_optimal_loop(const TriangleMesh& tm, const FaceRange1& roi_faces, c
   result.enclosed_faces = enclosed.faces();
 }
 
+// the loop searcher of `band` (as extract_band() returned it), for compute_optimal_boundary_of_band()
+template <typename TriangleMesh>
+Annulus_loop_searcher<TriangleMesh> band_loop_searcher(const TriangleMesh& tm, const Band<TriangleMesh>& band)
+{
+  return Annulus_loop_searcher<TriangleMesh>(tm, band.faces, band.inner_border.front());
+}
+
 // compute_optimal_boundary() on `band`, the band of `roi_faces` and `feature_faces` that
 // extract_band() returned: callers that search many boundaries of the same band (the rotation
-// search, the automatic choice's candidates) extract it once
+// search, the automatic choice's candidates) extract it once, and build its loop searcher once
+// (`band_loop_searcher()`, passed as `searcher`: building it was about 30% of a rotation search
+// on a 96K-vertex band, a copy is a few memcpy); null: built here
 template <typename TriangleMesh, typename FaceRange1, typename FaceRange2, typename CorrespondenceMap,
           typename NamedParameters>
 Optimal_boundary<TriangleMesh, typename GetGeomTraits<TriangleMesh, NamedParameters>::type>
 compute_optimal_boundary_of_band(const TriangleMesh& tm, const Band<TriangleMesh>& band,
                                  const FaceRange1& roi_faces, const FaceRange2& feature_faces,
-                                 CorrespondenceMap correspondence, const NamedParameters& np)
+                                 CorrespondenceMap correspondence, const NamedParameters& np,
+                                 const Annulus_loop_searcher<TriangleMesh>* searcher = nullptr)
 {
   using parameters::choose_parameter;
   using parameters::get_parameter;
@@ -433,7 +448,7 @@ compute_optimal_boundary_of_band(const TriangleMesh& tm, const Band<TriangleMesh
 
   check_correspondence(tm, band, correspondence, np);
   Boundary_alternation<TriangleMesh, K, std::remove_const_t<decltype(vpm)>, CorrespondenceMap> alternation(
-    tm, band, vpm, correspondence, mode, alpha);
+    tm, band, vpm, correspondence, mode, alpha, searcher);
   Result result;
   alternation.alternate(max_iterations, visitor, result);
   if(clip_ears && max_iterations > 0) clip_optimal_loop_ears(tm, feature_faces, result);
