@@ -12,6 +12,7 @@
 #include "cli/select.h"
 
 #include <dlfcn.h>
+#include <unistd.h>
 
 #include <cstdlib>
 #include <cstring>
@@ -49,6 +50,23 @@ void use_single_threaded_blas()
   if(void* f = dlsym(RTLD_DEFAULT, "openblas_set_num_threads")) reinterpret_cast<Set_num_threads>(f)(1);
 }
 
+// CHOLMOD (SuiteSparse 5) runs parts of its supernodal factorisation and solves in OpenMP
+// regions of a fixed number of threads, while the merge already keeps both cores busy with its
+// own: the extra threads only oversubscribe them (126K-vertex region: 41.4 s, 40.0 s with one
+// OpenMP thread, the merged mesh identical). Only the OMP_THREAD_LIMIT variable bounds such
+// regions, and libgomp reads it when it is loaded, before main: so unless it is set, the program
+// runs itself again with it set to 1 (Linux; where that fails, it goes on as it is).
+void limit_openmp_threads(char** argv)
+{
+#ifdef __linux__
+  if(std::getenv("OMP_THREAD_LIMIT") || setenv("OMP_THREAD_LIMIT", "1", 1) != 0) return;
+  execv("/proc/self/exe", argv);
+  unsetenv("OMP_THREAD_LIMIT"); // exec failed: as before
+#else
+  (void)argv;
+#endif
+}
+
 void print_usage(std::ostream& os)
 {
   os << "usage: poisson_mesh_merge SUBCOMMAND [options]\n\n";
@@ -59,6 +77,7 @@ void print_usage(std::ostream& os)
 
 int main(int argc, char** argv)
 {
+  limit_openmp_threads(argv);
   use_single_threaded_blas();
   if(argc < 2 || !std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h")) {
     print_usage(argc < 2 ? std::cerr : std::cout);
