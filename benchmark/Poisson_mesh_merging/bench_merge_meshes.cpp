@@ -14,6 +14,7 @@
 
 #include "../../test/Poisson_mesh_merging/pmm_test_meshes.h"
 #include "laplace_baseline.h"
+#include "../../examples/Poisson_mesh_merging/cli/solver_threads.h"
 
 #include <sys/resource.h>
 
@@ -28,6 +29,8 @@ using Mesh = CGAL::Surface_mesh<K::Point_3>;
 
 int main(int argc, char** argv)
 {
+  pmm_cli::limit_openmp_threads(argv); // as poisson_mesh_merge does
+  pmm_cli::use_single_threaded_blas();
   const double max_roi = argc > 1 ? std::atof(argv[1]) : 150000;
   const unsigned threads = argc > 2 ? unsigned(std::atoi(argv[2])) : 0u;
   std::printf("%8s %9s %9s %-12s %8s %9s %9s %9s %9s %9s %9s %10s %9s %8s %9s\n", "roi_vtx", "band_vtx", "loop",

@@ -10,9 +10,7 @@
 #include "cli/correspondence.h"
 #include "cli/merge.h"
 #include "cli/select.h"
-
-#include <dlfcn.h>
-#include <unistd.h>
+#include "cli/solver_threads.h"
 
 #include <cstdlib>
 #include <cstring>
@@ -38,35 +36,6 @@ const Subcommand subcommands[] = {
   {"select", pmm_cli::run_select, pmm_cli::select_usage, {"--quiet"}},
 };
 
-// OpenBLAS's worker threads spin (sched_yield) between calls, while the merge runs its own
-// threads (`--threads`) and CHOLMOD's supernodes here are small: the BLAS threads only take the
-// cores from them (benchmark/README.md: 5 to 17% of a small merge, 70 to 60 s at 126K region
-// vertices). So unless OPENBLAS_NUM_THREADS is set, the BLAS runs on the calling thread. Looked
-// up with dlsym: without OpenBLAS (another BLAS, or no SuiteSparse) nothing is done.
-void use_single_threaded_blas()
-{
-  if(std::getenv("OPENBLAS_NUM_THREADS")) return;
-  using Set_num_threads = void (*)(int);
-  if(void* f = dlsym(RTLD_DEFAULT, "openblas_set_num_threads")) reinterpret_cast<Set_num_threads>(f)(1);
-}
-
-// CHOLMOD (SuiteSparse 5) runs parts of its supernodal factorisation and solves in OpenMP
-// regions of a fixed number of threads, while the merge already keeps both cores busy with its
-// own: the extra threads only oversubscribe them (126K-vertex region: 41.4 s, 40.0 s with one
-// OpenMP thread, the merged mesh identical). Only the OMP_THREAD_LIMIT variable bounds such
-// regions, and libgomp reads it when it is loaded, before main: so unless it is set, the program
-// runs itself again with it set to 1 (Linux; where that fails, it goes on as it is).
-void limit_openmp_threads(char** argv)
-{
-#ifdef __linux__
-  if(std::getenv("OMP_THREAD_LIMIT") || setenv("OMP_THREAD_LIMIT", "1", 1) != 0) return;
-  execv("/proc/self/exe", argv);
-  unsetenv("OMP_THREAD_LIMIT"); // exec failed: as before
-#else
-  (void)argv;
-#endif
-}
-
 void print_usage(std::ostream& os)
 {
   os << "usage: poisson_mesh_merge SUBCOMMAND [options]\n\n";
@@ -77,8 +46,8 @@ void print_usage(std::ostream& os)
 
 int main(int argc, char** argv)
 {
-  limit_openmp_threads(argv);
-  use_single_threaded_blas();
+  pmm_cli::limit_openmp_threads(argv);
+  pmm_cli::use_single_threaded_blas();
   if(argc < 2 || !std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h")) {
     print_usage(argc < 2 ? std::cerr : std::cout);
     return argc < 2 ? 2 : 0;
