@@ -352,10 +352,9 @@ public:
           put(pinned, v, attempts[j].pinned[get(vimap, v)] != 0);
         }
         SMP::Error_code status = attempts[j].status;
-        if(status != SMP::OK) { // CGAL's LSCM, from the pins again
+        if(status != SMP::OK) { // CGAL's LSCM (it places the same pins itself)
           reset();
-          status = choices[start + j].parameterize(mesh, bh, uv, vimap, pinned);
-          if(status == SMP::OK) status = LSCM(choices[start + j]).parameterize(mesh, bh, uv, vimap, pinned);
+          status = LSCM(choices[start + j]).parameterize(mesh, bh, uv, vimap, pinned);
         }
         if(++lscm_attempts == 1) { // the diameter's chart (else the default pins'), kept for the MVC post-processing
           first_status = status;

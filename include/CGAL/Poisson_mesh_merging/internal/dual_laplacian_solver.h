@@ -127,13 +127,14 @@ public:
     // plane. So the rest coordinate says "the surface goes on flat across this edge", and the
     // deformed face is pulled into the plane of its neighbours and of the surface beyond the edge:
     // the region leaves its border tangent to that surface, not only through its positions.
-    m_slots.resize(nf);
+    m_slot_start.assign(1, 0);
+    m_slot_start.reserve(3 * nf + 1);
+    m_slot_terms.reserve(9 * nf);
     m_constant_rest.assign(nf, {Vec3::Zero(), Vec3::Zero(), Vec3::Zero()});
     m_constant.assign(nf, {Vec3::Zero(), Vec3::Zero(), Vec3::Zero()});
     for(std::size_t f = 0; f < nf; ++f)
-      for(std::size_t k = 0; k < 3; ++k) {
+      for(std::size_t k = 0; k < 3; ++k, m_slot_start.push_back(m_slot_terms.size())) {
         const std::vector<std::size_t>& g = across[f][k];
-        std::vector<std::pair<std::size_t, double> >& slot = m_slots[f][k];
         const std::size_t a = faces[f][k], b = faces[f][(k + 1) % 3];
         const auto out = g.empty() ? outside.find({a, b}) : outside.end();
         if(out != outside.end()) {
@@ -144,12 +145,12 @@ public:
           m_constant_rest[f][k] = 2. * foot - c;
           m_constant[f][k] = out->second;
         } else if(g.empty()) {
-          slot.emplace_back(a, 0.5);
-          slot.emplace_back(b, 0.5);
+          m_slot_terms.emplace_back(a, 0.5);
+          m_slot_terms.emplace_back(b, 0.5);
         } else {
           const double w = 1. / (3. * double(g.size()));
           for(std::size_t h : g)
-            for(int l = 0; l < 3; ++l) slot.emplace_back(faces[h][l], w);
+            for(int l = 0; l < 3; ++l) m_slot_terms.emplace_back(faces[h][l], w);
         }
       }
 
@@ -159,6 +160,7 @@ public:
     // rows are (D_f - sum_k w_fk slot_k) x = s h_f n_f(x): only the normals depend on the current
     // surface; the matrix is fixed. For a similarity of scale s the rest solution maps exactly.
     std::vector<Eigen::Triplet<double> > tu, tc;
+    tu.reserve(3 * nf + m_slot_terms.size());
     m_height.assign(nf, 0.);
     double rest_delta2 = 0.;
     m_row_weight = row_weight.empty() ? std::vector<double>(nf, 1.) : row_weight;
@@ -187,7 +189,8 @@ public:
       } // else: collinear slots, the coordinate is dropped (height 0, centroid weights)
       for(int k = 0; k < 3; ++k) add(faces[f][k], 1. / 3.);
       for(std::size_t k = 0; k < 3; ++k)
-        for(const auto& e : m_slots[f][k]) add(e.first, -w[k] * e.second);
+        for(std::size_t t = m_slot_start[3 * f + k]; t < m_slot_start[3 * f + k + 1]; ++t)
+          add(m_slot_terms[t].first, -w[k] * m_slot_terms[t].second);
       // the constant slots move to the right-hand side: (D_f - sum_k w_k slot_k) x = s h n + sum_k w_k g_k
       m_row_constant.push_back(rw * (w[0] * m_constant[f][0] + w[1] * m_constant[f][1] + w[2] * m_constant[f][2]));
     }
@@ -289,7 +292,8 @@ private:
     std::array<Vec3, 3> p;
     for(std::size_t k = 0; k < 3; ++k) {
       p[k] = constant[f][k];
-      for(const auto& e : m_slots[f][k]) p[k] += e.second * x[e.first];
+      for(std::size_t t = m_slot_start[3 * f + k]; t < m_slot_start[3 * f + k + 1]; ++t)
+        p[k] += m_slot_terms[t].second * x[m_slot_terms[t].first];
     }
     return p;
   }
@@ -317,7 +321,10 @@ private:
   std::vector<std::size_t> m_col;
   std::size_t m_nu = 0, m_nc = 0;
   SpMat m_MU, m_MUt, m_MC;
-  std::vector<std::array<std::vector<std::pair<std::size_t, double> >, 3> > m_slots;
+  // the terms (vertex, weight) of slot k of face f: m_slot_terms[m_slot_start[3f + k] ..
+  // m_slot_start[3f + k + 1]) (one array: the iterations read every slot at each step)
+  std::vector<std::size_t> m_slot_start;
+  std::vector<std::pair<std::size_t, double> > m_slot_terms;
   std::vector<double> m_height;    // h_f
   Constants m_constant_rest, m_constant; // constant slots (zero elsewhere): at rest, when deforming
   std::vector<Vec3> m_row_constant; // sum_k w_fk g_fk, the constant part of row f (times its weight)
