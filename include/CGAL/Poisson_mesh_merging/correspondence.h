@@ -34,10 +34,10 @@
 
 #include <array>
 #include <chrono>
-#include <memory>
 #include <cmath>
 #include <functional>
 #include <limits>
+#include <optional>
 #include <string>
 #include <unordered_map>
 #include <unordered_set>
@@ -250,9 +250,8 @@ public:
       for(double h = sweep_step_degrees / 2.; h >= finest_step_degrees - same_angle_degrees; h /= 2.) expected += 2;
     }
     // the band's loop searcher, built once for the optimal boundaries of all the angles
-    std::unique_ptr<internal::Annulus_loop_searcher<SourceMesh> > searcher;
-    if(al.automatic_angle)
-      searcher.reset(new internal::Annulus_loop_searcher<SourceMesh>(internal::band_loop_searcher(m_source, m_band)));
+    std::optional<internal::Annulus_loop_searcher<SourceMesh> > searcher;
+    if(al.automatic_angle) searcher.emplace(internal::band_loop_searcher(m_source, m_band));
     // the placements at `angles` (on up to `threads` threads), recorded in their order
     auto consider = [&](const std::vector<double>& angles) {
       std::vector<double> todo;
@@ -267,7 +266,7 @@ public:
         if(!seen(std::remainder(angle, 360.))) todo.push_back(std::remainder(angle, 360.));
       std::vector<Placement> placed(todo.size());
       internal::rethrow_first(internal::run_jobs(todo.size(), threads, [&](std::size_t i) {
-        placed[i] = place(al, todo[i], al.automatic_angle, searcher.get());
+        placed[i] = place(al, todo[i], al.automatic_angle, searcher ? &*searcher : nullptr);
       }));
       if(progress) progress(out.trials.size() + placed.size(), expected);
       for(const Placement& p : placed) {

@@ -198,6 +198,13 @@ std::vector<double> feature_proximity_factors(const TriangleMesh& tm, const Band
   return factor;
 }
 
+// the loop searcher of `band` (as extract_band() returned it), for compute_optimal_boundary_of_band()
+template <typename TriangleMesh>
+Annulus_loop_searcher<TriangleMesh> band_loop_searcher(const TriangleMesh& tm, const Band<TriangleMesh>& band)
+{
+  return Annulus_loop_searcher<TriangleMesh>(tm, band.faces, band.inner_border.front());
+}
+
 // The boundary alternation of compute_optimal_boundary_of_band() on one band: the loop searcher
 // of the band, the edge vectors e, e* and lengths |e| of every band edge (once), the factors of
 // the feature proximity, and the weighted edge costs w of the current fit
@@ -219,8 +226,7 @@ public:
                        const CorrespondenceMap& correspondence, Loop_search mode, double alpha,
                        const Annulus_loop_searcher<TriangleMesh>* prototype)
     : tm(tm), band(band), vpm(vpm), correspondence(correspondence), mode(mode),
-      searcher(prototype ? Annulus_loop_searcher<TriangleMesh>(*prototype)
-                         : Annulus_loop_searcher<TriangleMesh>(tm, band.faces, band.inner_border.front())),
+      searcher(prototype ? Annulus_loop_searcher<TriangleMesh>(*prototype) : band_loop_searcher(tm, band)),
       m(searcher.number_of_edges()), e_src(m), e_tgt(m),
       length(m), w(m)
   {
@@ -397,13 +403,6 @@ void enclose_optimal_loop(const TriangleMesh& tm, const FaceRange1& roi_faces, c
     return !wall.count(edge(h, tm)) && roi.contains(g);
   });
   result.enclosed_faces = enclosed.faces();
-}
-
-// the loop searcher of `band` (as extract_band() returned it), for compute_optimal_boundary_of_band()
-template <typename TriangleMesh>
-Annulus_loop_searcher<TriangleMesh> band_loop_searcher(const TriangleMesh& tm, const Band<TriangleMesh>& band)
-{
-  return Annulus_loop_searcher<TriangleMesh>(tm, band.faces, band.inner_border.front());
 }
 
 // compute_optimal_boundary() on `band`, the band of `roi_faces` and `feature_faces` that

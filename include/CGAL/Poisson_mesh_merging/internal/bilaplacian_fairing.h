@@ -16,7 +16,7 @@
 //
 // Written by hand because CGAL 5.5's `fair()` builds its rows by recursion over two rings with
 // `std::map` lookups and factors the unsymmetric system with a general LU: on the seam's band of
-// a 100K-vertex region (93K free vertices) that was 2.5 s and 280 MB per fairing. Here the system
+// a 126K-vertex region (95K free vertices) that was about 3 s and 280 MB per fairing. Here the system
 // is two sparse products, factored by Cholesky (`Spd_factorization`).
 
 #ifndef CGAL_POISSON_MESH_MERGING_INTERNAL_BILAPLACIAN_FAIRING_H

@@ -6,7 +6,7 @@
 // Whether a polygon soup is a consistently oriented 2-manifold polygon mesh, as
 // `Polygon_mesh_processing::is_polygon_soup_a_polygon_mesh()` decides it, in flat arrays. Written
 // by hand because CGAL 5.5's builds a `std::set` of every oriented edge and an edge map per vertex:
-// about 0.8 s on the 450K faces of a merged scan, which was most of a stitch's time (the stitch
+// about 1.3 s of each 2.5 s stitch of a 126K-vertex region into a 178K-vertex target (the stitch
 // checks its soup before building the output mesh).
 
 #ifndef CGAL_POISSON_MESH_MERGING_INTERNAL_POLYGON_SOUP_H

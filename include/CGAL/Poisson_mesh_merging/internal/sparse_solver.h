@@ -11,7 +11,7 @@
 // CGAL_POISSON_MESH_MERGING_USE_SUITESPARSE is defined (the CMake target defines it when it finds
 // SuiteSparse), else Eigen's SimplicialLDLT; general ones (the mean value coordinates and Tutte
 // charts, the MVC post-processing, through CGAL's parameterizers, whose default is an iterative
-// BiCGSTAB: 2.9 s against 0.3 s at a 96K-vertex chart): UMFPACK, else Eigen's SparseLU. With an
+// BiCGSTAB: 2.9 s against 1.4 s at a 96K-vertex chart): UMFPACK, else Eigen's SparseLU. With an
 // optimised BLAS (OpenBLAS) the SuiteSparse factorisations are several times faster on the
 // package's mesh systems (benchmark/README.md: how to compare the two builds).
 
