@@ -550,6 +550,82 @@ BOOST_AUTO_TEST_CASE(bumpy_cap_rigid_poly) { rigid_keeps_bumpy_cap<Poly>(); }
 BOOST_AUTO_TEST_CASE(large_rotation_sm) { large_rotation_no_shear<SM>(); }
 BOOST_AUTO_TEST_CASE(large_rotation_poly) { large_rotation_no_shear<Poly>(); }
 BOOST_AUTO_TEST_CASE(large_rotation_from_rest_pose_sm) { large_rotation_from_rest_pose<SM>(); }
+
+// Anderson acceleration reaches the plain fixed-point iteration's fixed point, in fewer solves: a
+// region of CGAL's elephant whose border is rotated and bent (not a similarity); then with its
+// central faces 100 times stiffer, as the merge's feature, where the plain iteration creeps
+// (20,000 solves do not reach the tolerance) and the accelerated one converges
+BOOST_AUTO_TEST_CASE(anderson_acceleration_same_fixed_point)
+{
+  const SM m = pmm_test::read_cgal_mesh<SM>("elephant.off");
+  const Eigen::Vector3d c = E(pt(m, *std::next(vertices(m).begin(), 100)));
+  std::vector<face_t<SM> > fs;
+  for(auto f : faces(m)) {
+    bool inside = true;
+    for(auto v : CGAL::vertices_around_face(halfedge(f, m), m)) inside = inside && (E(pt(m, v)) - c).norm() < 0.3;
+    if(inside) fs.push_back(f);
+  }
+  std::map<vertex_t<SM>, std::size_t> id;
+  std::vector<Eigen::Vector3d> rest;
+  std::vector<std::array<std::size_t, 3> > tris;
+  std::vector<double> stiff;
+  for(auto f : fs) {
+    std::array<std::size_t, 3> t;
+    int k = 0;
+    Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+    for(auto v : CGAL::vertices_around_face(halfedge(f, m), m)) {
+      if(!id.count(v)) { id[v] = rest.size(); rest.push_back(E(pt(m, v))); }
+      t[k++] = id[v];
+      centre += E(pt(m, v)) / 3.;
+    }
+    tris.push_back(t);
+    stiff.push_back((centre - c).norm() < 0.15 ? 100. : 1.);
+  }
+  std::vector<bool> fixed(rest.size(), false);
+  for(auto v : region_border(m, fs)) fixed[id[v]] = true;
+  // the border rotated by 60 degrees, bent by a quadratic lift; the interior starts rotated
+  const Similarity S(Eigen::Vector3d(0, 1, 1), 60., 1., Eigen::Vector3d(0.1, 0, 0));
+  std::vector<Eigen::Vector3d> x0(rest.size());
+  for(std::size_t i = 0; i < rest.size(); ++i) {
+    x0[i] = S(rest[i]);
+    if(fixed[i]) x0[i] += Eigen::Vector3d(0, 0, 0.2 * (rest[i] - c).squaredNorm());
+  }
+  const double size = size_of(m), tol = 1e-10 * size;
+  {
+    const PMM::internal::Dual_laplacian_system sys(tris, fixed, rest);
+    BOOST_REQUIRE(sys.factorization_ok());
+    std::vector<Eigen::Vector3d> plain = x0, accelerated = x0;
+    const auto rp = sys.iterate(plain, 1., 20000, tol, 0);
+    const auto ra = sys.iterate(accelerated, 1., 20000, tol);
+    double diff = 0.;
+    for(std::size_t i = 0; i < rest.size(); ++i) diff = (std::max)(diff, (plain[i] - accelerated[i]).norm());
+    BOOST_TEST_MESSAGE("Anderson acceleration on " << fs.size() << " faces: " << ra.iterations << " solves against "
+                       << rp.iterations << " plain, results " << diff / size << " of the size apart");
+    BOOST_TEST(rp.converged);
+    BOOST_TEST(ra.converged);
+    BOOST_TEST(diff < 1e-7 * size);
+    BOOST_TEST(2 * ra.iterations < rp.iterations);
+  }
+  {
+    const PMM::internal::Dual_laplacian_system sys(tris, fixed, rest, {}, stiff);
+    BOOST_REQUIRE(sys.factorization_ok());
+    std::vector<Eigen::Vector3d> plain = x0, accelerated = x0;
+    const auto rp = sys.iterate(plain, 1., 20000, tol, 0);
+    const auto ra = sys.iterate(accelerated, 1., 20000, tol);
+    // the accelerated result is a fixed point: a plain step from it moves it by at most tol
+    std::vector<Eigen::Vector3d> again = accelerated;
+    const auto r1 = sys.iterate(again, 1., 1, tol, 0);
+    double diff = 0.;
+    for(std::size_t i = 0; i < rest.size(); ++i) diff = (std::max)(diff, (plain[i] - accelerated[i]).norm());
+    BOOST_TEST_MESSAGE("with a stiff centre: " << ra.iterations << " solves, plain not converged after "
+                       << rp.iterations << " (last step " << rp.last_step / size << " of the size), results "
+                       << diff / size << " apart; a plain step from the accelerated result: " << r1.last_step / size);
+    BOOST_TEST(ra.converged);
+    BOOST_TEST(r1.last_step <= tol);
+    BOOST_TEST(ra.iterations < 2000u);
+    BOOST_TEST(diff < 1e-4 * size); // the plain iteration on its way there
+  }
+}
 BOOST_AUTO_TEST_CASE(non_rigid_sm) { non_rigid_border_gives_valid_surface<SM>(); }
 BOOST_AUTO_TEST_CASE(non_rigid_poly) { non_rigid_border_gives_valid_surface<Poly>(); }
 BOOST_AUTO_TEST_CASE(scale_sm) { scale_parameter_scales_the_interior<SM>(); }

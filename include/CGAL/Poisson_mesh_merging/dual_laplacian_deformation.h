@@ -378,7 +378,10 @@ void deform_region_by_arap(const TriangleMesh& tm, const std::vector<FaceDescrip
 /// plane's normal `n`. Each iteration takes the normals of the current surface and solves
 /// `min ‖(D − W S) x − s h n‖²` for the free vertices directly in least squares, the border
 /// vertices being hard constraints eliminated from the unknowns; the iteration stops when the
-/// largest vertex displacement is small. The sparse normal matrix does not change: it is factored
+/// largest vertex displacement of a step is small. It is Anderson-accelerated (each iterate
+/// extrapolated from the last ten steps: the same fixed point in several times fewer solves; a
+/// plain iteration that has a stiff part, a `face_weight_map` of 100, still creeps after 20,000
+/// solves where the accelerated one has converged in 130). The sparse normal matrix does not change: it is factored
 /// once (CHOLMOD's Cholesky when the package is built with it, else Eigen's
 /// `SimplicialLDLT`) and each iteration is a back-substitution. The
 /// initial guess is the region moved by the least-squares similarity of its border onto the

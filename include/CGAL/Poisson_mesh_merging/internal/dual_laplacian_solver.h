@@ -229,11 +229,27 @@ public:
   bool is_regularized() const { return m_mu > 0.; }
   double factorization_seconds() const { return m_factorization_seconds; }
 
+  /// how many previous steps the Anderson acceleration of `iterate()` combines (0: the plain
+  /// fixed-point iteration)
+  static constexpr std::size_t anderson_depth = 10;
+
   /// iterates from `x` (fixed vertices already at their targets, others at the initial guess) with
-  /// the Laplacian coordinates scaled by `s`, until the largest vertex displacement of an iteration
-  /// is at most `tol` or `max_iterations` solves were done. `x` holds the result.
+  /// the Laplacian coordinates scaled by `s`, until the largest vertex displacement of a plain step
+  /// (one solve from the current iterate: its distance to the fixed point, to first order) is at
+  /// most `tol` or `max_iterations` solves were done. `x` holds the result: the last plain step.
+  ///
+  /// The fixed-point map `G` (normals of the current surface, then the solve) converges linearly
+  /// and slowly (a 126K-vertex region still moves by 8e-5 of its size at the 50th step). With
+  /// `depth` > 0, each next iterate is Anderson's extrapolation (type II, as Walker & Ni 2011)
+  /// of the last `depth + 1` steps: `G(x_k) - dG gamma`, `gamma` minimising `|F_k - dF gamma|`
+  /// over the differences of the previous residuals `F = G(x) - x` and images; the same fixed
+  /// point (the test compares it to the plain iteration's), in several times fewer solves. When
+  /// a residual grows past twice the smallest one seen, the history is dropped and the plain
+  /// step taken (the extrapolation left the basin where the map is nearly linear).
+  /// Written by hand: Eigen has no fixed-point accelerator.
   Dual_laplacian_iteration_report iterate(std::vector<Vec3>& x, double s,
-                                          std::size_t max_iterations, double tol) const
+                                          std::size_t max_iterations, double tol,
+                                          std::size_t depth = anderson_depth) const
   {
     Dual_laplacian_iteration_report rep;
     const auto t0 = std::chrono::steady_clock::now();
@@ -249,18 +265,58 @@ public:
     if(m_nu == 0) {
       rep.converged = true;
     }
+    const Eigen::Index n = Eigen::Index(3 * m_nu);
+    Eigen::MatrixXd dF(n, Eigen::Index(depth)), dG(n, Eigen::Index(depth)); // ring buffers of differences
+    Eigen::MatrixXd F_prev, G_prev;
+    std::size_t stored = 0, next = 0; // columns filled, column written next
+    double smallest = (std::numeric_limits<double>::infinity)();
+    auto write_back = [&] {
+      for(std::size_t v = 0; v < nv; ++v)
+        if(!m_fixed[v]) x[v] = XU.row(m_col[v]).transpose();
+    };
     while(m_nu > 0 && rep.iterations < max_iterations) {
       normal_targets(x, s, normal, target);
       Eigen::MatrixXd rhs = m_MUt * (target - fixed_part);
       if(m_mu > 0.) rhs += m_mu * XU;
-      Eigen::MatrixXd XN = m_factorization.solve(rhs);
-      if(!XN.allFinite()) break;
-      rep.last_step = std::sqrt((XN - XU).rowwise().squaredNorm().maxCoeff());
-      XU = XN;
-      for(std::size_t v = 0; v < nv; ++v)
-        if(!m_fixed[v]) x[v] = XU.row(m_col[v]).transpose();
+      Eigen::MatrixXd G = m_factorization.solve(rhs);
+      if(!G.allFinite()) break;
       ++rep.iterations;
-      if(rep.last_step <= tol) { rep.converged = true; break; }
+      Eigen::MatrixXd F = G - XU;
+      rep.last_step = std::sqrt(F.rowwise().squaredNorm().maxCoeff());
+      if(rep.last_step <= tol || rep.iterations == max_iterations || depth == 0) {
+        XU = G; // the plain step
+        write_back();
+        if(rep.last_step <= tol) { rep.converged = true; break; }
+        continue;
+      }
+      const double size = F.norm();
+      if(size > 2. * smallest) stored = next = 0; // restart from the plain step
+      smallest = (std::min)(smallest, size);
+      if(F_prev.size() != 0 && size <= 2. * smallest) {
+        dF.col(Eigen::Index(next)) = Eigen::Map<const Eigen::VectorXd>(F.data(), n) -
+                                     Eigen::Map<const Eigen::VectorXd>(F_prev.data(), n);
+        dG.col(Eigen::Index(next)) = Eigen::Map<const Eigen::VectorXd>(G.data(), n) -
+                                     Eigen::Map<const Eigen::VectorXd>(G_prev.data(), n);
+        next = (next + 1) % depth;
+        stored = (std::min)(stored + 1, depth);
+      }
+      F_prev = F;
+      G_prev = G;
+      if(stored == 0) XU = G;
+      else {
+        const Eigen::Index m = Eigen::Index(stored);
+        // gamma from the normal equations (m x m), scaled to a unit diagonal: on the merges
+        // measured, the same numbers of solves as a QR of dF, at a fraction of its cost
+        const Eigen::MatrixXd gram = dF.leftCols(m).transpose() * dF.leftCols(m);
+        const Eigen::VectorXd d = gram.diagonal().cwiseSqrt().cwiseMax(1e-300).cwiseInverse();
+        const Eigen::MatrixXd scaled = d.asDiagonal() * gram * d.asDiagonal();
+        const Eigen::VectorXd gamma =
+          d.asDiagonal() * scaled.completeOrthogonalDecomposition().solve(
+                             d.asDiagonal() * (dF.leftCols(m).transpose() * Eigen::Map<const Eigen::VectorXd>(F.data(), n)));
+        Eigen::VectorXd next_x = Eigen::Map<const Eigen::VectorXd>(G.data(), n) - dG.leftCols(m) * gamma;
+        XU = Eigen::Map<const Eigen::MatrixXd>(next_x.data(), Eigen::Index(m_nu), 3);
+      }
+      write_back();
     }
     // residual at the end
     normal_targets(x, s, normal, target);
