@@ -832,9 +832,10 @@ SMesh ring_disk_copy(const SMesh& m, int rings)
 }
 
 /// ours against CGAL's LSCM on `chart`, pinned at CGAL's default pins (through
-/// `lscm_parameterize()`) and then at two other border vertices (through an `LSCM_system` solved
-/// again for other pins, as `Chart::parameterize()` does): the largest |uv difference| over the
-/// extent of CGAL's chart
+/// `lscm_parameterize()`), then at two other border vertices and at one of the default pins and
+/// another border vertex, each through an `LSCM_system` solved again for the new pins and through
+/// the factorisation of the first pins (`solve_with()`), as `Chart::parameterize()` does: the
+/// largest |uv difference| over the extent of CGAL's chart
 double lscm_difference_to_cgal(SMesh& chart)
 {
   using Two_pins = SMP::Two_vertices_parameterizer_3<SMesh>;
@@ -846,25 +847,38 @@ double lscm_difference_to_cgal(SMesh& chart)
   auto vimap = get(CGAL::vertex_index, chart);
   Uv_map uv_cgal = chart.add_property_map<vertex_t<SMesh>, K::Point_2>("v:test_uv_cgal").first;
   Uv_map uv_ours = chart.add_property_map<vertex_t<SMesh>, K::Point_2>("v:test_uv_ours").first;
+  Uv_map uv_shared = chart.add_property_map<vertex_t<SMesh>, K::Point_2>("v:test_uv_shared").first;
   Pin_map pin_cgal = chart.add_property_map<vertex_t<SMesh>, bool>("v:test_pin_cgal").first;
   Pin_map pin_ours = chart.add_property_map<vertex_t<SMesh>, bool>("v:test_pin_ours").first;
-  const PMM::internal::LSCM_system<SMesh, decltype(vimap)> system(chart, bh, vimap);
+  using System = PMM::internal::LSCM_system<SMesh, decltype(vimap)>;
+  const System system(chart, bh, vimap);
   BOOST_REQUIRE(system.status() == SMP::OK);
   BOOST_TEST(system.number_of_vertices() == num_vertices(chart));
+  typename System::Pinned_factorization first; // of CGAL's default pins
+  std::vector<vertex_t<SMesh> > default_pins;
   double worst = 0.;
-  for(int k = 0; k < 2; ++k) {
+  for(int k = 0; k < 3; ++k) {
     for(auto v : vertices(chart)) {
-      put(uv_cgal, v, K::Point_2(0, 0)); put(uv_ours, v, K::Point_2(0, 0));
+      put(uv_cgal, v, K::Point_2(0, 0)); put(uv_ours, v, K::Point_2(0, 0)); put(uv_shared, v, K::Point_2(0, 0));
       put(pin_cgal, v, false); put(pin_ours, v, false);
     }
-    const Two_pins pins = k == 0 ? Two_pins() : Two_pins(border[0], border[border.size() / 2]);
+    const vertex_t<SMesh> other = border[border.size() / 2] != (k == 2 ? default_pins[0] : border[0])
+                                    ? border[border.size() / 2] : border[border.size() / 3];
+    const Two_pins pins = k == 0 ? Two_pins() : Two_pins(k == 1 ? border[0] : default_pins[0], other);
     BOOST_REQUIRE(Cgal_lscm(pins).parameterize(chart, bh, uv_cgal, vimap, pin_cgal) == SMP::OK);
-    if(k == 0)
+    if(k == 0) {
       BOOST_REQUIRE(PMM::internal::lscm_parameterize(chart, bh, uv_ours, vimap, pin_ours) == SMP::OK);
-    else {
+      for(auto v : vertices(chart))
+        if(get(pin_ours, v)) default_pins.push_back(v);
+      BOOST_REQUIRE(default_pins.size() == 2u);
+      BOOST_REQUIRE(system.solve(uv_ours, pin_ours, &first) == SMP::OK); // the same solve, kept
+      BOOST_REQUIRE(first.ok());
+    } else {
       Two_pins p = pins;
       BOOST_REQUIRE(p.parameterize(chart, bh, uv_ours, vimap, pin_ours) == SMP::OK);
+      for(auto v : vertices(chart)) put(uv_shared, v, get(uv_ours, v));
       BOOST_REQUIRE(system.solve(uv_ours, pin_ours) == SMP::OK);
+      BOOST_REQUIRE(system.solve_with(first, uv_shared, pin_ours) == SMP::OK);
     }
     double lo[2] = {std::numeric_limits<double>::max(), std::numeric_limits<double>::max()};
     double hi[2] = {-lo[0], -lo[1]}, diff = 0.;
@@ -873,6 +887,10 @@ double lscm_difference_to_cgal(SMesh& chart)
       BOOST_TEST(get(pin_cgal, v) == get(pin_ours, v));
       for(int c = 0; c < 2; ++c) { lo[c] = (std::min)(lo[c], a[c]); hi[c] = (std::max)(hi[c], a[c]); }
       diff = (std::max)(diff, (std::max)(std::abs(a.x() - b.x()), std::abs(a.y() - b.y())));
+      if(k > 0) {
+        const K::Point_2 c = get(uv_shared, v);
+        diff = (std::max)(diff, (std::max)(std::abs(a.x() - c.x()), std::abs(a.y() - c.y())));
+      }
     }
     const double extent = (std::max)(hi[0] - lo[0], hi[1] - lo[1]);
     BOOST_REQUIRE(extent > 0.);
@@ -925,6 +943,13 @@ BOOST_AUTO_TEST_CASE(lscm_error_status)
     std::size_t written = 0;
     for(auto v : vertices(m)) written += get(uv, v) != K::Point_2(7, 7) && v != p && v != q;
     BOOST_TEST(written == (expected == SMP::OK ? num_vertices(m) - 2 : 0u));
+    // without a factorisation of a first pin choice, solve_with() solves nothing
+    std::map<vertex_t<SMesh>, K::Point_2> before;
+    for(auto v : vertices(m)) before[v] = get(uv, v);
+    typename PMM::internal::LSCM_system<SMesh, decltype(vimap)>::Pinned_factorization unfactored;
+    BOOST_TEST(!unfactored.ok());
+    BOOST_TEST(system.solve_with(unfactored, uv, pin) == SMP::ERROR_CANNOT_SOLVE_LINEAR_SYSTEM);
+    for(auto v : vertices(m)) BOOST_TEST(get(uv, v) == before[v]);
     // inside a halfedge that has no face: an empty component
     const PMM::internal::LSCM_system<SMesh, decltype(vimap)> none(m, opposite(bh, m), vimap);
     BOOST_TEST(none.status() == SMP::ERROR_EMPTY_MESH);

@@ -146,8 +146,9 @@ public:
   /// \param target the target mesh
   /// \param target_roi_faces the faces of `Ω1`, a topological disk
   /// \param vpm1, vpm2 the vertex point maps of `source` and `target`
-  /// \param threads the number of threads that the charts' LSCM pin choices are solved on (0: all
-  ///        cores); the charts do not depend on it
+  /// \param threads with two or more (0: all cores), the source's chart and the target's are built
+  ///        at the same time, and each chart's mean value coordinates (its fallback) meanwhile
+  ///        with its LSCM pin choices; the charts do not depend on it
   ///
   /// \throws Invalid_input `BAND_NOT_ANNULUS`, `FEATURE_NOT_INSIDE_ROI`, ... from `extract_band()`;
   ///         `REGION_NOT_A_DISK` (index: a face of Ω1, in `faces(target)` order) when Ω1 is not a
@@ -577,7 +578,8 @@ public:
   std::size_t source_index(Source_vertex v) const { return m_source_index.at(v); }
 
   /// timings of the construction in seconds: copy + hole filling, source LSCM, target LSCM
-  /// (including the copy of Ω1), canonical frames, AABB tree
+  /// (including the copy of Ω1), canonical frames, AABB tree (the source's steps and the target's
+  /// run at the same time when the constructor has two threads or more)
   struct Timings { double copy_and_fill = 0, source_lscm = 0, target_lscm = 0, frames = 0, aabb = 0; };
   const Timings& timings() const { return m_timings; }
 
@@ -598,49 +600,61 @@ private:
     m_roi.assign(std::begin(roi_faces), std::end(roi_faces));
     m_feature.assign(std::begin(feature_faces), std::end(feature_faces));
 
-    // band, copied, with its inner hole filled
-    auto t0 = clock::now();
-    m_band = extract_band(m_source, roi_faces, feature_faces, CGAL::parameters::vertex_point_map(m_vpm1));
-    const Band<SourceMesh>& band = m_band;
-    m_src.copy_region(m_source, band.faces, m_vpm1, Error_code::BAND_NOT_ANNULUS, "the band (region of interest minus feature)");
-    std::size_t n_border = 0;
-    for(auto h : halfedges(m_src.mesh))
-      if(is_border(h, m_src.mesh)) ++n_border;
-    if(!band.inner_border.empty()) {
-      auto it = m_src.from_input_halfedge.find(band.inner_border.front());
-      CGAL_assertion(it != m_src.from_input_halfedge.end());
-      const auto bh = opposite(it->second, m_src.mesh);
-      CGAL_assertion(is_border(bh, m_src.mesh));
-      std::vector<typename Source_chart::face_descriptor> filled;
-      triangulate_hole_min_area(m_src.mesh, bh, std::back_inserter(filled), CGAL::parameters::default_values());
-      m_src.add_filled_faces(filled);
-      for(auto f : filled) {
-        const auto v = m_src.face_vertices(f);
-        m_filled_triangles.push_back({{m_src.to_input_vertex[static_cast<std::size_t>(v[0])],
-                                       m_src.to_input_vertex[static_cast<std::size_t>(v[1])],
-                                       m_src.to_input_vertex[static_cast<std::size_t>(v[2])]}});
+    // the source's chart (the band, copied, with its inner hole filled) and the target's are
+    // independent: built on two threads when there are two (an error of the source's first, as
+    // in the sequential order)
+    auto source_chart = [&]() {
+      // band, copied, with its inner hole filled
+      auto t0 = clock::now();
+      m_band = extract_band(m_source, roi_faces, feature_faces, CGAL::parameters::vertex_point_map(m_vpm1));
+      const Band<SourceMesh>& band = m_band;
+      m_src.copy_region(m_source, band.faces, m_vpm1, Error_code::BAND_NOT_ANNULUS, "the band (region of interest minus feature)");
+      std::size_t n_border = 0;
+      for(auto h : halfedges(m_src.mesh))
+        if(is_border(h, m_src.mesh)) ++n_border;
+      if(!band.inner_border.empty()) {
+        auto it = m_src.from_input_halfedge.find(band.inner_border.front());
+        CGAL_assertion(it != m_src.from_input_halfedge.end());
+        const auto bh = opposite(it->second, m_src.mesh);
+        CGAL_assertion(is_border(bh, m_src.mesh));
+        std::vector<typename Source_chart::face_descriptor> filled;
+        triangulate_hole_min_area(m_src.mesh, bh, std::back_inserter(filled), CGAL::parameters::default_values());
+        m_src.add_filled_faces(filled);
+        for(auto f : filled) {
+          const auto v = m_src.face_vertices(f);
+          m_filled_triangles.push_back({{m_src.to_input_vertex[static_cast<std::size_t>(v[0])],
+                                         m_src.to_input_vertex[static_cast<std::size_t>(v[1])],
+                                         m_src.to_input_vertex[static_cast<std::size_t>(v[2])]}});
+        }
       }
+      std::size_t n_border_after = 0;
+      for(auto h : halfedges(m_src.mesh))
+        if(is_border(h, m_src.mesh)) ++n_border_after;
+      if(n_border_after != band.outer_border.size() || n_border != band.outer_border.size() + band.inner_border.size())
+        throw Invalid_input(Error_code::BAND_NOT_ANNULUS,
+                            "the band's copy does not have the expected borders (pinched band?); "
+                            "select a region of interest whose band around the feature is a clean annulus");
+      auto t1 = clock::now();
+      m_timings.copy_and_fill = seconds(t0, t1);
+
+      m_src.compute_frame_basis("the source band with its filled hole");
+      m_src.parameterize("the source band with its filled hole", false, threads);
+      m_timings.source_lscm = seconds(t1, clock::now());
+    };
+    auto target_chart = [&]() {
+      const auto t2 = clock::now();
+      m_tgt.copy_region(m_target, troi, m_vpm2, Error_code::REGION_NOT_A_DISK, "the target region");
+      m_tgt.compute_frame_basis("the target region");
+      m_tgt.parameterize("the target region", true, threads);
+      m_timings.target_lscm = seconds(t2, clock::now());
+    };
+    if(internal::resolve_threads(threads) >= 2)
+      internal::rethrow_first(internal::run_jobs(2, 2, [&](std::size_t j) { j == 0 ? source_chart() : target_chart(); }));
+    else {
+      source_chart();
+      target_chart();
     }
-    std::size_t n_border_after = 0;
-    for(auto h : halfedges(m_src.mesh))
-      if(is_border(h, m_src.mesh)) ++n_border_after;
-    if(n_border_after != band.outer_border.size() || n_border != band.outer_border.size() + band.inner_border.size())
-      throw Invalid_input(Error_code::BAND_NOT_ANNULUS,
-                          "the band's copy does not have the expected borders (pinched band?); "
-                          "select a region of interest whose band around the feature is a clean annulus");
-    auto t1 = clock::now();
-    m_timings.copy_and_fill = seconds(t0, t1);
-
-    m_src.compute_frame_basis("the source band with its filled hole");
-    m_src.parameterize("the source band with its filled hole", false, threads);
-    auto t2 = clock::now();
-    m_timings.source_lscm = seconds(t1, t2);
-
-    m_tgt.copy_region(m_target, troi, m_vpm2, Error_code::REGION_NOT_A_DISK, "the target region");
-    m_tgt.compute_frame_basis("the target region");
-    m_tgt.parameterize("the target region", true, threads);
     auto t3 = clock::now();
-    m_timings.target_lscm = seconds(t2, t3);
 
     m_src.canonicalize(true, "the source band with its filled hole");
     m_tgt.canonicalize(false, "the target region");

@@ -242,8 +242,10 @@ public:
   /// one-to-one by construction, further from conformal). `method` tells which one was taken.
   /// With `strict`, every face must also be positively oriented (exactly), flat images of input
   /// slivers included: the stitching traces segments through the target chart.
-  /// The LSCM pin choices are solved up to `threads` at a time (0: all cores) and taken in their
-  /// order: the chart does not depend on `threads`.
+  /// The first LSCM pin choice is factored and the others are solved through its factorisation
+  /// (`LSCM_system::solve_with()`); with `threads` (0: all cores) of two or more, the mean value
+  /// coordinates are computed meanwhile on another thread. The choices are taken in the same order
+  /// either way: the chart does not depend on `threads`.
   /// Throws `PARAMETERIZATION_FAILED` when none gives a one-to-one map.
   void parameterize(const std::string& region_name, bool strict, unsigned threads = 1)
   {
@@ -323,46 +325,53 @@ public:
         choices.emplace_back(p.first, p.second);
       }
     }
-    // the attempts are solved `threads` at a time, each into its own maps, and then looked at in
-    // the order above, as a sequential loop would: the chart does not depend on `threads`
-    struct Attempt
-    {
-      std::vector<Point_2> uv;
-      std::vector<char> pinned;
-      SMP::Error_code status = SMP::OK;
-    };
-    const std::size_t n = num_vertices(mesh), batch = resolve_threads(threads);
+    // the pin choices in their order: the first one's free block is factored, and the others are
+    // solved through that factorisation (`LSCM_system::solve_with()`, a tenth of the time)
+    using Lscm_system = LSCM_system<Mesh, decltype(vimap)>;
+    typename Lscm_system::Pinned_factorization first_factor;
     std::vector<Point_2> first_chart; // the first attempt's chart and status
     SMP::Error_code first_status = SMP::OK;
-    lscm_attempts = 0;
-    for(std::size_t start = 0; start < choices.size(); start += batch) {
-      std::vector<Attempt> attempts((std::min)(batch, choices.size() - start));
-      rethrow_first(run_jobs(attempts.size(), threads, [&](std::size_t j) {
-        Attempt& a = attempts[j];
-        a.uv.assign(n, Point_2(0, 0));
-        a.pinned.assign(n, 0);
-        auto uv_j = boost::make_iterator_property_map(a.uv.begin(), vimap);
-        auto pinned_j = boost::make_iterator_property_map(a.pinned.begin(), vimap);
-        a.status = choices[start + j].parameterize(mesh, bh, uv_j, vimap, pinned_j);
-        if(a.status == SMP::OK) a.status = lscm_system.solve(uv_j, pinned_j);
-      }));
-      for(std::size_t j = 0; j < attempts.size(); ++j) {
-        for(vertex_descriptor v : vertices(mesh)) {
-          put(uv, v, attempts[j].uv[get(vimap, v)]);
-          put(pinned, v, attempts[j].pinned[get(vimap, v)] != 0);
+    bool lscm_accepted = false;
+    auto try_lscm = [&]() {
+      lscm_attempts = 0;
+      for(std::size_t k = 0; k < choices.size() && !lscm_accepted; ++k) {
+        reset();
+        SMP::Error_code status = choices[k].parameterize(mesh, bh, uv, vimap, pinned);
+        if(status == SMP::OK) {
+          const bool shared = k > 0 && first_factor.ok();
+          status = shared ? lscm_system.solve_with(first_factor, uv, pinned)
+                          : lscm_system.solve(uv, pinned, k == 0 ? &first_factor : nullptr);
+          if(status != SMP::OK && shared) status = lscm_system.solve(uv, pinned); // its own factorisation
         }
-        SMP::Error_code status = attempts[j].status;
         if(status != SMP::OK) { // CGAL's LSCM (it places the same pins itself)
           reset();
-          status = LSCM(choices[start + j]).parameterize(mesh, bh, uv, vimap, pinned);
+          status = LSCM(choices[k]).parameterize(mesh, bh, uv, vimap, pinned);
         }
         if(++lscm_attempts == 1) { // the diameter's chart (else the default pins'), kept for the MVC post-processing
           first_status = status;
           for(vertex_descriptor v : vertices(mesh)) first_chart.push_back(get(uv, v));
         }
-        if(accept(status)) return done("LSCM");
+        lscm_accepted = accept(status);
       }
-    }
+    };
+    // with two threads, the mean value coordinates (the fallback when no LSCM chart is one-to-one,
+    // as on large scanned bands whose filled hole has slivers) are computed meanwhile on the other
+    // one, into their own maps, and looked at in their turn: the chart does not depend on `threads`
+    const std::size_t n = num_vertices(mesh);
+    std::vector<Point_2> mvc_uv;
+    std::vector<char> mvc_pinned;
+    SMP::Error_code mvc_status = SMP::OK;
+    auto mvc = [&]() {
+      mvc_uv.assign(n, Point_2(0, 0));
+      mvc_pinned.assign(n, 0);
+      mvc_status = SMP::Mean_value_coordinates_parameterizer_3<Mesh, Circle, Sparse_lu_traits>().parameterize(
+        mesh, bh, boost::make_iterator_property_map(mvc_uv.begin(), vimap),
+        vimap, boost::make_iterator_property_map(mvc_pinned.begin(), vimap));
+    };
+    const bool speculate = resolve_threads(threads) >= 2;
+    if(speculate) rethrow_first(run_jobs(2, 2, [&](std::size_t j) { j == 0 ? try_lscm() : mvc(); }));
+    else try_lscm();
+    if(lscm_accepted) return done("LSCM");
     reset();
     { // (the loop always tries k = 0, so there was a first attempt)
       std::size_t i = 0;
@@ -372,8 +381,12 @@ public:
        accept(SMP::MVC_post_processor_3<Mesh, Sparse_lu_traits>().parameterize(mesh, bh, uv, vimap)))
       return done("LSCM with MVC post-processing");
     reset();
-    if(accept(SMP::Mean_value_coordinates_parameterizer_3<Mesh, Circle, Sparse_lu_traits>().parameterize(mesh, bh, uv, vimap, pinned)))
-      return done("mean value coordinates");
+    if(!speculate) mvc();
+    for(vertex_descriptor v : vertices(mesh)) {
+      put(uv, v, mvc_uv[get(vimap, v)]);
+      put(pinned, v, mvc_pinned[get(vimap, v)] != 0);
+    }
+    if(accept(mvc_status)) return done("mean value coordinates");
     reset();
     if(accept(SMP::Barycentric_mapping_parameterizer_3<Mesh, Circle, Sparse_lu_traits>().parameterize(mesh, bh, uv, vimap, pinned)))
       return done("Tutte barycentric mapping");

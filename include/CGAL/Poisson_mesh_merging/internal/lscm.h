@@ -30,6 +30,7 @@
 #include <CGAL/Surface_mesh_parameterization/internal/kernel_traits.h>
 #include <CGAL/boost/graph/iterator.h>
 
+#include <Eigen/Dense>
 #include <Eigen/Sparse>
 
 #include <boost/iterator/function_output_iterator.hpp>
@@ -39,6 +40,7 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <memory>
 #include <utility>
 #include <vector>
 
@@ -171,34 +173,37 @@ public:
   /// the normal matrix over all the variables (lower triangle): the same for every pin choice
   const Matrix& normal_matrix() const { return m_matrix; }
 
+  /// The factorisation of the free block of one pin choice (`solve()` keeps it when asked), with
+  /// which `solve_with()` solves other pin choices without factoring again.
+  class Pinned_factorization
+  {
+  public:
+    bool ok() const { return m_factorization != nullptr && m_factorization->ok(); }
+
+  private:
+    friend class LSCM_system;
+    std::vector<int> m_free_index;         // free number of each variable, -1 when locked
+    std::vector<int> m_locked;             // the locked variables
+    std::unique_ptr<Spd_factorization> m_factorization;
+  };
+
   /// solves for the vertices `v` of the component with `get(vpmap, v)` false, the others being
   /// locked at `get(uvmap, v)` (CGAL's `Two_vertices_parameterizer_3` marks and places two), and
   /// writes their `(u, v)` in `uvmap`. Returns `ERROR_CANNOT_SOLVE_LINEAR_SYSTEM`, leaving `uvmap`
-  /// untouched, when the free block cannot be factored or the solution is not finite.
+  /// untouched, when the free block cannot be factored or the solution is not finite. With `keep`,
+  /// the factorisation is moved into it (for `solve_with()`).
   template <typename VertexUVMap, typename VertexParameterizedMap>
-  Error_code solve(VertexUVMap uvmap, VertexParameterizedMap vpmap) const
+  Error_code solve(VertexUVMap uvmap, VertexParameterizedMap vpmap, Pinned_factorization* keep = nullptr) const
   {
-    using Point_2 = typename boost::property_traits<VertexUVMap>::value_type;
     if(m_status != Error_code::OK) return m_status;
-    const int nvar = static_cast<int>(m_matrix.cols());
-    // free variable number of each variable (-1 when locked) and the locked values
-    std::vector<int> free_index(static_cast<std::size_t>(nvar), -1);
-    std::vector<double> x_locked(static_cast<std::size_t>(nvar), 0.);
-    int nf = 0;
-    for(std::size_t i = 0; i < m_vertices.size(); ++i) {
-      if(get(vpmap, m_vertices[i])) {
-        const Point_2 p = get(uvmap, m_vertices[i]);
-        x_locked[2 * i] = CGAL::to_double(p.x());
-        x_locked[2 * i + 1] = CGAL::to_double(p.y());
-      } else {
-        free_index[2 * i] = nf++;
-        free_index[2 * i + 1] = nf++;
-      }
-    }
+    std::vector<int> free_index;
+    std::vector<double> x_locked;
+    const int nf = locked_values(uvmap, vpmap, free_index, x_locked);
     if(nf == 0) return Error_code::OK; // everything is locked, and stays where it is
 
     // the free block (a principal submatrix: the numbering is monotone, so it stays lower and
     // sorted) and the right-hand side -A_f^T A_l x_l from the coupling entries
+    const int nvar = static_cast<int>(m_matrix.cols());
     const int* outer = m_matrix.outerIndexPtr();
     const int* inner = m_matrix.innerIndexPtr();
     const double* value = m_matrix.valuePtr();
@@ -232,18 +237,161 @@ public:
     }
     kouter[nf] = q;
 
-    Spd_factorization factorization;
-    if(!factorization.compute(K)) return Error_code::ERROR_CANNOT_SOLVE_LINEAR_SYSTEM;
-    const Eigen::VectorXd x = factorization.solve(b);
+    auto factorization = std::make_unique<Spd_factorization>();
+    if(!factorization->compute(K)) return Error_code::ERROR_CANNOT_SOLVE_LINEAR_SYSTEM;
+    const Eigen::VectorXd x = factorization->solve(b);
     if(x.size() != nf || !x.allFinite()) return Error_code::ERROR_CANNOT_SOLVE_LINEAR_SYSTEM;
-    for(std::size_t i = 0; i < m_vertices.size(); ++i) {
-      const int fu = free_index[2 * i];
-      if(fu >= 0) put(uvmap, m_vertices[i], Point_2(x[fu], x[fu + 1]));
+    Eigen::VectorXd all(nvar);
+    for(int v = 0; v < nvar; ++v) {
+      const int fv = free_index[static_cast<std::size_t>(v)];
+      all[v] = fv >= 0 ? x[fv] : x_locked[static_cast<std::size_t>(v)];
+    }
+    write(all, free_index, uvmap);
+    if(keep) {
+      keep->m_locked.clear();
+      for(int v = 0; v < nvar; ++v)
+        if(free_index[static_cast<std::size_t>(v)] < 0) keep->m_locked.push_back(v);
+      keep->m_free_index = std::move(free_index);
+      keep->m_factorization = std::move(factorization);
     }
     return Error_code::OK;
   }
 
+  /// `solve(uvmap, vpmap)` for another pin choice through the factorisation `f` of a first one,
+  /// equal to it up to rounding (the test compares them). Written by hand: the minimiser of
+  /// `x^T A x` with the new variables `L1` locked at `c1` solves the Lagrange system
+  /// `A x + E^T l = 0, E x = c1` (`E` selects `L1`); with `A`'s rows and columns split into the first
+  /// choice's free block `K0` (factored) and its locked variables `L0`, eliminating the free block
+  /// leaves a dense system in the `|L0| + |L1|` values of `L0` and multipliers, for one solve with
+  /// `K0` of `|L0| + |L1 \ L0|` right-hand sides instead of a factorisation (a tenth of the time
+  /// of a 200K-variable chart).
+  template <typename VertexUVMap, typename VertexParameterizedMap>
+  Error_code solve_with(const Pinned_factorization& f, VertexUVMap uvmap, VertexParameterizedMap vpmap) const
+  {
+    if(m_status != Error_code::OK) return m_status;
+    if(!f.ok()) return Error_code::ERROR_CANNOT_SOLVE_LINEAR_SYSTEM;
+    std::vector<int> free1;
+    std::vector<double> c;
+    if(locked_values(uvmap, vpmap, free1, c) == 0) return Error_code::OK;
+    const std::vector<int>& fi = f.m_free_index;
+    const std::vector<int>& L0 = f.m_locked;
+    const int nvar = static_cast<int>(m_matrix.cols());
+    const int p0 = static_cast<int>(L0.size());
+    const int n0 = nvar - p0; // the size of K0
+    std::vector<int> l0_position(static_cast<std::size_t>(nvar), -1);
+    for(int i = 0; i < p0; ++i) l0_position[static_cast<std::size_t>(L0[static_cast<std::size_t>(i)])] = i;
+    std::vector<int> L1_free, L1_locked; // the new locked variables free in K0, and locked in it
+    for(int v = 0; v < nvar; ++v)
+      if(free1[static_cast<std::size_t>(v)] < 0) (fi[static_cast<std::size_t>(v)] >= 0 ? L1_free : L1_locked).push_back(v);
+    const int q = static_cast<int>(L1_free.size()), p1 = q + static_cast<int>(L1_locked.size());
+
+    // B = A[F0, L0] and A00 = A[L0, L0] from the lower triangle; R = [B, unit columns of L1_free]
+    Eigen::MatrixXd R = Eigen::MatrixXd::Zero(n0, p0 + q);
+    Eigen::MatrixXd A00 = Eigen::MatrixXd::Zero(p0, p0);
+    const int* outer = m_matrix.outerIndexPtr();
+    const int* inner = m_matrix.innerIndexPtr();
+    const double* value = m_matrix.valuePtr();
+    for(int col = 0; col < nvar; ++col)
+      for(int k = outer[col]; k < outer[col + 1]; ++k) {
+        const int row = inner[k];
+        const int pr = l0_position[static_cast<std::size_t>(row)], pc = l0_position[static_cast<std::size_t>(col)];
+        if(pr >= 0 && pc >= 0) {
+          A00(pr, pc) = value[k];
+          A00(pc, pr) = value[k];
+        } else if(pc >= 0) R(fi[static_cast<std::size_t>(row)], pc) = value[k];
+        else if(pr >= 0) R(fi[static_cast<std::size_t>(col)], pr) = value[k];
+      }
+    for(int j = 0; j < q; ++j) R(fi[static_cast<std::size_t>(L1_free[static_cast<std::size_t>(j)])], p0 + j) = 1.;
+    const Eigen::MatrixXd W = f.m_factorization->solve(R); // K0^-1 [B, C]
+    if(W.rows() != n0 || !W.allFinite()) return Error_code::ERROR_CANNOT_SOLVE_LINEAR_SYSTEM;
+
+    // unknowns (z: the values of L0; l1: the multipliers of L1_free; l2: those of L1_locked), with
+    // y = -(W_B z + W_C l1) the free block:
+    //   (A00 - B^T W_B) z - B^T W_C l1 + E2^T l2 = 0   (the rows of L0)
+    //   -(W_B z + W_C l1)[L1_free] = c[L1_free]        (the constraints on K0's variables)
+    //   z[L1_locked] = c[L1_locked]                     (the constraints on L0's)
+    const Eigen::MatrixXd BtW = R.leftCols(p0).transpose() * W; // p0 x (p0 + q)
+    Eigen::MatrixXd S = Eigen::MatrixXd::Zero(p0 + p1, p0 + p1);
+    Eigen::VectorXd rhs = Eigen::VectorXd::Zero(p0 + p1);
+    S.topLeftCorner(p0, p0) = A00 - BtW.leftCols(p0);
+    S.block(0, p0, p0, q) = -BtW.rightCols(q);
+    for(int j = 0; j < q; ++j) {
+      const int r = fi[static_cast<std::size_t>(L1_free[static_cast<std::size_t>(j)])];
+      S.block(p0 + j, 0, 1, p0 + q) = -W.row(r);
+      rhs[p0 + j] = c[static_cast<std::size_t>(L1_free[static_cast<std::size_t>(j)])];
+    }
+    for(int j = q; j < p1; ++j) {
+      const int z = l0_position[static_cast<std::size_t>(L1_locked[static_cast<std::size_t>(j - q)])];
+      S(z, p0 + j) = 1.;
+      S(p0 + j, z) = 1.;
+      rhs[p0 + j] = c[static_cast<std::size_t>(L1_locked[static_cast<std::size_t>(j - q)])];
+    }
+    // its blocks differ in scale by the entries of A (the multipliers are forces, the values
+    // lengths): it is equilibrated (Ruiz's scaling of the rows and columns to unit largest entries;
+    // unscaled, its condition number is about 1e15 and the values of L0 come out wrong), and the
+    // solution is checked by its residual
+    Eigen::VectorXd dr = Eigen::VectorXd::Ones(p0 + p1), dc = Eigen::VectorXd::Ones(p0 + p1);
+    for(int it = 0; it < 8; ++it) {
+      const Eigen::MatrixXd T = dr.asDiagonal() * S * dc.asDiagonal();
+      for(int i = 0; i < p0 + p1; ++i) {
+        const double r = T.row(i).cwiseAbs().maxCoeff(), c = T.col(i).cwiseAbs().maxCoeff();
+        if(r > 0.) dr[i] /= std::sqrt(r);
+        if(c > 0.) dc[i] /= std::sqrt(c);
+      }
+    }
+    const Eigen::MatrixXd T = dr.asDiagonal() * S * dc.asDiagonal();
+    const Eigen::VectorXd scaled_rhs = dr.asDiagonal() * rhs;
+    const Eigen::VectorXd w = Eigen::FullPivLU<Eigen::MatrixXd>(T).solve(scaled_rhs);
+    if(!w.allFinite() || !((T * w - scaled_rhs).norm() <= 1e-10 * (T.norm() * w.norm() + scaled_rhs.norm())))
+      return Error_code::ERROR_CANNOT_SOLVE_LINEAR_SYSTEM;
+    const Eigen::VectorXd zl = dc.asDiagonal() * w;
+    const Eigen::VectorXd y = -(W * zl.head(p0 + q));
+    if(!y.allFinite()) return Error_code::ERROR_CANNOT_SOLVE_LINEAR_SYSTEM;
+    Eigen::VectorXd all(nvar);
+    for(int v = 0; v < nvar; ++v) {
+      const int fv = fi[static_cast<std::size_t>(v)];
+      all[v] = fv >= 0 ? y[fv] : zl[l0_position[static_cast<std::size_t>(v)]];
+    }
+    for(int v = 0; v < nvar; ++v) // the locked values exactly as given
+      if(free1[static_cast<std::size_t>(v)] < 0) all[v] = c[static_cast<std::size_t>(v)];
+    write(all, free1, uvmap);
+    return Error_code::OK;
+  }
+
 private:
+  // the free number of each variable (-1 when locked) into `free_index` and the locked values
+  // into `x_locked` (0 elsewhere); returns the number of free variables
+  template <typename VertexUVMap, typename VertexParameterizedMap>
+  int locked_values(VertexUVMap uvmap, VertexParameterizedMap vpmap, std::vector<int>& free_index,
+                    std::vector<double>& x_locked) const
+  {
+    using Point_2 = typename boost::property_traits<VertexUVMap>::value_type;
+    const std::size_t nvar = static_cast<std::size_t>(m_matrix.cols());
+    free_index.assign(nvar, -1);
+    x_locked.assign(nvar, 0.);
+    int nf = 0;
+    for(std::size_t i = 0; i < m_vertices.size(); ++i) {
+      if(get(vpmap, m_vertices[i])) {
+        const Point_2 p = get(uvmap, m_vertices[i]);
+        x_locked[2 * i] = CGAL::to_double(p.x());
+        x_locked[2 * i + 1] = CGAL::to_double(p.y());
+      } else {
+        free_index[2 * i] = nf++;
+        free_index[2 * i + 1] = nf++;
+      }
+    }
+    return nf;
+  }
+
+  // writes the values `x` of the free variables (`free_index` >= 0) into `uvmap`
+  template <typename VertexUVMap>
+  void write(const Eigen::VectorXd& x, const std::vector<int>& free_index, VertexUVMap uvmap) const
+  {
+    using Point_2 = typename boost::property_traits<VertexUVMap>::value_type;
+    for(std::size_t i = 0; i < m_vertices.size(); ++i)
+      if(free_index[2 * i] >= 0) put(uvmap, m_vertices[i], Point_2(x[2 * i], x[2 * i + 1]));
+  }
+
   // a copy-assignable output functor (function_output_iterator may assign it)
   struct Face_collector
   {
