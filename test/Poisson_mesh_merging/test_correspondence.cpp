@@ -273,6 +273,23 @@ void check_curved(const Mesh& src, const std::vector<face_t<Mesh> >& roi,
   BOOST_TEST(outside_roi == 0u);
   BOOST_TEST(bad_bary == 0u);
 
+  // each location is its chart point's (the band is located by walks in the target chart, with
+  // the AABB tree as a fallback): the image of the target face in Ω1's chart, weighted by the
+  // barycentric coordinates, is the chart point
+  double max_chart_err = 0., chart_extent = 0.;
+  for(const auto& kv : r.target_chart)
+    chart_extent = (std::max)({chart_extent, std::abs(kv.second.x()), std::abs(kv.second.y())});
+  for(const auto& e : r.vertices) {
+    auto h = halfedge(e.target_face, tgt);
+    const K::Point_2 c[3] = {r.target_chart.at(source(h, tgt)), r.target_chart.at(target(h, tgt)),
+                             r.target_chart.at(target(next(h, tgt), tgt))};
+    const auto& b = e.barycentric;
+    const K::Point_2 p(b[0] * c[0].x() + b[1] * c[1].x() + b[2] * c[2].x(), b[0] * c[0].y() + b[1] * c[1].y() + b[2] * c[2].y());
+    max_chart_err = (std::max)(max_chart_err, std::sqrt(CGAL::squared_distance(p, e.chart_point)));
+  }
+  BOOST_TEST(chart_extent > 0.);
+  BOOST_TEST(max_chart_err < 1e-9 * chart_extent);
+
   // no band triangle flipped: signed area in the source chart vs its image in the target chart;
   // and (smooth surfaces) the 3D image triangle agrees with the target's orientation
   std::set<face_t<Mesh> > fs(feature.begin(), feature.end());

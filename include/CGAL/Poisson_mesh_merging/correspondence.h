@@ -35,6 +35,7 @@
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <functional>
 #include <limits>
 #include <optional>
@@ -397,56 +398,98 @@ private:
   }
 
   // locates every band vertex (chart vertex order) under `sim` into `entries`; false if one falls
-  // outside Ω1's chart (`bad`: its index in `vertices(source)`, `distance`: how far, infinite
-  // when its image is beyond the accepted coordinates)
+  // outside Ω1's chart (`bad`: the first such in chart vertex order, its index in
+  // `vertices(source)`; `distance`: how far, infinite when its image is beyond the accepted
+  // coordinates). The vertices are taken in `m_walk_order` (breadth-first over the band), each
+  // found by a walk in the target chart from the face of its parent (`walk_to()`), by the AABB
+  // tree for the first one and when the walk stops at the chart's border
   bool locate_band(const internal::Similarity_2& sim, std::vector<typename Result::Entry>& entries,
                    std::size_t& bad, double& distance) const
   {
     namespace PMP = CGAL::Polygon_mesh_processing;
-    entries.clear();
-    entries.reserve(num_vertices(m_src.mesh));
     const auto& cm = m_tgt.mesh;
     const auto uv3_params = CGAL::parameters::vertex_point_map(m_uv3);
-    for(auto cv : vertices(m_src.mesh)) {
-      const Source_vertex sv = m_src.to_input_vertex[static_cast<std::size_t>(cv)];
-      const auto& p = get(m_src.uv, cv);
+    const std::size_t n = num_vertices(m_src.mesh);
+    entries.assign(n, typename Result::Entry());
+    std::vector<Chart_face_2> found(n, boost::graph_traits<Chart_mesh_2>::null_face());
+    std::size_t first_bad = n;
+    double bad_distance = 0.;
+    for(const auto& vp : m_walk_order) {
+      const std::size_t i = vp.first;
+      const auto& p = get(m_src.uv, typename Source_chart::vertex_descriptor(static_cast<std::uint32_t>(i)));
       const std::array<double, 2> x = sim(CGAL::to_double(p.x()), CGAL::to_double(p.y()));
       if(!(std::abs(x[0]) <= internal::max_abs_coordinate && std::abs(x[1]) <= internal::max_abs_coordinate)) {
-        bad = source_index(sv);
-        distance = (std::numeric_limits<double>::infinity)();
-        return false;
+        if(i < first_bad) { first_bad = i; bad_distance = (std::numeric_limits<double>::infinity)(); }
+        continue;
       }
       const typename Target_traits::Point_3 q(x[0], x[1], 0);
-      const auto loc = PMP::locate_with_AABB_tree(q, m_tree, cm, uv3_params);
-      const double d = distance_to_target_chart(q, loc);
-      if(!(d <= m_inside_tolerance)) {
-        bad = source_index(sv);
-        distance = d;
-        return false;
+      Chart_face_2 cf = vp.second != n ? found[vp.second] : boost::graph_traits<Chart_mesh_2>::null_face();
+      if(cf != boost::graph_traits<Chart_mesh_2>::null_face()) cf = walk_to(x, cf);
+      std::pair<Chart_face_2, std::array<typename Target_traits::FT, 3> > loc;
+      if(cf != boost::graph_traits<Chart_mesh_2>::null_face()) loc = PMP::locate_in_face(q, cf, cm, uv3_params);
+      else {
+        loc = PMP::locate_with_AABB_tree(q, m_tree, cm, uv3_params);
+        const double d = distance_to_target_chart(q, loc);
+        if(!(d <= m_inside_tolerance)) {
+          if(i < first_bad) { first_bad = i; bad_distance = d; }
+          continue;
+        }
       }
+      found[i] = loc.first;
       // from the chart copy's face and vertex order to the target's
-      const Chart_face_2 cf = loc.first;
-      const Target_face tf = m_tgt.to_input_face[static_cast<std::size_t>(cf)];
-      const auto cvs = m_tgt.face_vertices(cf);
+      const Target_face tf = m_tgt.to_input_face[static_cast<std::size_t>(loc.first)];
+      const auto cvs = m_tgt.face_vertices(loc.first);
       const auto th = halfedge(tf, m_target);
       const Target_vertex tv[3] = {source(th, m_target), target(th, m_target),
                                    target(next(th, m_target), m_target)};
       std::array<typename Target_traits::FT, 3> b = {{0, 0, 0}};
-      for(int i = 0; i < 3; ++i) {
-        const Target_vertex w = m_tgt.to_input_vertex[static_cast<std::size_t>(cvs[i])];
+      for(int k = 0; k < 3; ++k) {
+        const Target_vertex w = m_tgt.to_input_vertex[static_cast<std::size_t>(cvs[k])];
         for(int j = 0; j < 3; ++j)
-          if(tv[j] == w) b[j] = loc.second[i];
+          if(tv[j] == w) b[j] = loc.second[k];
       }
-      typename Result::Entry e;
-      e.source_vertex = sv;
+      typename Result::Entry& e = entries[i];
+      e.source_vertex = m_src.to_input_vertex[i];
       e.target_face = tf;
       e.barycentric = {{CGAL::to_double(b[0]), CGAL::to_double(b[1]), CGAL::to_double(b[2])}};
       e.point = PMP::construct_point(std::make_pair(tf, b), m_target, CGAL::parameters::vertex_point_map(m_vpm2));
       e.chart_point = Target_point_2(x[0], x[1]);
-      entries.push_back(e);
+    }
+    if(first_bad < n) {
+      bad = source_index(m_src.to_input_vertex[first_bad]);
+      distance = bad_distance;
+      entries.clear();
+      return false;
     }
     return true;
   }
+
+  // the face of the target chart that contains the point `x`, found by a straight walk from face
+  // `f` (across the edge that has `x` strictly on its outer side, while there is one; exact
+  // orientations with a filtered kernel); null when the walk reaches the chart's border or takes
+  // more than `max_walk_steps` steps (a point outside the chart, or a chart so bent that the
+  // straight walk leaves it: the AABB tree decides). Written by hand: CGAL's walks are for its
+  // triangulations, not for a face graph.
+  Chart_face_2 walk_to(const std::array<double, 2>& x, Chart_face_2 f) const
+  {
+    const auto& cm = m_tgt.mesh;
+    const Target_point_2 q(x[0], x[1]);
+    const CGAL::Orientation outer = m_chart_orientation == CGAL::POSITIVE ? CGAL::RIGHT_TURN : CGAL::LEFT_TURN;
+    for(std::size_t step = 0; step < max_walk_steps; ++step) {
+      auto h = halfedge(f, cm);
+      bool moved = false;
+      for(int k = 0; k < 3 && !moved; ++k, h = next(h, cm))
+        if(CGAL::orientation(get(m_tgt.uv, source(h, cm)), get(m_tgt.uv, target(h, cm)), q) == outer) {
+          const auto o = opposite(h, cm);
+          if(is_border(o, cm)) return boost::graph_traits<Chart_mesh_2>::null_face();
+          f = face(o, cm);
+          moved = true;
+        }
+      if(!moved) return f;
+    }
+    return boost::graph_traits<Chart_mesh_2>::null_face();
+  }
+  static constexpr std::size_t max_walk_steps = 64;
 
   // the 3D scale of a location (see `Chart_alignment::scale`): the length of the band's edges'
   // images over their length
@@ -674,6 +717,31 @@ private:
     }
     Polygon_mesh_processing::build_AABB_tree(m_tgt.mesh, m_tree, CGAL::parameters::vertex_point_map(m_uv3));
     m_inside_tolerance = inside_tolerance * std::sqrt(m_tgt.area_3);
+    { // for locate_band(): the orientation of the target chart's faces (all the same: it is
+      // one-to-one), and the source chart's vertices breadth-first
+      double area = 0.;
+      for(auto f : faces(m_tgt.mesh)) area += m_tgt.signed_uv_area(f);
+      m_chart_orientation = area < 0. ? CGAL::NEGATIVE : CGAL::POSITIVE;
+      const std::size_t n = num_vertices(m_src.mesh);
+      std::vector<bool> seen(n, false);
+      m_walk_order.reserve(n);
+      for(auto root : vertices(m_src.mesh)) {
+        if(seen[static_cast<std::size_t>(root)]) continue;
+        seen[static_cast<std::size_t>(root)] = true;
+        std::vector<std::size_t> queue{static_cast<std::size_t>(root)};
+        m_walk_order.emplace_back(static_cast<std::size_t>(root), n);
+        for(std::size_t k = 0; k < queue.size(); ++k) {
+          const typename Source_chart::vertex_descriptor v(static_cast<std::uint32_t>(queue[k]));
+          if(halfedge(v, m_src.mesh) == boost::graph_traits<typename Source_chart::Mesh>::null_halfedge()) continue;
+          for(auto w : vertices_around_target(halfedge(v, m_src.mesh), m_src.mesh))
+            if(!seen[static_cast<std::size_t>(w)]) {
+              seen[static_cast<std::size_t>(w)] = true;
+              queue.push_back(static_cast<std::size_t>(w));
+              m_walk_order.emplace_back(static_cast<std::size_t>(w), queue[k]);
+            }
+        }
+      }
+    }
     m_timings.aabb = seconds(t4, clock::now());
 
     // what the alignment search needs: ∂Ω0 and the band's edges in the chart, the principal axes
@@ -785,6 +853,9 @@ private:
   double m_band_length = 0.;                                            // their 3D length
   double m_source_axis_degrees = 0., m_target_axis_degrees = 0.;        // see search_alignment()
   std::vector<bool> m_inner_face;                                       // by chart face, see fill_margin_rings
+  // the source chart's vertices breadth-first, each with its parent (the vertex count for a root)
+  std::vector<std::pair<std::size_t, std::size_t> > m_walk_order;
+  CGAL::Orientation m_chart_orientation = CGAL::POSITIVE;              // of the target chart's faces
   int m_fill_margin = 0;
   Timings m_timings;
 };
