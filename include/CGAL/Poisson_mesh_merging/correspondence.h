@@ -867,8 +867,9 @@ private:
 /// and `Ω1` are parameterized by LSCM (`Surface_mesh_parameterization::LSCM_parameterizer_3`,
 /// other pins retried if a chart is not one-to-one), both charts are put in the canonical frame
 /// of the user manual, the source chart is mapped into the target chart by the alignment
-/// `x -> SCALE R(ANGLE) x + (TX, TY)`, and each band vertex is located in the target chart (AABB
-/// tree) and evaluated on the target by barycentric interpolation. The inputs are not modified.
+/// `x -> SCALE R(ANGLE) x + (TX, TY)`, and each band vertex is located in the target chart (walks
+/// from located neighbours, an AABB tree where they stop) and evaluated on the target by
+/// barycentric interpolation. The inputs are not modified.
 ///
 /// \tparam SourceMesh, TargetMesh models of `FaceListGraph` (triangle meshes)
 /// \tparam FaceRange1, FaceRange2, FaceRange3 ranges of face descriptors
