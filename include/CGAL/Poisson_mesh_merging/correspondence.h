@@ -728,16 +728,16 @@ private:
       for(auto root : vertices(m_src.mesh)) {
         if(seen[static_cast<std::size_t>(root)]) continue;
         seen[static_cast<std::size_t>(root)] = true;
-        std::vector<std::size_t> queue{static_cast<std::size_t>(root)};
+        // the order is the queue (every chart vertex is on a face: none is isolated)
+        std::size_t k = m_walk_order.size();
         m_walk_order.emplace_back(static_cast<std::size_t>(root), n);
-        for(std::size_t k = 0; k < queue.size(); ++k) {
-          const typename Source_chart::vertex_descriptor v(static_cast<std::uint32_t>(queue[k]));
-          if(halfedge(v, m_src.mesh) == boost::graph_traits<typename Source_chart::Mesh>::null_halfedge()) continue;
+        for(; k < m_walk_order.size(); ++k) {
+          const std::size_t u = m_walk_order[k].first;
+          const typename Source_chart::vertex_descriptor v(static_cast<std::uint32_t>(u));
           for(auto w : vertices_around_target(halfedge(v, m_src.mesh), m_src.mesh))
             if(!seen[static_cast<std::size_t>(w)]) {
               seen[static_cast<std::size_t>(w)] = true;
-              queue.push_back(static_cast<std::size_t>(w));
-              m_walk_order.emplace_back(static_cast<std::size_t>(w), queue[k]);
+              m_walk_order.emplace_back(static_cast<std::size_t>(w), u);
             }
         }
       }

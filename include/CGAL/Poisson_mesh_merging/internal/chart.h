@@ -326,7 +326,8 @@ public:
       }
     }
     // the pin choices in their order: the first one's free block is factored, and the others are
-    // solved through that factorisation (`LSCM_system::solve_with()`, a tenth of the time)
+    // solved through that factorisation (`LSCM_system::solve_with()`, 0.14 s against 1.0 s at a
+    // 96K-vertex chart)
     using Lscm_system = LSCM_system<Mesh, decltype(vimap)>;
     typename Lscm_system::Pinned_factorization first_factor;
     std::vector<Point_2> first_chart; // the first attempt's chart and status

@@ -290,9 +290,10 @@ public:
         continue;
       }
       const double size = F.norm();
-      if(size > 2. * smallest) stored = next = 0; // restart from the plain step
+      const bool restart = size > 2. * smallest;
+      if(restart) stored = next = 0; // from the plain step
       smallest = (std::min)(smallest, size);
-      if(F_prev.size() != 0 && size <= 2. * smallest) {
+      if(F_prev.size() != 0 && !restart) {
         dF.col(Eigen::Index(next)) = Eigen::Map<const Eigen::VectorXd>(F.data(), n) -
                                      Eigen::Map<const Eigen::VectorXd>(F_prev.data(), n);
         dG.col(Eigen::Index(next)) = Eigen::Map<const Eigen::VectorXd>(G.data(), n) -

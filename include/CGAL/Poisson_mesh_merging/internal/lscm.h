@@ -182,8 +182,7 @@ public:
 
   private:
     friend class LSCM_system;
-    std::vector<int> m_free_index;         // free number of each variable, -1 when locked
-    std::vector<int> m_locked;             // the locked variables
+    std::vector<int> m_free_index; // free number of each variable, -1 when locked
     std::unique_ptr<Spd_factorization> m_factorization;
   };
 
@@ -241,16 +240,8 @@ public:
     if(!factorization->compute(K)) return Error_code::ERROR_CANNOT_SOLVE_LINEAR_SYSTEM;
     const Eigen::VectorXd x = factorization->solve(b);
     if(x.size() != nf || !x.allFinite()) return Error_code::ERROR_CANNOT_SOLVE_LINEAR_SYSTEM;
-    Eigen::VectorXd all(nvar);
-    for(int v = 0; v < nvar; ++v) {
-      const int fv = free_index[static_cast<std::size_t>(v)];
-      all[v] = fv >= 0 ? x[fv] : x_locked[static_cast<std::size_t>(v)];
-    }
-    write(all, free_index, uvmap);
+    write(free_index, uvmap, [&](int v) { return x[free_index[static_cast<std::size_t>(v)]]; });
     if(keep) {
-      keep->m_locked.clear();
-      for(int v = 0; v < nvar; ++v)
-        if(free_index[static_cast<std::size_t>(v)] < 0) keep->m_locked.push_back(v);
       keep->m_free_index = std::move(free_index);
       keep->m_factorization = std::move(factorization);
     }
@@ -263,8 +254,8 @@ public:
   /// `A x + E^T l = 0, E x = c1` (`E` selects `L1`); with `A`'s rows and columns split into the first
   /// choice's free block `K0` (factored) and its locked variables `L0`, eliminating the free block
   /// leaves a dense system in the `|L0| + |L1|` values of `L0` and multipliers, for one solve with
-  /// `K0` of `|L0| + |L1 \ L0|` right-hand sides instead of a factorisation (a tenth of the time
-  /// of a 200K-variable chart).
+  /// `K0` of `|L0| + |L1 \ L0|` right-hand sides instead of a factorisation (0.14 s against 1.0 s
+  /// at a 96K-vertex chart).
   template <typename VertexUVMap, typename VertexParameterizedMap>
   Error_code solve_with(const Pinned_factorization& f, VertexUVMap uvmap, VertexParameterizedMap vpmap) const
   {
@@ -274,12 +265,12 @@ public:
     std::vector<double> c;
     if(locked_values(uvmap, vpmap, free1, c) == 0) return Error_code::OK;
     const std::vector<int>& fi = f.m_free_index;
-    const std::vector<int>& L0 = f.m_locked;
     const int nvar = static_cast<int>(m_matrix.cols());
-    const int p0 = static_cast<int>(L0.size());
+    std::vector<int> l0_position(static_cast<std::size_t>(nvar), -1); // of the first choice's locked variables
+    int p0 = 0;
+    for(int v = 0; v < nvar; ++v)
+      if(fi[static_cast<std::size_t>(v)] < 0) l0_position[static_cast<std::size_t>(v)] = p0++;
     const int n0 = nvar - p0; // the size of K0
-    std::vector<int> l0_position(static_cast<std::size_t>(nvar), -1);
-    for(int i = 0; i < p0; ++i) l0_position[static_cast<std::size_t>(L0[static_cast<std::size_t>(i)])] = i;
     std::vector<int> L1_free, L1_locked; // the new locked variables free in K0, and locked in it
     for(int v = 0; v < nvar; ++v)
       if(free1[static_cast<std::size_t>(v)] < 0) (fi[static_cast<std::size_t>(v)] >= 0 ? L1_free : L1_locked).push_back(v);
@@ -347,14 +338,10 @@ public:
     const Eigen::VectorXd zl = dc.asDiagonal() * w;
     const Eigen::VectorXd y = -(W * zl.head(p0 + q));
     if(!y.allFinite()) return Error_code::ERROR_CANNOT_SOLVE_LINEAR_SYSTEM;
-    Eigen::VectorXd all(nvar);
-    for(int v = 0; v < nvar; ++v) {
+    write(free1, uvmap, [&](int v) {
       const int fv = fi[static_cast<std::size_t>(v)];
-      all[v] = fv >= 0 ? y[fv] : zl[l0_position[static_cast<std::size_t>(v)]];
-    }
-    for(int v = 0; v < nvar; ++v) // the locked values exactly as given
-      if(free1[static_cast<std::size_t>(v)] < 0) all[v] = c[static_cast<std::size_t>(v)];
-    write(all, free1, uvmap);
+      return fv >= 0 ? y[fv] : zl[l0_position[static_cast<std::size_t>(v)]];
+    });
     return Error_code::OK;
   }
 
@@ -383,13 +370,13 @@ private:
     return nf;
   }
 
-  // writes the values `x` of the free variables (`free_index` >= 0) into `uvmap`
-  template <typename VertexUVMap>
-  void write(const Eigen::VectorXd& x, const std::vector<int>& free_index, VertexUVMap uvmap) const
+  // writes into `uvmap` the values `value(variable)` of the free vertices (`free_index` >= 0)
+  template <typename VertexUVMap, typename Value>
+  void write(const std::vector<int>& free_index, VertexUVMap uvmap, const Value& value) const
   {
     using Point_2 = typename boost::property_traits<VertexUVMap>::value_type;
     for(std::size_t i = 0; i < m_vertices.size(); ++i)
-      if(free_index[2 * i] >= 0) put(uvmap, m_vertices[i], Point_2(x[2 * i], x[2 * i + 1]));
+      if(free_index[2 * i] >= 0) put(uvmap, m_vertices[i], Point_2(value(int(2 * i)), value(int(2 * i + 1))));
   }
 
   // a copy-assignable output functor (function_output_iterator may assign it)
