@@ -653,19 +653,28 @@ private:
 
   // deforms the trials `to_deform` (`deform()`, the stiffness kept into `stiffness`) on up to
   // `threads` threads, the wall time split between deformation and distortion; returns each
-  // job's exception (null if none)
+  // job's exception (null if none). The jobs start from the largest region down (so that the
+  // last one to start is a small one: ∂Ω0's region, the largest, is the last trial).
   std::vector<std::exception_ptr> deform_new_loops(const Merge_state& run, const std::vector<std::size_t>& to_deform,
                                                    std::vector<Result>& tried, std::vector<double>& stiffness,
                                                    Merge_timings& timings) const
   {
+    std::vector<std::size_t> by_size(to_deform.size());
+    for(std::size_t k = 0; k < by_size.size(); ++k) by_size[k] = k;
+    std::stable_sort(by_size.begin(), by_size.end(), [&](std::size_t a, std::size_t b) {
+      return tried[to_deform[a]].boundary.enclosed_faces.size() > tried[to_deform[b]].boundary.enclosed_faces.size();
+    });
     std::vector<Merge_timings> job_ms(to_deform.size());
     std::atomic<std::size_t> done(0);
     const Clock::time_point t = Clock::now();
-    const std::vector<std::exception_ptr> errors =
-      internal::run_jobs(to_deform.size(), run.options.threads, [&](std::size_t k) {
+    std::vector<std::exception_ptr> errors(to_deform.size());
+    const std::vector<std::exception_ptr> job_errors =
+      internal::run_jobs(to_deform.size(), run.options.threads, [&](std::size_t j) {
+        const std::size_t k = by_size[j];
         const Job_done count{run.progress, "deformations", done, to_deform.size()};
         stiffness[to_deform[k]] = deform(run, tried[to_deform[k]], run.options.feature_weight, job_ms[k]);
       });
+    for(std::size_t j = 0; j < by_size.size(); ++j) errors[by_size[j]] = job_errors[j];
     Merge_timings sum;
     for(const Merge_timings& m : job_ms) sum += m;
     const double wall = ms_since(t), total = sum.deformation + sum.distortion;
@@ -737,11 +746,14 @@ private:
     OutputMesh best_out;
     bool have_best = false;
     std::unique_ptr<Invalid_input> stitch_error;
-    std::size_t stitched = 0;
+    std::atomic<std::size_t> stitched{0}; // candidates begun (on several threads), for the progress
   };
 
   // 5. the candidates stitched in the order of their feature's distortion until one is fine, then
-  // with softer features
+  // with softer features. With several threads, the next candidates in that order are stitched,
+  // faired and measured at the same time as the current one (each into its own mesh), then taken
+  // in order as the sequential loop would: the outcome is the same, the work on candidates after
+  // the first fine one is thrown away.
   template <typename OutputMesh>
   void stitch_candidates(const Merge_state& run, Stitching<OutputMesh>& st, Result& result) const
   {
@@ -750,9 +762,12 @@ private:
     std::stable_sort(st.order.begin(), st.order.end(), [&](std::size_t a, std::size_t b) {
       return st.candidates[a].feature_distortion.mean_conformal < st.candidates[b].feature_distortion.mean_conformal;
     });
+    const std::size_t batch = internal::resolve_threads(run.options.threads);
     bool fine = false;
-    for(std::size_t i : st.order)
-      if((fine = try_candidate(run, st, i, false, result))) break;
+    for(std::size_t first = 0; !fine && first < st.order.size(); first += batch)
+      fine = stitch_in_order(run, st, std::vector<std::size_t>(st.order.begin() + first,
+                                                               st.order.begin() + (std::min)(first + batch, st.order.size())),
+                             false, result);
     if(!fine) try_softer_features(run, st, result);
   }
 
@@ -778,33 +793,75 @@ private:
         entry.max_seam_dihedral = -1.;
         result.boundary_candidates.push_back(entry);
         st.candidates.push_back(std::move(softer));
-        fine = try_candidate(run, st, st.candidates.size() - 1, true, result);
+        fine = stitch_in_order(run, st, {st.candidates.size() - 1}, true, result);
       }
     }
   }
 
-  // stitches, fairs and measures candidate i, keeps it if it is fine or, unless `only_fine`, the
-  // best so far; true if fine
+  // stitches, fairs and measures the candidates `indices` (`stitch_and_measure()`) on up to
+  // `threads` threads, each into its own mesh, then takes them in that order (`take_stitched()`)
+  // until one is fine; true if one is. The wall time is split between the stages in proportion
+  // to their times summed over the jobs.
   template <typename OutputMesh>
-  bool try_candidate(const Merge_state& run, Stitching<OutputMesh>& st, std::size_t i, bool only_fine,
-                     Result& result) const
+  bool stitch_in_order(const Merge_state& run, Stitching<OutputMesh>& st, const std::vector<std::size_t>& indices,
+                       bool only_fine, Result& result) const
+  {
+    std::vector<OutputMesh> local(indices.size());
+    std::vector<Merge_timings> job_ms(indices.size());
+    const Clock::time_point t = Clock::now();
+    const std::vector<std::exception_ptr> errors = internal::run_jobs(
+      indices.size(), run.options.threads,
+      [&](std::size_t k) { stitch_and_measure(run, st, indices[k], local[k], job_ms[k]); });
+    Merge_timings sum;
+    for(const Merge_timings& m : job_ms) sum += m;
+    const double wall = ms_since(t), total = sum.stitching + sum.fairing + sum.seam;
+    result.timings_ms.stitching += total > 0. ? wall * sum.stitching / total : wall;
+    result.timings_ms.fairing += total > 0. ? wall * sum.fairing / total : 0.;
+    result.timings_ms.seam += total > 0. ? wall * sum.seam / total : 0.;
+    for(std::size_t k = 0; k < indices.size(); ++k)
+      if(take_stitched(st, indices[k], only_fine, errors[k], local[k], result)) return true;
+    return false;
+  }
+
+  // stitches, fairs and measures candidate i into `local` (`fair_and_measure_seam()`); it writes
+  // only to candidate i, `local` and `timings`: candidates are stitched on several threads
+  template <typename OutputMesh>
+  void stitch_and_measure(const Merge_state& run, Stitching<OutputMesh>& st, std::size_t i, OutputMesh& local,
+                          Merge_timings& timings) const
   {
     const Merge_options& o = run.options;
     run.progress("stitching", ++st.stitched, st.candidates.size());
-    OutputMesh local;
     Result& c = st.candidates[i];
     const Clock::time_point t = Clock::now();
     try {
       stitch_candidate(c, run.corr, run.chart_point, run.feature_vertices, local, o.seam, o.snap_tolerance,
                        o.relax_seam);
-    } catch(const Invalid_input& e) {
-      result.timings_ms.stitching += ms_since(t);
-      if(e.code() != Error_code::OUTSIDE_TARGET_REGION) throw;
-      if(!st.stitch_error) st.stitch_error.reset(new Invalid_input(e));
-      return false;
+    } catch(...) {
+      timings.stitching += ms_since(t);
+      throw;
     }
-    result.timings_ms.stitching += ms_since(t);
-    fair_and_measure_seam(run, c, local, result.timings_ms);
+    timings.stitching += ms_since(t);
+    fair_and_measure_seam(run, c, local, timings);
+  }
+
+  // takes the outcome of `stitch_and_measure()` for candidate i (`error`: its exception, if any):
+  // keeps it if it is fine or, unless `only_fine`, the best so far; true if fine. A candidate
+  // whose loop cannot be traced inside Ω1 is skipped (its error kept for when none is left); any
+  // other error is rethrown.
+  template <typename OutputMesh>
+  bool take_stitched(Stitching<OutputMesh>& st, std::size_t i, bool only_fine, const std::exception_ptr& error,
+                     OutputMesh& local, Result& result) const
+  {
+    if(error) {
+      try {
+        std::rethrow_exception(error);
+      } catch(const Invalid_input& e) {
+        if(e.code() != Error_code::OUTSIDE_TARGET_REGION) throw;
+        if(!st.stitch_error) st.stitch_error.reset(new Invalid_input(e));
+        return false;
+      }
+    }
+    const Result& c = st.candidates[i];
     result.boundary_candidates[i].self_intersections = std::ptrdiff_t(c.seam.number_of_self_intersections);
     result.boundary_candidates[i].max_seam_dihedral = c.seam.max_dihedral;
     const bool fine = is_fine(c.seam);
