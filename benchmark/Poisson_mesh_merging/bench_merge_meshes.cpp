@@ -31,6 +31,7 @@ int main(int argc, char** argv)
 {
   pmm_cli::limit_openmp_threads(argv); // as poisson_mesh_merge does
   pmm_cli::use_single_threaded_blas();
+  pmm_cli::keep_freed_memory();
   const double max_roi = argc > 1 ? std::atof(argv[1]) : 150000;
   const unsigned threads = argc > 2 ? unsigned(std::atoi(argv[2])) : 0u;
   std::printf("%8s %9s %9s %-12s %8s %9s %9s %9s %9s %9s %9s %10s %9s %8s %9s\n", "roi_vtx", "band_vtx", "loop",

@@ -48,6 +48,7 @@ int main(int argc, char** argv)
 {
   pmm_cli::limit_openmp_threads(argv);
   pmm_cli::use_single_threaded_blas();
+  pmm_cli::keep_freed_memory();
   if(argc < 2 || !std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h")) {
     print_usage(argc < 2 ? std::cerr : std::cout);
     return argc < 2 ? 2 : 0;

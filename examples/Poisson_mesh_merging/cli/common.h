@@ -14,6 +14,7 @@
 
 #include <CGAL/Poisson_mesh_merging/Error.h>
 #include <CGAL/Poisson_mesh_merging/IO/mesh_file.h>
+#include <CGAL/Poisson_mesh_merging/internal/parallel.h>
 
 #include <fcntl.h>
 #include <unistd.h>
@@ -215,6 +216,19 @@ inline Mesh read_mesh(const std::string& filename)
   Progress_log::instance().step("reading " + filename);
   Mesh m;
   CGAL::Poisson_mesh_merging::IO::read_triangle_mesh(filename, m);
+  return m;
+}
+
+/// the source and the target, read at the same time on up to `threads` threads (0: all cores);
+/// a failure is the one that reading them in turn would report first
+inline std::pair<Mesh, Mesh> read_meshes(const std::string& source, const std::string& target, unsigned threads)
+{
+  Progress_log::instance().step("reading " + source + " and " + target);
+  std::pair<Mesh, Mesh> m;
+  CGAL::Poisson_mesh_merging::internal::rethrow_first(
+    CGAL::Poisson_mesh_merging::internal::run_jobs(2, threads, [&](std::size_t i) {
+      CGAL::Poisson_mesh_merging::IO::read_triangle_mesh(i == 0 ? source : target, i == 0 ? m.first : m.second);
+    }));
   return m;
 }
 

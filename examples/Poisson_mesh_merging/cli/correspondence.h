@@ -98,8 +98,8 @@ inline int run_correspondence(const Arguments& args)
     auto ms = [](clock::time_point a, clock::time_point b) {
       return std::chrono::duration<double, std::milli>(b - a).count();
     };
-    const Mesh source = read_mesh(source_file);
-    const Mesh target = read_mesh(target_file);
+    const auto meshes = read_meshes(source_file, target_file, 0);
+    const Mesh &source = meshes.first, &target = meshes.second;
     const auto roi = PMM::IO::faces_from_indices(source, PMM::IO::read_selection_file(roi_file).faces);
     const auto feature = PMM::IO::faces_from_indices(source, PMM::IO::read_selection_file(feature_file).faces);
     const auto troi = PMM::IO::faces_from_indices(target, PMM::IO::read_selection_file(troi_file).faces);

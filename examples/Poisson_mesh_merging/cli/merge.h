@@ -349,8 +349,8 @@ inline int run_merge(const Arguments& args)
   for(const std::string& key : inputs) input_files.emplace_back(key, args.get(key));
   Output_files files(input_files, {{"-o", out_file}, {"--report", report_file}, {"--distortion-ply", ply_file}});
   {
-    const Mesh source = read_mesh(args.get("--source"));
-    const Mesh target = read_mesh(args.get("--target"));
+    const auto meshes = read_meshes(args.get("--source"), args.get("--target"), o.threads);
+    const Mesh &source = meshes.first, &target = meshes.second;
     const auto roi = PMM::IO::faces_from_indices(source, PMM::IO::read_selection_file(args.get("--source-roi")).faces);
     const auto feature = PMM::IO::faces_from_indices(source, PMM::IO::read_selection_file(args.get("--feature")).faces);
     const auto target_roi =
@@ -436,8 +436,8 @@ inline int run_demo(const Arguments& args)
       throw PMM::Invalid_input(PMM::Error_code::IO_ERROR, "cannot create directory '" + dir + "'" +
                                (ec ? ": " + ec.message() : std::string()));
     const std::string data = std::string(CGAL_DATA_DIR) + "/meshes/";
-    const Mesh source = read_mesh(data + c.source);
-    const Mesh target = read_mesh(data + c.target);
+    const auto meshes = read_meshes(data + c.source, data + c.target, 0);
+    const Mesh &source = meshes.first, &target = meshes.second;
     const double ds = bbox_diagonal(source), dt = bbox_diagonal(target);
     auto disk = [](const Mesh& m, std::size_t center, double radius) {
       std::vector<Mesh::Face_index> f;

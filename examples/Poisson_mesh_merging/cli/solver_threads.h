@@ -3,13 +3,17 @@
 //
 // Process-wide settings of the solvers' own threads, for `poisson_mesh_merge` and the benchmarks:
 // the merge runs its own threads (`--threads`), and the BLAS's and OpenMP's threads only compete
-// with them. A program that calls the library can do the same (the manual's "Performance").
+// with them; and of the allocator. A program that calls the library can do the same (the
+// manual's "Performance").
 
 #ifndef PMM_CLI_SOLVER_THREADS_H
 #define PMM_CLI_SOLVER_THREADS_H
 
 #include <dlfcn.h>
 #include <unistd.h>
+#ifdef __GLIBC__
+#include <malloc.h>
+#endif
 
 #include <cstdlib>
 
@@ -32,15 +36,36 @@ inline void use_single_threaded_blas()
 // own: the extra threads only oversubscribe them (126K-vertex region: 41.4 s, 40.0 s with one
 // OpenMP thread, the merged mesh identical). Only the OMP_THREAD_LIMIT variable bounds such
 // regions, and libgomp reads it when it is loaded, before main: so unless it is set, the program
-// runs itself again with it set to 1 (Linux; where that fails, it goes on as it is).
+// runs itself again with it set to 1 (Linux; where that fails, it goes on as it is). The run
+// again also gets OPENBLAS_NUM_THREADS=1 unless it is set: OpenBLAS then starts no worker threads
+// at all (`use_single_threaded_blas()` only stops using them: they spin for their first ~0.1 s,
+// a tenth of a core taken from a small merge).
 inline void limit_openmp_threads(char** argv)
 {
 #ifdef __linux__
   if(std::getenv("OMP_THREAD_LIMIT") || setenv("OMP_THREAD_LIMIT", "1", 1) != 0) return;
+  const bool blas = !std::getenv("OPENBLAS_NUM_THREADS") && setenv("OPENBLAS_NUM_THREADS", "1", 1) == 0;
   execv("/proc/self/exe", argv);
   unsetenv("OMP_THREAD_LIMIT"); // exec failed: as before
+  if(blas) unsetenv("OPENBLAS_NUM_THREADS");
 #else
   (void)argv;
+#endif
+}
+
+// A merge allocates and frees arrays of tens of megabytes many times over (the rotation search's
+// loop searches, the candidates' systems and factorisations): glibc's malloc gives each back to
+// the kernel (munmap above its mmap threshold, a trim of the heap's top), and the next one is
+// faulted in and zeroed page by page again (5.5 s of system time in a 27.6 s merge of a
+// 126K-vertex region). Arrays up to 32 MB are taken from the heap instead, and 256 MB are kept at
+// each heap's top: 24.5 s, system time 3.4 s, peak memory 1.28 -> 1.36 GB (the merged mesh
+// identical). Not done if the MALLOC_MMAP_THRESHOLD_ or MALLOC_TOP_PAD_ variable is set.
+inline void keep_freed_memory()
+{
+#ifdef __GLIBC__
+  if(std::getenv("MALLOC_MMAP_THRESHOLD_") || std::getenv("MALLOC_TOP_PAD_")) return;
+  mallopt(M_MMAP_THRESHOLD, 32 << 20);
+  mallopt(M_TOP_PAD, 256 << 20);
 #endif
 }
 
