@@ -137,10 +137,13 @@ std::string boundary_report_fields(const Result& r, CGAL::Poisson_mesh_merging::
 }
 
 /// prints the progress of the alternation on stderr
+/// prints each iteration's energy and records when it ended (into `ends`)
 struct Progress_printer
 {
+  std::vector<std::chrono::steady_clock::time_point>* ends;
   void operator()(std::size_t iteration, double energy) const
   {
+    ends->push_back(std::chrono::steady_clock::now());
     Progress_log::instance().step("boundary: iteration " + std::to_string(iteration) + ": energy " +
                                   json_number(energy));
   }
@@ -170,18 +173,23 @@ inline int run_boundary(const Arguments& args)
     const auto feature = PMM::IO::faces_from_indices(mesh, PMM::IO::read_selection_file(feature_file).faces);
     auto q = mesh.add_property_map<Mesh::Vertex_index, Point_3>("v:pmm_correspondence").first;
     read_correspondence_file(corr_file, mesh, q);
+    std::vector<std::chrono::steady_clock::time_point> ends; // of the iterations
     const auto t1 = std::chrono::steady_clock::now();
     const auto r = PMM::compute_optimal_boundary(
       mesh, roi, feature, q,
       PMM::parameters::loop_search(mode, PMM::parameters::feature_proximity(proximity,
-        CGAL::parameters::number_of_iterations(std::size_t(max_iterations)).visitor(Progress_printer()))));
+        CGAL::parameters::number_of_iterations(std::size_t(max_iterations)).visitor(Progress_printer{&ends}))));
     const auto t2 = std::chrono::steady_clock::now();
-    const double ms_read = std::chrono::duration<double, std::milli>(t1 - t0).count();
-    const double ms_boundary = std::chrono::duration<double, std::milli>(t2 - t1).count();
+    auto ms = [](auto a, auto b) { return std::chrono::duration<double, std::milli>(b - a).count(); };
+    // each iteration's time (a similarity fit and a loop search); the first one's includes the
+    // checks of the band and the setup of its searcher
+    std::string iteration_ms;
+    for(std::size_t i = 0; i < ends.size(); ++i)
+      iteration_ms += (i ? ", " : "") + json_number(ms(i ? ends[i - 1] : t1, ends[i]));
     std::ofstream out(files.temporary(report_file));
     out << "{\n" << boundary_report_fields(r, mode) << ",\n"
-        << "  \"timings_ms\": {\"read\": " << json_number(ms_read) << ", \"boundary\": "
-        << json_number(ms_boundary) << "}\n}\n";
+        << "  \"timings_ms\": {\"read\": " << json_number(ms(t0, t1)) << ", \"boundary\": "
+        << json_number(ms(t1, t2)) << ", \"iterations\": [" << iteration_ms << "]}\n}\n";
     out.close();
     if(!out)
       throw PMM::Invalid_input(PMM::Error_code::IO_ERROR, "cannot write report '" + report_file + "'");
@@ -190,7 +198,7 @@ inline int run_boundary(const Arguments& args)
               << ", " << r.iterations << " iterations, "
               << (r.converged ? "fixed point reached" : r.cycle_detected ? "cycle detected, best pair kept"
                                                                           : "iteration limit reached")
-              << ", " << ms_boundary << " ms; report written to " << report_file << "\n";
+              << ", " << ms(t1, t2) << " ms; report written to " << report_file << "\n";
   } catch(const PMM::Invalid_input& e) {
     if(e.code() == PMM::Error_code::MISSING_CORRESPONDENCE)
       std::cerr << "poisson_mesh_merge boundary: error: band vertex " << e.index() << " has no line in '"
