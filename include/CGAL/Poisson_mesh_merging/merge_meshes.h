@@ -798,20 +798,38 @@ private:
     }
   }
 
+  // thrown by a stitching job that is no longer needed (`Stitch_cancel`)
+  struct Stitch_cancelled {};
+  // lets a job of `stitch_in_order()` stop between its steps once a candidate before it in its
+  // batch is fine (its result would not be read); `check()` throws `Stitch_cancelled` then
+  struct Stitch_cancel
+  {
+    const std::atomic<std::size_t>* first_fine = nullptr; // the batch's first fine job known
+    std::size_t job = 0;
+    void check() const
+    {
+      if(first_fine && first_fine->load() < job) throw Stitch_cancelled();
+    }
+  };
+
   // stitches, fairs and measures the candidates `indices` (`stitch_and_measure()`) on up to
   // `threads` threads, each into its own mesh, then takes them in that order (`take_stitched()`)
-  // until one is fine; true if one is. The wall time is split between the stages in proportion
-  // to their times summed over the jobs.
+  // until one is fine; true if one is. A job stops early once one before it is fine. The wall
+  // time is split between the stages in proportion to their times summed over the jobs.
   template <typename OutputMesh>
   bool stitch_in_order(const Merge_state& run, Stitching<OutputMesh>& st, const std::vector<std::size_t>& indices,
                        bool only_fine, Result& result) const
   {
     std::vector<OutputMesh> local(indices.size());
     std::vector<Merge_timings> job_ms(indices.size());
+    std::atomic<std::size_t> first_fine(indices.size());
     const Clock::time_point t = Clock::now();
-    const std::vector<std::exception_ptr> errors = internal::run_jobs(
-      indices.size(), run.options.threads,
-      [&](std::size_t k) { stitch_and_measure(run, st, indices[k], local[k], job_ms[k]); });
+    const std::vector<std::exception_ptr> errors =
+      internal::run_jobs(indices.size(), run.options.threads, [&](std::size_t k) {
+        stitch_and_measure(run, st, indices[k], local[k], job_ms[k], Stitch_cancel{&first_fine, k});
+        if(!is_fine(st.candidates[indices[k]].seam)) return;
+        for(std::size_t known = first_fine.load(); k < known && !first_fine.compare_exchange_weak(known, k);) {}
+      });
     Merge_timings sum;
     for(const Merge_timings& m : job_ms) sum += m;
     const double wall = ms_since(t), total = sum.stitching + sum.fairing + sum.seam;
@@ -827,9 +845,10 @@ private:
   // only to candidate i, `local` and `timings`: candidates are stitched on several threads
   template <typename OutputMesh>
   void stitch_and_measure(const Merge_state& run, Stitching<OutputMesh>& st, std::size_t i, OutputMesh& local,
-                          Merge_timings& timings) const
+                          Merge_timings& timings, const Stitch_cancel& cancel) const
   {
     const Merge_options& o = run.options;
+    cancel.check();
     run.progress("stitching", ++st.stitched, st.candidates.size());
     Result& c = st.candidates[i];
     const Clock::time_point t = Clock::now();
@@ -841,7 +860,7 @@ private:
       throw;
     }
     timings.stitching += ms_since(t);
-    fair_and_measure_seam(run, c, local, timings);
+    fair_and_measure_seam(run, c, local, timings, cancel);
   }
 
   // takes the outcome of `stitch_and_measure()` for candidate i (`error`: its exception, if any):
@@ -878,7 +897,8 @@ private:
   // points with the output's own weights, and the better of the two is kept (only the points
   // change: they are saved, not the mesh)
   template <typename OutputMesh>
-  void fair_and_measure_seam(const Merge_state& run, Result& c, OutputMesh& local, Merge_timings& timings) const
+  void fair_and_measure_seam(const Merge_state& run, Result& c, OutputMesh& local, Merge_timings& timings,
+                             const Stitch_cancel& cancel) const
   {
     const Seam_fairing fairing = run.options.fairing;
     const auto vpm = get(CGAL::vertex_point, local);
@@ -893,15 +913,18 @@ private:
       for(auto v : vertices(local)) put(vpm, v, p[k++]);
     };
     auto fair_and_measure = [&](Seam_fairing_weights w) {
+      cancel.check();
       Clock::time_point t = Clock::now();
       fair_candidate(c, run.feature_vertices, local, fairing, w);
       timings.fairing += ms_since(t);
+      cancel.check();
       t = Clock::now();
       Seam_statistics st = measure_seam(local, c.stitch, m_source, m_target, m_target_roi);
       timings.seam += ms_since(t);
       return st;
     };
     if(fairing == Seam_fairing::NONE) {
+      cancel.check();
       const Clock::time_point t = Clock::now();
       c.seam = measure_seam(local, c.stitch, m_source, m_target, m_target_roi);
       timings.seam += ms_since(t);
