@@ -136,8 +136,8 @@ std::string boundary_report_fields(const Result& r, CGAL::Poisson_mesh_merging::
   return os.str();
 }
 
-/// prints the progress of the alternation on stderr
-/// prints each iteration's energy and records when it ended (into `ends`)
+/// prints the progress of the alternation on stderr (each iteration's energy) and records when
+/// each iteration ended (into `ends`)
 struct Progress_printer
 {
   std::vector<std::chrono::steady_clock::time_point>* ends;

@@ -58,7 +58,7 @@ inline void limit_openmp_threads(char** argv)
 // the kernel (munmap above its mmap threshold, a trim of the heap's top), and the next one is
 // faulted in and zeroed page by page again (5.5 s of system time in a 27.6 s merge of a
 // 126K-vertex region). Arrays up to 32 MB are taken from the heap instead, and 256 MB are kept at
-// each heap's top: 24.5 s, system time 3.4 s, peak memory 1.28 -> 1.36 GB (the merged mesh
+// each heap's top: 24.7 s, system time 3.7 s, peak memory 1.28 -> 1.37 GB (the merged mesh
 // identical). Not done if the MALLOC_MMAP_THRESHOLD_ or MALLOC_TOP_PAD_ variable is set.
 inline void keep_freed_memory()
 {
