@@ -30,8 +30,10 @@
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/named_params_helper.h>
 #include <CGAL/property_map.h>
+#include <boost/property_map/function_property_map.hpp>
 #include <boost/property_map/property_map.hpp>
 
+#include <algorithm>
 #include <array>
 #include <chrono>
 #include <cmath>
@@ -42,6 +44,7 @@
 #include <string>
 #include <unordered_map>
 #include <unordered_set>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
@@ -160,7 +163,8 @@ public:
   Correspondence(const SourceMesh& source, const FaceRange1& roi_faces, const FaceRange2& feature_faces,
                  const TargetMesh& target, const FaceRange3& target_roi_faces,
                  Source_vpm vpm1, Target_vpm vpm2, unsigned threads = 0)
-    : m_source(source), m_target(target), m_vpm1(vpm1), m_vpm2(vpm2)
+    : m_source(source), m_target(target), m_vpm1(vpm1), m_vpm2(vpm2),
+      m_source_vim(CGAL::get_initialized_vertex_index_map(source))
   {
     build(roi_faces, feature_faces, target_roi_faces, threads);
   }
@@ -170,7 +174,8 @@ public:
   Correspondence(const SourceMesh& source, const FaceRange1& roi_faces, const FaceRange2& feature_faces,
                  const TargetMesh& target, const FaceRange3& target_roi_faces, unsigned threads = 0)
     : m_source(source), m_target(target),
-      m_vpm1(get(CGAL::vertex_point, source)), m_vpm2(get(CGAL::vertex_point, target))
+      m_vpm1(get(CGAL::vertex_point, source)), m_vpm2(get(CGAL::vertex_point, target)),
+      m_source_vim(CGAL::get_initialized_vertex_index_map(source))
   {
     build(roi_faces, feature_faces, target_roi_faces, threads);
   }
@@ -585,11 +590,11 @@ private:
     p.fits = true;
     p.scale = band_scale(entries);
     if(searching) {
-      std::unordered_map<Source_vertex, Target_point_3> q;
-      for(const auto& e : entries) q.emplace(e.source_vertex, e.point);
-      const auto b = internal::compute_optimal_boundary_of_band(m_source, m_band, m_roi, m_feature,
-                                                                boost::make_assoc_property_map(q),
-                                                                CGAL::parameters::vertex_point_map(m_vpm1), searcher);
+      // each band vertex's point: its entry, found by its source chart vertex
+      const auto q = boost::make_function_property_map<Source_vertex>(
+        [&](Source_vertex v) -> const Target_point_3& { return entries[m_chart_vertex[get(m_source_vim, v)]].point; });
+      const auto b = internal::compute_optimal_boundary_of_band(
+        m_source, m_band, m_roi, m_feature, q, CGAL::parameters::vertex_point_map(m_vpm1), searcher, false);
       p.energy = b.energy / b.transform.scale();
     }
     return p;
@@ -703,6 +708,13 @@ private:
     m_tgt.canonicalize(false, "the target region");
     for(auto v : vertices(m_src.mesh))
       m_source_chart_map.emplace(m_src.to_input_vertex[static_cast<std::size_t>(v)], get(m_src.uv, v));
+    {
+      std::size_t size = 0;
+      for(Source_vertex v : vertices(m_source)) size = (std::max)(size, std::size_t(get(m_source_vim, v)) + 1);
+      m_chart_vertex.assign(size, 0);
+      for(std::size_t i = 0; i < m_src.to_input_vertex.size(); ++i)
+        m_chart_vertex[std::size_t(get(m_source_vim, m_src.to_input_vertex[i]))] = i;
+    }
     for(auto v : vertices(m_tgt.mesh))
       m_target_chart_map.emplace(m_tgt.to_input_vertex[static_cast<std::size_t>(v)], get(m_tgt.uv, v));
     auto t4 = clock::now();
@@ -838,7 +850,9 @@ private:
   Source_vpm m_vpm1;
   Target_vpm m_vpm2;
   std::unordered_map<Source_vertex, std::size_t> m_source_index;
+  decltype(CGAL::get_initialized_vertex_index_map(std::declval<const SourceMesh&>())) m_source_vim;
   Source_chart m_src;
+  std::vector<std::size_t> m_chart_vertex; // by `m_source_vim`: a band vertex's source chart vertex
   Target_chart m_tgt;
   std::unordered_map<Source_vertex, Source_point_2> m_source_chart_map;
   std::unordered_map<Target_vertex, Target_point_2> m_target_chart_map;

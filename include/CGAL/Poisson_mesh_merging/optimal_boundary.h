@@ -409,14 +409,17 @@ void enclose_optimal_loop(const TriangleMesh& tm, const FaceRange1& roi_faces, c
 // extract_band() returned: callers that search many boundaries of the same band (the rotation
 // search, the automatic choice's candidates) extract it once, and build its loop searcher once
 // (`band_loop_searcher()`, passed as `searcher`: building it was about 30% of a rotation search
-// on a 96K-vertex band, a copy is a few memcpy); null: built here
+// on a 96K-vertex band, a copy is a few memcpy); null: built here. Without `enclose`, the result's
+// `enclosed_faces` stay empty (the rotation search needs only the energy and the transform: the
+// flood fill over Ω0 was 2% of a merge at 126K region vertices)
 template <typename TriangleMesh, typename FaceRange1, typename FaceRange2, typename CorrespondenceMap,
           typename NamedParameters>
 Optimal_boundary<TriangleMesh, typename GetGeomTraits<TriangleMesh, NamedParameters>::type>
 compute_optimal_boundary_of_band(const TriangleMesh& tm, const Band<TriangleMesh>& band,
                                  const FaceRange1& roi_faces, const FaceRange2& feature_faces,
                                  CorrespondenceMap correspondence, const NamedParameters& np,
-                                 const Annulus_loop_searcher<TriangleMesh>* searcher = nullptr)
+                                 const Annulus_loop_searcher<TriangleMesh>* searcher = nullptr,
+                                 bool enclose = true)
 {
   using parameters::choose_parameter;
   using parameters::get_parameter;
@@ -453,7 +456,7 @@ compute_optimal_boundary_of_band(const TriangleMesh& tm, const Band<TriangleMesh
   if(clip_ears && max_iterations > 0) clip_optimal_loop_ears(tm, feature_faces, result);
   result.loop_transform = result.fitted_on == result.vertices ? result.transform : alternation.fit(result.vertices);
   result.energy = alternation.paper_energy(result.transform, result.halfedges); // the paper's energy, unweighted
-  enclose_optimal_loop(tm, roi_faces, feature_faces, result);
+  if(enclose) enclose_optimal_loop(tm, roi_faces, feature_faces, result);
   return result;
 }
 
