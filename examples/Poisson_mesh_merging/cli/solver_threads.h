@@ -39,15 +39,23 @@ inline void use_single_threaded_blas()
 // runs itself again with it set to 1 (Linux; where that fails, it goes on as it is). The run
 // again also gets OPENBLAS_NUM_THREADS=1 unless it is set: OpenBLAS then starts no worker threads
 // at all (`use_single_threaded_blas()` only stops using them: they spin for their first ~0.1 s,
-// a tenth of a core taken from a small merge).
+// a tenth of a core taken from a small merge). And GLIBC_TUNABLES=glibc.malloc.hugetlb=1 unless
+// it is set: malloc asks for transparent huge pages (where they are given on request, as
+// Debian's default "madvise" mode does), a twentieth as many page faults for the merge's large
+// arrays: 24.8 to 22.4 s at 126K region vertices, 127.6 to 114.0 s at 501K, peak memory 4 to 6%
+// higher. (The largest merges' CHOLMOD supernodes then sit at other addresses, and OpenBLAS's
+// kernels round them differently: the 501K-vertex region's points move by up to 8e-7 of its
+// size; the 126K one's merge is identical.)
 inline void limit_openmp_threads(char** argv)
 {
 #ifdef __linux__
   if(std::getenv("OMP_THREAD_LIMIT") || setenv("OMP_THREAD_LIMIT", "1", 1) != 0) return;
   const bool blas = !std::getenv("OPENBLAS_NUM_THREADS") && setenv("OPENBLAS_NUM_THREADS", "1", 1) == 0;
+  const bool tunables = !std::getenv("GLIBC_TUNABLES") && setenv("GLIBC_TUNABLES", "glibc.malloc.hugetlb=1", 1) == 0;
   execv("/proc/self/exe", argv);
   unsetenv("OMP_THREAD_LIMIT"); // exec failed: as before
   if(blas) unsetenv("OPENBLAS_NUM_THREADS");
+  if(tunables) unsetenv("GLIBC_TUNABLES");
 #else
   (void)argv;
 #endif
