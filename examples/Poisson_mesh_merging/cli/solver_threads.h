@@ -38,12 +38,11 @@ inline void use_single_threaded_blas()
 // regions, and libgomp reads it when it is loaded, before main: so unless it is set, the program
 // runs itself again with it set to 1 (Linux; where that fails, it goes on as it is). The run
 // again also gets OPENBLAS_NUM_THREADS=1 unless it is set: OpenBLAS then starts no worker threads
-// at all (`use_single_threaded_blas()` only stops using them: they spin for their first ~0.1 s,
-// a tenth of a core taken from a small merge). And GLIBC_TUNABLES=glibc.malloc.hugetlb=1 unless
-// it is set: malloc asks for transparent huge pages (where they are given on request, as
-// Debian's default "madvise" mode does), a twentieth as many page faults for the merge's large
-// arrays: 24.8 to 22.4 s at 126K region vertices, 127.6 to 114.0 s at 501K, peak memory 4 to 6%
-// higher. (The largest merges' CHOLMOD supernodes then sit at other addresses, and OpenBLAS's
+// at all (`use_single_threaded_blas()` only stops using them; a small merge's system time 0.14 ->
+// 0.05 s, its wall time unchanged). And GLIBC_TUNABLES=glibc.malloc.hugetlb=1 unless it is set:
+// malloc asks for transparent huge pages (where they are given on request, as Debian's default
+// "madvise" mode does), fewer page faults for the merge's large arrays: 24.8 to 22.4 s at 126K
+// region vertices, 127.6 to 114.0 s at 501K, peak memory 4 to 6% higher. (The largest merges' CHOLMOD supernodes then sit at other addresses, and OpenBLAS's
 // kernels round them differently: the 501K-vertex region's points move by up to 8e-7 of its
 // size; the 126K one's merge is identical.)
 inline void limit_openmp_threads(char** argv)
@@ -66,7 +65,7 @@ inline void limit_openmp_threads(char** argv)
 // the kernel (munmap above its mmap threshold, a trim of the heap's top), and the next one is
 // faulted in and zeroed page by page again (5.5 s of system time in a 27.6 s merge of a
 // 126K-vertex region). Arrays up to 32 MB are taken from the heap instead, and 256 MB are kept at
-// each heap's top: 24.7 s, system time 3.7 s, peak memory 1.28 -> 1.37 GB (the merged mesh
+// each heap's top: 24.7 s, system time 3.7 to 4.1 s, peak memory 1.28 -> 1.37 GB (the merged mesh
 // identical). Not done if the MALLOC_MMAP_THRESHOLD_ or MALLOC_TOP_PAD_ variable is set.
 inline void keep_freed_memory()
 {

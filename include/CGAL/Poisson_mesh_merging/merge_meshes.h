@@ -30,6 +30,7 @@
 #include <atomic>
 #include <chrono>
 #include <exception>
+#include <initializer_list>
 #include <functional>
 #include <limits>
 #include <memory>
@@ -562,6 +563,20 @@ private:
     return trials;
   }
 
+  // adds `wall`, the wall time of jobs run side by side, to the `stages` of `timings`, split in
+  // proportion to those stages' times summed over the jobs (`job_ms`); all to the first stage if
+  // they took none
+  static void add_wall_time(double wall, const std::vector<Merge_timings>& job_ms,
+                            std::initializer_list<double Merge_timings::*> stages, Merge_timings& timings)
+  {
+    Merge_timings sum;
+    for(const Merge_timings& m : job_ms) sum += m;
+    double total = 0.;
+    for(double Merge_timings::*stage : stages) total += sum.*stage;
+    for(double Merge_timings::*stage : stages)
+      timings.*stage += total > 0. ? wall * (sum.*stage) / total : (stage == *stages.begin() ? wall : 0.);
+  }
+
   // reports a finished job to `progress` (also when it throws)
   struct Job_done
   {
@@ -675,11 +690,7 @@ private:
         stiffness[to_deform[k]] = deform(run, tried[to_deform[k]], run.options.feature_weight, job_ms[k]);
       });
     for(std::size_t j = 0; j < by_size.size(); ++j) errors[by_size[j]] = job_errors[j];
-    Merge_timings sum;
-    for(const Merge_timings& m : job_ms) sum += m;
-    const double wall = ms_since(t), total = sum.deformation + sum.distortion;
-    timings.deformation += total > 0. ? wall * sum.deformation / total : wall;
-    timings.distortion += total > 0. ? wall * sum.distortion / total : 0.;
+    add_wall_time(ms_since(t), job_ms, {&Merge_timings::deformation, &Merge_timings::distortion}, timings);
     return errors;
   }
 
@@ -830,12 +841,8 @@ private:
         if(!is_fine(st.candidates[indices[k]].seam)) return;
         for(std::size_t known = first_fine.load(); k < known && !first_fine.compare_exchange_weak(known, k);) {}
       });
-    Merge_timings sum;
-    for(const Merge_timings& m : job_ms) sum += m;
-    const double wall = ms_since(t), total = sum.stitching + sum.fairing + sum.seam;
-    result.timings_ms.stitching += total > 0. ? wall * sum.stitching / total : wall;
-    result.timings_ms.fairing += total > 0. ? wall * sum.fairing / total : 0.;
-    result.timings_ms.seam += total > 0. ? wall * sum.seam / total : 0.;
+    add_wall_time(ms_since(t), job_ms, {&Merge_timings::stitching, &Merge_timings::fairing, &Merge_timings::seam},
+                  result.timings_ms);
     for(std::size_t k = 0; k < indices.size(); ++k)
       if(take_stitched(st, indices[k], only_fine, errors[k], local[k], result)) return true;
     return false;

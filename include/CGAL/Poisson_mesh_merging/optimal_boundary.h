@@ -410,8 +410,9 @@ void enclose_optimal_loop(const TriangleMesh& tm, const FaceRange1& roi_faces, c
 // search, the automatic choice's candidates) extract it once, and build its loop searcher once
 // (`band_loop_searcher()`, passed as `searcher`: building it was about 30% of a rotation search
 // on a 96K-vertex band, a copy is a few memcpy); null: built here. Without `enclose`, the result's
-// `enclosed_faces` stay empty (the rotation search needs only the energy and the transform: the
-// flood fill over Ω0 was 2% of a merge at 126K region vertices)
+// `enclosed_faces` stay empty (the rotation search needs only the energy and the transform; the
+// flood fill over Ω0, for the 20 angles and the 7 candidates, was 1.9% of a merge's processor
+// time at 126K region vertices)
 template <typename TriangleMesh, typename FaceRange1, typename FaceRange2, typename CorrespondenceMap,
           typename NamedParameters>
 Optimal_boundary<TriangleMesh, typename GetGeomTraits<TriangleMesh, NamedParameters>::type>
