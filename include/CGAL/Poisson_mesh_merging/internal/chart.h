@@ -335,9 +335,11 @@ public:
     bool lscm_accepted = false;
     auto try_lscm = [&]() {
       lscm_attempts = 0;
+      const auto pin_candidates = lscm_system.pin_candidates(mesh);
       for(std::size_t k = 0; k < choices.size() && !lscm_accepted; ++k) {
         reset();
-        SMP::Error_code status = choices[k].parameterize(mesh, bh, uv, vimap, pinned);
+        SMP::Error_code status = pin_candidates.empty() ? choices[k].parameterize(mesh, bh, uv, vimap, pinned)
+                                                        : choices[k].parameterize(mesh, pin_candidates, uv, vimap, pinned);
         if(status == SMP::OK) {
           const bool shared = k > 0 && first_factor.ok();
           status = shared ? lscm_system.solve_with(first_factor, uv, pinned)

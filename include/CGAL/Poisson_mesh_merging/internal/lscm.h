@@ -24,7 +24,7 @@
 
 #include <CGAL/Kernel/global_functions.h>
 #include <CGAL/Kernel_traits.h>
-#include <CGAL/Polygon_mesh_processing/connected_components.h>
+#include <CGAL/boost/graph/named_params_helper.h>
 #include <CGAL/Surface_mesh_parameterization/Error_code.h>
 #include <CGAL/Surface_mesh_parameterization/Two_vertices_parameterizer_3.h>
 #include <CGAL/Surface_mesh_parameterization/internal/kernel_traits.h>
@@ -33,7 +33,6 @@
 #include <Eigen/Dense>
 #include <Eigen/Sparse>
 
-#include <boost/iterator/function_output_iterator.hpp>
 #include <boost/property_map/property_map.hpp>
 
 #include <algorithm>
@@ -41,6 +40,7 @@
 #include <cmath>
 #include <cstddef>
 #include <memory>
+#include <unordered_set>
 #include <utility>
 #include <vector>
 
@@ -76,11 +76,9 @@ public:
   /// `status()` is `ERROR_EMPTY_MESH` when that component has no face
   LSCM_system(const TriangleMesh& tm, halfedge_descriptor bhd, VertexIndexMap vimap)
   {
-    std::vector<face_descriptor> cc_faces;
     const face_descriptor f0 = face(opposite(bhd, tm), tm);
-    if(f0 != boost::graph_traits<TriangleMesh>::null_face())
-      CGAL::Polygon_mesh_processing::connected_component(
-        f0, tm, boost::make_function_output_iterator(Face_collector{&cc_faces}));
+    if(f0 != boost::graph_traits<TriangleMesh>::null_face()) m_faces = connected_component_faces(f0, tm);
+    const std::vector<face_descriptor>& cc_faces = m_faces;
     if(cc_faces.empty()) {
       m_status = Error_code::ERROR_EMPTY_MESH;
       return;
@@ -166,6 +164,20 @@ public:
 
   /// `OK` once assembled, else why not
   Error_code status() const { return m_status; }
+
+  /// the vertices of the component as `Two_vertices_parameterizer_3::parameterize(tm, bhd, ...)`
+  /// collects them before it places its pins (face by face in the order of
+  /// `Polygon_mesh_processing::connected_component()`, into an `unordered_set`), for its overload
+  /// that takes them: the same pins (the default ones are the first extremes met in that set's
+  /// order), without its traversal of the component per pin choice (a `std::set` of the faces:
+  /// 0.9 s at a 1M-face chart)
+  std::unordered_set<vertex_descriptor> pin_candidates(const TriangleMesh& tm) const
+  {
+    std::unordered_set<vertex_descriptor> vertices;
+    for(face_descriptor f : m_faces)
+      for(vertex_descriptor v : vertices_around_face(halfedge(f, tm), tm)) vertices.insert(v);
+    return vertices;
+  }
 
   /// number of vertices (of the component)
   std::size_t number_of_vertices() const { return m_vertices.size(); }
@@ -379,12 +391,32 @@ private:
       if(free_index[2 * i] >= 0) put(uvmap, m_vertices[i], Point_2(value(int(2 * i)), value(int(2 * i + 1))));
   }
 
-  // a copy-assignable output functor (function_output_iterator may assign it)
-  struct Face_collector
+  // the faces of the component of `seed`, in the order of CGAL 5.5's
+  // `Polygon_mesh_processing::connected_component()` (depth first from a stack, a face output
+  // when it is first popped), which the assembly's sums and the default pins follow. Written by
+  // hand because that function keeps the faces it has seen in a `std::set` (1.0 s at a 1M-face
+  // chart); here a vector by face index.
+  static std::vector<face_descriptor> connected_component_faces(face_descriptor seed, const TriangleMesh& tm)
   {
-    std::vector<face_descriptor>* out;
-    void operator()(face_descriptor f) const { out->push_back(f); }
-  };
+    const auto fim = CGAL::get_initialized_face_index_map(tm);
+    std::size_t bound = 0;
+    for(face_descriptor f : faces(tm)) bound = (std::max)(bound, static_cast<std::size_t>(get(fim, f)) + 1);
+    std::vector<char> seen(bound, 0);
+    std::vector<face_descriptor> out, stack(1, seed);
+    while(!stack.empty()) {
+      const face_descriptor f = stack.back();
+      stack.pop_back();
+      char& s = seen[static_cast<std::size_t>(get(fim, f))];
+      if(s) continue;
+      s = 1;
+      out.push_back(f);
+      for(halfedge_descriptor h : halfedges_around_face(halfedge(f, tm), tm)) {
+        const face_descriptor g = face(opposite(h, tm), tm);
+        if(g != boost::graph_traits<TriangleMesh>::null_face()) stack.push_back(g);
+      }
+    }
+    return out;
+  }
 
   int local(VertexIndexMap vimap, vertex_descriptor v) const
   {
@@ -428,6 +460,7 @@ private:
       }
   }
 
+  std::vector<face_descriptor> m_faces;      // the component, in `connected_component_faces()` order
   std::vector<vertex_descriptor> m_vertices; // by local number
   std::vector<int> m_local;                  // local number by vimap value, -1 if not in the component
   Matrix m_matrix;                           // 2n x 2n, lower triangle
