@@ -120,10 +120,16 @@ inline int run_correspondence(const Arguments& args)
     std::cerr << "correspondence: alignment " << describe_alignment(r.alignment) << "; located " << r.vertices.size()
               << " band vertices in " << ms(t2, t3) << " ms\n";
 
+    // the vertices' numbers in the file (`Correspondence::source_index()`, once for all)
+    std::vector<std::size_t> number(source.number_of_vertices() + source.number_of_removed_vertices(), 0);
+    {
+      std::size_t i = 0;
+      for(auto v : vertices(source)) number[std::size_t(v)] = i++;
+    }
     std::ofstream out(files.temporary(out_file));
     out.precision(17);
     for(const auto& e : r.vertices)
-      out << c.source_index(e.source_vertex) << ' ' << e.point.x() << ' ' << e.point.y() << ' '
+      out << number[std::size_t(e.source_vertex)] << ' ' << e.point.x() << ' ' << e.point.y() << ' '
           << e.point.z() << '\n';
     out.close();
     if(!out) throw PMM::Invalid_input(PMM::Error_code::IO_ERROR, "error while writing '" + out_file + "'");

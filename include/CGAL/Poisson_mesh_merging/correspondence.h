@@ -41,6 +41,7 @@
 #include <functional>
 #include <limits>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <unordered_map>
 #include <unordered_set>
@@ -622,8 +623,17 @@ public:
   /// the band `Ω0 \ Ωf` (`extract_band()`)
   const Band<SourceMesh>& band() const { return m_band; }
 
-  /// the index of `v` in `vertices(source)` order (file order for meshes read from a file)
-  std::size_t source_index(Source_vertex v) const { return m_source_index.at(v); }
+  /// the index of `v` in `vertices(source)` order (file order for meshes read from a file); a
+  /// walk over the vertices (only the error messages ask for it)
+  std::size_t source_index(Source_vertex v) const
+  {
+    std::size_t i = 0;
+    for(Source_vertex w : vertices(m_source)) {
+      if(w == v) return i;
+      ++i;
+    }
+    throw std::out_of_range("source_index: not a vertex of the source");
+  }
 
   /// timings of the construction in seconds: copy + hole filling, source LSCM, target LSCM
   /// (including the copy of Ω1), canonical frames, AABB tree (the source's steps and the target's
@@ -640,10 +650,6 @@ private:
     auto seconds = [](clock::time_point a, clock::time_point b) {
       return std::chrono::duration<double>(b - a).count();
     };
-    {
-      std::size_t i = 0;
-      for(Source_vertex v : vertices(m_source)) m_source_index.emplace(v, i++);
-    }
     const std::vector<Target_face> troi = validate_target_region(target_roi_faces);
     m_roi.assign(std::begin(roi_faces), std::end(roi_faces));
     m_feature.assign(std::begin(feature_faces), std::end(feature_faces));
@@ -849,7 +855,6 @@ private:
   const TargetMesh& m_target;
   Source_vpm m_vpm1;
   Target_vpm m_vpm2;
-  std::unordered_map<Source_vertex, std::size_t> m_source_index;
   decltype(CGAL::get_initialized_vertex_index_map(std::declval<const SourceMesh&>())) m_source_vim;
   Source_chart m_src;
   std::vector<std::size_t> m_chart_vertex; // by `m_source_vim`: a band vertex's source chart vertex

@@ -620,14 +620,12 @@ Band<TriangleMesh> extract_band(const TriangleMesh& tm, const FaceRange1& roi_fa
   auto face_id = [&fim](face_descriptor f) { return static_cast<std::size_t>(get(fim, f)); };
   auto vertex_id = [&vim](vertex_descriptor v) { return static_cast<std::size_t>(get(vim, v)); };
 
-  std::unordered_set<face_descriptor> mesh_faces;
-  mesh_faces.reserve(num_faces(tm));
-  for(face_descriptor f : faces(tm)) mesh_faces.insert(f);
+  const internal::Mesh_faces<TriangleMesh> mesh_faces(tm);
 
   auto load = [&](const auto& range, const std::string& name, internal::Face_set<TriangleMesh>& fs) {
     std::size_t position = 0;
     for(face_descriptor f : range) {
-      if(f == GT::null_face() || !mesh_faces.count(f))
+      if(f == GT::null_face() || !mesh_faces.contains(f))
         throw Invalid_input(Error_code::INVALID_FACE,
                             "face number " + std::to_string(position) + " of " + name +
                               " is not a face of the mesh (null, removed or of another mesh)",
