@@ -364,6 +364,16 @@ BOOST_AUTO_TEST_CASE_TEMPLATE(band_errors, Mesh, Mesh_types)
     BOOST_CHECK_EQUAL(idx, 5u);
   }
 
+  // a removed face (Surface_mesh: by its removal flag, Polyhedron_3: not in faces(m)), given
+  // where it was, at position 7 of Omega0
+  {
+    Mesh c = pmm_test::make_flat_grid<Mesh>(20, 20, 20., 20.);
+    const auto croi = cells(c, 4, 16, 4, 16), cfeature = cells(c, 8, 12, 8, 12);
+    CGAL::Euler::remove_face(halfedge(croi[7], c), c);
+    idx = expect_error(c, Error_code::INVALID_FACE, [&] { PMM::extract_band(c, croi, cfeature); });
+    BOOST_CHECK_EQUAL(idx, 7u);
+  }
+
   // a feature face outside Omega0
   {
     auto outside = feature;
