@@ -130,20 +130,25 @@ public:
     m_slot_start.assign(1, 0);
     m_slot_start.reserve(3 * nf + 1);
     m_slot_terms.reserve(9 * nf);
-    m_constant_rest.assign(nf, {Vec3::Zero(), Vec3::Zero(), Vec3::Zero()});
-    m_constant.assign(nf, {Vec3::Zero(), Vec3::Zero(), Vec3::Zero()});
+    m_constant_slots.assign(nf, -1);
     for(std::size_t f = 0; f < nf; ++f)
       for(std::size_t k = 0; k < 3; ++k, m_slot_start.push_back(m_slot_terms.size())) {
         const std::vector<std::size_t>& g = across[f][k];
         const std::size_t a = faces[f][k], b = faces[f][(k + 1) % 3];
         const auto out = g.empty() ? outside.find({a, b}) : outside.end();
         if(out != outside.end()) {
+          if(m_constant_slots[f] < 0) {
+            m_constant_slots[f] = int(m_constant.size());
+            m_constant_rest.push_back({Vec3::Zero(), Vec3::Zero(), Vec3::Zero()});
+            m_constant.push_back({Vec3::Zero(), Vec3::Zero(), Vec3::Zero()});
+          }
+          const std::size_t cf = std::size_t(m_constant_slots[f]);
           const Vec3 c = (rest[faces[f][0]] + rest[faces[f][1]] + rest[faces[f][2]]) / 3.;
           const Vec3 e = rest[b] - rest[a];
           const double l2 = e.squaredNorm();
           const Vec3 foot = rest[a] + (l2 > 0. ? (c - rest[a]).dot(e) / l2 : 0.5) * e;
-          m_constant_rest[f][k] = 2. * foot - c;
-          m_constant[f][k] = out->second;
+          m_constant_rest[cf][k] = 2. * foot - c;
+          m_constant[cf][k] = out->second;
         } else if(g.empty()) {
           m_slot_terms.emplace_back(a, 0.5);
           m_slot_terms.emplace_back(b, 0.5);
@@ -192,21 +197,26 @@ public:
         for(std::size_t t = m_slot_start[3 * f + k]; t < m_slot_start[3 * f + k + 1]; ++t)
           add(m_slot_terms[t].first, -w[k] * m_slot_terms[t].second);
       // the constant slots move to the right-hand side: (D_f - sum_k w_k slot_k) x = s h n + sum_k w_k g_k
-      m_row_constant.push_back(rw * (w[0] * m_constant[f][0] + w[1] * m_constant[f][1] + w[2] * m_constant[f][2]));
+      const std::array<Vec3, 3>& g = constants(m_constant, f);
+      m_row_constant.push_back(rw * (w[0] * g[0] + w[1] * g[1] + w[2] * g[2]));
     }
+    decltype(across)().swap(across);
     m_rest_delta_norm = std::sqrt(rest_delta2);
     const int nr = int(nf);
-    m_MU.resize(nr, int(m_nu));
-    m_MU.setFromTriplets(tu.begin(), tu.end()); // duplicates are summed
-    m_MUt = SpMat(m_MU.transpose());
+    SpMat MU(nr, int(m_nu)); // only its transpose is kept (the iterations' products are with it)
+    MU.setFromTriplets(tu.begin(), tu.end()); // duplicates are summed
+    decltype(tu)().swap(tu);
+    m_MUt = SpMat(MU.transpose());
     m_MC.resize(nr, int(m_nc));
     m_MC.setFromTriplets(tc.begin(), tc.end());
+    decltype(tc)().swap(tc);
     m_normal.resize(nf);
     for(std::size_t f = 0; f < nf; ++f) m_normal[f] = current_normal(rest, f, Vec3::Zero(), m_constant_rest);
 
     // normal matrix, factored once
     if(m_nu > 0) {
-      SpMat A = m_MUt * m_MU;
+      SpMat A = m_MUt * MU;
+      MU = SpMat();
       A.makeCompressed();
       double max_diag = 0.;
       for(int i = 0; i < A.rows(); ++i) max_diag = (std::max)(max_diag, A.coeff(i, i));
@@ -338,17 +348,26 @@ private:
       if(m_fixed[v]) XC.row(m_col[v]) = X.row(v);
       else XU.row(m_col[v]) = X.row(v);
     }
-    return m_MU * XU + m_MC * XC;
+    return m_MUt.transpose() * XU + m_MC * XC;
   }
 
   using Constants = std::vector<std::array<Vec3, 3> >;
 
+  // the constants of f's slots in `constant` (m_constant_rest or m_constant): zero but on the
+  // constant slots
+  const std::array<Vec3, 3>& constants(const Constants& constant, std::size_t f) const
+  {
+    static const std::array<Vec3, 3> zero = {Vec3::Zero(), Vec3::Zero(), Vec3::Zero()};
+    return m_constant_slots[f] < 0 ? zero : constant[std::size_t(m_constant_slots[f])];
+  }
+
   // the slots of f at x, with the constants of the constant slots
   std::array<Vec3, 3> slot_positions(const std::vector<Vec3>& x, std::size_t f, const Constants& constant) const
   {
+    const std::array<Vec3, 3>& c = constants(constant, f);
     std::array<Vec3, 3> p;
     for(std::size_t k = 0; k < 3; ++k) {
-      p[k] = constant[f][k];
+      p[k] = c[k];
       for(std::size_t t = m_slot_start[3 * f + k]; t < m_slot_start[3 * f + k + 1]; ++t)
         p[k] += m_slot_terms[t].second * x[m_slot_terms[t].first];
     }
@@ -377,13 +396,16 @@ private:
   std::vector<bool> m_fixed;
   std::vector<std::size_t> m_col;
   std::size_t m_nu = 0, m_nc = 0;
-  SpMat m_MU, m_MUt, m_MC;
+  SpMat m_MUt, m_MC; // the free and the fixed vertices' columns of the rows (the free ones transposed)
   // the terms (vertex, weight) of slot k of face f: m_slot_terms[m_slot_start[3f + k] ..
   // m_slot_start[3f + k + 1]) (one array: the iterations read every slot at each step)
   std::vector<std::size_t> m_slot_start;
   std::vector<std::pair<std::size_t, double> > m_slot_terms;
   std::vector<double> m_height;    // h_f
-  Constants m_constant_rest, m_constant; // constant slots (zero elsewhere): at rest, when deforming
+  // the constant slots, at rest and when deforming, of the faces that have one (the others' are
+  // zero): face f's at m_constant_slots[f] (-1: none)
+  std::vector<int> m_constant_slots;
+  Constants m_constant_rest, m_constant;
   std::vector<Vec3> m_row_constant; // sum_k w_fk g_fk, the constant part of row f (times its weight)
   std::vector<double> m_row_weight; // the weight of each face's row
   std::vector<Vec3> m_normal;      // rest normals n_f
