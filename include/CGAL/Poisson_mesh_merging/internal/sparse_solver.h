@@ -47,6 +47,13 @@ public:
   {
 #ifdef CGAL_POISSON_MESH_MERGING_USE_SUITESPARSE
     m_solver.setMode(A.rows() < simplicial_below ? Eigen::CholmodLDLt : Eigen::CholmodAuto);
+    // AMD's ordering only. CHOLMOD's default also runs METIS when AMD's factor would be dense
+    // enough (flops / nonzeros of L >= 500), and keeps the sparser factor: on the regions of a few
+    // 100K vertices, where that happens, the METIS run costs more than its sparser factor saves
+    // (CLI merge of a 501K-vertex region: 113.6 -> 105.1 s, of a 126K-vertex one 22.6 -> 21.5 s;
+    // peak memory 5.15 -> 5.73 and 1.40 -> 1.46 GB)
+    m_solver.cholmod().nmethods = 1;
+    m_solver.cholmod().method[0].ordering = CHOLMOD_AMD;
 #endif
     m_solver.compute(A);
     m_ok = m_solver.info() == Eigen::Success;
