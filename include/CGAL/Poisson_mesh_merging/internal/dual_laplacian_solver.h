@@ -131,6 +131,7 @@ public:
     m_slot_start.reserve(3 * nf + 1);
     m_slot_terms.reserve(9 * nf);
     m_constant_slots.assign(nf, -1);
+    m_slot_face.assign(3 * nf, -1);
     for(std::size_t f = 0; f < nf; ++f)
       for(std::size_t k = 0; k < 3; ++k, m_slot_start.push_back(m_slot_terms.size())) {
         const std::vector<std::size_t>& g = across[f][k];
@@ -156,6 +157,7 @@ public:
           const double w = 1. / (3. * double(g.size()));
           for(std::size_t h : g)
             for(int l = 0; l < 3; ++l) m_slot_terms.emplace_back(faces[h][l], w);
+          if(g.size() == 1) m_slot_face[3 * f + k] = int(g.front());
         }
       }
 
@@ -271,7 +273,7 @@ public:
     }
     const Eigen::MatrixXd fixed_part = m_MC * XC; // constant over the iterations
     Eigen::MatrixXd target(m_faces.size(), 3);
-    std::vector<Vec3> normal = m_normal;
+    std::vector<Vec3> normal = m_normal, centroid;
     if(m_nu == 0) {
       rep.converged = true;
     }
@@ -285,7 +287,7 @@ public:
         if(!m_fixed[v]) x[v] = XU.row(m_col[v]).transpose();
     };
     while(m_nu > 0 && rep.iterations < max_iterations) {
-      normal_targets(x, s, normal, target);
+      normal_targets(x, s, normal, target, centroid);
       Eigen::MatrixXd rhs = m_MUt * (target - fixed_part);
       if(m_mu > 0.) rhs += m_mu * XU;
       Eigen::MatrixXd G = m_factorization.solve(rhs);
@@ -330,7 +332,7 @@ public:
       write_back();
     }
     // residual at the end
-    normal_targets(x, s, normal, target);
+    normal_targets(x, s, normal, target, centroid);
     Eigen::MatrixXd Xall(nv, 3);
     for(std::size_t v = 0; v < nv; ++v) Xall.row(v) = x[v].transpose();
     const double num = (full_product(Xall) - target).norm();
@@ -361,33 +363,59 @@ private:
     return m_constant_slots[f] < 0 ? zero : constant[std::size_t(m_constant_slots[f])];
   }
 
+  // slot k of f at x: its constant plus its terms, in their order
+  Vec3 slot_position(const std::vector<Vec3>& x, std::size_t f, std::size_t k, const std::array<Vec3, 3>& constant) const
+  {
+    Vec3 p = constant[k];
+    for(std::size_t t = m_slot_start[3 * f + k]; t < m_slot_start[3 * f + k + 1]; ++t)
+      p += m_slot_terms[t].second * x[m_slot_terms[t].first];
+    return p;
+  }
+
   // the slots of f at x, with the constants of the constant slots
   std::array<Vec3, 3> slot_positions(const std::vector<Vec3>& x, std::size_t f, const Constants& constant) const
   {
     const std::array<Vec3, 3>& c = constants(constant, f);
-    std::array<Vec3, 3> p;
-    for(std::size_t k = 0; k < 3; ++k) {
-      p[k] = c[k];
-      for(std::size_t t = m_slot_start[3 * f + k]; t < m_slot_start[3 * f + k + 1]; ++t)
-        p[k] += m_slot_terms[t].second * x[m_slot_terms[t].first];
-    }
-    return p;
+    return {slot_position(x, f, 0, c), slot_position(x, f, 1, c), slot_position(x, f, 2, c)};
   }
 
-  // unit normal of the plane of the slots of f at x; `fallback` if degenerate
-  Vec3 current_normal(const std::vector<Vec3>& x, std::size_t f, const Vec3& fallback, const Constants& constant) const
+  // unit normal of the plane of the slots `p`; `fallback` if degenerate
+  static Vec3 unit_normal(const std::array<Vec3, 3>& p, const Vec3& fallback)
   {
-    const std::array<Vec3, 3> p = slot_positions(x, f, constant);
     const Vec3 cr = (p[1] - p[0]).cross(p[2] - p[0]);
     const double l = cr.norm();
     return l > 0. ? Vec3(cr / l) : fallback;
   }
 
-  void normal_targets(const std::vector<Vec3>& x, double s, std::vector<Vec3>& normal,
-                      Eigen::MatrixXd& target) const
+  // unit normal of the plane of the slots of f at x; `fallback` if degenerate
+  Vec3 current_normal(const std::vector<Vec3>& x, std::size_t f, const Vec3& fallback, const Constants& constant) const
   {
-    for(std::size_t f = 0; f < m_faces.size(); ++f) {
-      normal[f] = current_normal(x, f, normal[f], m_constant);
+    return unit_normal(slot_positions(x, f, constant), fallback);
+  }
+
+  // the normals of the slots' planes at x and the rows' right-hand sides. A slot across a
+  // manifold edge is the centroid of the face there, summed as its terms are (a third of each
+  // vertex, in the face's order, from zero): each face's centroid is summed once, into
+  // `centroid`, and its neighbours' slots read it (a third of the reads of x; the same sums)
+  void normal_targets(const std::vector<Vec3>& x, double s, std::vector<Vec3>& normal,
+                      Eigen::MatrixXd& target, std::vector<Vec3>& centroid) const
+  {
+    const std::size_t nf = m_faces.size();
+    const double third = 1. / 3.;
+    centroid.resize(nf);
+    for(std::size_t f = 0; f < nf; ++f) {
+      Vec3 c = Vec3::Zero();
+      for(std::size_t l = 0; l < 3; ++l) c += third * x[m_faces[f][l]];
+      centroid[f] = c;
+    }
+    for(std::size_t f = 0; f < nf; ++f) {
+      const std::array<Vec3, 3>& c = constants(m_constant, f);
+      std::array<Vec3, 3> p;
+      for(std::size_t k = 0; k < 3; ++k) {
+        const int h = m_slot_face[3 * f + k];
+        p[k] = h >= 0 ? centroid[std::size_t(h)] : slot_position(x, f, k, c);
+      }
+      normal[f] = unit_normal(p, normal[f]);
       target.row(f) = (m_row_weight[f] * s * m_height[f] * normal[f] + m_row_constant[f]).transpose();
     }
   }
@@ -401,6 +429,7 @@ private:
   // m_slot_start[3f + k + 1]) (one array: the iterations read every slot at each step)
   std::vector<std::size_t> m_slot_start;
   std::vector<std::pair<std::size_t, double> > m_slot_terms;
+  std::vector<int> m_slot_face; // by slot 3f + k: the one face across its edge, or -1 (see normal_targets())
   std::vector<double> m_height;    // h_f
   // the constant slots, at rest and when deforming, of the faces that have one (the others' are
   // zero): face f's at m_constant_slots[f] (-1: none)
