@@ -405,7 +405,7 @@ Topology_defect find_topology_defect(const Face_set<TriangleMesh>& fs, const Fac
 
   // 1. edge-connected
   {
-    std::unordered_set<face_descriptor> seen;
+    Descriptor_set<face_descriptor> seen;
     std::vector<face_descriptor> stack(1, fs.faces().front());
     seen.insert(fs.faces().front());
     while(!stack.empty()) {
@@ -413,12 +413,12 @@ Topology_defect find_topology_defect(const Face_set<TriangleMesh>& fs, const Fac
       stack.pop_back();
       for(halfedge_descriptor h : halfedges_around_face(halfedge(f, tm), tm)) {
         face_descriptor g = face(opposite(h, tm), tm);
-        if(fs.contains(g) && seen.insert(g).second) stack.push_back(g);
+        if(fs.contains(g) && seen.insert(g)) stack.push_back(g);
       }
     }
     if(seen.size() != fs.size()) {
       for(face_descriptor f : fs.faces())
-        if(!seen.count(f)) {
+        if(!seen.contains(f)) {
           d.message = name + " is not connected: its faces form " +
                       std::to_string(fs.number_of_edge_connected_components()) +
                       " pieces (connected through shared edges); face " +

@@ -17,7 +17,7 @@
 #include <CGAL/boost/graph/iterator.h>
 #include <CGAL/boost/graph/properties.h>
 #include <CGAL/Dynamic_property_map.h>
-#include <CGAL/Surface_mesh/Surface_mesh_fwd.h>
+#include <CGAL/Surface_mesh/Surface_mesh.h>
 
 #include <algorithm>
 #include <string>
@@ -30,8 +30,68 @@ namespace CGAL {
 namespace Poisson_mesh_merging {
 namespace internal {
 
-/// Membership of faces, vertices and edges in a face set; hashing on descriptors so that it works
-/// for every FaceGraph (Surface_mesh, Polyhedron_3, OpenMesh) without an index map.
+/// A set of descriptors of a mesh: a hash set, so that it works for every FaceGraph
+/// (Surface_mesh, Polyhedron_3, OpenMesh) without an index map; for Surface_mesh's indices, the
+/// specialisations below.
+template <typename Key>
+class Descriptor_set
+{
+public:
+  /// false if `k` was already there
+  bool insert(const Key& k) { return m_set.insert(k).second; }
+  bool contains(const Key& k) const { return m_set.count(k) != 0; }
+  std::size_t size() const { return m_set.size(); }
+
+private:
+  std::unordered_set<Key> m_set;
+};
+
+/// The set of Surface_mesh indices: a flag per index in a vector grown to the largest index
+/// inserted (the same membership without hashing: the checks of a 1M-face region spent most of
+/// their time in hash tables). The null index is kept apart.
+template <typename Index>
+class Surface_mesh_index_set
+{
+public:
+  bool insert(const Index& k)
+  {
+    if(k == Index()) {
+      if(m_null) return false;
+      m_null = true;
+      ++m_size;
+      return true;
+    }
+    const std::size_t i = std::size_t(k.idx());
+    if(i >= m_flags.size()) m_flags.resize((std::max)(i + 1, 2 * m_flags.size()), 0);
+    if(m_flags[i]) return false;
+    m_flags[i] = 1;
+    ++m_size;
+    return true;
+  }
+  bool contains(const Index& k) const
+  {
+    if(k == Index()) return m_null;
+    const std::size_t i = std::size_t(k.idx());
+    return i < m_flags.size() && m_flags[i] != 0;
+  }
+  std::size_t size() const { return m_size; }
+
+private:
+  std::vector<char> m_flags;
+  std::size_t m_size = 0;
+  bool m_null = false;
+};
+
+template <>
+class Descriptor_set<SM_Vertex_index> : public Surface_mesh_index_set<SM_Vertex_index> {};
+template <>
+class Descriptor_set<SM_Halfedge_index> : public Surface_mesh_index_set<SM_Halfedge_index> {};
+template <>
+class Descriptor_set<SM_Edge_index> : public Surface_mesh_index_set<SM_Edge_index> {};
+template <>
+class Descriptor_set<SM_Face_index> : public Surface_mesh_index_set<SM_Face_index> {};
+
+/// Membership of faces, vertices and edges in a face set.
 template <typename TriangleMesh>
 class Face_set
 {
@@ -54,14 +114,14 @@ public:
   /// returns false if `f` was already there
   bool insert(face_descriptor f)
   {
-    if(!m_faces.insert(f).second) return false;
+    if(!m_faces.insert(f)) return false;
     m_face_list.push_back(f);
     return true;
   }
 
   bool contains(face_descriptor f) const
   {
-    return f != GT::null_face() && m_faces.count(f) != 0;
+    return f != GT::null_face() && m_faces.contains(f);
   }
   /// `h` is inside the set and its opposite is not (or is a mesh border halfedge)
   bool is_border_halfedge(halfedge_descriptor h) const
@@ -99,10 +159,10 @@ public:
   std::vector<std::vector<halfedge_descriptor> > border_cycles() const
   {
     std::vector<std::vector<halfedge_descriptor> > cycles;
-    std::unordered_set<halfedge_descriptor> done;
+    Descriptor_set<halfedge_descriptor> done;
     for(face_descriptor f : m_face_list)
       for(halfedge_descriptor h : halfedges_around_face(halfedge(f, m_tm), m_tm)) {
-        if(!is_border_halfedge(h) || done.count(h)) continue;
+        if(!is_border_halfedge(h) || done.contains(h)) continue;
         std::vector<halfedge_descriptor> cycle;
         halfedge_descriptor c = h;
         do {
@@ -118,11 +178,11 @@ public:
   /// number of connected components (faces connected through shared edges)
   std::size_t number_of_edge_connected_components() const
   {
-    std::unordered_set<face_descriptor> seen;
+    Descriptor_set<face_descriptor> seen;
     std::size_t nc = 0;
     std::vector<face_descriptor> stack;
     for(face_descriptor f0 : m_face_list) {
-      if(!seen.insert(f0).second) continue;
+      if(!seen.insert(f0)) continue;
       ++nc;
       stack.push_back(f0);
       while(!stack.empty()) {
@@ -130,7 +190,7 @@ public:
         stack.pop_back();
         for(halfedge_descriptor h : halfedges_around_face(halfedge(f, m_tm), m_tm)) {
           face_descriptor g = face(opposite(h, m_tm), m_tm);
-          if(contains(g) && seen.insert(g).second) stack.push_back(g);
+          if(contains(g) && seen.insert(g)) stack.push_back(g);
         }
       }
     }
@@ -151,15 +211,15 @@ private:
   {
     using T = decltype(key(std::declval<halfedge_descriptor>()));
     std::vector<T> out;
-    std::unordered_set<T> seen;
+    Descriptor_set<T> seen;
     for(face_descriptor f : m_face_list)
       for(halfedge_descriptor h : halfedges_around_face(halfedge(f, m_tm), m_tm))
-        if(seen.insert(key(h)).second) out.push_back(key(h));
+        if(seen.insert(key(h))) out.push_back(key(h));
     return out;
   }
 
   const TriangleMesh& m_tm;
-  std::unordered_set<face_descriptor> m_faces;
+  Descriptor_set<face_descriptor> m_faces;
   std::vector<face_descriptor> m_face_list;
 };
 
