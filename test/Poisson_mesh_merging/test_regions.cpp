@@ -9,6 +9,7 @@
 #include <boost/test/unit_test.hpp>
 
 #include <array>
+#include <cstdint>
 
 #include "pmm_test_meshes.h"
 
@@ -32,6 +33,7 @@
 #include <functional>
 #include <limits>
 #include <map>
+#include <random>
 #include <set>
 #include <unordered_map>
 #include <unordered_set>
@@ -212,6 +214,36 @@ vertex_t<Mesh> vertex_at(const Mesh& m, std::size_t index)
 
 // --------------------------------------------------------------------------------------------
 // valid bands
+
+// Descriptor_set's flags by Surface_mesh index against std::set, the null index included, and
+// the hash set of the other graphs (Polyhedron_3 faces) likewise
+BOOST_AUTO_TEST_CASE(descriptor_set_against_std_set)
+{
+  PMM::internal::Descriptor_set<CGAL::SM_Face_index> flags;
+  PMM::internal::Descriptor_set<CGAL::SM_Edge_index> edge_flags;
+  std::set<CGAL::SM_Face_index> reference;
+  std::set<CGAL::SM_Edge_index> edge_reference;
+  std::mt19937 rng(7);
+  for(int i = 0; i < 2000; ++i) {
+    const std::uint32_t r = rng() % 3000;
+    const CGAL::SM_Face_index f = r < 50 ? CGAL::SM_Face_index() : CGAL::SM_Face_index(r);
+    BOOST_CHECK_EQUAL(flags.contains(f), reference.count(f) != 0);
+    BOOST_CHECK_EQUAL(flags.insert(f), reference.insert(f).second);
+    const CGAL::SM_Edge_index e = r < 50 ? CGAL::SM_Edge_index() : CGAL::SM_Edge_index(r / 2);
+    BOOST_CHECK_EQUAL(edge_flags.insert(e), edge_reference.insert(e).second);
+  }
+  BOOST_CHECK_EQUAL(flags.size(), reference.size());
+  BOOST_CHECK_EQUAL(edge_flags.size(), edge_reference.size());
+  BOOST_CHECK(flags.contains(CGAL::SM_Face_index()));
+  BOOST_CHECK(!flags.contains(CGAL::SM_Face_index(1u << 30))); // beyond the flags: not a member
+
+  using Polyhedron = CGAL::Polyhedron_3<CGAL::Exact_predicates_inexact_constructions_kernel>;
+  Polyhedron p = pmm_test::make_flat_grid<Polyhedron>(3, 3, 1., 1.);
+  PMM::internal::Descriptor_set<boost::graph_traits<Polyhedron>::face_descriptor> hashed;
+  for(auto f : faces(p)) BOOST_CHECK(hashed.insert(f));
+  for(auto f : faces(p)) BOOST_CHECK(!hashed.insert(f) && hashed.contains(f));
+  BOOST_CHECK_EQUAL(hashed.size(), num_faces(p));
+}
 
 BOOST_AUTO_TEST_CASE_TEMPLATE(band_of_two_squares, Mesh, Mesh_types)
 {
