@@ -243,7 +243,7 @@ private:
 };
 
 /// For a Surface_mesh, its own index range and removal flags: the same answer without hashing
-/// every face of the mesh (1 s and 0.2 GB at 4.8M faces).
+/// every face of the mesh (4.8M of them at `scale_cli.sh`'s level 3).
 template <typename Point>
 class Mesh_faces<CGAL::Surface_mesh<Point> >
 {

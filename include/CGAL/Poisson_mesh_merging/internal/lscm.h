@@ -169,8 +169,8 @@ public:
   /// collects them before it places its pins (face by face in the order of
   /// `Polygon_mesh_processing::connected_component()`, into an `unordered_set`), for its overload
   /// that takes them: the same pins (the default ones are the first extremes met in that set's
-  /// order), without its traversal of the component per pin choice (a `std::set` of the faces:
-  /// 0.9 s at a 1M-face chart)
+  /// order), without its traversal of the component per pin choice (see
+  /// `connected_component_faces()`)
   std::unordered_set<vertex_descriptor> pin_candidates(const TriangleMesh& tm) const
   {
     std::unordered_set<vertex_descriptor> vertices;
@@ -394,8 +394,8 @@ private:
   // the faces of the component of `seed`, in the order of CGAL 5.5's
   // `Polygon_mesh_processing::connected_component()` (depth first from a stack, a face output
   // when it is first popped), which the assembly's sums and the default pins follow. Written by
-  // hand because that function keeps the faces it has seen in a `std::set` (1.0 s at a 1M-face
-  // chart); here a vector by face index.
+  // hand because that function keeps the faces it has seen in a `std::set` (0.9 s a call at the
+  // band chart of `scale_cli.sh`'s level 3); here a vector by face index.
   static std::vector<face_descriptor> connected_component_faces(face_descriptor seed, const TriangleMesh& tm)
   {
     const auto fim = CGAL::get_initialized_face_index_map(tm);
