@@ -620,7 +620,8 @@ Band<TriangleMesh> extract_band(const TriangleMesh& tm, const FaceRange1& roi_fa
   auto face_id = [&fim](face_descriptor f) { return static_cast<std::size_t>(get(fim, f)); };
   auto vertex_id = [&vim](vertex_descriptor v) { return static_cast<std::size_t>(get(vim, v)); };
 
-  const internal::Mesh_faces<TriangleMesh> mesh_faces(tm);
+  internal::Descriptor_set<face_descriptor> mesh_faces; // removed faces are not in faces(tm)
+  for(face_descriptor f : faces(tm)) mesh_faces.insert(f);
 
   auto load = [&](const auto& range, const std::string& name, internal::Face_set<TriangleMesh>& fs) {
     std::size_t position = 0;

@@ -223,43 +223,6 @@ private:
   std::vector<face_descriptor> m_face_list;
 };
 
-/// Whether a face descriptor is one of `faces(tm)` (not removed, not of another mesh as far as
-/// descriptors tell): a hash set of the descriptors for any FaceGraph.
-template <typename TriangleMesh>
-class Mesh_faces
-{
-  using face_descriptor = typename boost::graph_traits<TriangleMesh>::face_descriptor;
-
-public:
-  explicit Mesh_faces(const TriangleMesh& tm)
-  {
-    m_faces.reserve(num_faces(tm));
-    for(face_descriptor f : faces(tm)) m_faces.insert(f);
-  }
-  bool contains(face_descriptor f) const { return m_faces.count(f) != 0; }
-
-private:
-  std::unordered_set<face_descriptor> m_faces;
-};
-
-/// For a Surface_mesh, its own index range and removal flags: the same answer without hashing
-/// every face of the mesh (4.8M of them at `scale_cli.sh`'s level 3).
-template <typename Point>
-class Mesh_faces<CGAL::Surface_mesh<Point> >
-{
-  using Mesh = CGAL::Surface_mesh<Point>;
-
-public:
-  explicit Mesh_faces(const Mesh& tm) : m_tm(tm) {}
-  bool contains(typename Mesh::Face_index f) const
-  {
-    return std::size_t(f) < m_tm.number_of_faces() + m_tm.number_of_removed_faces() && !m_tm.is_removed(f);
-  }
-
-private:
-  const Mesh& m_tm;
-};
-
 /// the faces of `region` in order, checked: each a face of `tm` (through the face index map of
 /// `np`), a triangle, listed once, and at least one; `what` names the region in the messages.
 /// \throws Invalid_input with `INVALID_FACE`, `NOT_A_TRIANGLE_MESH` or `EMPTY_REGION`

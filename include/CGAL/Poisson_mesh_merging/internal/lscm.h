@@ -20,11 +20,11 @@
 #ifndef CGAL_POISSON_MESH_MERGING_INTERNAL_LSCM_H
 #define CGAL_POISSON_MESH_MERGING_INTERNAL_LSCM_H
 
+#include <CGAL/Poisson_mesh_merging/internal/face_set.h>
 #include <CGAL/Poisson_mesh_merging/internal/sparse_solver.h>
 
 #include <CGAL/Kernel/global_functions.h>
 #include <CGAL/Kernel_traits.h>
-#include <CGAL/boost/graph/named_params_helper.h>
 #include <CGAL/Surface_mesh_parameterization/Error_code.h>
 #include <CGAL/Surface_mesh_parameterization/Two_vertices_parameterizer_3.h>
 #include <CGAL/Surface_mesh_parameterization/internal/kernel_traits.h>
@@ -395,20 +395,15 @@ private:
   // `Polygon_mesh_processing::connected_component()` (depth first from a stack, a face output
   // when it is first popped), which the assembly's sums and the default pins follow. Written by
   // hand because that function keeps the faces it has seen in a `std::set` (0.9 s a call at the
-  // band chart of `scale_cli.sh`'s level 3); here a vector by face index.
+  // band chart of `scale_cli.sh`'s level 3); here a `Descriptor_set`.
   static std::vector<face_descriptor> connected_component_faces(face_descriptor seed, const TriangleMesh& tm)
   {
-    const auto fim = CGAL::get_initialized_face_index_map(tm);
-    std::size_t bound = 0;
-    for(face_descriptor f : faces(tm)) bound = (std::max)(bound, static_cast<std::size_t>(get(fim, f)) + 1);
-    std::vector<char> seen(bound, 0);
+    Descriptor_set<face_descriptor> seen;
     std::vector<face_descriptor> out, stack(1, seed);
     while(!stack.empty()) {
       const face_descriptor f = stack.back();
       stack.pop_back();
-      char& s = seen[static_cast<std::size_t>(get(fim, f))];
-      if(s) continue;
-      s = 1;
+      if(!seen.insert(f)) continue;
       out.push_back(f);
       for(halfedge_descriptor h : halfedges_around_face(halfedge(f, tm), tm)) {
         const face_descriptor g = face(opposite(h, tm), tm);

@@ -51,7 +51,7 @@ public:
     // enough (flops / nonzeros of L >= 500), and keeps the sparser factor: on the regions of a few
     // 100K vertices, where that happens, the METIS run costs more than its sparser factor saves
     // (CLI merge of a 501K-vertex region: 113.6 -> 105.1 s, of a 126K-vertex one 22.6 -> 21.5 s;
-    // peak memory 5.15 -> 5.73 and 1.40 -> 1.46 GB)
+    // peak memory 5.03 -> 5.59 and 1.37 -> 1.42 GB, in units of 2^20 bytes as scale_cli.sh prints)
     m_solver.cholmod().nmethods = 1;
     m_solver.cholmod().method[0].ordering = CHOLMOD_AMD;
 #endif
