@@ -214,6 +214,7 @@ public:
     decltype(tc)().swap(tc);
     m_normal.resize(nf);
     for(std::size_t f = 0; f < nf; ++f) m_normal[f] = current_normal(rest, f, Vec3::Zero(), m_constant_rest);
+    keep_iterated_slot_terms();
 
     // normal matrix, factored once
     if(m_nu > 0) {
@@ -372,11 +373,34 @@ private:
     return p;
   }
 
-  // the slots of f at x, with the constants of the constant slots
+  // the slots of f at x, with the constants of the constant slots (all terms: while the system
+  // is made)
   std::array<Vec3, 3> slot_positions(const std::vector<Vec3>& x, std::size_t f, const Constants& constant) const
   {
     const std::array<Vec3, 3>& c = constants(constant, f);
     return {slot_position(x, f, 0, c), slot_position(x, f, 1, c), slot_position(x, f, 2, c)};
+  }
+
+  // Drops the terms of the slots across a manifold edge, once the rows and the rest normals are
+  // made: the iterations read those slots from the face centroids (normal_targets()), and the
+  // others' terms stay in their order (the same sums). The terms are 9 per face (144 bytes), the
+  // largest array of the system after its factorisation: 144 MB of a 1M-face region.
+  void keep_iterated_slot_terms()
+  {
+    const std::size_t slots = m_slot_face.size();
+    std::size_t kept = 0;
+    for(std::size_t i = 0; i < slots; ++i)
+      if(m_slot_face[i] < 0) kept += m_slot_start[i + 1] - m_slot_start[i];
+    std::vector<std::size_t> start;
+    std::vector<std::pair<std::size_t, double> > terms;
+    start.reserve(slots + 1);
+    terms.reserve(kept);
+    start.push_back(0);
+    for(std::size_t i = 0; i < slots; ++i, start.push_back(terms.size()))
+      if(m_slot_face[i] < 0) terms.insert(terms.end(), m_slot_terms.begin() + std::ptrdiff_t(m_slot_start[i]),
+                                          m_slot_terms.begin() + std::ptrdiff_t(m_slot_start[i + 1]));
+    m_slot_start.swap(start);
+    m_slot_terms.swap(terms);
   }
 
   // unit normal of the plane of the slots `p`; `fallback` if degenerate
@@ -426,7 +450,8 @@ private:
   std::size_t m_nu = 0, m_nc = 0;
   SpMat m_MUt, m_MC; // the free and the fixed vertices' columns of the rows (the free ones transposed)
   // the terms (vertex, weight) of slot k of face f: m_slot_terms[m_slot_start[3f + k] ..
-  // m_slot_start[3f + k + 1]) (one array: the iterations read every slot at each step)
+  // m_slot_start[3f + k + 1]) (one array: the iterations read every slot at each step); once
+  // the system is made, only for the slots not across a manifold edge (keep_iterated_slot_terms())
   std::vector<std::size_t> m_slot_start;
   std::vector<std::pair<std::size_t, double> > m_slot_terms;
   std::vector<int> m_slot_face; // by slot 3f + k: the one face across its edge, or -1 (see normal_targets())
