@@ -92,28 +92,11 @@ public:
       else m_col[v] = m_nu++;
     }
 
-    // face adjacency through shared edges: for each face and each of its edges, the other faces
-    // of the set on that edge (one on a manifold edge, none on a border edge)
-    std::vector<std::array<std::vector<std::size_t>, 3> > across(nf);
-    {
-      std::vector<std::array<std::size_t, 4> > edges; // (min, max, face, k)
-      edges.reserve(3 * nf);
-      for(std::size_t f = 0; f < nf; ++f)
-        for(std::size_t k = 0; k < 3; ++k) {
-          std::size_t a = faces[f][k], b = faces[f][(k + 1) % 3];
-          if(a > b) std::swap(a, b);
-          edges.push_back({a, b, f, k});
-        }
-      std::sort(edges.begin(), edges.end());
-      for(std::size_t i = 0; i < edges.size();) {
-        std::size_t j = i;
-        while(j < edges.size() && edges[j][0] == edges[i][0] && edges[j][1] == edges[i][1]) ++j;
-        for(std::size_t a = i; a < j; ++a)
-          for(std::size_t b = i; b < j; ++b)
-            if(a != b && edges[a][2] != edges[b][2]) across[edges[a][2]][edges[a][3]].push_back(edges[b][2]);
-        i = j;
-      }
-    }
+    // face adjacency through shared edges: for each face and each of its edges (slot 3f + k), the
+    // other faces of the set on that edge (one on a manifold edge, none on a border edge), in
+    // across_face[across_start[3f + k] .. across_start[3f + k + 1]), by increasing face
+    std::vector<std::size_t> across_start, across_face;
+    faces_across_edges(faces, nv, across_start, across_face);
 
     // Neighbour slots of each dual vertex (face), one per edge: the centroid of the face across
     // the edge (the mean of them on a non-manifold edge) or, on a border edge of the set, the edge
@@ -128,13 +111,11 @@ public:
     // deformed face is pulled into the plane of its neighbours and of the surface beyond the edge:
     // the region leaves its border tangent to that surface, not only through its positions.
     m_slot_start.assign(1, 0);
-    m_slot_start.reserve(3 * nf + 1);
-    m_slot_terms.reserve(9 * nf);
     m_constant_slots.assign(nf, -1);
     m_slot_face.assign(3 * nf, -1);
     for(std::size_t f = 0; f < nf; ++f)
-      for(std::size_t k = 0; k < 3; ++k, m_slot_start.push_back(m_slot_terms.size())) {
-        const std::vector<std::size_t>& g = across[f][k];
+      for(std::size_t k = 0; k < 3; ++k) {
+        const Index_range g{across_face.data() + across_start[3 * f + k], across_face.data() + across_start[3 * f + k + 1]};
         const std::size_t a = faces[f][k], b = faces[f][(k + 1) % 3];
         const auto out = g.empty() ? outside.find({a, b}) : outside.end();
         if(out != outside.end()) {
@@ -150,6 +131,9 @@ public:
           const Vec3 foot = rest[a] + (l2 > 0. ? (c - rest[a]).dot(e) / l2 : 0.5) * e;
           m_constant_rest[cf][k] = 2. * foot - c;
           m_constant[cf][k] = out->second;
+        } else if(g.size() == 1) {
+          m_slot_face[3 * f + k] = int(*g.begin());
+          continue; // its terms are the face's vertices (slot_terms())
         } else if(g.empty()) {
           m_slot_terms.emplace_back(a, 0.5);
           m_slot_terms.emplace_back(b, 0.5);
@@ -157,8 +141,9 @@ public:
           const double w = 1. / (3. * double(g.size()));
           for(std::size_t h : g)
             for(int l = 0; l < 3; ++l) m_slot_terms.emplace_back(faces[h][l], w);
-          if(g.size() == 1) m_slot_face[3 * f + k] = int(g.front());
         }
+        m_slot_face[3 * f + k] = -1 - int(m_slot_start.size() - 1);
+        m_slot_start.push_back(m_slot_terms.size());
       }
 
     // Au et al.'s encoding of the dual Laplacian coordinate: the rest centroid c_f is written as
@@ -167,7 +152,7 @@ public:
     // rows are (D_f - sum_k w_fk slot_k) x = s h_f n_f(x): only the normals depend on the current
     // surface; the matrix is fixed. For a similarity of scale s the rest solution maps exactly.
     std::vector<Eigen::Triplet<double> > tu, tc;
-    tu.reserve(3 * nf + m_slot_terms.size());
+    tu.reserve(12 * nf);
     m_height.assign(nf, 0.);
     double rest_delta2 = 0.;
     m_row_weight = row_weight.empty() ? std::vector<double>(nf, 1.) : row_weight;
@@ -196,13 +181,13 @@ public:
       } // else: collinear slots, the coordinate is dropped (height 0, centroid weights)
       for(int k = 0; k < 3; ++k) add(faces[f][k], 1. / 3.);
       for(std::size_t k = 0; k < 3; ++k)
-        for(std::size_t t = m_slot_start[3 * f + k]; t < m_slot_start[3 * f + k + 1]; ++t)
-          add(m_slot_terms[t].first, -w[k] * m_slot_terms[t].second);
+        slot_terms(f, k, [&](std::size_t v, double weight) { add(v, -w[k] * weight); });
       // the constant slots move to the right-hand side: (D_f - sum_k w_k slot_k) x = s h n + sum_k w_k g_k
       const std::array<Vec3, 3>& g = constants(m_constant, f);
       m_row_constant.push_back(rw * (w[0] * g[0] + w[1] * g[1] + w[2] * g[2]));
     }
-    decltype(across)().swap(across);
+    decltype(across_face)().swap(across_face);
+    decltype(across_start)().swap(across_start);
     m_rest_delta_norm = std::sqrt(rest_delta2);
     const int nr = int(nf);
     SpMat MU(nr, int(m_nu)); // only its transpose is kept (the iterations' products are with it)
@@ -214,7 +199,6 @@ public:
     decltype(tc)().swap(tc);
     m_normal.resize(nf);
     for(std::size_t f = 0; f < nf; ++f) m_normal[f] = current_normal(rest, f, Vec3::Zero(), m_constant_rest);
-    keep_iterated_slot_terms();
 
     // normal matrix, factored once
     if(m_nu > 0) {
@@ -289,7 +273,7 @@ public:
     };
     while(m_nu > 0 && rep.iterations < max_iterations) {
       normal_targets(x, s, normal, target, centroid);
-      Eigen::MatrixXd rhs = m_MUt * (target - fixed_part);
+      Eigen::MatrixXd rhs = rows_transposed_times(target, fixed_part);
       if(m_mu > 0.) rhs += m_mu * XU;
       Eigen::MatrixXd G = m_factorization.solve(rhs);
       if(!G.allFinite()) break;
@@ -344,6 +328,89 @@ public:
   }
 
 private:
+  struct Index_range
+  {
+    const std::size_t *first, *last;
+    const std::size_t* begin() const { return first; }
+    const std::size_t* end() const { return last; }
+    bool empty() const { return first == last; }
+    std::size_t size() const { return std::size_t(last - first); }
+  };
+
+  // the faces across each edge of each face (see the constructor): the edges' corners (f, k) are
+  // bucketed by their smaller vertex (a counting sort, so by increasing (f, k) in each bucket),
+  // then ordered in each bucket by their larger vertex: the order of a sort of all the corners by
+  // (smaller vertex, larger vertex, face, k), in time linear in the faces (no global sort, no list
+  // per slot)
+  static void faces_across_edges(const std::vector<std::array<std::size_t, 3> >& faces, std::size_t nv,
+                                 std::vector<std::size_t>& start, std::vector<std::size_t>& across)
+  {
+    const std::size_t nf = faces.size();
+    auto ends = [&](std::size_t f, std::size_t k) {
+      const std::size_t a = faces[f][k], b = faces[f][(k + 1) % 3];
+      return std::make_pair((std::min)(a, b), (std::max)(a, b));
+    };
+    std::vector<std::size_t> first(nv + 1, 0);
+    for(std::size_t f = 0; f < nf; ++f)
+      for(std::size_t k = 0; k < 3; ++k) ++first[ends(f, k).first + 1];
+    for(std::size_t v = 0; v < nv; ++v) first[v + 1] += first[v];
+    struct Corner { std::size_t low, high, slot; };
+    std::vector<Corner> corners(3 * nf);
+    {
+      std::vector<std::size_t> fill(first.begin(), first.end() - 1);
+      for(std::size_t f = 0; f < nf; ++f)
+        for(std::size_t k = 0; k < 3; ++k) {
+          const auto e = ends(f, k);
+          corners[fill[e.first]++] = Corner{e.first, e.second, 3 * f + k};
+        }
+    }
+    for(std::size_t v = 0; v < nv; ++v) // a stable insertion sort: a bucket holds a few corners
+      for(std::size_t i = first[v] + 1; i < first[v + 1]; ++i)
+        for(std::size_t j = i; j > first[v] && corners[j - 1].high > corners[j].high; --j)
+          std::swap(corners[j - 1], corners[j]);
+    // the corners of one edge are consecutive: each names the faces of the others
+    start.assign(3 * nf + 1, 0);
+    auto for_each_pair = [&](auto&& visit) {
+      for(std::size_t i = 0; i < corners.size();) {
+        std::size_t j = i;
+        while(j < corners.size() && corners[j].low == corners[i].low && corners[j].high == corners[i].high) ++j;
+        for(std::size_t a = i; a < j; ++a)
+          for(std::size_t b = i; b < j; ++b)
+            if(a != b && corners[a].slot / 3 != corners[b].slot / 3) visit(corners[a].slot, corners[b].slot / 3);
+        i = j;
+      }
+    };
+    for_each_pair([&](std::size_t slot, std::size_t) { ++start[slot + 1]; });
+    for(std::size_t i = 0; i < 3 * nf; ++i) start[i + 1] += start[i];
+    across.assign(start.back(), 0);
+    std::vector<std::size_t> next(start.begin(), start.end() - 1);
+    for_each_pair([&](std::size_t slot, std::size_t face) { across[next[slot]++] = face; });
+  }
+
+  // M_U^T (target - fixed_part): the sums of Eigen's sparse * dense product in its order (each
+  // entry's terms by increasing face, from zero), but a face's row (a column of M_U^T) at a time
+  // for the three coordinates: one pass over the matrix instead of three, and no temporary for
+  // the difference (a fifth of an iteration on the small merges' regions)
+  Eigen::MatrixXd rows_transposed_times(const Eigen::MatrixXd& target, const Eigen::MatrixXd& fixed_part) const
+  {
+    Eigen::MatrixXd r = Eigen::MatrixXd::Zero(Eigen::Index(m_nu), 3);
+    double* r0 = r.col(0).data();
+    double* r1 = r.col(1).data();
+    double* r2 = r.col(2).data();
+    for(Eigen::Index f = 0; f < m_MUt.outerSize(); ++f) {
+      const double t0 = target(f, 0) - fixed_part(f, 0), t1 = target(f, 1) - fixed_part(f, 1),
+                   t2 = target(f, 2) - fixed_part(f, 2);
+      for(SpMat::InnerIterator it(m_MUt, f); it; ++it) {
+        const Eigen::Index i = it.index();
+        const double v = it.value();
+        r0[i] += v * t0;
+        r1[i] += v * t1;
+        r2[i] += v * t2;
+      }
+    }
+    return r;
+  }
+
   Eigen::MatrixXd full_product(const Eigen::MatrixXd& X) const
   {
     Eigen::MatrixXd XC(m_nc, 3), XU(m_nu, 3);
@@ -368,39 +435,30 @@ private:
   Vec3 slot_position(const std::vector<Vec3>& x, std::size_t f, std::size_t k, const std::array<Vec3, 3>& constant) const
   {
     Vec3 p = constant[k];
-    for(std::size_t t = m_slot_start[3 * f + k]; t < m_slot_start[3 * f + k + 1]; ++t)
-      p += m_slot_terms[t].second * x[m_slot_terms[t].first];
+    slot_terms(f, k, [&](std::size_t v, double weight) { p += weight * x[v]; });
     return p;
   }
 
-  // the slots of f at x, with the constants of the constant slots (all terms: while the system
-  // is made)
+  // the slots of f at x, with the constants of the constant slots
   std::array<Vec3, 3> slot_positions(const std::vector<Vec3>& x, std::size_t f, const Constants& constant) const
   {
     const std::array<Vec3, 3>& c = constants(constant, f);
     return {slot_position(x, f, 0, c), slot_position(x, f, 1, c), slot_position(x, f, 2, c)};
   }
 
-  // Drops the terms of the slots across a manifold edge, once the rows and the rest normals are
-  // made: the iterations read those slots from the face centroids (normal_targets()), and the
-  // others' terms stay in their order (the same sums). The terms are 9 per face (144 bytes), the
-  // largest array of the system after its factorisation: 144 MB of a 1M-face region.
-  void keep_iterated_slot_terms()
+  // calls visit(vertex, weight) for the terms of slot k of f, in their order: a third of each
+  // vertex of the face across a manifold edge, in the face's order, else the slot's stored terms
+  template <typename Visit>
+  void slot_terms(std::size_t f, std::size_t k, Visit&& visit) const
   {
-    const std::size_t slots = m_slot_face.size();
-    std::size_t kept = 0;
-    for(std::size_t i = 0; i < slots; ++i)
-      if(m_slot_face[i] < 0) kept += m_slot_start[i + 1] - m_slot_start[i];
-    std::vector<std::size_t> start;
-    std::vector<std::pair<std::size_t, double> > terms;
-    start.reserve(slots + 1);
-    terms.reserve(kept);
-    start.push_back(0);
-    for(std::size_t i = 0; i < slots; ++i, start.push_back(terms.size()))
-      if(m_slot_face[i] < 0) terms.insert(terms.end(), m_slot_terms.begin() + std::ptrdiff_t(m_slot_start[i]),
-                                          m_slot_terms.begin() + std::ptrdiff_t(m_slot_start[i + 1]));
-    m_slot_start.swap(start);
-    m_slot_terms.swap(terms);
+    const int h = m_slot_face[3 * f + k];
+    if(h >= 0) {
+      const double third = 1. / 3.;
+      for(std::size_t l = 0; l < 3; ++l) visit(m_faces[std::size_t(h)][l], third);
+      return;
+    }
+    const std::size_t j = std::size_t(-1 - h);
+    for(std::size_t t = m_slot_start[j]; t < m_slot_start[j + 1]; ++t) visit(m_slot_terms[t].first, m_slot_terms[t].second);
   }
 
   // unit normal of the plane of the slots `p`; `fallback` if degenerate
@@ -449,12 +507,14 @@ private:
   std::vector<std::size_t> m_col;
   std::size_t m_nu = 0, m_nc = 0;
   SpMat m_MUt, m_MC; // the free and the fixed vertices' columns of the rows (the free ones transposed)
-  // the terms (vertex, weight) of slot k of face f: m_slot_terms[m_slot_start[3f + k] ..
-  // m_slot_start[3f + k + 1]) (one array: the iterations read every slot at each step); once
-  // the system is made, only for the slots not across a manifold edge (keep_iterated_slot_terms())
+  // by slot 3f + k (slot k of face f): the one face across its edge (a manifold edge: the slot's
+  // terms are a third of each of its vertices), else -1 - j: its terms (vertex, weight) are
+  // m_slot_terms[m_slot_start[j] .. m_slot_start[j + 1]) (a border edge's midpoint, a non-manifold
+  // edge's faces, none for a constant slot). Only the slots at the region's border and at
+  // non-manifold edges store terms (the others would be 9 per face, 144 bytes).
+  std::vector<int> m_slot_face;
   std::vector<std::size_t> m_slot_start;
   std::vector<std::pair<std::size_t, double> > m_slot_terms;
-  std::vector<int> m_slot_face; // by slot 3f + k: the one face across its edge, or -1 (see normal_targets())
   std::vector<double> m_height;    // h_f
   // the constant slots, at rest and when deforming, of the faces that have one (the others' are
   // zero): face f's at m_constant_slots[f] (-1: none)
