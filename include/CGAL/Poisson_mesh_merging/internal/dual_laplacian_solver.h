@@ -256,8 +256,7 @@ public:
       if(m_fixed[v]) XC.row(m_col[v]) = x[v].transpose();
       else XU.row(m_col[v]) = x[v].transpose();
     }
-    const Eigen::MatrixXd fixed_part = m_MC * XC; // constant over the iterations
-    Eigen::MatrixXd target(m_faces.size(), 3);
+    const Fixed_rows fixed_part = fixed_rows(XC); // constant over the iterations
     std::vector<Vec3> normal = m_normal, centroid;
     if(m_nu == 0) {
       rep.converged = true;
@@ -272,8 +271,7 @@ public:
         if(!m_fixed[v]) x[v] = XU.row(m_col[v]).transpose();
     };
     while(m_nu > 0 && rep.iterations < max_iterations) {
-      normal_targets(x, s, normal, target, centroid);
-      Eigen::MatrixXd rhs = rows_transposed_times(target, fixed_part);
+      Eigen::MatrixXd rhs = rows_transposed_times(x, s, fixed_part, normal, centroid);
       if(m_mu > 0.) rhs += m_mu * XU;
       Eigen::MatrixXd G = m_factorization.solve(rhs);
       if(!G.allFinite()) break;
@@ -317,7 +315,10 @@ public:
       write_back();
     }
     // residual at the end
-    normal_targets(x, s, normal, target, centroid);
+    dF = Eigen::MatrixXd();
+    dG = Eigen::MatrixXd();
+    Eigen::MatrixXd target(m_faces.size(), 3);
+    normal_targets(x, s, normal, centroid, [&](std::size_t f, const Vec3& t) { target.row(Eigen::Index(f)) = t.transpose(); });
     Eigen::MatrixXd Xall(nv, 3);
     for(std::size_t v = 0; v < nv; ++v) Xall.row(v) = x[v].transpose();
     const double num = (full_product(Xall) - target).norm();
@@ -387,27 +388,46 @@ private:
     for_each_pair([&](std::size_t slot, std::size_t face) { across[next[slot]++] = face; });
   }
 
-  // M_U^T (target - fixed_part): the sums of Eigen's sparse * dense product in its order (each
-  // entry's terms by increasing face, from zero), but a face's row (a column of M_U^T) at a time
-  // for the three coordinates: one pass over the matrix instead of three, and no temporary for
-  // the difference (a fifth of an iteration on the small merges' regions)
-  Eigen::MatrixXd rows_transposed_times(const Eigen::MatrixXd& target, const Eigen::MatrixXd& fixed_part) const
+  // the rows of M_C X_C (the fixed vertices' part of the rows) that M_C has entries in, by
+  // increasing face (the others are zero: most faces do not touch the border)
+  using Fixed_rows = std::vector<std::pair<std::size_t, Vec3> >;
+  Fixed_rows fixed_rows(const Eigen::MatrixXd& XC) const
+  {
+    const Eigen::MatrixXd product = m_MC * XC;
+    std::vector<char> touched(m_faces.size(), 0);
+    for(Eigen::Index c = 0; c < m_MC.outerSize(); ++c)
+      for(SpMat::InnerIterator it(m_MC, c); it; ++it) touched[std::size_t(it.index())] = 1;
+    Fixed_rows rows;
+    for(std::size_t f = 0; f < touched.size(); ++f)
+      if(touched[f]) rows.emplace_back(f, product.row(Eigen::Index(f)).transpose());
+    return rows;
+  }
+
+  // M_U^T (target - M_C X_C) at x (the normals into `normal`): the sums of Eigen's sparse * dense
+  // product in its order (each entry's terms by increasing face, from zero), but a face's row (a
+  // column of M_U^T) at a time for the three coordinates, as soon as its target is known: one
+  // pass over the matrix instead of three, and neither the targets nor the fixed part as a dense
+  // matrix (48 bytes per face). A row that M_C has no entries in loses nothing to the difference
+  // (t - (+0) is t).
+  Eigen::MatrixXd rows_transposed_times(const std::vector<Vec3>& x, double s, const Fixed_rows& fixed,
+                                        std::vector<Vec3>& normal, std::vector<Vec3>& centroid) const
   {
     Eigen::MatrixXd r = Eigen::MatrixXd::Zero(Eigen::Index(m_nu), 3);
     double* r0 = r.col(0).data();
     double* r1 = r.col(1).data();
     double* r2 = r.col(2).data();
-    for(Eigen::Index f = 0; f < m_MUt.outerSize(); ++f) {
-      const double t0 = target(f, 0) - fixed_part(f, 0), t1 = target(f, 1) - fixed_part(f, 1),
-                   t2 = target(f, 2) - fixed_part(f, 2);
-      for(SpMat::InnerIterator it(m_MUt, f); it; ++it) {
+    std::size_t next_fixed = 0;
+    normal_targets(x, s, normal, centroid, [&](std::size_t f, const Vec3& target) {
+      Vec3 t = target;
+      if(next_fixed < fixed.size() && fixed[next_fixed].first == f) t = target - fixed[next_fixed++].second;
+      for(SpMat::InnerIterator it(m_MUt, Eigen::Index(f)); it; ++it) {
         const Eigen::Index i = it.index();
         const double v = it.value();
-        r0[i] += v * t0;
-        r1[i] += v * t1;
-        r2[i] += v * t2;
+        r0[i] += v * t[0];
+        r1[i] += v * t[1];
+        r2[i] += v * t[2];
       }
-    }
+    });
     return r;
   }
 
@@ -475,12 +495,14 @@ private:
     return unit_normal(slot_positions(x, f, constant), fallback);
   }
 
-  // the normals of the slots' planes at x and the rows' right-hand sides. A slot across a
+  // the normals of the slots' planes at x, and the rows' right-hand sides: visit(f, target of
+  // row f), by increasing face. A slot across a
   // manifold edge is the centroid of the face there, summed as its terms are (a third of each
   // vertex, in the face's order, from zero): each face's centroid is summed once, into
   // `centroid`, and its neighbours' slots read it (a third of the reads of x; the same sums)
+  template <typename Visit>
   void normal_targets(const std::vector<Vec3>& x, double s, std::vector<Vec3>& normal,
-                      Eigen::MatrixXd& target, std::vector<Vec3>& centroid) const
+                      std::vector<Vec3>& centroid, Visit&& visit) const
   {
     const std::size_t nf = m_faces.size();
     const double third = 1. / 3.;
@@ -498,7 +520,7 @@ private:
         p[k] = h >= 0 ? centroid[std::size_t(h)] : slot_position(x, f, k, c);
       }
       normal[f] = unit_normal(p, normal[f]);
-      target.row(f) = (m_row_weight[f] * s * m_height[f] * normal[f] + m_row_constant[f]).transpose();
+      visit(f, Vec3(m_row_weight[f] * s * m_height[f] * normal[f] + m_row_constant[f]));
     }
   }
 
