@@ -27,6 +27,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <random>
 #include <set>
 #include <unordered_map>
 #include <vector>
@@ -626,6 +627,67 @@ BOOST_AUTO_TEST_CASE(anderson_acceleration_same_fixed_point)
     BOOST_TEST(diff < 1e-4 * size); // the plain iteration on its way there
   }
 }
+// the face adjacency of the dual Laplacian system against a brute-force scan, on random triangle
+// soups over few vertices: many non-manifold edges, faces repeated, faces with a vertex twice
+BOOST_AUTO_TEST_CASE(faces_across_edges_brute_force)
+{
+  std::mt19937 rng(5);
+  for(int trial = 0; trial < 200; ++trial) {
+    const std::size_t nv = 3 + std::size_t(rng() % 8), nf = 1 + std::size_t(rng() % 40);
+    std::vector<std::array<std::size_t, 3> > tris(nf);
+    for(auto& t : tris)
+      for(std::size_t& v : t) v = rng() % nv;
+    std::vector<std::size_t> start, across;
+    PMM::internal::faces_across_edges(tris, nv, start, across);
+    BOOST_REQUIRE_EQUAL(start.size(), 3 * nf + 1);
+    auto same_edge = [&](std::size_t f, std::size_t k, std::size_t g, std::size_t j) {
+      const std::size_t a = tris[f][k], b = tris[f][(k + 1) % 3], c = tris[g][j], d = tris[g][(j + 1) % 3];
+      return (a == c && b == d) || (a == d && b == c);
+    };
+    for(std::size_t f = 0; f < nf; ++f)
+      for(std::size_t k = 0; k < 3; ++k) {
+        std::vector<std::size_t> expected; // by increasing (face, edge), a face once per such edge
+        for(std::size_t g = 0; g < nf; ++g)
+          for(std::size_t j = 0; j < 3; ++j)
+            if(g != f && same_edge(f, k, g, j)) expected.push_back(g);
+        const std::vector<std::size_t> found(across.begin() + std::ptrdiff_t(start[3 * f + k]),
+                                             across.begin() + std::ptrdiff_t(start[3 * f + k + 1]));
+        BOOST_CHECK(found == expected);
+      }
+  }
+}
+
+// three fins on one spine edge (a non-manifold edge of three faces, whose slots are the mean of
+// the two other faces' centroids): a similarity of the fixed vertices is reproduced exactly
+BOOST_AUTO_TEST_CASE(non_manifold_edge_similarity)
+{
+  // spine 0 - 1; fin i: apex 2 + i (fixed), middle vertex 5 + i (free) off the fin's plane
+  std::vector<Eigen::Vector3d> rest = {Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(1, 0, 0)};
+  std::vector<std::array<std::size_t, 3> > tris;
+  for(int i = 0; i < 3; ++i) {
+    const double a = 2. * pi * i / 3.;
+    rest.push_back(Eigen::Vector3d(0.5, std::cos(a), std::sin(a)));
+  }
+  for(int i = 0; i < 3; ++i) {
+    const double a = 2. * pi * i / 3.;
+    rest.push_back(Eigen::Vector3d(0.45, 0.4 * std::cos(a) - 0.05 * std::sin(a), 0.4 * std::sin(a) + 0.05 * std::cos(a)));
+    const std::size_t apex = 2 + std::size_t(i), mid = 5 + std::size_t(i);
+    tris.push_back({0, 1, mid});
+    tris.push_back({1, apex, mid});
+    tris.push_back({apex, 0, mid});
+  }
+  std::vector<bool> fixed(rest.size(), true);
+  for(std::size_t i = 5; i < 8; ++i) fixed[i] = false;
+  const Similarity S(Eigen::Vector3d(1, 2, 0.5), 70., 1.3, Eigen::Vector3d(0.2, -1, 3));
+  std::vector<Eigen::Vector3d> x(rest.size());
+  for(std::size_t i = 0; i < rest.size(); ++i) x[i] = fixed[i] ? S(rest[i]) : rest[i];
+  const PMM::internal::Dual_laplacian_system sys(tris, fixed, rest);
+  BOOST_REQUIRE(sys.factorization_ok());
+  const auto rep = sys.iterate(x, 1.3, 200, 1e-13);
+  BOOST_CHECK(rep.converged);
+  for(std::size_t i = 5; i < 8; ++i) BOOST_CHECK_SMALL((x[i] - S(rest[i])).norm(), 1e-9);
+}
+
 BOOST_AUTO_TEST_CASE(non_rigid_sm) { non_rigid_border_gives_valid_surface<SM>(); }
 BOOST_AUTO_TEST_CASE(non_rigid_poly) { non_rigid_border_gives_valid_surface<Poly>(); }
 BOOST_AUTO_TEST_CASE(scale_sm) { scale_parameter_scales_the_interior<SM>(); }

@@ -44,6 +44,58 @@ struct Dual_laplacian_iteration_report
   double solve_seconds = 0.;
 };
 
+// The faces across each edge of each triangle of `faces` (vertex indices below `nv`): for slot
+// 3f + k (the edge from faces[f][k] to faces[f][(k + 1) % 3]), the other faces with an edge
+// between the same two vertices, in across[start[3f + k] .. start[3f + k + 1]), by increasing
+// (face, edge): one on a manifold edge, none on a border edge, several on a non-manifold one
+// (a face is named once per such edge it has). The edges' corners (f, k) are bucketed by their
+// smaller vertex (a counting sort), then sorted in each bucket by (larger vertex, f, k): the
+// order of one sort of all the corners, without sorting them all (a bucket holds a few corners)
+// nor keeping a list per slot.
+inline void faces_across_edges(const std::vector<std::array<std::size_t, 3> >& faces, std::size_t nv,
+                               std::vector<std::size_t>& start, std::vector<std::size_t>& across)
+{
+  const std::size_t nf = faces.size();
+  auto ends = [&](std::size_t f, std::size_t k) {
+    const std::size_t a = faces[f][k], b = faces[f][(k + 1) % 3];
+    return std::make_pair((std::min)(a, b), (std::max)(a, b));
+  };
+  std::vector<std::size_t> first(nv + 1, 0);
+  for(std::size_t f = 0; f < nf; ++f)
+    for(std::size_t k = 0; k < 3; ++k) ++first[ends(f, k).first + 1];
+  for(std::size_t v = 0; v < nv; ++v) first[v + 1] += first[v];
+  struct Corner { std::size_t low, high, slot; };
+  std::vector<Corner> corners(3 * nf);
+  {
+    std::vector<std::size_t> fill(first.begin(), first.end() - 1);
+    for(std::size_t f = 0; f < nf; ++f)
+      for(std::size_t k = 0; k < 3; ++k) {
+        const auto e = ends(f, k);
+        corners[fill[e.first]++] = Corner{e.first, e.second, 3 * f + k};
+      }
+  }
+  for(std::size_t v = 0; v < nv; ++v)
+    std::sort(corners.begin() + std::ptrdiff_t(first[v]), corners.begin() + std::ptrdiff_t(first[v + 1]),
+              [](const Corner& x, const Corner& y) { return x.high < y.high || (x.high == y.high && x.slot < y.slot); });
+  // the corners of one edge are consecutive: each names the faces of the others
+  start.assign(3 * nf + 1, 0);
+  auto for_each_pair = [&](auto&& visit) {
+    for(std::size_t i = 0; i < corners.size();) {
+      std::size_t j = i;
+      while(j < corners.size() && corners[j].low == corners[i].low && corners[j].high == corners[i].high) ++j;
+      for(std::size_t a = i; a < j; ++a)
+        for(std::size_t b = i; b < j; ++b)
+          if(a != b && corners[a].slot / 3 != corners[b].slot / 3) visit(corners[a].slot, corners[b].slot / 3);
+      i = j;
+    }
+  };
+  for_each_pair([&](std::size_t slot, std::size_t) { ++start[slot + 1]; });
+  for(std::size_t i = 0; i < 3 * nf; ++i) start[i + 1] += start[i];
+  across.assign(start.back(), 0);
+  std::vector<std::size_t> next(start.begin(), start.end() - 1);
+  for_each_pair([&](std::size_t slot, std::size_t face) { across[next[slot]++] = face; });
+}
+
 /// The dual Laplacian system of a triangle set with fixed (hard-constrained) vertices.
 ///
 /// Unknowns: the free vertices. One row per face `f` (dual vertex `c_f = D_f x`, its centroid).
@@ -337,56 +389,6 @@ private:
     bool empty() const { return first == last; }
     std::size_t size() const { return std::size_t(last - first); }
   };
-
-  // the faces across each edge of each face (see the constructor): the edges' corners (f, k) are
-  // bucketed by their smaller vertex (a counting sort, so by increasing (f, k) in each bucket),
-  // then ordered in each bucket by their larger vertex: the order of a sort of all the corners by
-  // (smaller vertex, larger vertex, face, k), in time linear in the faces (no global sort, no list
-  // per slot)
-  static void faces_across_edges(const std::vector<std::array<std::size_t, 3> >& faces, std::size_t nv,
-                                 std::vector<std::size_t>& start, std::vector<std::size_t>& across)
-  {
-    const std::size_t nf = faces.size();
-    auto ends = [&](std::size_t f, std::size_t k) {
-      const std::size_t a = faces[f][k], b = faces[f][(k + 1) % 3];
-      return std::make_pair((std::min)(a, b), (std::max)(a, b));
-    };
-    std::vector<std::size_t> first(nv + 1, 0);
-    for(std::size_t f = 0; f < nf; ++f)
-      for(std::size_t k = 0; k < 3; ++k) ++first[ends(f, k).first + 1];
-    for(std::size_t v = 0; v < nv; ++v) first[v + 1] += first[v];
-    struct Corner { std::size_t low, high, slot; };
-    std::vector<Corner> corners(3 * nf);
-    {
-      std::vector<std::size_t> fill(first.begin(), first.end() - 1);
-      for(std::size_t f = 0; f < nf; ++f)
-        for(std::size_t k = 0; k < 3; ++k) {
-          const auto e = ends(f, k);
-          corners[fill[e.first]++] = Corner{e.first, e.second, 3 * f + k};
-        }
-    }
-    for(std::size_t v = 0; v < nv; ++v) // a stable insertion sort: a bucket holds a few corners
-      for(std::size_t i = first[v] + 1; i < first[v + 1]; ++i)
-        for(std::size_t j = i; j > first[v] && corners[j - 1].high > corners[j].high; --j)
-          std::swap(corners[j - 1], corners[j]);
-    // the corners of one edge are consecutive: each names the faces of the others
-    start.assign(3 * nf + 1, 0);
-    auto for_each_pair = [&](auto&& visit) {
-      for(std::size_t i = 0; i < corners.size();) {
-        std::size_t j = i;
-        while(j < corners.size() && corners[j].low == corners[i].low && corners[j].high == corners[i].high) ++j;
-        for(std::size_t a = i; a < j; ++a)
-          for(std::size_t b = i; b < j; ++b)
-            if(a != b && corners[a].slot / 3 != corners[b].slot / 3) visit(corners[a].slot, corners[b].slot / 3);
-        i = j;
-      }
-    };
-    for_each_pair([&](std::size_t slot, std::size_t) { ++start[slot + 1]; });
-    for(std::size_t i = 0; i < 3 * nf; ++i) start[i + 1] += start[i];
-    across.assign(start.back(), 0);
-    std::vector<std::size_t> next(start.begin(), start.end() - 1);
-    for_each_pair([&](std::size_t slot, std::size_t face) { across[next[slot]++] = face; });
-  }
 
   // the rows of M_C X_C (the fixed vertices' part of the rows) that M_C has entries in, by
   // increasing face (the others are zero: most faces do not touch the border)
