@@ -146,7 +146,7 @@ public:
 
     // face adjacency through shared edges: for each face and each of its edges (slot 3f + k), the
     // other faces of the set on that edge (one on a manifold edge, none on a border edge), in
-    // across_face[across_start[3f + k] .. across_start[3f + k + 1]), by increasing face
+    // across_face[across_start[3f + k] .. across_start[3f + k + 1]) (faces_across_edges())
     std::vector<std::size_t> across_start, across_face;
     faces_across_edges(faces, nv, across_start, across_face);
 
@@ -498,10 +498,10 @@ private:
   }
 
   // the normals of the slots' planes at x, and the rows' right-hand sides: visit(f, target of
-  // row f), by increasing face. A slot across a
-  // manifold edge is the centroid of the face there, summed as its terms are (a third of each
-  // vertex, in the face's order, from zero): each face's centroid is summed once, into
-  // `centroid`, and its neighbours' slots read it (a third of the reads of x; the same sums)
+  // row f), by increasing face. A slot across a manifold edge is the centroid of the face there,
+  // summed as its terms are (a third of each vertex, in the face's order, from zero): each face's
+  // centroid is summed once, into `centroid`, and its neighbours' slots read it (a third of the
+  // reads of x; the same sums)
   template <typename Visit>
   void normal_targets(const std::vector<Vec3>& x, double s, std::vector<Vec3>& normal,
                       std::vector<Vec3>& centroid, Visit&& visit) const
