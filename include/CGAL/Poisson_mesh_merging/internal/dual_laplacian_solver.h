@@ -21,6 +21,8 @@
 #include <Eigen/Dense>
 #include <Eigen/Sparse>
 
+#include <boost/range/iterator_range.hpp>
+
 #include <algorithm>
 #include <array>
 #include <chrono>
@@ -167,7 +169,8 @@ public:
     m_slot_face.assign(3 * nf, -1);
     for(std::size_t f = 0; f < nf; ++f)
       for(std::size_t k = 0; k < 3; ++k) {
-        const Index_range g{across_face.data() + across_start[3 * f + k], across_face.data() + across_start[3 * f + k + 1]};
+        const auto g = boost::make_iterator_range(across_face.data() + across_start[3 * f + k],
+                                                  across_face.data() + across_start[3 * f + k + 1]);
         const std::size_t a = faces[f][k], b = faces[f][(k + 1) % 3];
         const auto out = g.empty() ? outside.find({a, b}) : outside.end();
         if(out != outside.end()) {
@@ -381,15 +384,6 @@ public:
   }
 
 private:
-  struct Index_range
-  {
-    const std::size_t *first, *last;
-    const std::size_t* begin() const { return first; }
-    const std::size_t* end() const { return last; }
-    bool empty() const { return first == last; }
-    std::size_t size() const { return std::size_t(last - first); }
-  };
-
   // the rows of M_C X_C (the fixed vertices' part of the rows) that M_C has entries in, by
   // increasing face (the others are zero: most faces do not touch the border)
   using Fixed_rows = std::vector<std::pair<std::size_t, Vec3> >;
