@@ -27,6 +27,8 @@
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 #include <CGAL/Named_function_parameters.h>
 
+#include <boost/property_map/property_map.hpp>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -41,6 +43,17 @@
 
 namespace CGAL {
 namespace Poisson_mesh_merging {
+
+namespace internal {
+// a writable property map that drops what is written: the per-face values that
+// `measure_distortion()` does not return
+struct Discarding_face_map
+{
+  using category = boost::writable_property_map_tag;
+  template <typename Key, typename Value>
+  friend void put(const Discarding_face_map&, const Key&, const Value&) {}
+};
+} // namespace internal
 
 /// \ingroup PkgPoissonMeshMergingRef
 /// The distortion of one face: the singular values `sigma1 >= sigma2` of the linear map from the
@@ -231,10 +244,7 @@ Distortion_statistics measure_distortion(const TriangleMesh& tm,
                                          double scale = 1.,
                                          const NamedParameters& np = CGAL::parameters::default_values())
 {
-  using face_descriptor = typename boost::graph_traits<TriangleMesh>::face_descriptor;
-  std::unordered_map<face_descriptor, Face_distortion> sink;
-  return measure_face_distortions(tm, region_faces, deformed_point_map, scale,
-                                  boost::make_assoc_property_map(sink), np);
+  return measure_face_distortions(tm, region_faces, deformed_point_map, scale, internal::Discarding_face_map(), np);
 }
 
 /// \ingroup PkgPoissonMeshMergingRef

@@ -39,7 +39,6 @@
 #include <map>
 #include <string>
 #include <unordered_map>
-#include <unordered_set>
 #include <utility>
 #include <vector>
 
@@ -146,7 +145,7 @@ struct Deformation_region
 // the vertices, triangles and border vertices of the region `faces` (`face_set` the same faces)
 template <typename TriangleMesh>
 void dl_index_region(const TriangleMesh& tm, const std::vector<typename boost::graph_traits<TriangleMesh>::face_descriptor>& faces,
-                     const std::unordered_set<typename boost::graph_traits<TriangleMesh>::face_descriptor>& face_set,
+                     const Descriptor_set<typename boost::graph_traits<TriangleMesh>::face_descriptor>& face_set,
                      Deformation_region<TriangleMesh>& r)
 {
   using vertex_descriptor = typename boost::graph_traits<TriangleMesh>::vertex_descriptor;
@@ -161,7 +160,7 @@ void dl_index_region(const TriangleMesh& tm, const std::vector<typename boost::g
       if(ins.second) { r.vertices.push_back(v); r.is_border.push_back(false); }
       t[k++] = ins.first->second;
       const face_descriptor g = face(opposite(h, tm), tm);
-      if(g == boost::graph_traits<TriangleMesh>::null_face() || face_set.count(g) == 0) {
+      if(g == boost::graph_traits<TriangleMesh>::null_face() || !face_set.contains(g)) {
         r.is_border[r.local[v]] = true;
         auto ins2 = r.local.emplace(source(h, tm), r.vertices.size());
         if(ins2.second) { r.vertices.push_back(source(h, tm)); r.is_border.push_back(false); }
@@ -226,7 +225,7 @@ void dl_take_constraints(const ConstraintRange& constraints, const VPM& vpm, con
 template <typename TriangleMesh, typename Point_3, typename NamedParameters>
 std::map<std::pair<std::size_t, std::size_t>, Eigen::Vector3d>
 dl_border_neighbors(const TriangleMesh& tm, const NamedParameters& np,
-                    const std::unordered_set<typename boost::graph_traits<TriangleMesh>::face_descriptor>& face_set,
+                    const Descriptor_set<typename boost::graph_traits<TriangleMesh>::face_descriptor>& face_set,
                     const Deformation_region<TriangleMesh>& r)
 {
   using halfedge_descriptor = typename boost::graph_traits<TriangleMesh>::halfedge_descriptor;
@@ -240,8 +239,8 @@ dl_border_neighbors(const TriangleMesh& tm, const NamedParameters& np,
     const halfedge_descriptor h = n.first;
     const auto a = r.local.find(source(h, tm)), b = r.local.find(target(h, tm));
     const auto g = face(opposite(h, tm), tm);
-    if(face_set.count(face(h, tm)) == 0 || a == r.local.end() || b == r.local.end() ||
-       (g != boost::graph_traits<TriangleMesh>::null_face() && face_set.count(g) != 0))
+    if(!face_set.contains(face(h, tm)) || a == r.local.end() || b == r.local.end() ||
+       (g != boost::graph_traits<TriangleMesh>::null_face() && face_set.contains(g)))
       throw Invalid_input(Error_code::INVALID_PARAMETER, "border_neighbors: a halfedge is not a border halfedge "
                           "of the region (its face in the region, the opposite face outside)");
     const Eigen::Vector3d p = dl_to_eigen(n.second);
@@ -520,7 +519,8 @@ Deformation_result deform_region(const TriangleMesh& tm,
   // faces' weights
   const std::vector<face_descriptor> faces =
     internal::checked_region_faces(tm, region_faces, np, "the region to deform");
-  const std::unordered_set<face_descriptor> face_set(faces.begin(), faces.end());
+  internal::Descriptor_set<face_descriptor> face_set;
+  for(face_descriptor f : faces) face_set.insert(f);
   internal::Deformation_region<TriangleMesh> r;
   internal::dl_index_region(tm, faces, face_set, r);
   internal::dl_take_constraints(constraints, vpm, vim, r);

@@ -16,6 +16,7 @@
 #include <CGAL/Poisson_mesh_merging/seam_fairing.h>
 #include <CGAL/Poisson_mesh_merging/seam_quality.h>
 #include <CGAL/Poisson_mesh_merging/stitch.h>
+#include <CGAL/Poisson_mesh_merging/internal/face_set.h>
 #include <CGAL/Poisson_mesh_merging/internal/parallel.h>
 
 #include <CGAL/Polygon_mesh_processing/compute_normal.h>
@@ -517,7 +518,7 @@ private:
     const typename Corr::Result& corr;
     std::unordered_map<source_vertex, typename Corr::Target_point_3> q;
     std::unordered_map<source_vertex, typename Corr::Target_point_2> chart_point;
-    std::unordered_set<source_face> feature_set;
+    internal::Descriptor_set<source_face> feature_set;
     std::unordered_set<source_vertex> feature_vertices; // constrained in the stitching
   };
 
@@ -538,7 +539,7 @@ private:
   // the feature's faces and vertices into `run`; throws for a `feature_stiffness` out of range
   void take_feature(Merge_state& run) const
   {
-    run.feature_set = std::unordered_set<source_face>(m_feature.begin(), m_feature.end());
+    for(source_face f : m_feature) run.feature_set.insert(f);
     for(source_face f : m_feature)
       for(source_vertex v : vertices_around_face(halfedge(f, m_source), m_source)) run.feature_vertices.insert(v);
     const double feature_weight = run.options.feature_weight;
@@ -723,7 +724,7 @@ private:
         m_source, candidate.boundary.enclosed_faces, constraints, boost::make_assoc_property_map(positions),
         parameters::scale(s, parameters::deformation(deformer, parameters::border_neighbors(neighbors,
           parameters::face_weight_map(boost::make_function_property_map<source_face>(
-            [&](source_face f) { return run.feature_set.count(f) ? w : 1.; }))))));
+            [&](source_face f) { return run.feature_set.contains(f) ? w : 1.; }))))));
       timings.deformation += ms_since(start);
       start = Clock::now();
       const Distortion_statistics feature =
@@ -981,11 +982,12 @@ private:
   {
     using Vector = typename Target_kernel::Vector_3;
     using TPoint = typename Target_kernel::Point_3;
-    const std::unordered_set<source_face> region(b.enclosed_faces.begin(), b.enclosed_faces.end());
+    internal::Descriptor_set<source_face> region;
+    for(source_face f : b.enclosed_faces) region.insert(f);
     const auto vpm = get(CGAL::vertex_point, m_source);
     std::vector<std::pair<source_halfedge, typename Kernel::Point_3> > out;
     for(source_halfedge h : b.halfedges) {
-      if(!region.count(face(h, m_source))) h = opposite(h, m_source); // the region on its left
+      if(!region.contains(face(h, m_source))) h = opposite(h, m_source); // the region on its left
       const auto& pa = get(vpm, source(h, m_source));
       const auto& pb = get(vpm, target(h, m_source));
       const auto& pc = get(vpm, target(next(h, m_source), m_source));

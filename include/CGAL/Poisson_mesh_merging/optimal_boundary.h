@@ -28,7 +28,6 @@
 #include <map>
 #include <queue>
 #include <type_traits>
-#include <unordered_map>
 #include <unordered_set>
 #include <vector>
 
@@ -140,27 +139,26 @@ void flood_fill(const TriangleMesh& tm, Face_set<TriangleMesh>& set,
 
 // Shortest-path distances along the edges of `band` from `sources` (Dijkstra, by hand: the
 // band's vertices are a subset of the mesh's, so a local index replaces a vertex index map).
-template <typename TriangleMesh, typename PointOf>
+template <typename TriangleMesh, typename LocalId, typename PointOf>
 std::vector<double> band_distances(
-  const TriangleMesh& tm, const Band<TriangleMesh>& band,
-  const std::unordered_map<typename boost::graph_traits<TriangleMesh>::vertex_descriptor, std::size_t>& id,
+  const TriangleMesh& tm, const Band<TriangleMesh>& band, const LocalId& id,
   const std::vector<typename boost::graph_traits<TriangleMesh>::halfedge_descriptor>& sources,
   const PointOf& point)
 {
   const Face_set<TriangleMesh> band_set(tm, band.faces);
-  std::vector<std::vector<std::pair<std::size_t, double> > > adjacent(id.size());
+  std::vector<std::vector<std::pair<std::size_t, double> > > adjacent(band.vertices.size());
   for(auto e : band_set.edges()) {
     const auto h = halfedge(e, tm);
-    const std::size_t a = id.at(source(h, tm)), b = id.at(target(h, tm));
+    const std::size_t a = id(source(h, tm)), b = id(target(h, tm));
     const double l = std::sqrt(CGAL::to_double(CGAL::squared_distance(point(source(h, tm)), point(target(h, tm)))));
     adjacent[a].emplace_back(b, l);
     adjacent[b].emplace_back(a, l);
   }
-  std::vector<double> d(id.size(), (std::numeric_limits<double>::infinity)());
+  std::vector<double> d(band.vertices.size(), (std::numeric_limits<double>::infinity)());
   using Entry = std::pair<double, std::size_t>;
   std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry> > queue;
   for(auto h : sources) {
-    const std::size_t a = id.at(source(h, tm));
+    const std::size_t a = id(source(h, tm));
     d[a] = 0.;
     queue.emplace(0., a);
   }
@@ -185,14 +183,23 @@ std::vector<double> feature_proximity_factors(const TriangleMesh& tm, const Band
   constexpr double c = 0.1;
   std::vector<double> factor(searcher.number_of_edges(), 1.);
   if(!(alpha > 0.)) return factor;
-  std::unordered_map<typename boost::graph_traits<TriangleMesh>::vertex_descriptor, std::size_t> id;
-  for(auto v : band.vertices) id.emplace(v, id.size());
+  // the band vertices' positions in `band.vertices`, by vertex index (not a hash map: 1M-vertex bands)
+  const auto vim = CGAL::get_initialized_vertex_index_map(tm);
+  std::vector<std::size_t> position;
+  for(std::size_t i = 0; i < band.vertices.size(); ++i) {
+    const std::size_t k = std::size_t(get(vim, band.vertices[i]));
+    if(k >= position.size()) position.resize((std::max)(k + 1, 2 * position.size()));
+    position[k] = i;
+  }
+  const auto id = [&](typename boost::graph_traits<TriangleMesh>::vertex_descriptor v) {
+    return position[std::size_t(get(vim, v))];
+  };
   const std::vector<double> d_f = band_distances(tm, band, id, band.inner_border, point);
   const std::vector<double> d_0 = band_distances(tm, band, id, band.outer_border, point);
   auto t = [&](std::size_t i) { return d_f[i] + d_0[i] > 0. ? d_f[i] / (d_f[i] + d_0[i]) : 0.; };
   for(std::size_t i = 0; i < factor.size(); ++i) {
     const auto h = halfedge(searcher.edges()[i], tm);
-    const double t_e = 0.5 * (t(id.at(source(h, tm))) + t(id.at(target(h, tm))));
+    const double t_e = 0.5 * (t(id(source(h, tm))) + t(id(target(h, tm))));
     factor[i] = std::pow((1. + c) / (t_e + c), alpha);
   }
   return factor;

@@ -236,7 +236,7 @@ checked_region_faces(const TriangleMesh& tm, const FaceRange& region, const Name
   std::size_t face_index_bound = 0; // indices need not be contiguous (e.g. Surface_mesh with garbage)
   for(face_descriptor f : faces(tm))
     face_index_bound = (std::max)(face_index_bound, std::size_t(get(fim, f)) + 1);
-  std::unordered_set<face_descriptor> seen;
+  std::vector<char> seen(face_index_bound, 0); // by face index: a flag, not a hash set (1M-face regions)
   std::vector<face_descriptor> out;
   for(face_descriptor f : region) {
     if(f == boost::graph_traits<TriangleMesh>::null_face())
@@ -244,8 +244,9 @@ checked_region_faces(const TriangleMesh& tm, const FaceRange& region, const Name
     const std::size_t id = std::size_t(get(fim, f));
     if(id >= face_index_bound)
       throw Invalid_input(Error_code::INVALID_FACE, "a face of " + what + " is not a face of the mesh", id);
-    if(!seen.insert(f).second)
+    if(seen[id])
       throw Invalid_input(Error_code::INVALID_FACE, "face " + std::to_string(id) + " appears twice in " + what, id);
+    seen[id] = 1;
     if(degree(f, tm) != 3)
       throw Invalid_input(Error_code::NOT_A_TRIANGLE_MESH, "face " + std::to_string(id) + " of " + what +
                           " is not a triangle", id);
