@@ -138,7 +138,8 @@ void flood_fill(const TriangleMesh& tm, Face_set<TriangleMesh>& set,
 }
 
 // Shortest-path distances along the edges of `band` from `sources` (Dijkstra, by hand: the
-// band's vertices are a subset of the mesh's, so a local index replaces a vertex index map).
+// band's vertices are a subset of the mesh's, numbered by `id(v)`, their position in
+// `band.vertices`).
 template <typename TriangleMesh, typename LocalId, typename PointOf>
 std::vector<double> band_distances(
   const TriangleMesh& tm, const Band<TriangleMesh>& band, const LocalId& id,
