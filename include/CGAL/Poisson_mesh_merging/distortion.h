@@ -26,8 +26,7 @@
 #include <CGAL/boost/graph/named_params_helper.h>
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 #include <CGAL/Named_function_parameters.h>
-
-#include <boost/property_map/property_map.hpp>
+#include <CGAL/property_map.h>
 
 #include <algorithm>
 #include <array>
@@ -37,23 +36,11 @@
 #include <limits>
 #include <string>
 #include <unordered_map>
-#include <unordered_set>
 #include <utility>
 #include <vector>
 
 namespace CGAL {
 namespace Poisson_mesh_merging {
-
-namespace internal {
-// a writable property map that drops what is written: the per-face values that
-// `measure_distortion()` does not return
-struct Discarding_face_map
-{
-  using category = boost::writable_property_map_tag;
-  template <typename Key, typename Value>
-  friend void put(const Discarding_face_map&, const Key&, const Value&) {}
-};
-} // namespace internal
 
 /// \ingroup PkgPoissonMeshMergingRef
 /// The distortion of one face: the singular values `sigma1 >= sigma2` of the linear map from the
@@ -244,7 +231,10 @@ Distortion_statistics measure_distortion(const TriangleMesh& tm,
                                          double scale = 1.,
                                          const NamedParameters& np = CGAL::parameters::default_values())
 {
-  return measure_face_distortions(tm, region_faces, deformed_point_map, scale, internal::Discarding_face_map(), np);
+  // the per-face values into a map whose put() does nothing
+  using face_descriptor = typename boost::graph_traits<TriangleMesh>::face_descriptor;
+  return measure_face_distortions(tm, region_faces, deformed_point_map, scale,
+                                  CGAL::Constant_property_map<face_descriptor, Face_distortion>(), np);
 }
 
 /// \ingroup PkgPoissonMeshMergingRef

@@ -519,8 +519,7 @@ Deformation_result deform_region(const TriangleMesh& tm,
   // faces' weights
   const std::vector<face_descriptor> faces =
     internal::checked_region_faces(tm, region_faces, np, "the region to deform");
-  internal::Descriptor_set<face_descriptor> face_set;
-  for(face_descriptor f : faces) face_set.insert(f);
+  const internal::Descriptor_set<face_descriptor> face_set(faces);
   internal::Deformation_region<TriangleMesh> r;
   internal::dl_index_region(tm, faces, face_set, r);
   internal::dl_take_constraints(constraints, vpm, vim, r);

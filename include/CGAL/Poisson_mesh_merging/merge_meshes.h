@@ -539,7 +539,7 @@ private:
   // the feature's faces and vertices into `run`; throws for a `feature_stiffness` out of range
   void take_feature(Merge_state& run) const
   {
-    for(source_face f : m_feature) run.feature_set.insert(f);
+    run.feature_set = internal::Descriptor_set<source_face>(m_feature);
     for(source_face f : m_feature)
       for(source_vertex v : vertices_around_face(halfedge(f, m_source), m_source)) run.feature_vertices.insert(v);
     const double feature_weight = run.options.feature_weight;
@@ -982,8 +982,7 @@ private:
   {
     using Vector = typename Target_kernel::Vector_3;
     using TPoint = typename Target_kernel::Point_3;
-    internal::Descriptor_set<source_face> region;
-    for(source_face f : b.enclosed_faces) region.insert(f);
+    const internal::Descriptor_set<source_face> region(b.enclosed_faces);
     const auto vpm = get(CGAL::vertex_point, m_source);
     std::vector<std::pair<source_halfedge, typename Kernel::Point_3> > out;
     for(source_halfedge h : b.halfedges) {

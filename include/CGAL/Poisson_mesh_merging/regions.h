@@ -620,8 +620,7 @@ Band<TriangleMesh> extract_band(const TriangleMesh& tm, const FaceRange1& roi_fa
   auto face_id = [&fim](face_descriptor f) { return static_cast<std::size_t>(get(fim, f)); };
   auto vertex_id = [&vim](vertex_descriptor v) { return static_cast<std::size_t>(get(vim, v)); };
 
-  internal::Descriptor_set<face_descriptor> mesh_faces; // removed faces are not in faces(tm)
-  for(face_descriptor f : faces(tm)) mesh_faces.insert(f);
+  const internal::Descriptor_set<face_descriptor> mesh_faces(faces(tm)); // removed faces are not in faces(tm)
 
   auto load = [&](const auto& range, const std::string& name, internal::Face_set<TriangleMesh>& fs) {
     std::size_t position = 0;

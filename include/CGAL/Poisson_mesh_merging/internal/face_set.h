@@ -37,6 +37,12 @@ template <typename Key>
 class Descriptor_set
 {
 public:
+  Descriptor_set() = default;
+  template <typename Range>
+  explicit Descriptor_set(const Range& keys)
+  {
+    for(const Key& k : keys) insert(k);
+  }
   /// false if `k` was already there
   bool insert(const Key& k) { return m_set.insert(k).second; }
   bool contains(const Key& k) const { return m_set.count(k) != 0; }
@@ -53,6 +59,12 @@ template <typename Index>
 class Surface_mesh_index_set
 {
 public:
+  Surface_mesh_index_set() = default;
+  template <typename Range>
+  explicit Surface_mesh_index_set(const Range& keys)
+  {
+    for(const Index& k : keys) insert(k);
+  }
   bool insert(const Index& k)
   {
     if(k == Index()) {
@@ -83,13 +95,29 @@ private:
 };
 
 template <>
-class Descriptor_set<SM_Vertex_index> : public Surface_mesh_index_set<SM_Vertex_index> {};
+class Descriptor_set<SM_Vertex_index> : public Surface_mesh_index_set<SM_Vertex_index>
+{
+public:
+  using Surface_mesh_index_set<SM_Vertex_index>::Surface_mesh_index_set;
+};
 template <>
-class Descriptor_set<SM_Halfedge_index> : public Surface_mesh_index_set<SM_Halfedge_index> {};
+class Descriptor_set<SM_Halfedge_index> : public Surface_mesh_index_set<SM_Halfedge_index>
+{
+public:
+  using Surface_mesh_index_set<SM_Halfedge_index>::Surface_mesh_index_set;
+};
 template <>
-class Descriptor_set<SM_Edge_index> : public Surface_mesh_index_set<SM_Edge_index> {};
+class Descriptor_set<SM_Edge_index> : public Surface_mesh_index_set<SM_Edge_index>
+{
+public:
+  using Surface_mesh_index_set<SM_Edge_index>::Surface_mesh_index_set;
+};
 template <>
-class Descriptor_set<SM_Face_index> : public Surface_mesh_index_set<SM_Face_index> {};
+class Descriptor_set<SM_Face_index> : public Surface_mesh_index_set<SM_Face_index>
+{
+public:
+  using Surface_mesh_index_set<SM_Face_index>::Surface_mesh_index_set;
+};
 
 /// Membership of faces, vertices and edges in a face set.
 template <typename TriangleMesh>
