@@ -508,32 +508,67 @@ private:
   }
 
   // true if the image of `∂Ω0` under `sim` lies in the inner faces of Ω1's chart (see
-  // `fill_margin_rings`)
-  bool border_fits(const internal::Similarity_2& sim) const
+  // `fill_margin_rings`). `m_outer_border` runs along the border's cycles, so each vertex is found
+  // by a walk from the face of the one before it (`inner()`); `witness` (`m_outer_border`'s size
+  // for none) is the index of a vertex that was outside at a scale tried before, checked first:
+  // in a bisection, a scale that does not fit mostly fails at the same vertex, at once.
+  bool border_fits(const internal::Similarity_2& sim, std::size_t& witness) const
   {
-    for(auto v : m_outer_border) {
-      const auto& p = get(m_src.uv, v);
-      const std::array<double, 2> x = sim(CGAL::to_double(p.x()), CGAL::to_double(p.y()));
-      if(!inner(typename Target_traits::Point_3(x[0], x[1], 0))) return false;
-    }
+    auto image = [&](std::size_t i) {
+      const auto& p = get(m_src.uv, m_outer_border[i]);
+      return sim(CGAL::to_double(p.x()), CGAL::to_double(p.y()));
+    };
+    Chart_face_2 f = boost::graph_traits<Chart_mesh_2>::null_face();
+    if(witness < m_outer_border.size() && !inner(image(witness), f)) return false;
+    f = boost::graph_traits<Chart_mesh_2>::null_face();
+    for(std::size_t i = 0; i < m_outer_border.size(); ++i)
+      if(!inner(image(i), f)) {
+        witness = i;
+        return false;
+      }
     return true;
   }
-  bool inner(const typename Target_traits::Point_3& q) const
+
+  // true if the chart point `x` is within the tolerance of Ω1's chart and its closest face is an
+  // inner one. `f`: null, or a face to walk from (`walk_to()`); it receives the face found. The
+  // AABB tree decides when there is no face to walk from, when the walk stops at the chart's
+  // border and when `x` ends on an edge of the face the walk found (where the tree's closest face
+  // could be the one across it)
+  bool inner(const std::array<double, 2>& x, Chart_face_2& f) const
   {
+    if(f != boost::graph_traits<Chart_mesh_2>::null_face()) {
+      f = walk_to(x, f);
+      if(f != boost::graph_traits<Chart_mesh_2>::null_face() && strictly_inside(x, f))
+        return m_inner_face[static_cast<std::size_t>(f)];
+    }
+    const typename Target_traits::Point_3 q(x[0], x[1], 0);
     const auto loc = Polygon_mesh_processing::locate_with_AABB_tree(q, m_tree, m_tgt.mesh,
                                                                     CGAL::parameters::vertex_point_map(m_uv3));
+    f = loc.first;
     return distance_to_target_chart(q, loc) <= m_inside_tolerance && m_inner_face[static_cast<std::size_t>(loc.first)];
+  }
+
+  // true if `x` is inside the chart face `f`, on none of its edges
+  bool strictly_inside(const std::array<double, 2>& x, Chart_face_2 f) const
+  {
+    const auto& cm = m_tgt.mesh;
+    const Target_point_2 q(x[0], x[1]);
+    const CGAL::Orientation inside = m_chart_orientation == CGAL::POSITIVE ? CGAL::LEFT_TURN : CGAL::RIGHT_TURN;
+    for(auto h : halfedges_around_face(halfedge(f, cm), cm))
+      if(CGAL::orientation(get(m_tgt.uv, source(h, cm)), get(m_tgt.uv, target(h, cm)), q) != inside) return false;
+    return true;
   }
 
   // the largest chart scale up to `hi` at which `∂Ω0`'s image fits with the margin (bisection
   // to 1e-6 of `hi`; 0 if none does: the feature's centre maps outside or near the border)
   double largest_fitting_chart_scale(const Chart_alignment& al, double hi) const
   {
-    if(border_fits(similarity(al, hi))) return hi;
+    std::size_t witness = m_outer_border.size();
+    if(border_fits(similarity(al, hi), witness)) return hi;
     double lo = 0.;
     for(int i = 0; i < 20; ++i) {
       const double mid = 0.5 * (lo + hi);
-      (border_fits(similarity(al, mid)) ? lo : hi) = mid;
+      (border_fits(similarity(al, mid), witness) ? lo : hi) = mid;
     }
     return lo;
   }
@@ -580,8 +615,9 @@ private:
       // ratio of the charts' normalisations (1: both charts are in 3D units); when searching the
       // angle, `∂Ω0` must also fit with the margin
       double c = al.scale;
+      std::size_t witness = m_outer_border.size();
       for(int i = 0;; ++i) {
-        if(!located(c) || (searching && !border_fits(similarity(al, c)))) return short_by(c);
+        if(!located(c) || (searching && !border_fits(similarity(al, c), witness))) return short_by(c);
         const double ratio = al.scale / band_scale(entries);
         if(std::abs(ratio - 1.) <= scale_tolerance || i == max_scale_updates) break;
         c *= ratio;
@@ -763,8 +799,14 @@ private:
     m_timings.aabb = seconds(t4, clock::now());
 
     // what the alignment search needs: ∂Ω0 and the band's edges in the chart, the principal axes
-    for(auto h : halfedges(m_src.mesh))
-      if(is_border(h, m_src.mesh)) m_outer_border.push_back(target(h, m_src.mesh));
+    {
+      std::vector<bool> taken(num_halfedges(m_src.mesh), false); // ∂Ω0 cycle by cycle, in its order
+      for(auto h : halfedges(m_src.mesh))
+        for(auto g = h; is_border(g, m_src.mesh) && !taken[static_cast<std::size_t>(g)]; g = next(g, m_src.mesh)) {
+          taken[static_cast<std::size_t>(g)] = true;
+          m_outer_border.push_back(target(g, m_src.mesh));
+        }
+    }
     for(auto e : edges(m_src.mesh)) {
       const auto h = halfedge(e, m_src.mesh);
       bool in_band = false; // an edge of a region face, not only of filled faces
@@ -801,7 +843,8 @@ private:
           for(auto w : m_tgt.face_vertices(f)) in = in && depth[static_cast<std::size_t>(w)] >= m_fill_margin;
           m_inner_face[static_cast<std::size_t>(f)] = in;
         }
-        if(inner(typename Target_traits::Point_3(0, 0, 0))) break;
+        Chart_face_2 origin = boost::graph_traits<Chart_mesh_2>::null_face();
+        if(inner({0., 0.}, origin)) break;
       }
       if(m_fill_margin == 0) m_inner_face.assign(num_faces(cm), true);
     }
@@ -867,7 +910,7 @@ private:
   double m_inside_tolerance = 0.;
   std::vector<Source_face> m_roi, m_feature;
   Band<SourceMesh> m_band;
-  std::vector<typename Source_chart::vertex_descriptor> m_outer_border; // ∂Ω0 in the source chart
+  std::vector<typename Source_chart::vertex_descriptor> m_outer_border; // ∂Ω0 in the source chart, along its cycles
   std::vector<std::pair<std::size_t, std::size_t> > m_band_edges;       // chart vertex indices
   double m_band_length = 0.;                                            // their 3D length
   double m_source_axis_degrees = 0., m_target_axis_degrees = 0.;        // see search_alignment()
