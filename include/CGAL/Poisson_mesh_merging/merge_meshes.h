@@ -638,13 +638,20 @@ private:
     std::vector<std::exception_ptr> errors(trials.size());
     try { // the band's loop searcher, built once for all the trials
       const auto searcher = internal::band_loop_searcher(m_source, m_correspondence.band());
+      // the searcher's edges' positions across the band, for the trials that weigh the feature
+      // proximity: the same for all of them (two Dijkstras over the band, once)
+      std::vector<double> positions;
+      for(const Boundary_trial& trial : trials)
+        if(!trial.unoptimized && trial.proximity > 0. && positions.empty())
+          positions = internal::band_edge_positions(m_source, m_correspondence.band(), searcher,
+                                                    [&](source_vertex v) { return get(CGAL::vertex_point, m_source, v); });
       errors = internal::run_jobs(trials.size(), o.threads, [&](std::size_t i) {
         const Job_done count{run.progress, "boundaries", done, trials.size()};
         tried[i].boundary = internal::compute_optimal_boundary_of_band(
           m_source, m_correspondence.band(), m_roi, m_feature, boost::make_assoc_property_map(run.q),
           parameters::loop_search(o.mode, parameters::feature_proximity(trials[i].proximity, parameters::clip_loop_ears(true,
             CGAL::parameters::number_of_iterations(trials[i].unoptimized ? 0 : o.iterations).visitor(visitor)))),
-          &searcher);
+          &searcher, true, positions.empty() ? nullptr : &positions);
       });
     } catch(...) { // the band has no searcher: every trial fails with that error
       for(std::exception_ptr& e : errors) e = std::current_exception();

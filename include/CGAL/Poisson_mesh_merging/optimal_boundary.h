@@ -173,17 +173,14 @@ std::vector<double> band_distances(
   return d;
 }
 
-// The factor of each edge of `searcher` for `feature_proximity = alpha`:
-// ((1 + c) / (t + c))^alpha with t the mean relative position t = d_f / (d_f + d_0) of its two
-// vertices across the band (d_f, d_0: distances along band edges to ∂Ωf and to ∂Ω0; t = 0 on
-// ∂Ωf, 1 on ∂Ω0) and c = 0.1: 1 on ∂Ω0, 11^alpha next to the feature.
+// The relative position across the band of each edge of `searcher`: the mean of
+// t = d_f / (d_f + d_0) at its two vertices (d_f, d_0: distances along band edges to ∂Ωf and to
+// ∂Ω0; t = 0 on ∂Ωf, 1 on ∂Ω0). It does not depend on the feature proximity: the callers that
+// search one band at several proximities compute it once.
 template <typename TriangleMesh, typename Searcher, typename PointOf>
-std::vector<double> feature_proximity_factors(const TriangleMesh& tm, const Band<TriangleMesh>& band,
-                                              const Searcher& searcher, double alpha, const PointOf& point)
+std::vector<double> band_edge_positions(const TriangleMesh& tm, const Band<TriangleMesh>& band,
+                                        const Searcher& searcher, const PointOf& point)
 {
-  constexpr double c = 0.1;
-  std::vector<double> factor(searcher.number_of_edges(), 1.);
-  if(!(alpha > 0.)) return factor;
   // the band vertices' positions in `band.vertices`, by vertex index (not a hash map: 1M-vertex bands)
   const auto vim = CGAL::get_initialized_vertex_index_map(tm);
   std::vector<std::size_t> position;
@@ -198,11 +195,23 @@ std::vector<double> feature_proximity_factors(const TriangleMesh& tm, const Band
   const std::vector<double> d_f = band_distances(tm, band, id, band.inner_border, point);
   const std::vector<double> d_0 = band_distances(tm, band, id, band.outer_border, point);
   auto t = [&](std::size_t i) { return d_f[i] + d_0[i] > 0. ? d_f[i] / (d_f[i] + d_0[i]) : 0.; };
-  for(std::size_t i = 0; i < factor.size(); ++i) {
+  std::vector<double> edge_position(searcher.number_of_edges());
+  for(std::size_t i = 0; i < edge_position.size(); ++i) {
     const auto h = halfedge(searcher.edges()[i], tm);
-    const double t_e = 0.5 * (t(id(source(h, tm))) + t(id(target(h, tm))));
-    factor[i] = std::pow((1. + c) / (t_e + c), alpha);
+    edge_position[i] = 0.5 * (t(id(source(h, tm))) + t(id(target(h, tm))));
   }
+  return edge_position;
+}
+
+// The factor of each edge for `feature_proximity = alpha`, from the edges' positions t_e across
+// the band (band_edge_positions()): ((1 + c) / (t_e + c))^alpha with c = 0.1, 1 on ∂Ω0, 11^alpha
+// next to the feature.
+inline std::vector<double> feature_proximity_factors(const std::vector<double>& edge_position, double alpha)
+{
+  constexpr double c = 0.1;
+  std::vector<double> factor(edge_position.size(), 1.);
+  if(!(alpha > 0.)) return factor;
+  for(std::size_t i = 0; i < factor.size(); ++i) factor[i] = std::pow((1. + c) / (edge_position[i] + c), alpha);
   return factor;
 }
 
@@ -229,10 +238,12 @@ public:
   using Result = Optimal_boundary<TriangleMesh, K>;
 
   // `prototype`, if not null, is the band's searcher as built and not yet searched (copied: the
-  // copy is much cheaper than building it again)
+  // copy is much cheaper than building it again); `edge_position`, if not null, its edges'
+  // band_edge_positions() with `vpm`
   Boundary_alternation(const TriangleMesh& tm, const Band<TriangleMesh>& band, const VertexPointMap& vpm,
                        const CorrespondenceMap& correspondence, Loop_search mode, double alpha,
-                       const Annulus_loop_searcher<TriangleMesh>* prototype)
+                       const Annulus_loop_searcher<TriangleMesh>* prototype,
+                       const std::vector<double>* edge_position = nullptr)
     : tm(tm), band(band), vpm(vpm), correspondence(correspondence), mode(mode),
       searcher(prototype ? Annulus_loop_searcher<TriangleMesh>(*prototype) : band_loop_searcher(tm, band)),
       m(searcher.number_of_edges()), e_src(m), e_tgt(m),
@@ -244,7 +255,13 @@ public:
       e_tgt[i] = corresponding(target(h, tm)) - corresponding(source(h, tm));
       length[i] = std::sqrt(CGAL::to_double(e_src[i].squared_length()));
     }
-    factor = feature_proximity_factors(tm, band, searcher, alpha, [this](vertex_descriptor v) { return point(v); });
+    if(alpha > 0.)
+      factor = feature_proximity_factors(
+        edge_position ? *edge_position
+                      : band_edge_positions(tm, band, searcher, [this](vertex_descriptor v) { return point(v); }),
+        alpha);
+    else
+      factor.assign(m, 1.);
     if(mode == Loop_search::PAPER) cut_lengths = length;
   }
 
@@ -428,7 +445,7 @@ compute_optimal_boundary_of_band(const TriangleMesh& tm, const Band<TriangleMesh
                                  const FaceRange1& roi_faces, const FaceRange2& feature_faces,
                                  CorrespondenceMap correspondence, const NamedParameters& np,
                                  const Annulus_loop_searcher<TriangleMesh>* searcher = nullptr,
-                                 bool enclose = true)
+                                 bool enclose = true, const std::vector<double>* edge_position = nullptr)
 {
   using parameters::choose_parameter;
   using parameters::get_parameter;
@@ -459,7 +476,7 @@ compute_optimal_boundary_of_band(const TriangleMesh& tm, const Band<TriangleMesh
 
   check_correspondence(tm, band, correspondence, np);
   Boundary_alternation<TriangleMesh, K, std::remove_const_t<decltype(vpm)>, CorrespondenceMap> alternation(
-    tm, band, vpm, correspondence, mode, alpha, searcher);
+    tm, band, vpm, correspondence, mode, alpha, searcher, edge_position);
   Result result;
   alternation.alternate(max_iterations, visitor, result);
   if(clip_ears && max_iterations > 0) clip_optimal_loop_ears(tm, feature_faces, result);
