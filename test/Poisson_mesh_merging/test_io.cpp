@@ -12,7 +12,9 @@
 #define BOOST_TEST_MODULE test_io
 #include <boost/test/unit_test.hpp>
 
+#include <algorithm>
 #include <array>
+#include <cmath>
 
 #include "pmm_test_meshes.h"
 
@@ -34,6 +36,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <random>
 #include <sstream>
 
 namespace PMM = CGAL::Poisson_mesh_merging;
@@ -579,4 +582,52 @@ BOOST_AUTO_TEST_CASE(manifold_check_against_cgal)
   BOOST_TEST_MESSAGE(accepted << " random soups accepted, " << refused << " refused, as CGAL does");
   BOOST_CHECK_GE(accepted, 300u);
   BOOST_CHECK_GE(refused, 300u);
+}
+
+BOOST_AUTO_TEST_CASE(manifold_check_of_high_valence_fans)
+{
+  // fans of 17 to 40 triangles around vertex 0 (beyond 16 corners the check binary-searches a
+  // vertex's corners and finds a fan's start at its neighbours), open or closed, one or two of
+  // them, as they are or with one face flipped, removed or written twice, the faces shuffled: the
+  // same verdict as CGAL's is_polygon_soup_a_polygon_mesh()
+  std::mt19937 rng(4321);
+  auto below = [&](std::size_t n) { return std::size_t(rng() % n); };
+  std::size_t accepted = 0, refused = 0;
+  for(int trial = 0; trial < 400; ++trial) {
+    const std::size_t k = 17 + below(24), fans = 1 + below(2);
+    const bool closed = below(2) == 0;
+    std::vector<std::vector<std::size_t> > polygons;
+    for(std::size_t fan = 0; fan < fans; ++fan)
+      for(std::size_t i = 0; i + (closed ? 0 : 1) < k; ++i)
+        polygons.push_back({0, 1 + fan * k + i, 1 + fan * k + (i + 1) % k});
+    const std::size_t change = below(4);
+    if(change == 1) {
+      std::vector<std::size_t>& flipped = polygons[below(polygons.size())];
+      std::swap(flipped[1], flipped[2]);
+    }
+    if(change == 2) polygons.erase(polygons.begin() + std::ptrdiff_t(below(polygons.size())));
+    if(change == 3) polygons.push_back(polygons[below(polygons.size())]);
+    std::shuffle(polygons.begin(), polygons.end(), rng);
+    const std::size_t nv = 1 + fans * k;
+    std::ostringstream off;
+    off << "OFF\n" << nv << ' ' << polygons.size() << " 0\n0 0 0\n";
+    for(std::size_t v = 1; v < nv; ++v)
+      off << std::cos(double(v)) << ' ' << std::sin(double(v)) << ' ' << double((v - 1) / k) << '\n';
+    for(const auto& t : polygons) off << "3 " << t[0] << ' ' << t[1] << ' ' << t[2] << '\n';
+    const bool cgal = CGAL::Polygon_mesh_processing::is_polygon_soup_a_polygon_mesh(polygons);
+    Soup_points p;
+    Soup_triangles t;
+    bool ours = true;
+    try {
+      PIO::read_triangle_soup(mesh_file("fan.off", off.str()), p, t);
+    } catch(const PMM::Invalid_input& e) {
+      ours = false;
+      BOOST_CHECK(e.code() == PMM::Error_code::INVALID_MESH);
+    }
+    BOOST_CHECK_MESSAGE(ours == cgal, "disagreement on\n" << off.str());
+    (ours ? accepted : refused)++;
+  }
+  BOOST_TEST_MESSAGE(accepted << " fans accepted, " << refused << " refused, as CGAL does");
+  BOOST_CHECK_GE(accepted, 50u);
+  BOOST_CHECK_GE(refused, 50u);
 }
