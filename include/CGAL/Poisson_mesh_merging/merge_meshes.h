@@ -640,11 +640,14 @@ private:
       const auto searcher = internal::band_loop_searcher(m_source, m_correspondence.band());
       // the searcher's edges' positions across the band, for the trials that weigh the feature
       // proximity: the same for all of them (two Dijkstras over the band, once)
-      std::vector<double> positions;
-      for(const Boundary_trial& trial : trials)
-        if(!trial.unoptimized && trial.proximity > 0. && positions.empty())
-          positions = internal::band_edge_positions(m_source, m_correspondence.band(), searcher,
-                                                    [&](source_vertex v) { return get(CGAL::vertex_point, m_source, v); });
+      const bool weighs_proximity = std::any_of(trials.begin(), trials.end(), [](const Boundary_trial& trial) {
+        return !trial.unoptimized && trial.proximity > 0.;
+      });
+      const std::vector<double> positions =
+        weighs_proximity ? internal::band_edge_positions(m_source, m_correspondence.band(), searcher, [&](source_vertex v) {
+                             return get(CGAL::vertex_point, m_source, v);
+                           })
+                         : std::vector<double>();
       errors = internal::run_jobs(trials.size(), o.threads, [&](std::size_t i) {
         const Job_done count{run.progress, "boundaries", done, trials.size()};
         tried[i].boundary = internal::compute_optimal_boundary_of_band(

@@ -437,7 +437,9 @@ void enclose_optimal_loop(const TriangleMesh& tm, const FaceRange1& roi_faces, c
 // on a 96K-vertex band, a copy is a few memcpy); null: built here. Without `enclose`, the result's
 // `enclosed_faces` stay empty (the rotation search needs only the energy and the transform; the
 // flood fill over Ω0, for the 20 angles and the 7 candidates, was 1.9% of a merge's processor
-// time at 126K region vertices)
+// time at 126K region vertices). `edge_position`, if not null, is the searcher's edges'
+// band_edge_positions() with the vertex point map of `np`, which the boundaries at several feature
+// proximities share; null: computed here when the feature proximity is positive.
 template <typename TriangleMesh, typename FaceRange1, typename FaceRange2, typename CorrespondenceMap,
           typename NamedParameters>
 Optimal_boundary<TriangleMesh, typename GetGeomTraits<TriangleMesh, NamedParameters>::type>
