@@ -548,6 +548,26 @@ BOOST_AUTO_TEST_CASE(mesh_defects)
   expect_mesh_error(mesh_file("biglist.ply", big_list), E::IO_ERROR, any, {"need more bytes than the file has"});
 }
 
+// whether read_triangle_soup() accepts the OFF text `off` (written to `name`); checks that it
+// refuses with INVALID_MESH, and that it accepts exactly when CGAL's
+// is_polygon_soup_a_polygon_mesh() accepts `polygons`, the same triangles
+bool accepts_as_cgal_does(const std::string& name, const std::string& off,
+                          const std::vector<std::vector<std::size_t> >& polygons)
+{
+  const bool cgal = CGAL::Polygon_mesh_processing::is_polygon_soup_a_polygon_mesh(polygons);
+  Soup_points p;
+  Soup_triangles t;
+  bool ours = true;
+  try {
+    PIO::read_triangle_soup(mesh_file(name, off), p, t);
+  } catch(const PMM::Invalid_input& e) {
+    ours = false;
+    BOOST_CHECK(e.code() == PMM::Error_code::INVALID_MESH);
+  }
+  BOOST_CHECK_MESSAGE(ours == cgal, "disagreement on\n" << off);
+  return ours;
+}
+
 BOOST_AUTO_TEST_CASE(manifold_check_against_cgal)
 {
   // random small soups: our check accepts exactly the soups that CGAL's
@@ -566,17 +586,7 @@ BOOST_AUTO_TEST_CASE(manifold_check_against_cgal)
       polygons.push_back(t);
       off << "3 " << t[0] << ' ' << t[1] << ' ' << t[2] << '\n';
     }
-    const bool cgal = CGAL::Polygon_mesh_processing::is_polygon_soup_a_polygon_mesh(polygons);
-    Soup_points p;
-    Soup_triangles t;
-    bool ours = true;
-    try {
-      PIO::read_triangle_soup(mesh_file("random.off", off.str()), p, t);
-    } catch(const PMM::Invalid_input& e) {
-      ours = false;
-      BOOST_CHECK(e.code() == PMM::Error_code::INVALID_MESH);
-    }
-    BOOST_CHECK_MESSAGE(ours == cgal, "disagreement on\n" << off.str());
+    const bool ours = accepts_as_cgal_does("random.off", off.str(), polygons);
     (ours ? accepted : refused)++;
   }
   BOOST_TEST_MESSAGE(accepted << " random soups accepted, " << refused << " refused, as CGAL does");
@@ -614,17 +624,7 @@ BOOST_AUTO_TEST_CASE(manifold_check_of_high_valence_fans)
     for(std::size_t v = 1; v < nv; ++v)
       off << std::cos(double(v)) << ' ' << std::sin(double(v)) << ' ' << double((v - 1) / k) << '\n';
     for(const auto& t : polygons) off << "3 " << t[0] << ' ' << t[1] << ' ' << t[2] << '\n';
-    const bool cgal = CGAL::Polygon_mesh_processing::is_polygon_soup_a_polygon_mesh(polygons);
-    Soup_points p;
-    Soup_triangles t;
-    bool ours = true;
-    try {
-      PIO::read_triangle_soup(mesh_file("fan.off", off.str()), p, t);
-    } catch(const PMM::Invalid_input& e) {
-      ours = false;
-      BOOST_CHECK(e.code() == PMM::Error_code::INVALID_MESH);
-    }
-    BOOST_CHECK_MESSAGE(ours == cgal, "disagreement on\n" << off.str());
+    const bool ours = accepts_as_cgal_does("fan.off", off.str(), polygons);
     (ours ? accepted : refused)++;
   }
   BOOST_TEST_MESSAGE(accepted << " fans accepted, " << refused << " refused, as CGAL does");

@@ -203,14 +203,13 @@ std::vector<double> band_edge_positions(const TriangleMesh& tm, const Band<Trian
   return edge_position;
 }
 
-// The factor of each edge for `feature_proximity = alpha`, from the edges' positions t_e across
-// the band (band_edge_positions()): ((1 + c) / (t_e + c))^alpha with c = 0.1, 1 on ∂Ω0, 11^alpha
-// next to the feature.
+// The factor of each edge for `feature_proximity = alpha > 0`, from the edges' positions t_e
+// across the band (band_edge_positions()): ((1 + c) / (t_e + c))^alpha with c = 0.1, 1 on ∂Ω0,
+// 11^alpha next to the feature.
 inline std::vector<double> feature_proximity_factors(const std::vector<double>& edge_position, double alpha)
 {
   constexpr double c = 0.1;
-  std::vector<double> factor(edge_position.size(), 1.);
-  if(!(alpha > 0.)) return factor;
+  std::vector<double> factor(edge_position.size());
   for(std::size_t i = 0; i < factor.size(); ++i) factor[i] = std::pow((1. + c) / (edge_position[i] + c), alpha);
   return factor;
 }

@@ -184,8 +184,8 @@ void check_manifold_with(const Triangle_soup& soup, const Mesh_file_context& fil
 /// linear in the size of the soup. The lists' indices are 32-bit where they fit (the corners are
 /// written in random order: 12 bytes each instead of 24), and a vertex's few corners are scanned
 /// rather than binary-searched, its own rather than its neighbours' when the fan's start is
-/// looked for: 4.8M faces (the level-3 bunny of `scale_cli.sh`) 1.32 s to 0.25 s, 75K faces
-/// 10 to 6.2 ms.
+/// looked for: 4.8M faces (the level-3 bunny of `scale_cli.sh`) 0.77 to 1.25 s before, 0.25 s
+/// after, 75K faces 10.4 to 6.6 ms (`bench_read_mesh`, the first run in its process).
 inline void check_manifold(const Triangle_soup& soup, const Mesh_file_context& file)
 {
   constexpr std::size_t max32 = (std::numeric_limits<std::uint32_t>::max)();
