@@ -45,6 +45,14 @@ inline void use_single_threaded_blas()
 // region vertices, 127.6 to 114.0 s at 501K, peak memory 4 to 6% higher. (The largest merges' CHOLMOD supernodes then sit at other addresses, and OpenBLAS's
 // kernels round them differently: the 501K-vertex region's points move by up to 8e-7 of its
 // size; the 126K one's merge is identical.)
+// The second start costs about 10 ms of a small merge (horn_head of benchmark/README.md, 10 runs,
+// 2026-12-24: 114 ms, against 102 to 107 ms with the three variables set by the caller; 110 to
+// 116 ms without the huge pages, 130 ms without OPENBLAS_NUM_THREADS). It cannot be saved by setting
+// the variables from the executable's preinit array, before the libraries' constructors read them:
+// glibc's `environ` is still null there, and libc's own constructor then resets it to the
+// environment the program was started with, so the variables are lost (such a build, starting once:
+// 135 ms, as with none of them set); and the huge pages' tunable is read by the dynamic loader,
+// before any code of the program runs.
 inline void limit_openmp_threads(char** argv)
 {
 #ifdef __linux__

@@ -51,7 +51,14 @@ public:
     // enough (flops / nonzeros of L >= 500), and keeps the sparser factor: on the regions of a few
     // 100K vertices, where that happens, the METIS run costs more than its sparser factor saves
     // (CLI merge of a 501K-vertex region: 113.6 -> 105.1 s, of a 126K-vertex one 22.6 -> 21.5 s;
-    // peak memory 5.03 -> 5.59 and 1.37 -> 1.42 GB, in units of 2^20 bytes as scale_cli.sh prints)
+    // peak memory 5.03 -> 5.59 and 1.37 -> 1.42 GB, in units of 2^20 bytes as scale_cli.sh prints).
+    // METIS alone, against AMD alone (CLI merges of scale_cli.sh's meshes, 2026-12-24): at the
+    // 501K-vertex region the largest deformation's factor holds 31% fewer entries (80M against
+    // 117M) for 63% fewer flops, but each analysis takes 4.4 s instead of 0.6 s: 99.1 s against
+    // 90.0 s, for a peak of 3872 MB against 4239; at 126K, 27% and 55%, analyses of 1.0 s instead
+    // of 0.12 s: 21.1 s against 18.3 s, 1024 MB against 1073. (The candidates' regions all lie in
+    // Omega_0's: one METIS ordering of it, restricted to each region's unknowns, would keep most of
+    // the sparser factors for one analysis. Not done.)
     m_solver.cholmod().nmethods = 1;
     m_solver.cholmod().method[0].ordering = CHOLMOD_AMD;
 #endif
