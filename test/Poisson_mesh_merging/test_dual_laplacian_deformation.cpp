@@ -24,12 +24,14 @@
 
 #include <Eigen/Dense>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <map>
 #include <random>
 #include <set>
 #include <unordered_map>
+#include <type_traits>
 #include <vector>
 
 namespace PMM = CGAL::Poisson_mesh_merging;
@@ -701,6 +703,49 @@ BOOST_AUTO_TEST_CASE(handles_and_holes_poly) { regions_with_handles_and_holes<Po
 BOOST_AUTO_TEST_CASE(errors_sm) { errors_leave_inputs_unchanged<SM>(); }
 BOOST_AUTO_TEST_CASE(errors_poly) { errors_leave_inputs_unchanged<Poly>(); }
 BOOST_AUTO_TEST_CASE(face_weights) { face_weights_make_faces_stiffer(); }
+
+// elimination_order_map: one nested-dissection order of a region (dual_laplacian_elimination_order())
+// ranks each of its vertices once, and the regions inside it deformed with it (their free
+// vertices eliminated in that order) come out as with AMD's order of each system, but for rounding.
+// The grid's region has more than 10,000 free vertices (CHOLMOD's supernodal factorisation) and
+// the smaller ones fewer (its simplicial one).
+BOOST_AUTO_TEST_CASE(shared_elimination_order)
+{
+  const SM m = pmm_test::make_grid<SM>(130, 130, 1., 1., bump, 0.2, 5);
+  const std::vector<face_t<SM> > outer = disk_faces(m, 0.5, 0.5, 0.48);
+  const auto order = PMM::internal::dual_laplacian_elimination_order(m, outer);
+#ifdef CGAL_POISSON_MESH_MERGING_USE_SUITESPARSE
+  const std::set<vertex_t<SM> > outer_vertices = region_vertices(m, outer);
+  BOOST_TEST(order.size() == outer_vertices.size());
+  std::vector<int> seen(order.size(), 0);
+  for(const auto& e : order) {
+    BOOST_TEST(outer_vertices.count(e.first) == 1u);
+    BOOST_REQUIRE(e.second < seen.size());
+    ++seen[e.second];
+  }
+  BOOST_TEST(std::count(seen.begin(), seen.end(), 1) == std::ptrdiff_t(seen.size()));
+#else
+  BOOST_TEST(order.empty()); // no METIS: each system is ordered by AMD
+#endif
+  const auto bend = [](const Point& p) {
+    return Point(p.x(), p.y() + 0.1 * p.x() * p.x(), p.z() + 0.15 * std::sin(3. * p.x()));
+  };
+  const std::vector<std::vector<face_t<SM> > > regions = {outer, disk_faces(m, 0.5, 0.5, 0.3),
+                                                          disk_faces(m, 0.45, 0.55, 0.2)};
+  for(const std::vector<face_t<SM> >& fs : regions) {
+    const auto amd = deform(m, fs, bend);
+    const auto ordered = deform(m, fs, bend, PMM::parameters::elimination_order_map(
+      boost::const_associative_property_map<std::decay_t<decltype(order)> >(order)));
+    BOOST_REQUIRE(amd.second.size() == ordered.second.size());
+    double diff = 0.;
+    for(const auto& p : amd.second) diff = (std::max)(diff, (E(p.second) - E(ordered.second.at(p.first))).norm());
+    BOOST_TEST_MESSAGE(fs.size() << " faces: " << amd.first.number_of_iterations << " and "
+                       << ordered.first.number_of_iterations << " iterations, largest difference " << diff);
+    BOOST_TEST(amd.first.converged);
+    BOOST_TEST(ordered.first.converged);
+    BOOST_TEST(diff < 1e-8);
+  }
+}
 
 BOOST_AUTO_TEST_CASE(epick_similarity)
 {

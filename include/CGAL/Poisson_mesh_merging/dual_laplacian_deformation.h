@@ -34,6 +34,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <cstddef>
 #include <iterator>
 #include <map>
@@ -251,6 +252,70 @@ dl_border_neighbors(const TriangleMesh& tm, const NamedParameters& np,
   return outside;
 }
 
+// the vertices' elimination ranks (`elimination_order_map` of `np`) by local index, empty if not
+// given
+template <typename TriangleMesh, typename NamedParameters>
+std::vector<std::size_t> dl_elimination_ranks(const NamedParameters& np, const Deformation_region<TriangleMesh>& r)
+{
+  std::vector<std::size_t> rank;
+  if constexpr(!CGAL::parameters::is_default_parameter<NamedParameters, internal_np::elimination_order_map_t>::value) {
+    const auto eom = CGAL::parameters::get_parameter(np, internal_np::elimination_order_map);
+    rank.reserve(r.vertices.size());
+    for(const auto& v : r.vertices) rank.push_back(std::size_t(get(eom, v)));
+  }
+  return rank;
+}
+
+// An elimination order for the dual Laplacian systems of regions inside `faces` (a region and
+// the smaller ones that it holds, e.g. `merge_meshes()`'s candidate regions inside `Ω0`), as
+// `elimination_order_map` takes it: a rank per vertex of `faces`. METIS's nested dissection
+// (`nested_dissection_ranks()`) of the pattern of the normal matrix of `faces`' own system: two
+// vertices are coupled when a face of `faces`, or one across its edges, holds both. The system
+// of a region inside `faces` couples only some of these pairs (its border's slots are fixed), so
+// the order restricted to its free vertices still dissects it. (METIS's own order of each system
+// gives factors with 27 to 31% fewer entries than AMD's at 126K and 501K region vertices, for
+// 55 to 63% fewer flops, but each of its runs takes 8 times as long as AMD's: one run for all the
+// regions keeps the sparser factors. `scale_cli.sh` level 3: the candidates' deformations 26.9 to
+// 21.2 s, the largest one's factorisation 5.9 to 3.6 s; the METIS run, beside the boundaries'
+// searches, 7.1 to 9.7 s for them; the whole merge 87.3 to 85.1 s, its points moved by rounding:
+// up to 1.4e-7 of the mesh's size.) Empty without SuiteSparse or when METIS fails.
+template <typename TriangleMesh, typename FaceRange>
+std::unordered_map<typename boost::graph_traits<TriangleMesh>::vertex_descriptor, std::size_t>
+dual_laplacian_elimination_order(const TriangleMesh& tm, const FaceRange& faces)
+{
+  using vertex_descriptor = typename boost::graph_traits<TriangleMesh>::vertex_descriptor;
+  using face_descriptor = typename boost::graph_traits<TriangleMesh>::face_descriptor;
+  using halfedge_descriptor = typename boost::graph_traits<TriangleMesh>::halfedge_descriptor;
+  const Descriptor_set<face_descriptor> in(faces);
+  std::unordered_map<vertex_descriptor, int> local;
+  std::vector<vertex_descriptor> vertices;
+  std::vector<int> start(1, 0), rows, row;
+  auto add_face_vertices = [&](face_descriptor g) {
+    for(halfedge_descriptor h : CGAL::halfedges_around_face(halfedge(g, tm), tm)) {
+      const auto ins = local.emplace(target(h, tm), int(vertices.size()));
+      if(ins.second) vertices.push_back(target(h, tm));
+      row.push_back(ins.first->second);
+    }
+  };
+  for(face_descriptor f : faces) { // row f: f's vertices and those of the faces across its edges
+    row.clear();
+    add_face_vertices(f);
+    for(halfedge_descriptor h : CGAL::halfedges_around_face(halfedge(f, tm), tm)) {
+      const face_descriptor g = face(opposite(h, tm), tm);
+      if(g != boost::graph_traits<TriangleMesh>::null_face() && in.contains(g)) add_face_vertices(g);
+    }
+    std::sort(row.begin(), row.end());
+    row.erase(std::unique(row.begin(), row.end()), row.end());
+    rows.insert(rows.end(), row.begin(), row.end());
+    if(rows.size() > std::size_t((std::numeric_limits<int>::max)())) return {}; // CHOLMOD's int indices
+    start.push_back(int(rows.size()));
+  }
+  const std::vector<std::size_t> rank = nested_dissection_ranks(vertices.size(), start, rows);
+  std::unordered_map<vertex_descriptor, std::size_t> order;
+  for(std::size_t i = 0; i < rank.size(); ++i) order.emplace(vertices[i], rank[i]);
+  return order;
+}
+
 // the faces' weights (`face_weight_map` of `np`, empty if not given): the stiffness of each
 // face's coordinate; throws for a weight out of (0, 1e6]
 template <typename NamedParameters, typename FaceDescriptor>
@@ -274,8 +339,9 @@ std::vector<double> dl_face_weights(const NamedParameters& np, const std::vector
 template <typename TriangleMesh>
 void deform_region_by_dual_laplacian(Deformation_region<TriangleMesh>& r,
                                      const std::map<std::pair<std::size_t, std::size_t>, Eigen::Vector3d>& outside,
-                                     const std::vector<double>& row_weight, double s, unsigned int max_iterations,
-                                     double threshold, Deformation_result& result)
+                                     const std::vector<double>& row_weight,
+                                     const std::vector<std::size_t>& elimination_rank, double s,
+                                     unsigned int max_iterations, double threshold, Deformation_result& result)
 {
   // ---- initial guess: the border's best rotation and translation at scale s
   const auto T = dl_border_similarity(r.border_src, r.border_tgt, s);
@@ -283,7 +349,7 @@ void deform_region_by_dual_laplacian(Deformation_region<TriangleMesh>& r,
     if(!r.is_border[i]) r.x[i] = T(r.rest[i]);
   const double diag = dl_bbox_diagonal(r.x);
 
-  Dual_laplacian_system system(r.tris, r.is_border, r.rest, outside, row_weight);
+  Dual_laplacian_system system(r.tris, r.is_border, r.rest, outside, row_weight, elimination_rank);
   if(!system.factorization_ok())
     throw Region_not_deformable("the dual Laplacian system of the region could not be factored");
   const Dual_laplacian_iteration_report rep = system.iterate(r.x, s, max_iterations, threshold * diag);
@@ -461,6 +527,16 @@ void deform_region_by_arap(const TriangleMesh& tm, const std::vector<FaceDescrip
 ///     \cgalParamType{a readable property map with `face_descriptor` keys and `double` values in (0, 1e6]}
 ///     \cgalParamDefault{1 for every face}
 ///   \cgalParamNEnd
+///   \cgalParamNBegin{Poisson_mesh_merging::parameters::elimination_order_map}
+///     \cgalParamDescription{a rank per vertex of the region: the sparse Cholesky factorisation
+///       of the dual Laplacian system (CHOLMOD) eliminates the free vertices by increasing rank,
+///       instead of ordering each system by AMD. Several regions inside one larger region can
+///       share one nested-dissection order of it, computed once (as `merge_meshes()` does for its
+///       candidate regions inside `Ω0`): sparser factors, without a METIS run per region. It
+///       changes only the rounding of the result. Ignored by ARAP and without SuiteSparse.}
+///     \cgalParamType{a readable property map with `vertex_descriptor` keys and integral values}
+///     \cgalParamDefault{CHOLMOD's AMD ordering of each system}
+///   \cgalParamNEnd
 ///   \cgalParamNBegin{Poisson_mesh_merging::parameters::deformation}
 ///     \cgalParamDescription{the deformer}
 ///     \cgalParamType{`Deformation`}
@@ -530,7 +606,8 @@ Deformation_result deform_region(const TriangleMesh& tm,
   // ---- the deformer
   Deformation_result result;
   if(method == Deformation::DUAL_LAPLACIAN)
-    internal::deform_region_by_dual_laplacian(r, outside, row_weight, s, max_iterations, threshold, result);
+    internal::deform_region_by_dual_laplacian(r, outside, row_weight, internal::dl_elimination_ranks(np, r), s,
+                                              max_iterations, threshold, result);
   else
     internal::deform_region_by_arap<Point_3>(tm, faces, vpm, np, r, s, max_iterations, threshold, result);
 

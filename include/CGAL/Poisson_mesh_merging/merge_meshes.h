@@ -520,6 +520,9 @@ private:
     std::unordered_map<source_vertex, typename Corr::Target_point_2> chart_point;
     internal::Descriptor_set<source_face> feature_set;
     std::unordered_set<source_vertex> feature_vertices; // constrained in the stitching
+    // the candidates' deformations' shared elimination order (`elimination_order_map`), empty:
+    // each ordered by AMD
+    std::unordered_map<source_vertex, std::size_t> elimination_order;
   };
 
   // 1. the correspondence's alignment and charts into `result`, its points into `run`
@@ -594,7 +597,7 @@ private:
   // one, the paper's optimum, must succeed). Each phase's wall time is split between the
   // stages in proportion to their times summed over the jobs.
   template <typename Visitor>
-  std::vector<Result> deformed_candidates(const Merge_state& run, const Visitor& visitor, Result& result) const
+  std::vector<Result> deformed_candidates(Merge_state& run, const Visitor& visitor, Result& result) const
   {
     const std::vector<Boundary_trial> trials = boundary_trials(run.options);
     const std::size_t n_trials = trials.size();
@@ -625,10 +628,17 @@ private:
     return candidates;
   }
 
+  // the region size (faces of Ω0) from which the candidates' deformations share one elimination
+  // order (`internal::dual_laplacian_elimination_order()`): below, their systems are factored by
+  // CHOLMOD's simplicial LDLT, where AMD's order of each is as good and a METIS run would cost more
+  static constexpr std::size_t shared_elimination_order_from_faces = 20000;
+
   // the boundary of every trial into `tried`, on up to `threads` threads; returns each job's
-  // exception (null if none)
+  // exception (null if none). Meanwhile, for a large enough Ω0 deformed by the dual Laplacian,
+  // the shared elimination order of the candidates' systems into `run` (the first job: the
+  // longest one; left empty if it fails)
   template <typename Visitor>
-  std::vector<std::exception_ptr> compute_boundaries(const Merge_state& run, const std::vector<Boundary_trial>& trials,
+  std::vector<std::exception_ptr> compute_boundaries(Merge_state& run, const std::vector<Boundary_trial>& trials,
                                                      const Visitor& visitor, std::vector<Result>& tried,
                                                      Merge_timings& timings) const
   {
@@ -648,14 +658,27 @@ private:
                              return get(CGAL::vertex_point, m_source, v);
                            })
                          : std::vector<double>();
-      errors = internal::run_jobs(trials.size(), o.threads, [&](std::size_t i) {
-        const Job_done count{run.progress, "boundaries", done, trials.size()};
-        tried[i].boundary = internal::compute_optimal_boundary_of_band(
-          m_source, m_correspondence.band(), m_roi, m_feature, boost::make_assoc_property_map(run.q),
-          parameters::loop_search(o.mode, parameters::feature_proximity(trials[i].proximity, parameters::clip_loop_ears(true,
-            CGAL::parameters::number_of_iterations(trials[i].unoptimized ? 0 : o.iterations).visitor(visitor)))),
-          &searcher, true, positions.empty() ? nullptr : &positions);
-      });
+#ifdef CGAL_POISSON_MESH_MERGING_USE_SUITESPARSE
+      const std::size_t order_jobs =
+        o.deformer == Deformation::DUAL_LAPLACIAN && m_roi.size() >= shared_elimination_order_from_faces ? 1 : 0;
+#else
+      const std::size_t order_jobs = 0;
+#endif
+      const std::vector<std::exception_ptr> job_errors =
+        internal::run_jobs(order_jobs + trials.size(), o.threads, [&](std::size_t j) {
+          if(j < order_jobs) {
+            run.elimination_order = internal::dual_laplacian_elimination_order(m_source, m_roi);
+            return;
+          }
+          const std::size_t i = j - order_jobs;
+          const Job_done count{run.progress, "boundaries", done, trials.size()};
+          tried[i].boundary = internal::compute_optimal_boundary_of_band(
+            m_source, m_correspondence.band(), m_roi, m_feature, boost::make_assoc_property_map(run.q),
+            parameters::loop_search(o.mode, parameters::feature_proximity(trials[i].proximity, parameters::clip_loop_ears(true,
+              CGAL::parameters::number_of_iterations(trials[i].unoptimized ? 0 : o.iterations).visitor(visitor)))),
+            &searcher, true, positions.empty() ? nullptr : &positions);
+        });
+      errors.assign(job_errors.begin() + std::ptrdiff_t(order_jobs), job_errors.end());
     } catch(...) { // the band has no searcher: every trial fails with that error
       for(std::exception_ptr& e : errors) e = std::current_exception();
     }
@@ -730,11 +753,18 @@ private:
     for(double w = w0;; w = (std::max)(1., w / 10.)) {
       positions.clear();
       Clock::time_point start = Clock::now();
-      const Deformation_result deformation = deform_region(
-        m_source, candidate.boundary.enclosed_faces, constraints, boost::make_assoc_property_map(positions),
-        parameters::scale(s, parameters::deformation(deformer, parameters::border_neighbors(neighbors,
-          parameters::face_weight_map(boost::make_function_property_map<source_face>(
-            [&](source_face f) { return run.feature_set.contains(f) ? w : 1.; }))))));
+      const auto np = parameters::scale(s, parameters::deformation(deformer, parameters::border_neighbors(neighbors,
+        parameters::face_weight_map(boost::make_function_property_map<source_face>(
+          [&](source_face f) { return run.feature_set.contains(f) ? w : 1.; })))));
+      const Deformation_result deformation =
+        run.elimination_order.empty()
+          ? deform_region(m_source, candidate.boundary.enclosed_faces, constraints,
+                          boost::make_assoc_property_map(positions), np)
+          : deform_region(m_source, candidate.boundary.enclosed_faces, constraints,
+                          boost::make_assoc_property_map(positions),
+                          parameters::elimination_order_map(
+                            boost::const_associative_property_map<std::unordered_map<source_vertex, std::size_t> >(
+                              run.elimination_order), np));
       timings.deformation += ms_since(start);
       start = Clock::now();
       const Distortion_statistics feature =

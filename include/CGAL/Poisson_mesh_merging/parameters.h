@@ -184,6 +184,7 @@ enum relax_seam_t { relax_seam };
 enum border_neighbors_t { border_neighbors };
 enum seam_continuity_t { seam_continuity };
 enum face_weight_map_t { face_weight_map };
+enum elimination_order_map_t { elimination_order_map };
 enum feature_stiffness_t { feature_stiffness };
 enum seam_fairing_t { seam_fairing };
 enum number_of_threads_t { number_of_threads };
@@ -243,6 +244,8 @@ CGAL_PMM_ADD_NAMED_PARAMETER(border_neighbors)
 CGAL_PMM_ADD_NAMED_PARAMETER(seam_continuity)
 /// `face_weight_map(pmap)`: a weight per face of a region to deform (its stiffness)
 CGAL_PMM_ADD_NAMED_PARAMETER(face_weight_map)
+/// `elimination_order_map(pmap)`: the order in which a region's free vertices are eliminated (a rank per vertex)
+CGAL_PMM_ADD_NAMED_PARAMETER(elimination_order_map)
 /// `feature_stiffness(double)`: the weight of the feature's faces in `merge_meshes()`'s deformation
 CGAL_PMM_ADD_NAMED_PARAMETER(feature_stiffness)
 /// `seam_fairing(Seam_fairing)`: what `merge_meshes()` fairs across the seam after stitching

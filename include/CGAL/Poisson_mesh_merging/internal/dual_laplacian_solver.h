@@ -129,22 +129,32 @@ public:
   /// `faces`: vertex index triples (indices in [0, n)); `fixed[v]`: whether vertex v is constrained;
   /// `rest[v]`: rest positions; `outside[{a, b}]`: for a border edge run from `a` to `b` by its
   /// face, a fixed point of the surface that goes on beyond it (see the constructor's comments);
-  /// `row_weight[f]` (empty: all 1): the weight of face f's coordinate in the least squares.
+  /// `row_weight[f]` (empty: all 1): the weight of face f's coordinate in the least squares;
+  /// `elimination_rank[v]` (empty: CHOLMOD's AMD ordering): the free vertices are eliminated by
+  /// increasing rank (`Spd_factorization::compute()`).
   Dual_laplacian_system(const std::vector<std::array<std::size_t, 3> >& faces,
                         const std::vector<bool>& fixed,
                         const std::vector<Vec3>& rest,
                         const std::map<std::pair<std::size_t, std::size_t>, Vec3>& outside = {},
-                        const std::vector<double>& row_weight = {})
+                        const std::vector<double>& row_weight = {},
+                        const std::vector<std::size_t>& elimination_rank = {})
     : m_faces(faces), m_fixed(fixed)
   {
     CGAL_precondition(row_weight.empty() || row_weight.size() == faces.size());
+    CGAL_precondition(elimination_rank.empty() || elimination_rank.size() == rest.size());
     const auto t0 = std::chrono::steady_clock::now();
     const std::size_t nv = rest.size(), nf = faces.size();
     m_col.assign(nv, 0);
+    std::vector<std::size_t> free_vertices;
     for(std::size_t v = 0; v < nv; ++v) {
       if(fixed[v]) m_col[v] = m_nc++;
-      else m_col[v] = m_nu++;
+      else free_vertices.push_back(v);
     }
+    // the unknowns in the order given (the factorisation then keeps it), else by vertex index
+    if(!elimination_rank.empty())
+      std::stable_sort(free_vertices.begin(), free_vertices.end(),
+                       [&](std::size_t a, std::size_t b) { return elimination_rank[a] < elimination_rank[b]; });
+    for(std::size_t v : free_vertices) m_col[v] = m_nu++;
 
     // face adjacency through shared edges: for each face and each of its edges (slot 3f + k), the
     // other faces of the set on that edge (one on a manifold edge, none on a border edge), in
@@ -262,14 +272,15 @@ public:
       A.makeCompressed();
       double max_diag = 0.;
       for(int i = 0; i < A.rows(); ++i) max_diag = (std::max)(max_diag, A.coeff(i, i));
-      bool ok = m_factorization.compute(A) && max_diag > 0. &&
+      const bool given_order = !elimination_rank.empty();
+      bool ok = m_factorization.compute(A, given_order) && max_diag > 0. &&
                 m_factorization.reciprocal_condition() > min_reciprocal_condition;
       if(!ok) {
         m_mu = regularization * (max_diag > 0. ? max_diag : 1.);
         SpMat I(A.rows(), A.cols());
         I.setIdentity();
         SpMat Ar = A + m_mu * I;
-        m_factorization.compute(Ar);
+        m_factorization.compute(Ar, given_order);
       }
       m_factorization_ok = m_factorization.ok();
     }

@@ -28,6 +28,7 @@
 #endif
 
 #include <algorithm>
+#include <vector>
 
 namespace CGAL {
 namespace Poisson_mesh_merging {
@@ -42,8 +43,12 @@ class Spd_factorization
 public:
   using Matrix = Eigen::SparseMatrix<double>;
 
-  /// factors `A` (its lower triangle is read); false if it is not numerically positive definite
-  bool compute(const Matrix& A)
+  /// factors `A` (its lower triangle is read); false if it is not numerically positive definite.
+  /// With `given_order`, the unknowns are eliminated in their order (CHOLMOD, then postordered by
+  /// its elimination tree: the same fill; e.g. a nested-dissection order of a larger system
+  /// restricted to these unknowns, `nested_dissection_ranks()`); else CHOLMOD's AMD ordering.
+  /// Eigen's SimplicialLDLT (no SuiteSparse) always orders by AMD.
+  bool compute(const Matrix& A, bool given_order = false)
   {
 #ifdef CGAL_POISSON_MESH_MERGING_USE_SUITESPARSE
     m_solver.setMode(A.rows() < simplicial_below ? Eigen::CholmodLDLt : Eigen::CholmodAuto);
@@ -56,11 +61,13 @@ public:
     // 501K-vertex region the largest deformation's factor holds 31% fewer entries (80M against
     // 117M) for 63% fewer flops, but each analysis takes 4.4 s instead of 0.6 s: 99.1 s against
     // 90.0 s, for a peak of 3872 MB against 4239; at 126K, 27% and 55%, analyses of 1.0 s instead
-    // of 0.12 s: 21.1 s against 18.3 s, 1024 MB against 1073. (The candidates' regions all lie in
-    // Omega_0's: one METIS ordering of it, restricted to each region's unknowns, would keep most of
-    // the sparser factors for one analysis. Not done.)
+    // of 0.12 s: 21.1 s against 18.3 s, 1024 MB against 1073. So the candidates' deformations of
+    // `merge_meshes()`, whose regions all lie in Omega_0, share one METIS order of Omega_0
+    // instead (`given_order`; `dual_laplacian_elimination_order()`).)
     m_solver.cholmod().nmethods = 1;
-    m_solver.cholmod().method[0].ordering = CHOLMOD_AMD;
+    m_solver.cholmod().method[0].ordering = given_order ? CHOLMOD_NATURAL : CHOLMOD_AMD;
+#else
+    (void)given_order;
 #endif
     m_solver.compute(A);
     m_ok = m_solver.info() == Eigen::Success;
@@ -120,6 +127,40 @@ private:
 #endif
   bool m_ok = false;
 };
+
+/// A fill-reducing elimination order of the `n` unknowns of the normal matrix `B B^T`, `B` the
+/// `n` x `m` pattern whose column `j` holds the rows `rows[start[j]] .. rows[start[j + 1] - 1]`
+/// (sorted, distinct): METIS's nested dissection through CHOLMOD (`cholmod_metis()`), followed by
+/// its elimination tree's postorder; `rank[i]` is the position of unknown `i`. Empty without
+/// SuiteSparse or when METIS fails (then each system is ordered by AMD).
+inline std::vector<std::size_t> nested_dissection_ranks(std::size_t n, const std::vector<int>& start,
+                                                        const std::vector<int>& rows)
+{
+  std::vector<std::size_t> rank;
+#ifdef CGAL_POISSON_MESH_MERGING_USE_SUITESPARSE
+  if(n == 0 || start.empty()) return rank;
+  cholmod_common c;
+  cholmod_start(&c);
+  cholmod_sparse* B =
+    cholmod_allocate_sparse(n, start.size() - 1, rows.size(), 1, 1, 0, CHOLMOD_PATTERN, &c);
+  if(B) {
+    std::copy(start.begin(), start.end(), static_cast<int*>(B->p));
+    std::copy(rows.begin(), rows.end(), static_cast<int*>(B->i));
+    std::vector<int> perm(n);
+    if(cholmod_metis(B, nullptr, 0, 1, perm.data(), &c)) {
+      rank.assign(n, 0);
+      for(std::size_t k = 0; k < n; ++k) rank[std::size_t(perm[k])] = k;
+    }
+    cholmod_free_sparse(&B, &c);
+  }
+  cholmod_finish(&c);
+#else
+  (void)n;
+  (void)start;
+  (void)rows;
+#endif
+  return rank;
+}
 
 /// the solver traits for CGAL's fixed-border parameterizers and `MVC_post_processor_3`
 #ifdef CGAL_POISSON_MESH_MERGING_USE_SUITESPARSE
