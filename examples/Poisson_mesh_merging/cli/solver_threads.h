@@ -47,12 +47,12 @@ inline void use_single_threaded_blas()
 // size; the 126K one's merge is identical.)
 // The second start costs about 10 ms of a small merge (horn_head of benchmark/README.md, 10 runs,
 // 2026-12-24: 114 ms, against 102 to 107 ms with the three variables set by the caller; 110 to
-// 116 ms without the huge pages, 130 ms without OPENBLAS_NUM_THREADS). It cannot be saved by setting
-// the variables from the executable's preinit array, before the libraries' constructors read them:
-// glibc's `environ` is still null there, and libc's own constructor then resets it to the
-// environment the program was started with, so the variables are lost (such a build, starting once:
-// 135 ms, as with none of them set); and the huge pages' tunable is read by the dynamic loader,
-// before any code of the program runs.
+// 116 ms without the huge pages, 130 ms without OPENBLAS_NUM_THREADS). It cannot be saved by
+// setting the variables from the executable's preinit array, before the libraries' constructors
+// read them: glibc's `environ` is still null there, and libc's own constructor then resets it to
+// the environment the program was started with, so the variables are lost (such a build,
+// starting once: 135 ms, as with none of them set); and the huge pages' tunable is read by the
+// dynamic loader, before any code of the program runs.
 inline void limit_openmp_threads(char** argv)
 {
 #ifdef __linux__
