@@ -534,7 +534,8 @@ void deform_region_by_arap(const TriangleMesh& tm, const std::vector<FaceDescrip
 ///       share one nested-dissection order of it, computed once (as `merge_meshes()` does for its
 ///       candidate regions inside `Ω0`): sparser factors, without a METIS run per region. It
 ///       changes only the rounding of the result. Ignored by ARAP and without SuiteSparse.}
-///     \cgalParamType{a readable property map with `vertex_descriptor` keys and integral values}
+///     \cgalParamType{a readable property map with `vertex_descriptor` keys and integral values,
+///       defined on every vertex of the region (ties are broken by the region's own order)}
 ///     \cgalParamDefault{CHOLMOD's AMD ordering of each system}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{Poisson_mesh_merging::parameters::deformation}
