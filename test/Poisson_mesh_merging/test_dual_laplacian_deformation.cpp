@@ -706,9 +706,11 @@ BOOST_AUTO_TEST_CASE(face_weights) { face_weights_make_faces_stiffer(); }
 
 // elimination_order_map: one nested-dissection order of a region (dual_laplacian_elimination_order())
 // ranks each of its vertices once, and the regions inside it deformed with it (their free
-// vertices eliminated in that order) come out as with AMD's order of each system, but for rounding.
-// The grid's region has more than 10,000 free vertices (CHOLMOD's supernodal factorisation) and
-// the smaller ones fewer (its simplicial one).
+// vertices eliminated in that order) come out as with AMD's order of each system, but for
+// rounding; so do they with an arbitrary order (the vertices' indices reversed), which would
+// expose a mix-up of the unknowns' numbering. The grid's region has more than 10,000 free
+// vertices (CHOLMOD's supernodal factorisation) and the smaller ones fewer (its simplicial one).
+// Without SuiteSparse there is no METIS order and the map is not read.
 BOOST_AUTO_TEST_CASE(shared_elimination_order)
 {
   const SM m = pmm_test::make_grid<SM>(130, 130, 1., 1., bump, 0.2, 5);
@@ -732,18 +734,25 @@ BOOST_AUTO_TEST_CASE(shared_elimination_order)
   };
   const std::vector<std::vector<face_t<SM> > > regions = {outer, disk_faces(m, 0.5, 0.5, 0.3),
                                                           disk_faces(m, 0.45, 0.55, 0.2)};
+  std::decay_t<decltype(order)> reversed;
+  for(auto v : vertices(m)) reversed.emplace(v, std::size_t(num_vertices(m) - std::size_t(v)));
+  std::vector<const std::decay_t<decltype(order)>*> orders = {&reversed};
+  if(!order.empty()) orders.push_back(&order);
   for(const std::vector<face_t<SM> >& fs : regions) {
     const auto amd = deform(m, fs, bend);
-    const auto ordered = deform(m, fs, bend, PMM::parameters::elimination_order_map(
-      boost::const_associative_property_map<std::decay_t<decltype(order)> >(order)));
-    BOOST_REQUIRE(amd.second.size() == ordered.second.size());
-    double diff = 0.;
-    for(const auto& p : amd.second) diff = (std::max)(diff, (E(p.second) - E(ordered.second.at(p.first))).norm());
-    BOOST_TEST_MESSAGE(fs.size() << " faces: " << amd.first.number_of_iterations << " and "
-                       << ordered.first.number_of_iterations << " iterations, largest difference " << diff);
     BOOST_TEST(amd.first.converged);
-    BOOST_TEST(ordered.first.converged);
-    BOOST_TEST(diff < 1e-8);
+    for(const auto* given : orders) {
+      const auto ordered = deform(m, fs, bend, PMM::parameters::elimination_order_map(
+        boost::const_associative_property_map<std::decay_t<decltype(order)> >(*given)));
+      BOOST_REQUIRE(amd.second.size() == ordered.second.size());
+      double diff = 0.;
+      for(const auto& p : amd.second) diff = (std::max)(diff, (E(p.second) - E(ordered.second.at(p.first))).norm());
+      BOOST_TEST_MESSAGE(fs.size() << " faces, " << (given == &order ? "METIS" : "reversed") << " order: "
+                         << amd.first.number_of_iterations << " and " << ordered.first.number_of_iterations
+                         << " iterations, largest difference " << diff);
+      BOOST_TEST(ordered.first.converged);
+      BOOST_TEST(diff < 1e-8);
+    }
   }
 }
 

@@ -253,16 +253,21 @@ dl_border_neighbors(const TriangleMesh& tm, const NamedParameters& np,
 }
 
 // the vertices' elimination ranks (`elimination_order_map` of `np`) by local index, empty if not
-// given
+// given or without SuiteSparse (Eigen's factorisation orders by AMD: the map is not read)
 template <typename TriangleMesh, typename NamedParameters>
 std::vector<std::size_t> dl_elimination_ranks(const NamedParameters& np, const Deformation_region<TriangleMesh>& r)
 {
   std::vector<std::size_t> rank;
+#ifdef CGAL_POISSON_MESH_MERGING_USE_SUITESPARSE
   if constexpr(!CGAL::parameters::is_default_parameter<NamedParameters, internal_np::elimination_order_map_t>::value) {
     const auto eom = CGAL::parameters::get_parameter(np, internal_np::elimination_order_map);
     rank.reserve(r.vertices.size());
     for(const auto& v : r.vertices) rank.push_back(std::size_t(get(eom, v)));
   }
+#else
+  (void)np;
+  (void)r;
+#endif
   return rank;
 }
 
