@@ -280,10 +280,11 @@ std::vector<std::size_t> dl_elimination_ranks(const NamedParameters& np, const D
 // the order restricted to its free vertices still dissects it. (METIS's own order of each system
 // gives factors with 27 to 31% fewer entries than AMD's at 126K and 501K region vertices, for
 // 55 to 63% fewer flops, but each of its runs takes 8 times as long as AMD's: one run for all the
-// regions keeps the sparser factors. `scale_cli.sh` level 3: the candidates' deformations 26.9 to
-// 21.2 s, the largest one's factorisation 5.9 to 3.6 s; the METIS run, beside the boundaries'
-// searches, 7.1 to 9.7 s for them; the whole merge 87.3 to 85.1 s, its points moved by rounding:
-// up to 1.4e-7 of the mesh's size.) Empty without SuiteSparse or when METIS fails.
+// regions keeps the sparser factors. CLI merges of `scale_cli.sh`'s level-3 meshes, in a row:
+// the candidates' deformations 26.9 to 21.2 s, the largest one's factorisation 5.9 to 3.6 s; the
+// boundaries with the METIS run beside them 7.1 to 9.7 s; the whole merge 87.3 to 85.1 s, its
+// points moved by rounding: up to 1.4e-7 of the mesh's size.) Empty without SuiteSparse or when
+// METIS fails.
 template <typename TriangleMesh, typename FaceRange>
 std::unordered_map<typename boost::graph_traits<TriangleMesh>::vertex_descriptor, std::size_t>
 dual_laplacian_elimination_order(const TriangleMesh& tm, const FaceRange& faces)
