@@ -554,6 +554,40 @@ BOOST_AUTO_TEST_CASE(large_rotation_sm) { large_rotation_no_shear<SM>(); }
 BOOST_AUTO_TEST_CASE(large_rotation_poly) { large_rotation_no_shear<Poly>(); }
 BOOST_AUTO_TEST_CASE(large_rotation_from_rest_pose_sm) { large_rotation_from_rest_pose<SM>(); }
 
+// Spd_factorization::solve_into() (the dual Laplacian's iterations: cholmod_solve2() with its
+// solution and workspace kept) gives solve()'s numbers, solve after solve, on the simplicial and on
+// the supernodal factorisation: a grid Laplacian plus the identity, of 2,500 and of 40,000
+// unknowns; and it solves the system (residual against A itself)
+BOOST_AUTO_TEST_CASE(spd_solve_into_matches_solve)
+{
+  for(int side : {50, 200}) {
+    const int n = side * side;
+    std::vector<Eigen::Triplet<double> > t;
+    for(int i = 0; i < side; ++i)
+      for(int j = 0; j < side; ++j) {
+        const int v = i * side + j;
+        t.emplace_back(v, v, 1.);
+        for(int w : {i > 0 ? v - side : -1, i + 1 < side ? v + side : -1, j > 0 ? v - 1 : -1, j + 1 < side ? v + 1 : -1})
+          if(w >= 0) { t.emplace_back(v, v, 1.); t.emplace_back(v, w, -1.); }
+      }
+    Eigen::SparseMatrix<double> A(n, n);
+    A.setFromTriplets(t.begin(), t.end());
+    PMM::internal::Spd_factorization f;
+    BOOST_REQUIRE(f.compute(A));
+    std::mt19937 rng(side);
+    std::uniform_real_distribution<double> u(-1., 1.);
+    Eigen::MatrixXd x;
+    for(int k = 0; k < 3; ++k) {
+      Eigen::MatrixXd b(n, 3);
+      for(Eigen::Index i = 0; i < b.size(); ++i) b.data()[i] = u(rng);
+      const Eigen::MatrixXd reference = f.solve(b);
+      f.solve_into(b, x);
+      BOOST_TEST((x - reference).cwiseAbs().maxCoeff() == 0.);
+      BOOST_TEST((A * x - b).norm() < 1e-10 * b.norm());
+    }
+  }
+}
+
 // Anderson acceleration reaches the plain fixed-point iteration's fixed point, in fewer solves: a
 // region of CGAL's elephant whose border is rotated and bent (not a similarity); then with its
 // central faces 100 times stiffer, as the merge's feature, where the plain iteration creeps

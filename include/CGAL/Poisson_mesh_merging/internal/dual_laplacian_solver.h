@@ -329,7 +329,11 @@ public:
     }
     const Eigen::Index n = Eigen::Index(3 * m_nu);
     Eigen::MatrixXd dF(n, Eigen::Index(depth)), dG(n, Eigen::Index(depth)); // ring buffers of differences
-    Eigen::MatrixXd F_prev, G_prev;
+    // the iterations' arrays, allocated once (and the solve's, `solve_into()`): a 126K-vertex
+    // region's take 3 MB each, and with glibc's default allocator settings fresh ones each solve
+    // were faulted in and zeroed page by page again (CLI merge of that region, MALLOC_TOP_PAD_ set
+    // so that `keep_freed_memory()` is not applied: 1.35M page faults, 0.99M now; 27.4 -> 24.0 s)
+    Eigen::MatrixXd rhs(m_nu, 3), G(m_nu, 3), F(m_nu, 3), F_prev, G_prev;
     std::size_t stored = 0, next = 0; // columns filled, column written next
     double smallest = (std::numeric_limits<double>::infinity)();
     auto write_back = [&] {
@@ -337,12 +341,12 @@ public:
         if(!m_fixed[v]) x[v] = XU.row(m_col[v]).transpose();
     };
     while(m_nu > 0 && rep.iterations < max_iterations) {
-      Eigen::MatrixXd rhs = rows_transposed_times(x, s, fixed_part, normal, centroid);
+      rows_transposed_times(x, s, fixed_part, normal, centroid, rhs);
       if(m_mu > 0.) rhs += m_mu * XU;
-      Eigen::MatrixXd G = m_factorization.solve(rhs);
+      m_factorization.solve_into(rhs, G);
       if(!G.allFinite()) break;
       ++rep.iterations;
-      Eigen::MatrixXd F = G - XU;
+      F = G - XU;
       rep.last_step = std::sqrt(F.rowwise().squaredNorm().maxCoeff());
       if(rep.last_step <= tol || rep.iterations == max_iterations || depth == 0) {
         XU = G; // the plain step
@@ -375,8 +379,9 @@ public:
         const Eigen::VectorXd gamma =
           d.asDiagonal() * scaled.completeOrthogonalDecomposition().solve(
                              d.asDiagonal() * (dF.leftCols(m).transpose() * Eigen::Map<const Eigen::VectorXd>(F.data(), n)));
-        Eigen::VectorXd next_x = Eigen::Map<const Eigen::VectorXd>(G.data(), n) - dG.leftCols(m) * gamma;
-        XU = Eigen::Map<const Eigen::MatrixXd>(next_x.data(), Eigen::Index(m_nu), 3);
+        // into XU's own array (no temporary of the region's size)
+        Eigen::Map<Eigen::VectorXd>(XU.data(), n).noalias() =
+          Eigen::Map<const Eigen::VectorXd>(G.data(), n) - dG.leftCols(m) * gamma;
       }
       write_back();
     }
@@ -415,11 +420,12 @@ private:
   // column of M_U^T) at a time for the three coordinates, as soon as its target is known: one
   // pass over the matrix instead of three, and neither the targets nor the fixed part as a dense
   // matrix (48 bytes per face). A row that M_C has no entries in loses nothing to the difference
-  // (t - (+0) is t).
-  Eigen::MatrixXd rows_transposed_times(const std::vector<Vec3>& x, double s, const Fixed_rows& fixed,
-                                        std::vector<Vec3>& normal, std::vector<Vec3>& centroid) const
+  // (t - (+0) is t). Into `r` (m_nu x 3).
+  void rows_transposed_times(const std::vector<Vec3>& x, double s, const Fixed_rows& fixed,
+                             std::vector<Vec3>& normal, std::vector<Vec3>& centroid,
+                             Eigen::MatrixXd& r) const
   {
-    Eigen::MatrixXd r = Eigen::MatrixXd::Zero(Eigen::Index(m_nu), 3);
+    r.setZero();
     double* r0 = r.col(0).data();
     double* r1 = r.col(1).data();
     double* r2 = r.col(2).data();
@@ -435,7 +441,6 @@ private:
         r2[i] += v * t[2];
       }
     });
-    return r;
   }
 
   Eigen::MatrixXd full_product(const Eigen::MatrixXd& X) const

@@ -28,6 +28,7 @@
 #endif
 
 #include <algorithm>
+#include <limits>
 #include <vector>
 
 namespace CGAL {
@@ -98,6 +99,20 @@ public:
     return m_solver.solve(b);
   }
 
+  /// solves into `x` (of `b`'s size), for a factorisation solved many times: no array is
+  /// allocated after the first solve (CHOLMOD's `cholmod_solve2()` keeps its solution and
+  /// workspace, where `solve()` allocates and frees them each time; Eigen solves into `x`). The
+  /// same numbers as `solve()`. Not for two threads at once.
+  void solve_into(const Eigen::MatrixXd& b, Eigen::MatrixXd& x) const
+  {
+    x.resize(b.rows(), b.cols());
+#ifdef CGAL_POISSON_MESH_MERGING_USE_SUITESPARSE
+    m_solver.solve_into(b, x);
+#else
+    x = m_solver.solve(b);
+#endif
+  }
+
   static const char* name()
   {
 #ifdef CGAL_POISSON_MESH_MERGING_USE_SUITESPARSE
@@ -117,8 +132,27 @@ private:
   static constexpr Eigen::Index simplicial_below = 10000;
   struct Cholmod : Eigen::CholmodDecomposition<Matrix>
   {
+    ~Cholmod() // before the base's cholmod_finish()
+    {
+      for(cholmod_dense** d : {&m_x, &m_y, &m_e}) cholmod_free_dense(d, &this->cholmod());
+    }
     // cholmod_rcond: min |D| / max |D| for an LDLT factor, (min diag(L) / max diag(L))^2 for LLT
     double reciprocal_condition() { return cholmod_rcond(this->m_cholmodFactor, &this->cholmod()); }
+    // x = A^-1 b through cholmod_solve2(), its solution m_x and workspace m_y, m_e kept (it
+    // reallocates them only if the size changes); x is NaN if the solve fails
+    void solve_into(const Eigen::MatrixXd& b, Eigen::MatrixXd& x) const
+    {
+      cholmod_common& c = const_cast<Cholmod*>(this)->cholmod();
+      cholmod_dense bv = Eigen::viewAsCholmod(const_cast<Eigen::MatrixXd&>(b));
+      if(!this->m_cholmodFactor ||
+         !cholmod_solve2(CHOLMOD_A, this->m_cholmodFactor, &bv, nullptr, &m_x, nullptr, &m_y, &m_e,
+                         &c)) {
+        x.setConstant(std::numeric_limits<double>::quiet_NaN());
+        return;
+      }
+      x = Eigen::Map<const Eigen::MatrixXd>(static_cast<const double*>(m_x->x), b.rows(), b.cols());
+    }
+    mutable cholmod_dense *m_x = nullptr, *m_y = nullptr, *m_e = nullptr;
   };
   Cholmod m_solver;
   double m_rcond = 0.;
