@@ -556,8 +556,9 @@ BOOST_AUTO_TEST_CASE(large_rotation_from_rest_pose_sm) { large_rotation_from_res
 
 // Spd_factorization::solve_into() (the dual Laplacian's iterations: cholmod_solve2() with its
 // solution and workspace kept) gives solve()'s numbers, solve after solve, on the simplicial and on
-// the supernodal factorisation: a grid Laplacian plus the identity, of 2,500 and of 40,000
-// unknowns; and it solves the system (residual against A itself)
+// the supernodal factorisation (with SuiteSparse: CHOLMOD chooses supernodal at 40,000): a grid
+// Laplacian plus the identity, of 2,500 and of 40,000 unknowns; and it solves the system (residual
+// against A itself)
 BOOST_AUTO_TEST_CASE(spd_solve_into_matches_solve)
 {
   for(int side : {50, 200}) {
@@ -567,7 +568,9 @@ BOOST_AUTO_TEST_CASE(spd_solve_into_matches_solve)
       for(int j = 0; j < side; ++j) {
         const int v = i * side + j;
         t.emplace_back(v, v, 1.);
-        for(int w : {i > 0 ? v - side : -1, i + 1 < side ? v + side : -1, j > 0 ? v - 1 : -1, j + 1 < side ? v + 1 : -1})
+        const int neighbors[] = {i > 0 ? v - side : -1, i + 1 < side ? v + side : -1,
+                                 j > 0 ? v - 1 : -1, j + 1 < side ? v + 1 : -1};
+        for(int w : neighbors)
           if(w >= 0) { t.emplace_back(v, v, 1.); t.emplace_back(v, w, -1.); }
       }
     Eigen::SparseMatrix<double> A(n, n);
