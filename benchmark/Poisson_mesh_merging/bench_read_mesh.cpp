@@ -2,7 +2,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
 // Benchmark of IO::read_triangle_mesh() step by step: the file's bytes, the parsing, the checks
-// (the extent and the manifold check), CGAL's polygon_soup_to_polygon_mesh(), and the whole read;
+// (the extent and the manifold check), CGAL's polygon_soup_to_polygon_mesh() (conv_ms) against the
+// reader's own conversion of the checked soup, the same mesh (build_ms), and the whole read;
 // the baseline is CGAL's own CGAL::IO::read_polygon_mesh() of the same file (parsing and
 // conversion, none of our checks), timed in the same run. Each step is run `repeat` times in
 // this process: the first run (the steps' columns are then what a merge's reading pays, its
@@ -19,6 +20,7 @@
 #include <CGAL/Surface_mesh.h>
 
 #include <CGAL/Poisson_mesh_merging/IO/mesh_file.h>
+#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 
 #include <algorithm>
@@ -64,14 +66,14 @@ int main(int argc, char** argv)
   }
   if(files.empty())
     for(const char* name : {"elephant.off", "bunny00.off"}) files.push_back(std::string(CGAL_DATA_DIR) + "/meshes/" + name);
-  std::printf("%10s %6s %8s %8s %8s %8s %8s %8s %8s  %s\n", "faces", "run", "bytes_ms", "parse_ms", "check_ms",
-              "conv_ms", "ours_ms", "cgal_ms", "ratio", "file");
+  std::printf("%10s %6s %8s %8s %8s %8s %8s %8s %8s %8s  %s\n", "faces", "run", "bytes_ms", "parse_ms", "check_ms",
+              "conv_ms", "build_ms", "ours_ms", "cgal_ms", "ratio", "file");
   for(const std::string& file : files) {
     if(PMM::IO::internal::extension(file) != "off") {
       std::fprintf(stderr, "bench_read_mesh: %s: only OFF files are timed step by step\n", file.c_str());
       return 2;
     }
-    Step bytes, parse, check, convert, ours, cgal;
+    Step bytes, parse, check, convert, build, ours, cgal;
     std::size_t nf = 0;
     for(int r = 0; r < repeat; ++r) {
       Clock::time_point t = Clock::now();
@@ -93,6 +95,10 @@ int main(int argc, char** argv)
       convert.add(ms_since(t));
       nf = num_faces(converted);
       t = Clock::now();
+      Mesh built;
+      PMM::IO::internal::build_checked_triangle_mesh(points, soup.triangles, built, get(CGAL::vertex_point, built));
+      build.add(ms_since(t));
+      t = Clock::now();
       Mesh read;
       PMM::IO::read_triangle_mesh(file, read);
       ours.add(ms_since(t));
@@ -104,12 +110,13 @@ int main(int argc, char** argv)
       }
       cgal.add(ms_since(t));
     }
-    auto row = [&](const char* run, double b, double p, double c, double v, double o, double g) {
-      std::printf("%10zu %6s %8.2f %8.2f %8.2f %8.2f %8.2f %8.2f %8.2f  %s\n", nf, run, b, p, c, v, o, g, o / g,
+    auto row = [&](const char* run, double b, double p, double c, double v, double u, double o, double g) {
+      std::printf("%10zu %6s %8.2f %8.2f %8.2f %8.2f %8.2f %8.2f %8.2f %8.2f  %s\n", nf, run, b, p, c, v, u, o, g, o / g,
                   file.c_str());
     };
-    row("first", bytes.first, parse.first, check.first, convert.first, ours.first, cgal.first);
-    row("best", bytes.fastest(), parse.fastest(), check.fastest(), convert.fastest(), ours.fastest(), cgal.fastest());
+    row("first", bytes.first, parse.first, check.first, convert.first, build.first, ours.first, cgal.first);
+    row("best", bytes.fastest(), parse.fastest(), check.fastest(), convert.fastest(), build.fastest(), ours.fastest(),
+        cgal.fastest());
   }
   return 0;
 }

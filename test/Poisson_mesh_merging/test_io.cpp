@@ -372,6 +372,41 @@ void check_tetra(const std::string& path, double z3 = 1.)
   BOOST_CHECK((t[0] == std::array<std::size_t, 3>{{0, 2, 1}}) && (t[3] == std::array<std::size_t, 3>{{2, 0, 3}}));
 }
 
+// builds the soup into a `Mesh` with CGAL's polygon_soup_to_polygon_mesh() and with the reader's
+// own build_checked_triangle_mesh(), and compares them element by element, by position in their
+// iteration order: each halfedge's next, opposite, target and face, each vertex's point and
+// halfedge, each face's halfedge; true if all are the same and both meshes are valid or not
+template <typename Mesh>
+bool builds_as_cgal_does(const Soup_points& points, const Soup_triangles& triangles)
+{
+  Mesh cgal, ours;
+  CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(points, triangles, cgal);
+  PIO::internal::build_checked_triangle_mesh(points, triangles, ours, get(CGAL::vertex_point, ours));
+  auto describe = [](const Mesh& m) {
+    const auto hi = CGAL::get_initialized_halfedge_index_map(m);
+    const auto vi = CGAL::get_initialized_vertex_index_map(m);
+    const auto fi = CGAL::get_initialized_face_index_map(m);
+    const double none = -1.;
+    std::vector<double> d = {double(num_vertices(m)), double(num_halfedges(m)), double(num_faces(m))};
+    for(auto h : halfedges(m)) {
+      d.push_back(double(get(hi, next(h, m))));
+      d.push_back(double(get(hi, opposite(h, m))));
+      d.push_back(double(get(vi, target(h, m))));
+      d.push_back(is_border(h, m) ? none : double(get(fi, face(h, m))));
+    }
+    for(auto v : vertices(m)) {
+      const auto h = halfedge(v, m);
+      d.push_back(h == boost::graph_traits<Mesh>::null_halfedge() ? none : double(get(hi, h)));
+      const auto& q = get(CGAL::vertex_point, m, v);
+      d.insert(d.end(), {q.x(), q.y(), q.z()});
+    }
+    for(auto f : faces(m)) d.push_back(double(get(hi, halfedge(f, m))));
+    return d;
+  };
+  // (a mesh with an isolated vertex is not valid for CGAL)
+  return describe(cgal) == describe(ours) && CGAL::is_valid_polygon_mesh(ours) == CGAL::is_valid_polygon_mesh(cgal);
+}
+
 } // namespace
 
 BOOST_AUTO_TEST_CASE(cgal_meshes_read_as_cgal_reads_them)
@@ -379,7 +414,7 @@ BOOST_AUTO_TEST_CASE(cgal_meshes_read_as_cgal_reads_them)
   // every OFF and PLY of CGAL's data: where CGAL reads a valid triangle mesh, the same points (bit
   // for bit) and triangles; where ours refuses, CGAL's reader fails or the soup is not a valid
   // triangle mesh by CGAL's own check
-  std::size_t same = 0, both_refuse = 0;
+  std::size_t same = 0, both_refuse = 0, built = 0;
   for(const auto& entry : std::filesystem::directory_iterator(std::string(CGAL_DATA_DIR) + "/meshes")) {
     const std::string path = entry.path().string(), ext = entry.path().extension().string();
     if(ext != ".off" && ext != ".ply") continue;
@@ -411,10 +446,23 @@ BOOST_AUTO_TEST_CASE(cgal_meshes_read_as_cgal_reads_them)
     for(std::size_t f = 0; f < triangles.size(); ++f)
       bad += !same_cycle(std::vector<std::size_t>(triangles[f].begin(), triangles[f].end()), cgal_polygons[f]);
     BOOST_CHECK_MESSAGE(bad == 0, path << ": " << bad << " elements differ from CGAL's reading");
+    // built as CGAL builds it, in the file's order and in a shuffled one (faces joining patches
+    // that other faces do not link yet: Euler::add_face()'s re-linking)
+    if(triangles.size() <= 50000) {
+      BOOST_CHECK_MESSAGE(builds_as_cgal_does<SM>(points, triangles) && builds_as_cgal_does<PH>(points, triangles),
+                          path << " is not built as CGAL builds it");
+      std::mt19937 shuffler(std::uint32_t(triangles.size()));
+      std::shuffle(triangles.begin(), triangles.end(), shuffler);
+      BOOST_CHECK_MESSAGE(builds_as_cgal_does<SM>(points, triangles) && builds_as_cgal_does<PH>(points, triangles),
+                          path << ", its faces shuffled, is not built as CGAL builds it");
+      ++built;
+    }
     ++same;
   }
-  BOOST_TEST_MESSAGE(same << " meshes read as CGAL reads them, " << both_refuse << " refused by both");
+  BOOST_TEST_MESSAGE(same << " meshes read as CGAL reads them, " << both_refuse << " refused by both, "
+                          << built << " built as CGAL builds them");
   BOOST_CHECK_GE(same, 100u);
+  BOOST_CHECK_GE(built, 90u);
 }
 
 BOOST_AUTO_TEST_CASE(mesh_formats)
@@ -565,6 +613,9 @@ bool accepts_as_cgal_does(const std::string& name, const std::string& off,
     BOOST_CHECK(e.code() == PMM::Error_code::INVALID_MESH);
   }
   BOOST_CHECK_MESSAGE(ours == cgal, "disagreement on\n" << off);
+  if(ours)
+    BOOST_CHECK_MESSAGE(builds_as_cgal_does<SM>(p, t) && builds_as_cgal_does<PH>(p, t),
+                        "not built as CGAL builds\n" << off);
   return ours;
 }
 

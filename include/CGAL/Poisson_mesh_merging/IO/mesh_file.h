@@ -15,7 +15,10 @@
 #include <CGAL/Poisson_mesh_merging/internal/input_checks.h>
 #include <CGAL/Poisson_mesh_merging/internal/mesh_file_parsers.h>
 
-#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
+#include <CGAL/boost/graph/Euler_operations.h>
+#include <CGAL/boost/graph/helpers.h>
+#include <CGAL/boost/graph/internal/helpers.h>
+#include <CGAL/boost/graph/iterator.h>
 #include <CGAL/boost/graph/named_params_helper.h>
 #include <CGAL/Named_function_parameters.h>
 
@@ -223,6 +226,166 @@ inline void read_triangle_soup_from_text(std::string_view text, const std::strin
   check_triangle_soup(soup, file);
 }
 
+/// For the corners 3f + j of `triangles` (the edge from triangles[f][j] to triangles[f][(j + 1) % 3]),
+/// the corner of the other triangle on the same edge, or `none` on a border edge: the corners are
+/// bucketed by their edge's smaller vertex (a counting sort), and sorted in each bucket by the larger
+/// one, so that the (at most two, check_manifold()) corners of an edge are next to each other.
+template <typename Index>
+std::vector<Index> corners_across(const std::vector<std::array<std::size_t, 3> >& triangles, std::size_t nv)
+{
+  constexpr Index none = (std::numeric_limits<Index>::max)();
+  const std::size_t nf = triangles.size();
+  auto ends = [&](std::size_t c) {
+    const std::size_t a = triangles[c / 3][c % 3], b = triangles[c / 3][(c + 1) % 3];
+    return std::make_pair((std::min)(a, b), (std::max)(a, b));
+  };
+  std::vector<Index> first(nv + 1, 0);
+  for(std::size_t c = 0; c < 3 * nf; ++c) ++first[ends(c).first + 1];
+  for(std::size_t v = 0; v < nv; ++v) first[v + 1] += first[v];
+  struct Corner { Index high, corner; };
+  std::vector<Corner> sorted(3 * nf);
+  {
+    std::vector<Index> fill(first.begin(), first.end() - 1);
+    for(std::size_t c = 0; c < 3 * nf; ++c) {
+      const auto e = ends(c);
+      sorted[fill[e.first]++] = Corner{Index(e.second), Index(c)};
+    }
+  }
+  std::vector<Index> across(3 * nf, none);
+  for(std::size_t v = 0; v < nv; ++v) {
+    Corner* begin = sorted.data() + first[v];
+    Corner* end = sorted.data() + first[v + 1];
+    std::sort(begin, end, [](const Corner& x, const Corner& y) { return x.high < y.high; });
+    for(Corner* c = begin; c + 1 < end; ++c)
+      if(c[0].high == c[1].high) {
+        across[c[0].corner] = c[1].corner;
+        across[c[1].corner] = c[0].corner;
+      }
+  }
+  return across;
+}
+
+/// Fills the empty `tm` with a triangle soup that check_manifold() accepted, as
+/// `Polygon_mesh_processing::polygon_soup_to_polygon_mesh()` does: the same vertices, faces, edges
+/// and halfedges, created in the same order, with the same `next()`, `target()`, `face()` and the
+/// same halfedge of each vertex and face (the test compares them). It runs the steps of CGAL's
+/// `Euler::add_face()` face after face, but each face finds the halfedges of its edges at its own
+/// corners (set when the edge was created, by it or by the face across: `corners_across()`),
+/// where `add_face()` searches around the vertex, and the checks that the soup passed already
+/// (vertices on the border, halfedges free, no repeated vertex) are not made again: a soup that
+/// check_manifold() refuses must not be given. Written by hand because CGAL's conversion spends
+/// most of its time in those searches and checks, and in allocations per face (`bench_read_mesh`,
+/// the whole `read_triangle_mesh()` of 75K faces 28.7 -> 23.9 ms, of 1.2M faces 462 -> 388 ms).
+template <typename Index, typename TriangleMesh, typename Point, typename VertexPointMap>
+void build_checked_triangle_mesh_with(const std::vector<Point>& points,
+                                      const std::vector<std::array<std::size_t, 3> >& triangles,
+                                      TriangleMesh& g, VertexPointMap vpm)
+{
+  using GT = boost::graph_traits<TriangleMesh>;
+  using vertex_descriptor = typename GT::vertex_descriptor;
+  using halfedge_descriptor = typename GT::halfedge_descriptor;
+  using face_descriptor = typename GT::face_descriptor;
+  using PM_point = typename boost::property_traits<VertexPointMap>::value_type;
+  constexpr Index none = (std::numeric_limits<Index>::max)();
+  const halfedge_descriptor null_h = GT::null_halfedge();
+  const std::size_t nv = points.size(), nf = triangles.size();
+  reserve(g, static_cast<typename GT::vertices_size_type>(nv), static_cast<typename GT::edges_size_type>(2 * nf),
+          static_cast<typename GT::faces_size_type>(nf));
+  std::vector<vertex_descriptor> vd(nv);
+  for(std::size_t i = 0; i < nv; ++i) {
+    vd[i] = add_vertex(g);
+    put(vpm, vd[i], PM_point(points[i][0], points[i][1], points[i][2]));
+  }
+  const std::vector<Index> across = corners_across<Index>(triangles, nv);
+  std::vector<halfedge_descriptor> corner_halfedge(3 * nf, null_h);
+  using Next = std::pair<halfedge_descriptor, halfedge_descriptor>;
+  std::array<Next, 18> next_cache; // Euler::add_face()'s (at most 3 relinks of 3, 3 times 3 links)
+  for(std::size_t f = 0; f < nf; ++f) {
+    const std::array<vertex_descriptor, 3> v = {vd[triangles[f][0]], vd[triangles[f][1]], vd[triangles[f][2]]};
+    std::array<halfedge_descriptor, 3> h;
+    std::array<bool, 3> is_new;
+    for(int i = 0; i < 3; ++i) {
+      h[i] = corner_halfedge[3 * f + i];
+      is_new[i] = h[i] == null_h;
+    }
+    std::size_t cached = 0;
+    // re-link patches if necessary (Euler::add_face())
+    for(int i = 0, ii = 1; i < 3; ++i, ii = (ii + 1) % 3) {
+      if(is_new[i] || is_new[ii]) continue;
+      const halfedge_descriptor inner_prev = h[i], inner_next = h[ii];
+      if(next(inner_prev, g) == inner_next) continue;
+      const halfedge_descriptor outer_prev = opposite(inner_next, g);
+      halfedge_descriptor border_prev = outer_prev;
+      do border_prev = opposite(next(border_prev, g), g);
+      while(!is_border(border_prev, g) || border_prev == inner_prev);
+      const halfedge_descriptor border_next = next(border_prev, g);
+      const halfedge_descriptor patch_start = next(inner_prev, g), patch_end = prev(inner_next, g);
+      next_cache[cached++] = Next(border_prev, patch_start);
+      next_cache[cached++] = Next(patch_end, border_next);
+      next_cache[cached++] = Next(inner_prev, inner_next);
+    }
+    // create the missing edges
+    for(int i = 0, ii = 1; i < 3; ++i, ii = (ii + 1) % 3) {
+      if(!is_new[i]) continue;
+      h[i] = halfedge(Euler::add_edge(v[i], v[ii], g), g);
+      set_face(opposite(h[i], g), GT::null_face(), g);
+      corner_halfedge[3 * f + i] = h[i];
+      if(across[3 * f + i] != none) corner_halfedge[across[3 * f + i]] = opposite(h[i], g);
+    }
+    const face_descriptor fd = add_face(g);
+    set_halfedge(fd, h[2], g);
+    // set up the halfedges
+    for(int i = 0, ii = 1; i < 3; ++i, ii = (ii + 1) % 3) {
+      const vertex_descriptor vv = v[ii];
+      const halfedge_descriptor inner_prev = h[i], inner_next = h[ii];
+      const int id = (is_new[i] ? 1 : 0) | (is_new[ii] ? 2 : 0);
+      if(id) {
+        const halfedge_descriptor outer_prev = opposite(inner_next, g), outer_next = opposite(inner_prev, g);
+        if(id == 1) { // prev is new, next is old
+          const halfedge_descriptor border_prev = prev(inner_next, g);
+          next_cache[cached++] = Next(border_prev, outer_next);
+          set_halfedge(vv, border_prev, g);
+        } else if(id == 2) { // next is new, prev is old
+          const halfedge_descriptor border_next = next(inner_prev, g);
+          next_cache[cached++] = Next(outer_prev, border_next);
+          set_halfedge(vv, outer_prev, g);
+        } else { // both are new: a border halfedge with vv as target, if any
+          halfedge_descriptor hv = halfedge(vv, g);
+          if(hv != null_h && !is_border(hv, g)) {
+            for(halfedge_descriptor around : halfedges_around_target(hv, g))
+              if(is_border(around, g)) { hv = around; break; }
+            if(!is_border(hv, g)) hv = null_h;
+          }
+          if(hv == null_h) {
+            set_halfedge(vv, outer_prev, g);
+            next_cache[cached++] = Next(outer_prev, outer_next);
+          } else {
+            const halfedge_descriptor border_next = next(hv, g);
+            next_cache[cached++] = Next(hv, outer_next);
+            next_cache[cached++] = Next(outer_prev, border_next);
+          }
+        }
+        next_cache[cached++] = Next(inner_prev, inner_next);
+      }
+      set_face(h[i], fd, g);
+    }
+    for(std::size_t k = 0; k < cached; ++k) set_next(next_cache[k].first, next_cache[k].second, g);
+    for(int i = 0; i < 3; ++i) CGAL::internal::adjust_incoming_halfedge(v[i], g);
+  }
+}
+
+/// `build_checked_triangle_mesh()` with 32-bit corner indices where they fit
+template <typename TriangleMesh, typename Point, typename VertexPointMap>
+void build_checked_triangle_mesh(const std::vector<Point>& points,
+                                 const std::vector<std::array<std::size_t, 3> >& triangles,
+                                 TriangleMesh& tm, VertexPointMap vpm)
+{
+  if(3 * triangles.size() < (std::numeric_limits<std::uint32_t>::max)())
+    build_checked_triangle_mesh_with<std::uint32_t>(points, triangles, tm, vpm);
+  else
+    build_checked_triangle_mesh_with<std::size_t>(points, triangles, tm, vpm);
+}
+
 } // namespace internal
 #endif
 
@@ -289,8 +452,11 @@ void read_triangle_mesh(const std::string& filename, TriangleMesh& tm,
   std::vector<std::array<std::size_t, 3> > triangles;
   read_triangle_soup(filename, points, triangles);
   TriangleMesh local;
-  Polygon_mesh_processing::polygon_soup_to_polygon_mesh(points, triangles, local, parameters::default_values(),
-                                                        np);
+  // the point map as Polygon_mesh_processing::polygon_soup_to_polygon_mesh() chooses it
+  internal::build_checked_triangle_mesh(
+    points, triangles, local,
+    CGAL::parameters::choose_parameter(CGAL::parameters::get_parameter(np, CGAL::internal_np::vertex_point),
+                                       get_property_map(CGAL::vertex_point, local)));
   tm = std::move(local);
 }
 
