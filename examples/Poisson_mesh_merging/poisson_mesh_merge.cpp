@@ -20,6 +20,11 @@
 
 namespace {
 
+#ifdef __linux__
+__attribute__((section(".preinit_array"), used)) void (*const run_before_libraries)(int, char**, char**) =
+  &pmm_cli::limit_openmp_threads_before_libraries;
+#endif
+
 struct Subcommand
 {
   const char* name;

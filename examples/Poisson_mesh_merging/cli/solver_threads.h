@@ -52,7 +52,11 @@ inline void use_single_threaded_blas()
 // read them: glibc's `environ` is still null there, and libc's own constructor then resets it to
 // the environment the program was started with, so the variables are lost (such a build,
 // starting once: 135 ms, as with none of them set); and the huge pages' tunable is read by the
-// dynamic loader, before any code of the program runs.
+// dynamic loader, before any code of the program runs. But the program can run itself again from
+// there, with the variables in the environment it gives execve():
+// `limit_openmp_threads_before_libraries()`, below, which `poisson_mesh_merge` puts in its preinit
+// array; the first start then costs the loading only (`poisson_mesh_merge --help`, 20 runs:
+// 16.8 ms against 20.8 ms, 11.9 ms with the variables set by the caller).
 inline void limit_openmp_threads(char** argv)
 {
 #ifdef __linux__
@@ -65,6 +69,45 @@ inline void limit_openmp_threads(char** argv)
   if(tunables) unsetenv("GLIBC_TUNABLES");
 #else
   (void)argv;
+#endif
+}
+
+// `limit_openmp_threads()` from the executable's preinit array (glibc calls it with argc, argv
+// and the environment), before the shared libraries' constructors run (OpenBLAS's, libgomp's):
+// the same variables, set unless they are, and the same run again, with the environment built in
+// a static array (no malloc; `environ` is not set yet). Does nothing when OMP_THREAD_LIMIT is set
+// (by the caller, or in the run again); main() still calls `limit_openmp_threads()`, for where
+// the preinit array is not run or the environment does not fit.
+inline void limit_openmp_threads_before_libraries(int, char** argv, char** envp)
+{
+#ifdef __linux__
+  struct Setting { const char* assignment; bool present; };
+  Setting settings[] = {{"OMP_THREAD_LIMIT=1", false},
+                        {"OPENBLAS_NUM_THREADS=1", false},
+                        {"GLIBC_TUNABLES=glibc.malloc.hugetlb=1", false}};
+  // whether `entry` assigns the variable that `assignment` does (the names up to the '=')
+  auto same_name = [](const char* entry, const char* assignment) {
+    std::size_t i = 0;
+    for(; assignment[i] != '='; ++i)
+      if(entry[i] != assignment[i]) return false;
+    return entry[i] == '=';
+  };
+  constexpr std::size_t capacity = 4096;
+  static char* env[capacity];
+  std::size_t n = 0;
+  for(; envp && envp[n]; ++n) {
+    if(n + 4 >= capacity) return;
+    env[n] = envp[n];
+    for(Setting& s : settings) s.present = s.present || same_name(envp[n], s.assignment);
+  }
+  if(settings[0].present) return;
+  for(Setting& s : settings)
+    if(!s.present) env[n++] = const_cast<char*>(s.assignment);
+  env[n] = nullptr;
+  execve("/proc/self/exe", argv, env);
+#else
+  (void)argv;
+  (void)envp;
 #endif
 }
 
