@@ -111,8 +111,8 @@ int main(int argc, char** argv)
       cgal.add(ms_since(t));
     }
     auto row = [&](const char* run, double b, double p, double c, double v, double u, double o, double g) {
-      std::printf("%10zu %6s %8.2f %8.2f %8.2f %8.2f %8.2f %8.2f %8.2f %8.2f  %s\n", nf, run, b, p, c, v, u, o, g, o / g,
-                  file.c_str());
+      std::printf("%10zu %6s %8.2f %8.2f %8.2f %8.2f %8.2f %8.2f %8.2f %8.2f  %s\n", nf, run, b, p, c, v, u, o, g,
+                  o / g, file.c_str());
     };
     row("first", bytes.first, parse.first, check.first, convert.first, build.first, ours.first, cgal.first);
     row("best", bytes.fastest(), parse.fastest(), check.fastest(), convert.fastest(), build.fastest(), ours.fastest(),

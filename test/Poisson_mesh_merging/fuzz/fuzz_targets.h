@@ -39,7 +39,8 @@ namespace PMM = CGAL::Poisson_mesh_merging;
 }
 
 /// The first byte chooses the format (OFF, OBJ, PLY), the rest is the file. An accepted soup
-/// must be a valid triangle mesh by CGAL's own check, and become a valid Surface_mesh.
+/// must be a valid triangle mesh by CGAL's own check, and become a valid Surface_mesh, the same
+/// through the reader's own conversion as through CGAL's.
 inline int fuzz_mesh_file(const std::uint8_t* data, std::size_t size)
 {
   if(size == 0) return 0;
@@ -68,6 +69,16 @@ inline int fuzz_mesh_file(const std::uint8_t* data, std::size_t size)
   // the readers keep so that indices stay the file's)
   if(!m.is_valid(false) || num_faces(m) != soup.triangles.size() || num_vertices(m) != soup.points.size())
     fail("the mesh built is not valid");
+  // the reader's own conversion (IO::read_triangle_mesh()) gives CGAL's mesh, index for index
+  pmm_cli::Mesh ours;
+  PMM::IO::internal::build_checked_triangle_mesh(points, soup.triangles, ours, get(CGAL::vertex_point, ours));
+  bool same = num_halfedges(ours) == num_halfedges(m) && num_faces(ours) == num_faces(m) &&
+              num_vertices(ours) == num_vertices(m);
+  for(auto h : halfedges(m))
+    same = same && next(h, m) == next(h, ours) && target(h, m) == target(h, ours) && face(h, m) == face(h, ours);
+  for(auto v : vertices(m)) same = same && halfedge(v, m) == halfedge(v, ours) && m.point(v) == ours.point(v);
+  for(auto f : faces(m)) same = same && halfedge(f, m) == halfedge(f, ours);
+  if(!same) fail("the reader's conversion differs from CGAL's");
   return 0;
 }
 
