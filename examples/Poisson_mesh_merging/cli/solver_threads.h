@@ -53,32 +53,16 @@ inline void use_single_threaded_blas()
 // the environment the program was started with, so the variables are lost (such a build,
 // starting once: 135 ms, as with none of them set); and the huge pages' tunable is read by the
 // dynamic loader, before any code of the program runs. But the program can run itself again from
-// there, with the variables in the environment it gives execve():
-// `limit_openmp_threads_before_libraries()`, below, which `poisson_mesh_merge` puts in its preinit
-// array; the first start then costs the loading only (`poisson_mesh_merge --help`, 20 runs:
-// 16.8 ms against 20.8 ms, 11.9 ms with the variables set by the caller).
-inline void limit_openmp_threads(char** argv)
-{
-#ifdef __linux__
-  if(std::getenv("OMP_THREAD_LIMIT") || setenv("OMP_THREAD_LIMIT", "1", 1) != 0) return;
-  const bool blas = !std::getenv("OPENBLAS_NUM_THREADS") && setenv("OPENBLAS_NUM_THREADS", "1", 1) == 0;
-  const bool tunables = !std::getenv("GLIBC_TUNABLES") && setenv("GLIBC_TUNABLES", "glibc.malloc.hugetlb=1", 1) == 0;
-  execv("/proc/self/exe", argv);
-  unsetenv("OMP_THREAD_LIMIT"); // exec failed: as before
-  if(blas) unsetenv("OPENBLAS_NUM_THREADS");
-  if(tunables) unsetenv("GLIBC_TUNABLES");
-#else
-  (void)argv;
-#endif
-}
-
-// `limit_openmp_threads()` from the executable's preinit array (glibc calls it with argc, argv
-// and the environment), before the shared libraries' constructors run (OpenBLAS's, libgomp's):
-// the same variables, set unless they are, and the same run again, with the environment built in
-// a static array (no malloc; `environ` is not set yet). Does nothing when OMP_THREAD_LIMIT is set
-// (by the caller, or in the run again); main() still calls `limit_openmp_threads()`, for where
-// the preinit array is not run or the environment does not fit.
-inline void limit_openmp_threads_before_libraries(int, char** argv, char** envp)
+// there, with the variables in the environment it gives execve(): `poisson_mesh_merge` puts
+// `limit_openmp_threads_before_libraries()` in its preinit array, and the first start then costs
+// the loading only (`poisson_mesh_merge --help`, 20 runs: 16.8 ms against 20.8 ms, 11.9 ms with
+// the variables set by the caller).
+//
+// The run again, from the environment `envp`: the three variables added unless set, in a static
+// array (no malloc, so that it works before the libraries are initialised). Nothing is done when
+// OMP_THREAD_LIMIT is set (by the caller, or in the run again) or the environment does not fit;
+// if execve() fails, the program goes on with its environment unchanged.
+inline void run_again_with_solver_variables(char** argv, char** envp)
 {
 #ifdef __linux__
   struct Setting { const char* assignment; bool present; };
@@ -109,6 +93,24 @@ inline void limit_openmp_threads_before_libraries(int, char** argv, char** envp)
   (void)argv;
   (void)envp;
 #endif
+}
+
+/// from main(): for a program without the preinit entry below (the benchmarks), or where it is
+/// not run
+inline void limit_openmp_threads(char** argv)
+{
+#ifdef __linux__
+  run_again_with_solver_variables(argv, environ);
+#else
+  (void)argv;
+#endif
+}
+
+/// for the executable's preinit array (glibc calls it with argc, argv and the environment, before
+/// the shared libraries' constructors: OpenBLAS's, libgomp's)
+inline void limit_openmp_threads_before_libraries(int, char** argv, char** envp)
+{
+  run_again_with_solver_variables(argv, envp);
 }
 
 // A merge allocates and frees arrays of tens of megabytes many times over (the rotation search's
