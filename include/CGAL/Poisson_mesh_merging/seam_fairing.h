@@ -220,6 +220,7 @@ Seam_fairing_result fair_seam(OutputMesh& out, const Stitch_result& stitch, cons
       }
       for(std::size_t i : next) fixed[i] = 0;
     }
+  decltype(vid)().swap(vid); // not read below: one hash node per output vertex, freed before the fairing
   std::vector<out_vertex> free_vertices;
   std::size_t free_target_vertices = 0;
   for(std::size_t i = 0; i < ov.size(); ++i)

@@ -77,33 +77,44 @@ bool fair_bilaplacian(TriangleMesh& tm, const VertexRange& free_vertices, const 
   add_ring(nf, nz);
   const int ny = int(verts.size());
 
-  // L over the rows 0 .. nz-1 (all the columns 0 .. ny-1 they touch), and W
-  std::vector<Eigen::Triplet<double> > triplets;
-  Eigen::VectorXd w(nz);
-  for(int u = 0; u < nz; ++u) {
-    const vertex_descriptor vu = verts[std::size_t(u)];
-    w[u] = CGAL::to_double(weights.w_i(vu));
-    if(!(w[u] > 0.) || !std::isfinite(w[u])) return false;
-    double sum = 0.;
-    for(halfedge_descriptor h : halfedges_around_target(halfedge(vu, tm), tm)) {
-      const double wij = 0.5 * (CGAL::to_double(weights.w_ij(h)) + CGAL::to_double(weights.w_ij(opposite(h, tm))));
-      triplets.emplace_back(u, id.at(source(h, tm)), -wij);
-      sum += wij;
+  // the system A x_F = rhs (A's lower triangle); what builds it is freed before the
+  // factorisation: the rows of L, its parts, the vertex ids. On the seam's band of a 126K-vertex
+  // region (95K free vertices) they took about 75 MB beside the 138 MB factor, and merge_meshes() fairs
+  // two candidates at a time.
+  Matrix A;
+  Eigen::MatrixXd rhs;
+  {
+    // L over the rows 0 .. nz-1 (all the columns 0 .. ny-1 they touch), and W
+    std::vector<Eigen::Triplet<double> > triplets;
+    Eigen::VectorXd w(nz);
+    for(int u = 0; u < nz; ++u) {
+      const vertex_descriptor vu = verts[std::size_t(u)];
+      w[u] = CGAL::to_double(weights.w_i(vu));
+      if(!(w[u] > 0.) || !std::isfinite(w[u])) return false;
+      double sum = 0.;
+      for(halfedge_descriptor h : halfedges_around_target(halfedge(vu, tm), tm)) {
+        const double wij = 0.5 * (CGAL::to_double(weights.w_ij(h)) + CGAL::to_double(weights.w_ij(opposite(h, tm))));
+        triplets.emplace_back(u, id.at(source(h, tm)), -wij);
+        sum += wij;
+      }
+      triplets.emplace_back(u, u, sum);
     }
-    triplets.emplace_back(u, u, sum);
-  }
-  Matrix L(nz, ny);
-  L.setFromTriplets(triplets.begin(), triplets.end());
-  const Matrix L_free = L.leftCols(nf), L_fixed = L.rightCols(ny - nf);
-  const Matrix WL_free = w.asDiagonal() * L_free;
-  const Matrix A = Matrix(L_free.transpose()) * WL_free; // (L W L)_FF, by the symmetry of L
+    decltype(id)().swap(id);
+    Matrix L(nz, ny);
+    L.setFromTriplets(triplets.begin(), triplets.end());
+    decltype(triplets)().swap(triplets);
+    const Matrix L_free = L.leftCols(nf), L_fixed = L.rightCols(ny - nf);
+    Matrix().swap(L); // (an assignment of an empty matrix would keep L's arrays)
+    const Matrix WL_free = w.asDiagonal() * L_free;
+    A = lower_triangle(Matrix(L_free.transpose()) * WL_free); // (L W L)_FF, by the symmetry of L
 
-  Eigen::MatrixXd x_fixed(ny - nf, 3);
-  for(int c = nf; c < ny; ++c) {
-    const Point& p = get(vpm, verts[std::size_t(c)]);
-    x_fixed.row(c - nf) << CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z());
+    Eigen::MatrixXd x_fixed(ny - nf, 3);
+    for(int c = nf; c < ny; ++c) {
+      const Point& p = get(vpm, verts[std::size_t(c)]);
+      x_fixed.row(c - nf) << CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z());
+    }
+    rhs = -(WL_free.transpose() * (L_fixed * x_fixed));
   }
-  const Eigen::MatrixXd rhs = -(WL_free.transpose() * (L_fixed * x_fixed));
 
   Spd_factorization factorization;
   if(!factorization.compute(A)) return false;

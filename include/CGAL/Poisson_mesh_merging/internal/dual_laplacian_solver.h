@@ -267,9 +267,8 @@ public:
 
     // normal matrix, factored once
     if(m_nu > 0) {
-      SpMat A = m_MUt * MU;
-      MU = SpMat();
-      A.makeCompressed();
+      SpMat A = lower_triangle(m_MUt * MU);
+      SpMat().swap(MU); // (an assignment of an empty matrix would keep MU's arrays)
       double max_diag = 0.;
       for(int i = 0; i < A.rows(); ++i) max_diag = (std::max)(max_diag, A.coeff(i, i));
       const bool given_order = !elimination_rank.empty();

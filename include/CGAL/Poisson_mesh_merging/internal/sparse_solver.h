@@ -162,6 +162,17 @@ private:
   bool m_ok = false;
 };
 
+/// the lower triangle of `A`, the part that `Spd_factorization::compute()` reads, without spare
+/// capacity: a product as Eigen leaves it has room for up to twice its entries, and the whole of it
+/// would be kept beside the factor while that is computed (the dual Laplacian's normal matrix of a
+/// 126K-vertex region: 48 MB, room for 3.9M entries)
+inline Spd_factorization::Matrix lower_triangle(const Spd_factorization::Matrix& A)
+{
+  Spd_factorization::Matrix lower(A.triangularView<Eigen::Lower>());
+  lower.data().squeeze();
+  return lower;
+}
+
 /// A fill-reducing elimination order of the `n` unknowns of the normal matrix `B B^T`, `B` the
 /// `n` x `m` pattern whose column `j` holds the rows `rows[start[j]] .. rows[start[j + 1] - 1]`
 /// (sorted, distinct): METIS's nested dissection through CHOLMOD (`cholmod_metis()`), followed by
