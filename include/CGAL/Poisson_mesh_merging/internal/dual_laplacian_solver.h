@@ -327,18 +327,29 @@ public:
       rep.converged = true;
     }
     const Eigen::Index n = Eigen::Index(3 * m_nu);
-    Eigen::MatrixXd dF(n, Eigen::Index(depth)), dG(n, Eigen::Index(depth)); // ring buffers of differences
+    // The ring buffers of the differences, in single precision: they only steer the
+    // extrapolation (the result is a plain step, and the test is on that step), so rounding them
+    // to 7 digits changes the path a little, not the fixed point; at depth 10 they were the
+    // iteration's largest arrays (480 bytes a free vertex in double, 60 MB for a 126K-vertex
+    // region). The Gram matrix of dF is summed in double, each entry once (when its newer
+    // column is written), the extrapolation's correction dG gamma in single precision.
+    Eigen::MatrixXf dF(n, Eigen::Index(depth)), dG(n, Eigen::Index(depth));
+    Eigen::MatrixXd gram_all = Eigen::MatrixXd::Zero(Eigen::Index(depth), Eigen::Index(depth));
+    Eigen::VectorXf correction(depth > 0 ? n : 0);
     // the iterations' arrays, allocated once (and the solve's, `solve_into()`): a 126K-vertex
     // region's take 3 MB each, and with glibc's default allocator settings fresh ones each solve
     // were faulted in and zeroed page by page again (CLI merge of that region, MALLOC_TOP_PAD_ set
-    // so that `keep_freed_memory()` is not applied: 1.35M page faults, 0.99M now; 27.4 -> 24.0 s)
-    Eigen::MatrixXd rhs(m_nu, 3), G(m_nu, 3), F(m_nu, 3), F_prev, G_prev;
+    // so that `keep_freed_memory()` is not applied: 1.35M page faults, 0.99M now; 27.4 -> 24.0 s).
+    // The residual F = G - X goes into the right-hand side's array, free once it is solved.
+    Eigen::MatrixXd rhs(m_nu, 3), G(m_nu, 3), F_prev, G_prev;
+    Eigen::MatrixXd& F = rhs;
     std::size_t stored = 0, next = 0; // columns filled, column written next
     double smallest = (std::numeric_limits<double>::infinity)();
     auto write_back = [&] {
       for(std::size_t v = 0; v < nv; ++v)
         if(!m_fixed[v]) x[v] = XU.row(m_col[v]).transpose();
     };
+    auto flat = [n](const Eigen::MatrixXd& M) { return Eigen::Map<const Eigen::VectorXd>(M.data(), n); };
     while(m_nu > 0 && rep.iterations < max_iterations) {
       rows_transposed_times(x, s, fixed_part, normal, centroid, rhs);
       if(m_mu > 0.) rhs += m_mu * XU;
@@ -358,12 +369,13 @@ public:
       if(restart) stored = next = 0; // from the plain step
       smallest = (std::min)(smallest, size);
       if(F_prev.size() != 0 && !restart) {
-        dF.col(Eigen::Index(next)) = Eigen::Map<const Eigen::VectorXd>(F.data(), n) -
-                                     Eigen::Map<const Eigen::VectorXd>(F_prev.data(), n);
-        dG.col(Eigen::Index(next)) = Eigen::Map<const Eigen::VectorXd>(G.data(), n) -
-                                     Eigen::Map<const Eigen::VectorXd>(G_prev.data(), n);
+        const Eigen::Index c = Eigen::Index(next);
+        dF.col(c) = (flat(F) - flat(F_prev)).cast<float>();
+        dG.col(c) = (flat(G) - flat(G_prev)).cast<float>();
         next = (next + 1) % depth;
         stored = (std::min)(stored + 1, depth);
+        for(Eigen::Index j = 0; j < Eigen::Index(stored); ++j) // the columns filled
+          gram_all(c, j) = gram_all(j, c) = dF.col(c).cast<double>().dot(dF.col(j).cast<double>());
       }
       F_prev = F;
       G_prev = G;
@@ -372,21 +384,23 @@ public:
         const Eigen::Index m = Eigen::Index(stored);
         // gamma from the normal equations (m x m), scaled to a unit diagonal: on the merges
         // measured, the same numbers of solves as a QR of dF, at a fraction of its cost
-        const Eigen::MatrixXd gram = dF.leftCols(m).transpose() * dF.leftCols(m);
+        const Eigen::MatrixXd gram = gram_all.topLeftCorner(m, m);
+        Eigen::VectorXd rhs_gamma(m);
+        for(Eigen::Index i = 0; i < m; ++i) rhs_gamma(i) = dF.col(i).cast<double>().dot(flat(F));
         const Eigen::VectorXd d = gram.diagonal().cwiseSqrt().cwiseMax(1e-300).cwiseInverse();
         const Eigen::MatrixXd scaled = d.asDiagonal() * gram * d.asDiagonal();
         const Eigen::VectorXd gamma =
-          d.asDiagonal() * scaled.completeOrthogonalDecomposition().solve(
-                             d.asDiagonal() * (dF.leftCols(m).transpose() * Eigen::Map<const Eigen::VectorXd>(F.data(), n)));
+          d.asDiagonal() * scaled.completeOrthogonalDecomposition().solve(d.asDiagonal() * rhs_gamma);
         // into XU's own array (no temporary of the region's size)
-        Eigen::Map<Eigen::VectorXd>(XU.data(), n).noalias() =
-          Eigen::Map<const Eigen::VectorXd>(G.data(), n) - dG.leftCols(m) * gamma;
+        correction.noalias() = dG.leftCols(m) * gamma.cast<float>();
+        Eigen::Map<Eigen::VectorXd>(XU.data(), n) = flat(G) - correction.cast<double>();
       }
       write_back();
     }
     // residual at the end
-    dF = Eigen::MatrixXd();
-    dG = Eigen::MatrixXd();
+    dF = Eigen::MatrixXf();
+    dG = Eigen::MatrixXf();
+    correction = Eigen::VectorXf();
     Eigen::MatrixXd target(m_faces.size(), 3);
     normal_targets(x, s, normal, centroid, [&](std::size_t f, const Vec3& t) { target.row(Eigen::Index(f)) = t.transpose(); });
     Eigen::MatrixXd Xall(nv, 3);
