@@ -163,9 +163,9 @@ private:
 };
 
 /// the lower triangle of `A`, the part that `Spd_factorization::compute()` reads, without spare
-/// capacity: a product as Eigen leaves it has room for up to twice its entries, and the whole of it
-/// would be kept beside the factor while that is computed (the dual Laplacian's normal matrix of a
-/// 126K-vertex region: 48 MB, room for 3.9M entries)
+/// capacity: a sparse product as Eigen leaves it keeps the room it reserved (its estimate, doubled
+/// when exceeded), and the whole of it would be kept beside the factor while that is computed (the
+/// dual Laplacian's normal matrix of a 126K-vertex region: 48 MB, room for 3.9M entries)
 inline Spd_factorization::Matrix lower_triangle(const Spd_factorization::Matrix& A)
 {
   Spd_factorization::Matrix lower(A.triangularView<Eigen::Lower>());
