@@ -79,8 +79,8 @@ bool fair_bilaplacian(TriangleMesh& tm, const VertexRange& free_vertices, const 
 
   // the system A x_F = rhs (A's lower triangle); what builds it is freed before the
   // factorisation: the rows of L, its parts, the vertex ids. On the seam's band of a 126K-vertex
-  // region (95K free vertices) they took about 75 MB beside the 138 MB factor (heaptrack), and
-  // merge_meshes() fairs two candidates at a time.
+  // region (95K free vertices) they and the full product were kept, 86 MB per fairing beside its
+  // 138 MB of CHOLMOD's (heaptrack, merge_meshes() factoring two candidates' fairings at once).
   Matrix A;
   Eigen::MatrixXd rhs;
   {
