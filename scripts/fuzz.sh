@@ -19,7 +19,7 @@ flags=(-std=c++17 -O1 -g -DNDEBUG -fsanitize=fuzzer,address,undefined -fno-sanit
        -I include -I /usr/include/eigen3 -DCGAL_DATA_DIR="\"$data\"")
 status=0
 for t in "${targets[@]}"; do
-  if [ ! -x "$out/fuzz_$t" ] || [ -n "$(find include examples test/Poisson_mesh_merging/fuzz -newer "$out/fuzz_$t" -name '*.h' -print -quit)" ]; then
+  if [ ! -x "$out/fuzz_$t" ] || [ -n "$(find include examples test/Poisson_mesh_merging -newer "$out/fuzz_$t" -name '*.h' -print -quit)" ]; then
     echo "fuzz: building fuzz_$t" >&2
     clang++ "${flags[@]}" -DPMM_FUZZ_TARGET="fuzz_$t" test/Poisson_mesh_merging/fuzz/fuzz_target.cpp \
       -o "$out/fuzz_$t" -lgmp -lmpfr

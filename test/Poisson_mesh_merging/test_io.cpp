@@ -16,6 +16,7 @@
 #include <array>
 #include <cmath>
 
+#include "pmm_test_mesh_description.h"
 #include "pmm_test_meshes.h"
 
 #include <CGAL/Poisson_mesh_merging/IO/mesh_file.h>
@@ -373,38 +374,17 @@ void check_tetra(const std::string& path, double z3 = 1.)
 }
 
 // builds the soup into a `Mesh` with CGAL's polygon_soup_to_polygon_mesh() and with the reader's
-// own build_checked_triangle_mesh(), and compares them element by element, by position in their
-// iteration order: each halfedge's next, opposite, target and face, each vertex's point and
-// halfedge, each face's halfedge; true if all are the same and both meshes are valid or not
+// own build_checked_triangle_mesh(), and compares them element by element
+// (`pmm_test::mesh_description()`); true if all are the same and both meshes are valid or not
 template <typename Mesh>
 bool builds_as_cgal_does(const Soup_points& points, const Soup_triangles& triangles)
 {
   Mesh cgal, ours;
   CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(points, triangles, cgal);
   PIO::internal::build_checked_triangle_mesh(points, triangles, ours, get(CGAL::vertex_point, ours));
-  auto describe = [](const Mesh& m) {
-    const auto hi = CGAL::get_initialized_halfedge_index_map(m);
-    const auto vi = CGAL::get_initialized_vertex_index_map(m);
-    const auto fi = CGAL::get_initialized_face_index_map(m);
-    const double none = -1.;
-    std::vector<double> d = {double(num_vertices(m)), double(num_halfedges(m)), double(num_faces(m))};
-    for(auto h : halfedges(m)) {
-      d.push_back(double(get(hi, next(h, m))));
-      d.push_back(double(get(hi, opposite(h, m))));
-      d.push_back(double(get(vi, target(h, m))));
-      d.push_back(is_border(h, m) ? none : double(get(fi, face(h, m))));
-    }
-    for(auto v : vertices(m)) {
-      const auto h = halfedge(v, m);
-      d.push_back(h == boost::graph_traits<Mesh>::null_halfedge() ? none : double(get(hi, h)));
-      const auto& q = get(CGAL::vertex_point, m, v);
-      d.insert(d.end(), {q.x(), q.y(), q.z()});
-    }
-    for(auto f : faces(m)) d.push_back(double(get(hi, halfedge(f, m))));
-    return d;
-  };
   // (a mesh with an isolated vertex is not valid for CGAL)
-  return describe(cgal) == describe(ours) && CGAL::is_valid_polygon_mesh(ours) == CGAL::is_valid_polygon_mesh(cgal);
+  return pmm_test::mesh_description(cgal) == pmm_test::mesh_description(ours) &&
+         CGAL::is_valid_polygon_mesh(ours) == CGAL::is_valid_polygon_mesh(cgal);
 }
 
 } // namespace

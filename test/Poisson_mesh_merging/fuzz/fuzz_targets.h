@@ -13,6 +13,7 @@
 
 #include "../../../examples/Poisson_mesh_merging/cli/boundary.h"
 #include "../../../examples/Poisson_mesh_merging/cli/merge.h"
+#include "../pmm_test_mesh_description.h"
 
 #include <CGAL/Poisson_mesh_merging/IO/mesh_file.h>
 #include <CGAL/Poisson_mesh_merging/IO/selection_file.h>
@@ -72,13 +73,7 @@ inline int fuzz_mesh_file(const std::uint8_t* data, std::size_t size)
   // the reader's own conversion (IO::read_triangle_mesh()) gives CGAL's mesh, index for index
   pmm_cli::Mesh ours;
   PMM::IO::internal::build_checked_triangle_mesh(points, soup.triangles, ours, get(CGAL::vertex_point, ours));
-  bool same = num_halfedges(ours) == num_halfedges(m) && num_faces(ours) == num_faces(m) &&
-              num_vertices(ours) == num_vertices(m);
-  for(auto h : halfedges(m))
-    same = same && next(h, m) == next(h, ours) && target(h, m) == target(h, ours) && face(h, m) == face(h, ours);
-  for(auto v : vertices(m)) same = same && halfedge(v, m) == halfedge(v, ours) && m.point(v) == ours.point(v);
-  for(auto f : faces(m)) same = same && halfedge(f, m) == halfedge(f, ours);
-  if(!same) fail("the reader's conversion differs from CGAL's");
+  if(pmm_test::mesh_description(ours) != pmm_test::mesh_description(m)) fail("the reader's conversion differs from CGAL's");
   return 0;
 }
 
