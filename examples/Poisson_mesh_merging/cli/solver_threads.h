@@ -114,18 +114,26 @@ inline void limit_openmp_threads_before_libraries(int, char** argv, char** envp)
 }
 
 // A merge allocates and frees arrays of tens of megabytes many times over (the rotation search's
-// loop searches, the candidates' systems and factorisations): glibc's malloc gives each back to
-// the kernel (munmap above its mmap threshold, a trim of the heap's top), and the next one is
-// faulted in and zeroed page by page again (5.5 s of system time in a 27.6 s merge of a
-// 126K-vertex region). Arrays up to 32 MB are taken from the heap instead, and 256 MB are kept at
-// each heap's top: 24.7 s, system time 3.7 to 4.1 s, peak memory 1.28 -> 1.37 GB (the merged mesh
-// identical). Not done if the MALLOC_MMAP_THRESHOLD_ or MALLOC_TOP_PAD_ variable is set.
+// loop searches, the candidates' systems and factorisations): glibc's malloc gives each back to the
+// kernel (munmap above its mmap threshold, a trim of the heap's top), and the next one is faulted
+// in and zeroed page by page again (5.5 s of system time in a 27.6 s merge of a 126K-vertex
+// region). Arrays up to 32 MB are taken from the heap instead, and 16 MB are kept at each heap's
+// top. The padding was 256 MB (27.6 -> 24.7 s then, peak memory 1.28 -> 1.37 GB), but a worker
+// thread's arena is made of heaps of at most 64 MB, and glibc shrinks or unmaps one only down to
+// the padding: above 64 MB, the threads' heaps kept every page they had touched. scale_cli.sh's
+// level-2 merge (126K-vertex region, 781K input vertices), runs interleaved on 2026-12-25, mean
+// time and peak resident memory in 2^20 bytes: padding 256 MB 18.5 s, 1042 MB (six runs); 32 MB
+// 18.9 s, 996 MB (three); 16 MB 18.9 s, 905 MB (six); 8 MB 19.2 s, 872 MB (six). Level 3: 86.7 s,
+// 3571 MB with 256 MB; 85.6 s, 3570 MB with 16 MB (its large arrays are above the mmap threshold).
+// Both levels' merged meshes are byte-identical with either padding, and the small pairs of
+// peer_compare.sh take the same time within their spread. Not done if the MALLOC_MMAP_THRESHOLD_ or
+// MALLOC_TOP_PAD_ variable is set.
 inline void keep_freed_memory()
 {
 #ifdef __GLIBC__
   if(std::getenv("MALLOC_MMAP_THRESHOLD_") || std::getenv("MALLOC_TOP_PAD_")) return;
   mallopt(M_MMAP_THRESHOLD, 32 << 20);
-  mallopt(M_TOP_PAD, 256 << 20);
+  mallopt(M_TOP_PAD, 16 << 20);
 #endif
 }
 
