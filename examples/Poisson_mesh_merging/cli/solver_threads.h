@@ -125,9 +125,9 @@ inline void limit_openmp_threads_before_libraries(int, char** argv, char** envp)
 // time and peak resident memory in 2^20 bytes: padding 256 MB 18.5 s, 1042 MB (six runs); 32 MB
 // 18.9 s, 996 MB (three); 16 MB 18.9 s, 905 MB (six); 8 MB 19.2 s, 872 MB (six). Level 3: 86.7 s,
 // 3571 MB with 256 MB; 85.6 s, 3570 MB with 16 MB (its large arrays are above the mmap threshold).
-// Both levels' merged meshes are byte-identical with either padding, and the small pairs of
-// peer_compare.sh take the same time within their spread. Not done if the MALLOC_MMAP_THRESHOLD_ or
-// MALLOC_TOP_PAD_ variable is set.
+// Both levels' merged meshes are byte-identical with either padding, and two of peer_compare.sh's
+// small pairs, horn_head and ear_sphere, take the same time within their spread (2 x 10 runs of
+// each). Not done if the MALLOC_MMAP_THRESHOLD_ or MALLOC_TOP_PAD_ variable is set.
 inline void keep_freed_memory()
 {
 #ifdef __GLIBC__
