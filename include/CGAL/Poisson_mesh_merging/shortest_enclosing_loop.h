@@ -92,6 +92,8 @@ public:
   struct No_heuristic {};
   // nothing to do when a node gets a new predecessor
   struct No_relax_visitor {};
+  // no node ends the run early
+  struct No_goal {};
 
   // Distances from the sources, stopping when `target` is settled (target < 0: never) or when
   // the smallest key reaches `bound`, through the arcs `a` with `allowed(a)`. Returns
@@ -100,13 +102,17 @@ public:
   // node is its distance plus h (A*); a node whose distance decreases after it was settled is
   // queued again, so that an admissible h that is not exactly consistent (rounding) stays exact.
   // `relaxed(u, v)` is called whenever node v gets settled node u as its predecessor.
+  // Without a heuristic, `goal(u)` is asked of each node u settled: once one is a goal, the run
+  // settles the other nodes at its distance and stops (so that every goal at the smallest
+  // distance is settled, with the distances and predecessors of the full run).
   template <typename Graph, typename ArcFilter, typename Heuristic = No_heuristic,
-            typename RelaxVisitor = No_relax_visitor>
+            typename RelaxVisitor = No_relax_visitor, typename Goal = No_goal>
   double run(const Graph& g, const int* sources_begin, const int* sources_end, int target,
              double bound, const ArcFilter& allowed, const Heuristic& h = Heuristic(),
-             const RelaxVisitor& relaxed = RelaxVisitor())
+             const RelaxVisitor& relaxed = RelaxVisitor(), const Goal& goal = Goal())
   {
     constexpr bool plain = std::is_same<Heuristic, No_heuristic>::value;
+    static_assert(plain || std::is_same<Goal, No_goal>::value, "goals are for plain runs");
     if(++m_stamp == 0) { // wrapped around: forget every stamp
       for(Node_state& s : m_state) s.stamp = 0;
       m_stamp = 1;
@@ -136,6 +142,8 @@ public:
         break;
       }
       if(u == target) return d;
+      if constexpr(!std::is_same<Goal, No_goal>::value)
+        if(goal(u)) bound = std::nextafter(d, infinity); // the keys above d stop it
       const int end = g.offsets[u + 1];
       for(int a = g.offsets[u]; a < end; ++a) {
         if(!allowed(a)) continue;
@@ -530,7 +538,10 @@ private:
     for(int v = 0; v < N; ++v)
       if(m_side[v] == 1) sources.push_back(v);
     m_dijkstra.resize(N);
-    m_dijkstra.run(g, sources, -1, Bounded_dijkstra::infinity);
+    // until the nearest inner border vertices are settled (about half the band)
+    m_dijkstra.run(g, sources.data(), sources.data() + sources.size(), -1, Bounded_dijkstra::infinity,
+                   [](int) { return true; }, Bounded_dijkstra::No_heuristic(),
+                   Bounded_dijkstra::No_relax_visitor(), [this](int v) { return m_side[v] == 2; });
     int t = -1;
     for(int v = 0; v < N; ++v)
       if(m_side[v] == 2 && (t < 0 || m_dijkstra.distance(v) < m_dijkstra.distance(t))) t = v;
