@@ -865,6 +865,45 @@ BOOST_AUTO_TEST_CASE(self_intersections_of_the_source_are_inherited)
   BOOST_CHECK(r.seam.number_of_inherited_self_intersections > 0u);
   BOOST_CHECK(r.seam.number_of_inherited_self_intersections <= in_source.size());
   BOOST_CHECK_EQUAL(r.seam.number_of_self_intersections, 0u);
+  // the same count, computed apart over the whole region (measure_seam() searches the source only
+  // around the pairs it classifies): the output's intersecting pairs of two faces that are source
+  // faces of the region, one with a vertex on a source face that intersects the region
+  std::vector<Mesh::Vertex_index> from_source(num_vertices(out), Mesh::null_vertex());
+  std::size_t i = 0;
+  for(auto v : vertices(c.source)) {
+    const std::ptrdiff_t o = r.stitch.source_to_output[i++];
+    if(o >= 0) from_source[std::size_t(o)] = v;
+  }
+  auto source_face = [&](Mesh::Face_index f) {
+    std::vector<Mesh::Vertex_index> t;
+    for(auto v : vertices_around_face(out.halfedge(f), out)) t.push_back(from_source[std::size_t(v)]);
+    if(std::count(t.begin(), t.end(), Mesh::null_vertex()) != 0) return Mesh::null_face();
+    for(auto h : halfedges_around_target(c.source.halfedge(t[0]), c.source)) // h ends at t[0]
+      if(!c.source.is_border(h) && c.source.source(h) == t[2] && c.source.target(c.source.next(h)) == t[1])
+        return c.source.face(h);
+    return Mesh::null_face();
+  };
+  std::set<Mesh::Face_index> region_in_output;
+  for(auto f : faces(out))
+    if(source_face(f) != Mesh::null_face()) region_in_output.insert(source_face(f));
+  std::vector<Mesh::Face_index> region(region_in_output.begin(), region_in_output.end());
+  std::vector<std::pair<Mesh::Face_index, Mesh::Face_index> > in_region, in_output;
+  PMP::self_intersections(region, c.source, std::back_inserter(in_region));
+  std::set<Mesh::Vertex_index> near;
+  for(const auto& p : in_region)
+    for(auto g : {p.first, p.second})
+      for(auto v : vertices_around_face(c.source.halfedge(g), c.source)) near.insert(v);
+  PMP::self_intersections(faces(out), out, std::back_inserter(in_output));
+  std::size_t inherited = 0;
+  for(const auto& p : in_output) {
+    const Mesh::Face_index a = source_face(p.first), b = source_face(p.second);
+    if(a == Mesh::null_face() || b == Mesh::null_face() || !region_in_output.count(a)) continue;
+    bool at = false;
+    for(auto g : {a, b})
+      for(auto v : vertices_around_face(c.source.halfedge(g), c.source)) at = at || near.count(v) != 0;
+    inherited += at;
+  }
+  BOOST_CHECK_EQUAL(r.seam.number_of_inherited_self_intersections, inherited);
 }
 
 BOOST_AUTO_TEST_CASE(the_automatic_choice_avoids_self_intersections)

@@ -241,18 +241,39 @@ Seam_statistics measure_seam(const OutputMesh& out, const Stitch_result& stitch,
     for(out_vertex v : vertices_around_face(halfedge(f, out), out)) t[k++] = o2s[vid.at(v)];
     return internal::spans_face(sm, t[0], t[1], t[2], sf);
   };
-  // the source's vertices at its own self-intersections inside the pasted region
+  // The source's vertices at its own self-intersections inside the pasted region, as far as the
+  // pairs of source faces in `pairs` ask: the source faces of the region whose box meets the box
+  // of those faces and of their neighbours (the faces that share a vertex with them) are searched,
+  // which finds every intersection of a neighbour with a region face. None are searched as long as
+  // the output has no new self-intersection between source faces (a search of the whole region
+  // costs as much as the search in the output: 0.3 s of a 0.9 s measure at a 126K-vertex region).
   std::unordered_set<source_vertex> near_source_intersection;
   {
-    std::vector<source_face> region_faces;
-    source_face sf;
-    for(out_face f : region)
-      if(source_face_of(f, sf)) region_faces.push_back(sf);
-    std::vector<std::pair<source_face, source_face> > in_source;
-    Polygon_mesh_processing::self_intersections(region_faces, sm, std::back_inserter(in_source));
-    for(const auto& p : in_source)
-      for(source_face g : {p.first, p.second})
-        for(source_vertex v : vertices_around_face(halfedge(g, sm), sm)) near_source_intersection.insert(v);
+    const auto spm = get(CGAL::vertex_point, sm);
+    auto face_box = [&](source_face h) {
+      Bbox_3 b;
+      for(source_vertex v : vertices_around_face(halfedge(h, sm), sm)) b += get(spm, v).bbox();
+      return b;
+    };
+    Bbox_3 asked;
+    bool any = false;
+    source_face sf, sg;
+    for(const auto& p : pairs)
+      if((is_new.count(p.first) || is_new.count(p.second)) && source_face_of(p.first, sf) && source_face_of(p.second, sg))
+        for(source_face h : {sf, sg})
+          for(source_vertex v : vertices_around_face(halfedge(h, sm), sm))
+            for(source_face n : faces_around_target(halfedge(v, sm), sm))
+              if(n != boost::graph_traits<SourceMesh>::null_face()) { asked += face_box(n); any = true; }
+    if(any) {
+      std::vector<source_face> searched;
+      for(out_face f : region)
+        if(source_face_of(f, sf) && CGAL::do_overlap(face_box(sf), asked)) searched.push_back(sf);
+      std::vector<std::pair<source_face, source_face> > in_source;
+      Polygon_mesh_processing::self_intersections(searched, sm, std::back_inserter(in_source));
+      for(const auto& p : in_source)
+        for(source_face g : {p.first, p.second})
+          for(source_vertex v : vertices_around_face(halfedge(g, sm), sm)) near_source_intersection.insert(v);
+    }
   }
   auto is_inherited = [&](out_face f, out_face g) {
     source_face sf, sg;
