@@ -883,10 +883,9 @@ BOOST_AUTO_TEST_CASE(self_intersections_of_the_source_are_inherited)
         return c.source.face(h);
     return Mesh::null_face();
   };
-  std::set<Mesh::Face_index> region_in_output;
+  std::vector<Mesh::Face_index> region; // the source faces that are output faces
   for(auto f : faces(out))
-    if(source_face(f) != Mesh::null_face()) region_in_output.insert(source_face(f));
-  std::vector<Mesh::Face_index> region(region_in_output.begin(), region_in_output.end());
+    if(source_face(f) != Mesh::null_face()) region.push_back(source_face(f));
   std::vector<std::pair<Mesh::Face_index, Mesh::Face_index> > in_region, in_output;
   PMP::self_intersections(region, c.source, std::back_inserter(in_region));
   std::set<Mesh::Vertex_index> near;
@@ -897,7 +896,7 @@ BOOST_AUTO_TEST_CASE(self_intersections_of_the_source_are_inherited)
   std::size_t inherited = 0;
   for(const auto& p : in_output) {
     const Mesh::Face_index a = source_face(p.first), b = source_face(p.second);
-    if(a == Mesh::null_face() || b == Mesh::null_face() || !region_in_output.count(a)) continue;
+    if(a == Mesh::null_face() || b == Mesh::null_face()) continue;
     bool at = false;
     for(auto g : {a, b})
       for(auto v : vertices_around_face(c.source.halfedge(g), c.source)) at = at || near.count(v) != 0;
