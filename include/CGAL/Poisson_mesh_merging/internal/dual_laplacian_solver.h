@@ -255,10 +255,9 @@ public:
     decltype(across_start)().swap(across_start);
     m_rest_delta_norm = std::sqrt(rest_delta2);
     const int nr = int(nf);
-    SpMat MU(nr, int(m_nu)); // only its transpose is kept (the iterations' products are with it)
-    MU.setFromTriplets(tu.begin(), tu.end()); // duplicates are summed
+    m_MU.resize(nr, int(m_nu));
+    m_MU.setFromTriplets(tu.begin(), tu.end()); // duplicates are summed
     decltype(tu)().swap(tu);
-    m_MUt = SpMat(MU.transpose());
     m_MC.resize(nr, int(m_nc));
     m_MC.setFromTriplets(tc.begin(), tc.end());
     decltype(tc)().swap(tc);
@@ -267,8 +266,7 @@ public:
 
     // normal matrix, factored once
     if(m_nu > 0) {
-      SpMat A = lower_triangle(m_MUt * MU);
-      SpMat().swap(MU); // (an assignment of an empty matrix would keep MU's arrays)
+      SpMat A = lower_triangle(SpMat(m_MU.transpose()) * m_MU);
       double max_diag = 0.;
       for(int i = 0; i < A.rows(); ++i) max_diag = (std::max)(max_diag, A.coeff(i, i));
       const bool given_order = !elimination_rank.empty();
@@ -402,7 +400,8 @@ public:
     dG = Eigen::MatrixXf();
     correction = Eigen::VectorXf();
     Eigen::MatrixXd target(m_faces.size(), 3);
-    normal_targets(x, s, normal, centroid, [&](std::size_t f, const Vec3& t) { target.row(Eigen::Index(f)) = t.transpose(); });
+    normal_targets(x, s, normal, centroid);
+    for(std::size_t f = 0; f < m_faces.size(); ++f) target.row(Eigen::Index(f)) = centroid[f].transpose();
     Eigen::MatrixXd Xall(nv, 3);
     for(std::size_t v = 0; v < nv; ++v) Xall.row(v) = x[v].transpose();
     const double num = (full_product(Xall) - target).norm();
@@ -428,32 +427,34 @@ private:
     return rows;
   }
 
-  // M_U^T (target - M_C X_C) at x (the normals into `normal`): the sums of Eigen's sparse * dense
-  // product in its order (each entry's terms by increasing face, from zero), but a face's row (a
-  // column of M_U^T) at a time for the three coordinates, as soon as its target is known: one
-  // pass over the matrix instead of three, and neither the targets nor the fixed part as a dense
-  // matrix (48 bytes per face). A row that M_C has no entries in loses nothing to the difference
-  // (t - (+0) is t). Into `r` (m_nu x 3).
+  // M_U^T (target - M_C X_C) at x (the normals into `normal`; `work` is overwritten with the
+  // targets minus the fixed part): each entry of `r` (m_nu x 3) is summed in registers down M_U's
+  // column of its vertex, the three coordinates at once. The terms are those of Eigen's sparse *
+  // dense product in its order (by increasing face, from zero), as when each face's terms were
+  // scattered into r's three columns (the same numbers), without reading and writing r at each
+  // term. A row that M_C has no entries in loses nothing to the difference (t - (+0) is t).
   void rows_transposed_times(const std::vector<Vec3>& x, double s, const Fixed_rows& fixed,
-                             std::vector<Vec3>& normal, std::vector<Vec3>& centroid,
+                             std::vector<Vec3>& normal, std::vector<Vec3>& work,
                              Eigen::MatrixXd& r) const
   {
-    r.setZero();
+    normal_targets(x, s, normal, work);
+    for(const auto& row : fixed) work[row.first] -= row.second;
     double* r0 = r.col(0).data();
     double* r1 = r.col(1).data();
     double* r2 = r.col(2).data();
-    std::size_t next_fixed = 0;
-    normal_targets(x, s, normal, centroid, [&](std::size_t f, const Vec3& target) {
-      Vec3 t = target;
-      if(next_fixed < fixed.size() && fixed[next_fixed].first == f) t = target - fixed[next_fixed++].second;
-      for(SpMat::InnerIterator it(m_MUt, Eigen::Index(f)); it; ++it) {
-        const Eigen::Index i = it.index();
+    for(Eigen::Index i = 0; i < m_MU.outerSize(); ++i) {
+      double a0 = 0., a1 = 0., a2 = 0.;
+      for(SpMat::InnerIterator it(m_MU, i); it; ++it) {
+        const Vec3& t = work[std::size_t(it.index())];
         const double v = it.value();
-        r0[i] += v * t[0];
-        r1[i] += v * t[1];
-        r2[i] += v * t[2];
+        a0 += v * t[0];
+        a1 += v * t[1];
+        a2 += v * t[2];
       }
-    });
+      r0[i] = a0;
+      r1[i] = a1;
+      r2[i] = a2;
+    }
   }
 
   Eigen::MatrixXd full_product(const Eigen::MatrixXd& X) const
@@ -463,7 +464,7 @@ private:
       if(m_fixed[v]) XC.row(m_col[v]) = X.row(v);
       else XU.row(m_col[v]) = X.row(v);
     }
-    return m_MUt.transpose() * XU + m_MC * XC;
+    return m_MU * XU + m_MC * XC;
   }
 
   using Constants = std::vector<std::array<Vec3, 3> >;
@@ -510,8 +511,10 @@ private:
   static Vec3 unit_normal(const std::array<Vec3, 3>& p, const Vec3& fallback)
   {
     const Vec3 cr = (p[1] - p[0]).cross(p[2] - p[0]);
-    const double l = cr.norm();
-    return l > 0. ? Vec3(cr / l) : fallback;
+    // cr.norm() is sqrt(squaredNorm()), positive exactly when its square is: testing the square
+    // lets the branch go ahead without waiting for the root (the same normals)
+    const double l2 = cr.squaredNorm();
+    return l2 > 0. ? Vec3(cr / std::sqrt(l2)) : fallback;
   }
 
   // unit normal of the plane of the slots of f at x; `fallback` if degenerate
@@ -520,40 +523,39 @@ private:
     return unit_normal(slot_positions(x, f, constant), fallback);
   }
 
-  // the normals of the slots' planes at x, and the rows' right-hand sides: visit(f, target of
-  // row f), by increasing face. A slot across a manifold edge is the centroid of the face there,
-  // summed as its terms are (a third of each vertex, in the face's order, from zero): each face's
-  // centroid is summed once, into `centroid`, and its neighbours' slots read it (a third of the
-  // reads of x; the same sums)
-  template <typename Visit>
+  // the normals of the slots' planes at x into `normal`, and the rows' right-hand sides into
+  // `work` (by face). A slot across a manifold edge is the centroid of the face there, summed as
+  // its terms are (a third of each vertex, in the face's order, from zero): each face's centroid
+  // is summed once, into `work`, and its neighbours' slots read it (a third of the reads of x; the
+  // same sums); the targets then take the centroids' place.
   void normal_targets(const std::vector<Vec3>& x, double s, std::vector<Vec3>& normal,
-                      std::vector<Vec3>& centroid, Visit&& visit) const
+                      std::vector<Vec3>& work) const
   {
     const std::size_t nf = m_faces.size();
     const double third = 1. / 3.;
-    centroid.resize(nf);
+    work.resize(nf);
     for(std::size_t f = 0; f < nf; ++f) {
       Vec3 c = Vec3::Zero();
       for(std::size_t l = 0; l < 3; ++l) c += third * x[m_faces[f][l]];
-      centroid[f] = c;
+      work[f] = c;
     }
     for(std::size_t f = 0; f < nf; ++f) {
       const std::array<Vec3, 3>& c = constants(m_constant, f);
       std::array<Vec3, 3> p;
       for(std::size_t k = 0; k < 3; ++k) {
         const int h = m_slot_face[3 * f + k];
-        p[k] = h >= 0 ? centroid[std::size_t(h)] : slot_position(x, f, k, c);
+        p[k] = h >= 0 ? work[std::size_t(h)] : slot_position(x, f, k, c);
       }
       normal[f] = unit_normal(p, normal[f]);
-      visit(f, Vec3(m_row_weight[f] * s * m_height[f] * normal[f] + m_row_constant[f]));
     }
+    for(std::size_t f = 0; f < nf; ++f) work[f] = m_row_weight[f] * s * m_height[f] * normal[f] + m_row_constant[f];
   }
 
   std::vector<std::array<std::size_t, 3> > m_faces;
   std::vector<bool> m_fixed;
   std::vector<std::size_t> m_col;
   std::size_t m_nu = 0, m_nc = 0;
-  SpMat m_MUt, m_MC; // the free and the fixed vertices' columns of the rows (the free ones transposed)
+  SpMat m_MU, m_MC; // the free and the fixed vertices' columns of the rows
   // by slot 3f + k (slot k of face f): the one face across its edge (a manifold edge: the slot's
   // terms are a third of each of its vertices), else -1 - j: its terms (vertex, weight) are
   // m_slot_terms[m_slot_start[j] .. m_slot_start[j + 1]) (a border edge's midpoint, a non-manifold
