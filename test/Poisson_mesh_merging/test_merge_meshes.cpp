@@ -905,6 +905,63 @@ BOOST_AUTO_TEST_CASE(self_intersections_of_the_source_are_inherited)
   BOOST_CHECK_EQUAL(r.seam.number_of_inherited_self_intersections, inherited);
 }
 
+BOOST_AUTO_TEST_CASE(a_pair_next_to_a_self_intersection_of_the_source_is_inherited)
+{
+  // measure_seam() on an output that is its source with other positions (every face pasted, no
+  // seam), built so that an output pair is inherited only through a neighbour: in the source, the
+  // faces around p (a cone from p's ring at x in [1, 3] to p moved to x = 8.2, just above the
+  // plane) cross a tent raised at x = 8, far from the output pair; in the output the tent is flat
+  // again, the faces around w, next to p's ring, cross a tent at (1, 2), and those around w2 a
+  // tent at (5, 8), far from both. The pairs whose w face has a vertex of p's ring (on a source
+  // face that intersects the source) are inherited, the others new; a search of the source around
+  // the pairs' own faces only would miss the tent at x = 8, whose boxes meet only the cone's.
+  Mesh sm = pmm_test::make_flat_grid<Mesh>(12, 10, 12., 10.);
+  auto id = [](int i, int j) { return Mesh::Vertex_index(Mesh::size_type(j * 13 + i)); };
+  const Mesh::Vertex_index p = id(2, 5), u = id(8, 5), t = id(1, 2), w = id(0, 5), t2 = id(5, 8), w2 = id(5, 10);
+  sm.point(p) = K::Point_3(8.2, 5.1, 0.3);
+  sm.point(u) = K::Point_3(8., 5., 1.);
+  auto around = [](const Mesh& m, Mesh::Vertex_index v, Mesh::Face_index f) {
+    for(auto g : faces_around_target(m.halfedge(v), m))
+      if(g == f) return true;
+    return false;
+  };
+  std::vector<std::pair<Mesh::Face_index, Mesh::Face_index> > in_source;
+  PMP::self_intersections(faces(sm), sm, std::back_inserter(in_source));
+  BOOST_REQUIRE(!in_source.empty());
+  for(const auto& q : in_source) // each a face of the cone against a face of the tent
+    BOOST_REQUIRE((around(sm, p, q.first) && around(sm, u, q.second)) || (around(sm, u, q.first) && around(sm, p, q.second)));
+  Mesh out = sm;
+  out.point(u) = K::Point_3(8., 5., 0.);
+  out.point(t) = K::Point_3(1., 2., 1.);
+  out.point(w) = K::Point_3(1.2, 2.1, 0.3);
+  out.point(t2) = K::Point_3(5., 8., 1.);
+  out.point(w2) = K::Point_3(5.2, 8.1, 0.3);
+  std::set<Mesh::Vertex_index> near; // the vertices of the source faces that intersect the source
+  for(const auto& q : in_source)
+    for(auto g : {q.first, q.second})
+      for(auto v : vertices_around_face(sm.halfedge(g), sm)) near.insert(v);
+  std::vector<std::pair<Mesh::Face_index, Mesh::Face_index> > in_output;
+  PMP::self_intersections(faces(out), out, std::back_inserter(in_output));
+  std::size_t inherited = 0;
+  for(const auto& q : in_output) {
+    BOOST_REQUIRE(!around(out, u, q.first) && !around(out, u, q.second)); // the source's own pairs are gone
+    bool at = false;
+    for(auto g : {q.first, q.second})
+      for(auto v : vertices_around_face(out.halfedge(g), out)) at = at || near.count(v) != 0;
+    inherited += at;
+  }
+  BOOST_TEST_MESSAGE(in_source.size() << " pairs in the source, " << in_output.size() << " in the output, "
+                     << inherited << " of them next to the source's");
+  BOOST_REQUIRE(inherited > 0u);
+  BOOST_REQUIRE(inherited < in_output.size());
+  PMM::Stitch_result stitch;
+  for(std::size_t i = 0; i < num_vertices(sm); ++i) stitch.source_to_output.push_back(std::ptrdiff_t(i));
+  const Mesh no_target;
+  const PMM::Seam_statistics st = PMM::measure_seam(out, stitch, sm, no_target, std::vector<Mesh::Face_index>());
+  BOOST_CHECK_EQUAL(st.number_of_inherited_self_intersections, inherited);
+  BOOST_CHECK_EQUAL(st.number_of_self_intersections, in_output.size() - inherited);
+}
+
 BOOST_AUTO_TEST_CASE(the_automatic_choice_avoids_self_intersections)
 {
   // the bunny's ear onto a small sphere, merged as the paper does (no fairing, positions only,
