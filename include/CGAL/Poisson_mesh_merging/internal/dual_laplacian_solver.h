@@ -320,7 +320,7 @@ public:
       else XU.row(m_col[v]) = x[v].transpose();
     }
     const Fixed_rows fixed_part = fixed_rows(XC); // constant over the iterations
-    std::vector<Vec3> normal = m_normal, centroid;
+    std::vector<Vec3> normal = m_normal, targets; // (the centroids first: normal_targets())
     if(m_nu == 0) {
       rep.converged = true;
     }
@@ -349,7 +349,7 @@ public:
     };
     auto flat = [n](const Eigen::MatrixXd& M) { return Eigen::Map<const Eigen::VectorXd>(M.data(), n); };
     while(m_nu > 0 && rep.iterations < max_iterations) {
-      rows_transposed_times(x, s, fixed_part, normal, centroid, rhs);
+      rows_transposed_times(x, s, fixed_part, normal, targets, rhs);
       if(m_mu > 0.) rhs += m_mu * XU;
       m_factorization.solve_into(rhs, G);
       if(!G.allFinite()) break;
@@ -400,8 +400,8 @@ public:
     dG = Eigen::MatrixXf();
     correction = Eigen::VectorXf();
     Eigen::MatrixXd target(m_faces.size(), 3);
-    normal_targets(x, s, normal, centroid);
-    for(std::size_t f = 0; f < m_faces.size(); ++f) target.row(Eigen::Index(f)) = centroid[f].transpose();
+    normal_targets(x, s, normal, targets);
+    for(std::size_t f = 0; f < m_faces.size(); ++f) target.row(Eigen::Index(f)) = targets[f].transpose();
     Eigen::MatrixXd Xall(nv, 3);
     for(std::size_t v = 0; v < nv; ++v) Xall.row(v) = x[v].transpose();
     const double num = (full_product(Xall) - target).norm();
