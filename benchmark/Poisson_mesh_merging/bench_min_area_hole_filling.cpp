@@ -3,8 +3,9 @@
 //
 // Benchmark of min_area_hole_filling.h:
 //  1. the Barequet-Sharir dynamic program on wavy closed polylines of several sizes;
-//  2. triangulate_hole_min_area() against CGAL's Polygon_mesh_processing::triangulate_hole()
-//     on the same hole (a wavy open sphere), time and total area of both.
+//  2. triangulate_hole_min_area() on one thread and on all cores (`number_of_threads(0)`), against
+//     CGAL's Polygon_mesh_processing::triangulate_hole() on the same hole (a wavy open sphere),
+//     time and total area of each.
 //
 // Usage: bench_min_area_hole_filling [--sizes 100,300,1000,2000] [--hole 1000] [--exhaustive]
 //   --exhaustive also runs CGAL's triangulate_hole with use_delaunay_triangulation(false)
@@ -104,10 +105,10 @@ int main(int argc, char** argv)
 
   std::printf("\nFilling a %d-edge hole of a wavy open sphere (Surface_mesh)\n", hole);
   const Mesh base = pmm_test::make_open_wavy_sphere<Mesh>(1., 5, hole, 0.1);
-  std::printf("| method | wall (s) | CPU (s) | faces | total area | area / ours | CPU / ours |\n"
-              "|---|---:|---:|---:|---:|---:|---:|\n");
-  double ours_t = 0., ours_a = 0.;
-  for(int method = 0; method < (exhaustive ? 3 : 2); ++method) {
+  std::printf("| method | wall (s) | CPU (s) | faces | total area | area / ours | CPU / ours | wall / ours |\n"
+              "|---|---:|---:|---:|---:|---:|---:|---:|\n");
+  double ours_t = 0., ours_a = 0., ours_w = 0.;
+  for(int method = 0; method < (exhaustive ? 4 : 3); ++method) {
     Mesh m = base;
     std::vector<halfedge_descriptor> cycles;
     PMP::extract_boundary_cycles(m, std::back_inserter(cycles));
@@ -120,6 +121,10 @@ int main(int argc, char** argv)
       PMM::triangulate_hole_min_area(m, cycles[0], std::back_inserter(faces));
     }
     else if(method == 1) {
+      name = "PMM::triangulate_hole_min_area, all cores";
+      PMM::triangulate_hole_min_area(m, cycles[0], std::back_inserter(faces), PMM::parameters::number_of_threads(0u));
+    }
+    else if(method == 2) {
       name = "PMP::triangulate_hole (default)";
       PMP::triangulate_hole(m, cycles[0], std::back_inserter(faces));
     }
@@ -130,9 +135,9 @@ int main(int argc, char** argv)
     }
     const double t = seconds_since(t0), c = cpu_seconds() - c0;
     const double a = faces_area(faces, m);
-    if(method == 0) { ours_t = c; ours_a = a; }
-    std::printf("| %s | %.3f | %.3f | %zu | %.6f | %.4f | %.2f |%s\n", name, t, c, faces.size(),
-                a, a / ours_a, c / ours_t, CGAL::is_valid_polygon_mesh(m) ? "" : " INVALID MESH");
+    if(method == 0) { ours_t = c; ours_a = a; ours_w = t; }
+    std::printf("| %s | %.3f | %.3f | %zu | %.6f | %.4f | %.2f | %.2f |%s\n", name, t, c, faces.size(),
+                a, a / ours_a, c / ours_t, t / ours_w, CGAL::is_valid_polygon_mesh(m) ? "" : " INVALID MESH");
   }
   return 0;
 }

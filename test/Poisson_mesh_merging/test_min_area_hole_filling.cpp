@@ -353,6 +353,54 @@ BOOST_AUTO_TEST_CASE_TEMPLATE(thousand_edge_hole, Mesh, Meshes)
   BOOST_TEST(!has_collinear_face(faces, m));
 }
 
+// (c') the dynamic program on several threads (the blocks of rows pipelined column by column)
+// gives the triangulation of one thread: on the 1000-edge hole, and on a square hole of a flat
+// grid (140 edges), whose collinear sides take the degenerate-avoiding path
+BOOST_AUTO_TEST_CASE(same_triangulation_on_several_threads)
+{
+  // the faces' vertex triples (in the order written), after filling the hole (the shortest
+  // border cycle) of a copy of `m` on `threads` threads
+  auto filled = [](const Surface_mesh& m, unsigned threads) {
+    Surface_mesh copy = m;
+    halfedge_t<Surface_mesh> hole = border_cycles(copy).front();
+    for(auto h : border_cycles(copy))
+      if(hole_points(copy, h).size() < hole_points(copy, hole).size()) hole = h;
+    std::vector<face_t<Surface_mesh> > faces;
+    PMM::triangulate_hole_min_area(copy, hole, std::back_inserter(faces), PMM::parameters::number_of_threads(threads));
+    std::vector<std::array<std::size_t, 3> > triples;
+    for(auto f : faces) {
+      std::array<std::size_t, 3> t;
+      int k = 0;
+      for(auto v : CGAL::vertices_around_face(halfedge(f, copy), copy)) t[k++] = std::size_t(v);
+      triples.push_back(t);
+    }
+    BOOST_TEST(CGAL::is_valid_polygon_mesh(copy));
+    return triples;
+  };
+  const Surface_mesh sphere = pmm_test::make_open_wavy_sphere<Surface_mesh>(1., 5, 1000, 0.1);
+  // a flat grid of 48 x 48 vertices without the cells inside [6, 42]^2: a square hole
+  Surface_mesh grid = pmm_test::make_flat_grid<Surface_mesh>(48, 48, 48., 48.);
+  std::vector<face_t<Surface_mesh> > inner;
+  for(face_t<Surface_mesh> f : faces(grid)) {
+    bool in = true;
+    for(auto v : CGAL::vertices_around_face(halfedge(f, grid), grid)) {
+      const Point& p = grid.point(v);
+      if(p.x() < 6 || p.x() > 42 || p.y() < 6 || p.y() > 42) in = false;
+    }
+    if(in) inner.push_back(f);
+  }
+  for(face_t<Surface_mesh> f : inner) CGAL::Euler::remove_face(halfedge(f, grid), grid);
+  grid.collect_garbage();
+  std::size_t shortest = std::numeric_limits<std::size_t>::max();
+  for(auto h : border_cycles(grid)) shortest = (std::min)(shortest, hole_points(grid, h).size());
+  BOOST_REQUIRE(shortest >= std::size_t(PMM::internal::Min_area_triangulator::parallel_from));
+  for(const Surface_mesh* m : std::array<const Surface_mesh*, 2>{{&sphere, &grid}}) {
+    const auto one = filled(*m, 1);
+    BOOST_TEST(one.size() == (m == &sphere ? std::size_t(998) : shortest - 2));
+    for(unsigned threads : {2u, 3u}) BOOST_TEST((filled(*m, threads) == one), threads << " threads");
+  }
+}
+
 // (d) on CGAL's elephant-with-holes.off and on a patch cut out of elephant.off: never more
 // area than CGAL's triangulate_hole on the same hole, and a valid mesh
 BOOST_AUTO_TEST_CASE_TEMPLATE(not_larger_than_cgal_triangulate_hole, Mesh, Epick_meshes)

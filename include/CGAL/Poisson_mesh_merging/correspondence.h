@@ -708,7 +708,7 @@ private:
         const auto bh = opposite(it->second, m_src.mesh);
         CGAL_assertion(is_border(bh, m_src.mesh));
         std::vector<typename Source_chart::face_descriptor> filled;
-        triangulate_hole_min_area(m_src.mesh, bh, std::back_inserter(filled), CGAL::parameters::default_values());
+        triangulate_hole_min_area(m_src.mesh, bh, std::back_inserter(filled), parameters::number_of_threads(threads));
         m_src.add_filled_faces(filled);
         for(auto f : filled) {
           const auto v = m_src.face_vertices(f);

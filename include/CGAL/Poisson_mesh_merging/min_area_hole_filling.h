@@ -19,6 +19,7 @@
 #define CGAL_POISSON_MESH_MERGING_MIN_AREA_HOLE_FILLING_H
 
 #include <CGAL/Poisson_mesh_merging/Error.h>
+#include <CGAL/Poisson_mesh_merging/internal/parallel.h>
 #include <CGAL/Poisson_mesh_merging/parameters.h>
 
 #include <CGAL/Kernel_traits.h>
@@ -35,12 +36,14 @@
 #include <Eigen/Core>
 
 #include <array>
+#include <atomic>
 #include <cmath>
 #include <cstddef>
 #include <iterator>
 #include <limits>
 #include <map>
 #include <string>
+#include <thread>
 #include <tuple>
 #include <type_traits>
 #include <utility>
@@ -79,9 +82,14 @@ public:
     : m_x(x), m_y(y), m_z(z), m_n(static_cast<int>(x.size()))
   {}
 
+  /// the polygons of fewer vertices are triangulated on one thread (the threads' start costs
+  /// more than their share of the work)
+  static constexpr int parallel_from = 128;
+
+  /// `threads` (0: all cores): see the blocks' schedule below; the result does not depend on it
   template <bool AvoidDegenerate, typename Forbidden, typename Collinear>
   Result run(const Forbidden& forbidden, const Collinear& collinear,
-             std::vector<std::array<int, 3> >& triangles)
+             std::vector<std::array<int, 3> >& triangles, unsigned threads = 1)
   {
     const int n = m_n;
     const std::size_t N = static_cast<std::size_t>(n);
@@ -106,8 +114,7 @@ public:
     // vectorized: sqrt included), then scanned for the argmin.
     typedef Eigen::Map<const Eigen::ArrayXd> CMap;
     const CMap X(m_x.data(), n), Y(m_y.data(), n), Z(m_z.data(), n);
-    Eigen::ArrayXd buffer(n), c2buffer(n);
-    auto compute = [&](const int i, const int k) {
+    auto compute = [&](const int i, const int k, Eigen::ArrayXd& buffer, Eigen::ArrayXd& c2buffer) {
       const double xi = X[i], yi = Y[i], zi = Z[i];
       const double* Wi = W.data() + std::size_t(i) * N;
       const std::size_t ik = std::size_t(i) * N + k, ki = std::size_t(k) * N + i;
@@ -163,12 +170,50 @@ public:
     // Blocks of B consecutive rows i share each row segment W[k][.] while it is in cache:
     // for a fixed k, W(i,k) is computed for i descending in the block, which respects the
     // dependencies (W(i,j), j < k, from earlier k; W(j,k), j > i, from this k or earlier blocks).
+    // Block b (rows n-3-bB down) needs of the earlier blocks only their column k, and block b-1
+    // has finished it only once every earlier block has: so on several threads, thread t takes
+    // blocks t, t + T, ..., and each block goes on to column k once the block before it has
+    // passed k (`done`: the first column it has not finished; none is needed below its first
+    // column + 1, where W(j,k) is the base case). Each entry is computed as on one thread: the
+    // same triangulation (bench_min_area_hole_filling's hole of 1658 edges: 3.99 s, 1.93 s on
+    // two threads). A thread whose job throws sets `failed`, which stops the others' waits.
     const int B = 8;
-    for(int i_hi = n - 3; i_hi >= 0; i_hi -= B) {
-      const int i_lo = (std::max)(0, i_hi - B + 1);
-      for(int k = i_lo + 2; k < n; ++k)
-        for(int i = (std::min)(i_hi, k - 2); i >= i_lo; --i) compute(i, k);
+    const int blocks = n >= 3 ? (n - 3) / B + 1 : 0;
+    auto rows = [&](int b, int& lo, int& hi) {
+      hi = n - 3 - b * B;
+      lo = (std::max)(0, hi - B + 1);
+    };
+    std::vector<std::atomic<int> > done(std::size_t(blocks > 0 ? blocks : 0));
+    for(int b = 0; b < blocks; ++b) {
+      int lo, hi;
+      rows(b, lo, hi);
+      done[std::size_t(b)].store(lo + 2, std::memory_order_relaxed);
     }
+    std::atomic<bool> failed(false);
+    const std::size_t T = n >= parallel_from ? (std::min)(std::size_t(resolve_threads(threads)), std::size_t(blocks)) : 1;
+    auto job = [&](std::size_t t) {
+      try {
+        Eigen::ArrayXd buffer(n), c2buffer(n);
+        for(int b = int(t); b < blocks; b += int(T)) {
+          int lo, hi;
+          rows(b, lo, hi);
+          for(int k = lo + 2; k < n; ++k) {
+            if(b > 0)
+              while(done[std::size_t(b - 1)].load(std::memory_order_acquire) <= k) {
+                if(failed.load(std::memory_order_relaxed)) return;
+                std::this_thread::yield();
+              }
+            for(int i = (std::min)(hi, k - 2); i >= lo; --i) compute(i, k, buffer, c2buffer);
+            done[std::size_t(b)].store(k + 1, std::memory_order_release);
+          }
+        }
+      } catch(...) {
+        failed.store(true);
+        throw;
+      }
+    };
+    if(T > 1) rethrow_first(run_jobs(T, unsigned(T), job));
+    else job(0);
 
     Result result;
     const std::size_t root = std::size_t(n - 1); // (0, n-1)
@@ -375,6 +420,13 @@ OutputIterator triangulate_hole_polyline_min_area(const PointRange& points, Outp
 ///     \cgalParamType{a model of `Kernel`}
 ///     \cgalParamDefault{a \cgal Kernel deduced from the point type, using `CGAL::Kernel_traits`}
 ///   \cgalParamNEnd
+///   \cgalParamNBegin{number_of_threads}
+///     \cgalParamDescription{how many threads the dynamic program may use (0: all cores); holes
+///                           of fewer than 128 edges are triangulated on one thread. The
+///                           triangulation does not depend on it.}
+///     \cgalParamType{`unsigned int`}
+///     \cgalParamDefault{1}
+///   \cgalParamNEnd
 /// \cgalNamedParamsEnd
 ///
 /// \returns `face_out` after the last face
@@ -483,7 +535,8 @@ FaceOutputIterator triangulate_hole_min_area(
   internal::Min_area_triangulator dp(x, y, z);
   const internal::Min_area_triangulator::Result res = dp.template run<true>(
     [&](int i, int k) { return forbidden[std::size_t(i) * N + k] != 0; },
-    [&](int i, int j, int k) { return collinear(pts[i], pts[j], pts[k]); }, triangles);
+    [&](int i, int j, int k) { return collinear(pts[i], pts[j], pts[k]); }, triangles,
+    choose_parameter(get_parameter(np, internal_np::number_of_threads), 1u));
   if(!res.valid)
     throw Invalid_input(Error_code::DEGENERATE_INPUT,
                         std::string(fname) + ": every triangulation of the hole (" +
