@@ -132,10 +132,14 @@ public:
     return {{source(h, mesh), target(h, mesh), target(next(h, mesh), mesh)}};
   }
 
-  double signed_uv_area(face_descriptor f) const
+  double signed_uv_area(face_descriptor f) const { return signed_area(uv, f); }
+
+  /// the signed area of `f` in the chart `map` (a property map from vertices to `Point_2`)
+  template <typename Map>
+  double signed_area(const Map& map, face_descriptor f) const
   {
     const auto v = face_vertices(f);
-    const Point_2 &a = get(uv, v[0]), &b = get(uv, v[1]), &c = get(uv, v[2]);
+    const Point_2 &a = get(map, v[0]), &b = get(map, v[1]), &c = get(map, v[2]);
     return 0.5 * CGAL::to_double((b.x() - a.x()) * (c.y() - a.y()) - (b.y() - a.y()) * (c.x() - a.x()));
   }
 
@@ -210,23 +214,25 @@ public:
   static constexpr double flat_normal_fraction = 1e-12;
 
   /// classifies the faces of the region (filled faces are not counted: they are only there to
-  /// lower the distortion, and no point is ever located in them) by their uv orientation against
-  /// the chart's total signed area: `flipped` (opposite orientation), `degenerate` (|area| below
-  /// `sliver_area_fraction` times the mean face area), the others are appended to `good` if given.
-  void classify_faces(std::size_t& flipped, std::size_t& degenerate,
+  /// lower the distortion, and no point is ever located in them) by their orientation in the chart
+  /// `map` against the chart's total signed area: `flipped` (opposite orientation), `degenerate`
+  /// (|area| below `sliver_area_fraction` times the mean face area), the others are appended to
+  /// `good` if given.
+  template <typename Map>
+  void classify_faces(const Map& map, std::size_t& flipped, std::size_t& degenerate,
                       std::vector<face_descriptor>* good = nullptr) const
   {
     double total = 0.;
     std::size_t n = 0;
     for(face_descriptor f : faces(mesh)) {
-      total += signed_uv_area(f);
+      total += signed_area(map, f);
       ++n;
     }
     const double tol = sliver_area_fraction * std::abs(total) / static_cast<double>(n == 0 ? 1 : n);
     flipped = degenerate = 0;
     for(face_descriptor f : faces(mesh)) {
       if(is_filled(f)) continue;
-      const double a = (total < 0 ? -1. : 1.) * signed_uv_area(f);
+      const double a = (total < 0 ? -1. : 1.) * signed_area(map, f);
       if(!(std::abs(a) > tol)) ++degenerate;
       else if(a < 0) ++flipped;
       else if(good) good->push_back(f);
@@ -269,33 +275,53 @@ public:
     auto reset = [&]() {
       for(vertex_descriptor v : vertices(mesh)) { put(pinned, v, false); put(uv, v, Point_2(0, 0)); }
     };
-    // true if the solve succeeded and `uv` is one-to-one: no flipped face, and no two
-    // non-degenerate region faces overlap (CGAL's exact check; the near-zero-area images of
-    // input slivers are left out of it)
-    auto accept = [&](SMP::Error_code status) {
-      if(status != SMP::OK) { last_status = status; return false; }
+    // The check of a chart `map` solved with `status`: solved (and finite), its flipped and
+    // degenerate region faces, and whether it is one-to-one: no flipped face, and no two
+    // non-degenerate region faces overlap (CGAL's exact check; the near-zero-area images of input
+    // slivers are left out of it). It only reads the mesh and `map`: the charts computed on the
+    // other thread are checked there (`Check`), and taken in their order by `take()`.
+    struct Check
+    {
+      SMP::Error_code status = SMP::OK;
+      bool solved = false, one_to_one = false;
+      std::size_t flipped = 0, degenerate = 0;
+    };
+    auto check = [&](SMP::Error_code status, const auto& map) {
+      Check c;
+      c.status = status;
+      if(status != SMP::OK) return c;
       for(vertex_descriptor v : vertices(mesh))
-        if(!std::isfinite(CGAL::to_double(get(uv, v).x())) || !std::isfinite(CGAL::to_double(get(uv, v).y()))) {
-          last_status = SMP::ERROR_CANNOT_SOLVE_LINEAR_SYSTEM;
-          return false;
+        if(!std::isfinite(CGAL::to_double(get(map, v).x())) || !std::isfinite(CGAL::to_double(get(map, v).y()))) {
+          c.status = SMP::ERROR_CANNOT_SOLVE_LINEAR_SYSTEM;
+          return c;
         }
-      std::size_t flipped = 0;
+      c.solved = true;
       std::vector<face_descriptor> good_faces;
-      classify_faces(flipped, number_of_degenerate_faces, &good_faces);
-      if(flipped == 0 && strict) {
+      classify_faces(map, c.flipped, c.degenerate, &good_faces);
+      if(c.flipped == 0 && strict) {
         double total = 0.;
-        for(face_descriptor f : faces(mesh)) total += signed_uv_area(f);
+        for(face_descriptor f : faces(mesh)) total += signed_area(map, f);
         for(face_descriptor f : faces(mesh)) {
           const auto v = face_vertices(f);
-          if(!is_filled(f) && CGAL::orientation(get(uv, v[0]), get(uv, v[1]), get(uv, v[2])) !=
+          if(!is_filled(f) && CGAL::orientation(get(map, v[0]), get(map, v[1]), get(map, v[2])) !=
                                 (total < 0. ? CGAL::NEGATIVE : CGAL::POSITIVE))
-            ++flipped;
+            ++c.flipped;
         }
       }
-      if(flipped == 0 && SMP::internal::is_one_to_one_mapping(mesh, good_faces, uv)) return true;
-      if(flipped < best_flipped) best_flipped = flipped; // solved, but not one-to-one
+      c.one_to_one = c.flipped == 0 && SMP::internal::is_one_to_one_mapping(mesh, good_faces, map);
+      return c;
+    };
+    // takes a check into the chart's state (the last status, the degenerate faces, the fewest
+    // flipped faces so far), the choices in their order; true if the chart is one-to-one
+    auto take = [&](const Check& c) {
+      if(!c.solved) { last_status = c.status; return false; }
+      number_of_degenerate_faces = c.degenerate;
+      if(c.one_to_one) return true;
+      if(c.flipped < best_flipped) best_flipped = c.flipped; // solved, but not one-to-one
       return false;
     };
+    // true if the solve succeeded and `uv` is one-to-one
+    auto accept = [&](SMP::Error_code status) { return take(check(status, uv)); };
     auto done = [&](const char* name) {
       method = name;
       mesh.remove_property_map(pinned);
@@ -357,39 +383,50 @@ public:
         lscm_accepted = accept(status);
       }
     };
-    // with two threads, the mean value coordinates (the fallback when no LSCM chart is one-to-one,
-    // as on large scanned bands whose filled hole has slivers) are computed meanwhile on the other
-    // one, into their own maps, and looked at in their turn: the chart does not depend on `threads`
+    // when no LSCM chart is one-to-one, the first one with its interior redone by the MVC
+    // post-processing, into `uv`, checked (the loop always tries k = 0, so there was a first attempt)
+    bool post_tried = false;
+    Check post_check;
+    auto lscm_then_post_processing = [&]() {
+      try_lscm();
+      if(lscm_accepted) return;
+      reset();
+      std::size_t i = 0;
+      for(vertex_descriptor v : vertices(mesh)) put(uv, v, first_chart[i++]);
+      if(first_status != SMP::OK) return;
+      post_tried = true;
+      post_check = check(SMP::MVC_post_processor_3<Mesh, Sparse_lu_traits>().parameterize(mesh, bh, uv, vimap), uv);
+    };
+    // With two threads, the mean value coordinates (the fallback when neither is one-to-one, as on
+    // large scanned bands whose filled hole has slivers) are computed and checked meanwhile on the
+    // other one, into their own maps, and taken in their turn: the chart does not depend on
+    // `threads`. (Checking them there, and post-processing on the first thread meanwhile: the
+    // source chart of a 491K-vertex band, where neither LSCM nor its post-processing is one-to-one,
+    // waited 1.8 s for the two after both threads had finished, 0.5 s and 1.3 s.)
     const std::size_t n = num_vertices(mesh);
     std::vector<Point_2> mvc_uv;
     std::vector<char> mvc_pinned;
-    SMP::Error_code mvc_status = SMP::OK;
+    Check mvc_check;
     auto mvc = [&]() {
       mvc_uv.assign(n, Point_2(0, 0));
       mvc_pinned.assign(n, 0);
-      mvc_status = SMP::Mean_value_coordinates_parameterizer_3<Mesh, Circle, Sparse_lu_traits>().parameterize(
-        mesh, bh, boost::make_iterator_property_map(mvc_uv.begin(), vimap),
-        vimap, boost::make_iterator_property_map(mvc_pinned.begin(), vimap));
+      const auto map = boost::make_iterator_property_map(mvc_uv.begin(), vimap);
+      mvc_check = check(SMP::Mean_value_coordinates_parameterizer_3<Mesh, Circle, Sparse_lu_traits>().parameterize(
+                          mesh, bh, map, vimap, boost::make_iterator_property_map(mvc_pinned.begin(), vimap)),
+                        map);
     };
     const bool speculate = resolve_threads(threads) >= 2;
-    if(speculate) rethrow_first(run_jobs(2, 2, [&](std::size_t j) { j == 0 ? try_lscm() : mvc(); }));
-    else try_lscm();
+    if(speculate) rethrow_first(run_jobs(2, 2, [&](std::size_t j) { j == 0 ? lscm_then_post_processing() : mvc(); }));
+    else lscm_then_post_processing();
     if(lscm_accepted) return done("LSCM");
-    reset();
-    { // (the loop always tries k = 0, so there was a first attempt)
-      std::size_t i = 0;
-      for(vertex_descriptor v : vertices(mesh)) put(uv, v, first_chart[i++]);
-    }
-    if(first_status == SMP::OK &&
-       accept(SMP::MVC_post_processor_3<Mesh, Sparse_lu_traits>().parameterize(mesh, bh, uv, vimap)))
-      return done("LSCM with MVC post-processing");
+    if(post_tried && take(post_check)) return done("LSCM with MVC post-processing");
     reset();
     if(!speculate) mvc();
     for(vertex_descriptor v : vertices(mesh)) {
       put(uv, v, mvc_uv[get(vimap, v)]);
       put(pinned, v, mvc_pinned[get(vimap, v)] != 0);
     }
-    if(accept(mvc_status)) return done("mean value coordinates");
+    if(take(mvc_check)) return done("mean value coordinates");
     reset();
     if(accept(SMP::Barycentric_mapping_parameterizer_3<Mesh, Circle, Sparse_lu_traits>().parameterize(mesh, bh, uv, vimap, pinned)))
       return done("Tutte barycentric mapping");
