@@ -354,8 +354,9 @@ BOOST_AUTO_TEST_CASE_TEMPLATE(thousand_edge_hole, Mesh, Meshes)
 }
 
 // (c') the dynamic program on several threads (the blocks of rows pipelined column by column)
-// gives the triangulation of one thread: on the 1000-edge hole, and on a square hole of a flat
-// grid (140 edges), whose collinear sides take the degenerate-avoiding path
+// gives the triangulation of one thread: on a 300-edge hole of the wavy sphere (small enough for
+// the sanitizer build), and on a square hole of a flat grid (140 edges), whose collinear sides
+// take the degenerate-avoiding path
 BOOST_AUTO_TEST_CASE(same_triangulation_on_several_threads)
 {
   // the faces' vertex triples (in the order written), after filling the hole (the shortest
@@ -377,7 +378,7 @@ BOOST_AUTO_TEST_CASE(same_triangulation_on_several_threads)
     BOOST_TEST(CGAL::is_valid_polygon_mesh(copy));
     return triples;
   };
-  const Surface_mesh sphere = pmm_test::make_open_wavy_sphere<Surface_mesh>(1., 5, 1000, 0.1);
+  const Surface_mesh sphere = pmm_test::make_open_wavy_sphere<Surface_mesh>(1., 5, 300, 0.1);
   // a flat grid of 48 x 48 vertices without the cells inside [6, 42]^2: a square hole
   Surface_mesh grid = pmm_test::make_flat_grid<Surface_mesh>(48, 48, 48., 48.);
   std::vector<face_t<Surface_mesh> > inner;
@@ -396,7 +397,7 @@ BOOST_AUTO_TEST_CASE(same_triangulation_on_several_threads)
   BOOST_REQUIRE(shortest >= std::size_t(PMM::internal::Min_area_triangulator::parallel_from));
   for(const Surface_mesh* m : std::array<const Surface_mesh*, 2>{{&sphere, &grid}}) {
     const auto one = filled(*m, 1);
-    BOOST_TEST(one.size() == (m == &sphere ? std::size_t(998) : shortest - 2));
+    BOOST_TEST(one.size() == (m == &sphere ? std::size_t(298) : shortest - 2));
     for(unsigned threads : {2u, 3u}) BOOST_TEST((filled(*m, threads) == one), threads << " threads");
   }
 }
