@@ -355,7 +355,7 @@ BOOST_AUTO_TEST_CASE_TEMPLATE(thousand_edge_hole, Mesh, Meshes)
 
 // (c') the dynamic program on several threads (the blocks of rows pipelined column by column)
 // gives the triangulation of one thread: on a 300-edge hole of the wavy sphere (small enough for
-// the sanitizer build), and on a square hole of a flat grid (140 edges), whose collinear sides
+// the sanitizer build), and on a square hole of a flat grid (144 edges), whose collinear sides
 // take the degenerate-avoiding path
 BOOST_AUTO_TEST_CASE(same_triangulation_on_several_threads)
 {

@@ -183,7 +183,7 @@ public:
       hi = n - 3 - b * B;
       lo = (std::max)(0, hi - B + 1);
     };
-    std::vector<std::atomic<int> > done(std::size_t(blocks > 0 ? blocks : 0));
+    std::vector<std::atomic<int> > done(static_cast<std::size_t>(blocks));
     for(int b = 0; b < blocks; ++b) {
       int lo, hi;
       rows(b, lo, hi);
